@@ -1,0 +1,1 @@
+vh_module(io PUBLIC vh::world vh::motion PRIVATE PkgConfig::OIIO)

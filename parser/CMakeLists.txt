@@ -1,0 +1,1 @@
+vh_module(parser PUBLIC vh::par vh::world PRIVATE vh::data wordnet)

@@ -1,0 +1,1 @@
+vh_module(planner PUBLIC vh::par vh::world vh::motion vh::attention)

@@ -1,0 +1,74 @@
+#pragma once
+// Ray queries over the world, on Embree 3: first hit, visibility from an eye
+// point, and view rendering into colour / object id / position buffers — the
+// primitive that spontaneous looking and frame rendering both use. Embree's
+// types stay inside the implementation.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "vh/world/world.h"
+
+namespace vh::world {
+
+struct RayHit {
+  enum class Kind : std::uint8_t { None, Object, Body };
+  Kind kind = Kind::None;
+  float distance = 0.0f;  // metres along the (normalised) ray
+  glm::vec3 point{0.0f};
+  glm::vec3 normal{0.0f};  // unit, facing the ray origin
+  ObjectId object;         // for Kind::Object
+  int body = -1;           // for Kind::Body
+};
+
+// A pinhole camera. vfov in radians, (0, pi).
+struct Camera {
+  glm::vec3 position{0.0f, 1.6f, 0.0f};
+  glm::vec3 target{0.0f, 1.6f, 1.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float vfov = 0.7f;
+};
+
+// What rendering a view produces. Row-major from the top-left pixel.
+struct ViewBuffers {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;      // 3 bytes per pixel, sRGB
+  std::vector<std::int32_t> id;       // object slot index, -2 - body index for bodies, -1 for none
+  std::vector<glm::vec3> position;    // world hit point (zero where nothing was hit)
+};
+
+class RayScene {
+ public:
+  // Builds the geometry of every object and body in the world.
+  explicit RayScene(const World& world);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  // Brings transforms of movable objects and bodies up to date (instances, no
+  // rebuild of their geometry); rebuilds if objects were added or removed.
+  void update(const World& world);
+
+  // First hit along dir (need not be normalised) within max_distance metres.
+  // ignore_body skips one agent's own body (its eyes sit inside it).
+  RayHit intersect(const glm::vec3& origin, const glm::vec3& dir, float max_distance,
+                   int ignore_body = -1) const;
+
+  // Fraction in [0, 1] of the object's sample points visible from eye.
+  float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1) const;
+  // Fraction of a body's capsule sample points visible from eye.
+  float body_visibility(const glm::vec3& eye, int body, int ignore_body = -1) const;
+
+  // Renders width × height pixels (each in [1, 8192]) with simple shading.
+  void render(const Camera& camera, int width, int height, ViewBuffers& out,
+              int ignore_body = -1) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vh::world
