@@ -1,2 +1,2 @@
-vh_module(motion PUBLIC vh::par vh::world glm::glm PRIVATE vh::data Recast Detour DetourCrowd)
-target_include_directories(vh_motion PRIVATE /usr/include/recastnavigation)
+vh_module(motion PUBLIC vh::par vh::world glm::glm PRIVATE vh::data Recast Detour DetourCrowd
+          PRIVATE_INCLUDES /usr/include/recastnavigation)
