@@ -127,9 +127,11 @@ Skeleton Skeleton::humanoid(float height_m) {
 
   // Clavicle: elevation 30 / depression 10 (z), protraction/retraction (y).
   const JointLimits clav = deg_limits(-10, 10, -20, 20, -10, 30);
-  // Humerus: twist ±90 (x), horizontal flexion 135 forward / 45 back (y),
-  // elevation from arm at the side (-95) to overhead (+95) (z).
-  const JointLimits arm = deg_limits(-90, 90, -135, 45, -95, 95);
+  // Humerus: external rotation 100 (-x: a forward-bent forearm turns up) /
+  // internal 70, measured from the T-pose with the elbow bending forward;
+  // horizontal flexion 135 forward / 45 back (y); elevation from the arm at
+  // the side (-95) to overhead (+95) (z).
+  const JointLimits arm = deg_limits(-100, 70, -135, 45, -95, 95);
   // Elbow: flexion 150 forward (y), forearm supination 85 (-x) / pronation 80.
   const JointLimits elbow = deg_limits(-85, 80, -150, 5, -5, 5);
   // Wrist: flexion 80 (-z) / extension 70, radial 20 (-y) / ulnar 35 deviation,
