@@ -3,6 +3,15 @@
 // point, and view rendering into colour / object id / position buffers — the
 // primitive that spontaneous looking and frame rendering both use. Embree's
 // types stay inside the implementation.
+//
+// Geometry: static objects share one child scene (baked in world space); each
+// movable object (kMovable, or held) is an instance of its own child scene, so a
+// move is a transform update; bodies are Embree round linear curves, one segment
+// per capsule, which are exact capsules (a sphere swept along the bone), one
+// geometry per body whose vertices are rewritten per tick. Spheres with equal
+// extents and upright round capsules are Embree's exact sphere and curve
+// primitives; boxes, cylinders, squashed shapes and OBJ meshes are triangles
+// (cylinder sides are 32 facets, within 0.5 % of the true radius).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -42,27 +51,44 @@ struct ViewBuffers {
 
 class RayScene {
  public:
-  // Builds the geometry of every object and body in the world.
+  // Builds the geometry of every object and body in the world. Throws
+  // InputError if an OBJ mesh cannot be read, std::runtime_error if Embree fails.
   explicit RayScene(const World& world);
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
 
   // Brings transforms of movable objects and bodies up to date (instances, no
-  // rebuild of their geometry); rebuilds if objects were added or removed.
+  // rebuild of their geometry); rebuilds if objects were added or removed
+  // (World::layout_version), if a static object moved, if an object became or
+  // stopped being movable, or if a body's capsule count changed. Queries see
+  // the world as of the last update.
   void update(const World& world);
+
+  // Colour (linear RGB in [0, 1]) that render uses for a body; bodies without
+  // one use the default agent colour of AgentDesc. Kept across rebuilds.
+  void set_body_color(int body, const glm::vec3& linear_rgb);
 
   // First hit along dir (need not be normalised) within max_distance metres.
   // ignore_body skips one agent's own body (its eyes sit inside it).
   RayHit intersect(const glm::vec3& origin, const glm::vec3& dir, float max_distance,
                    int ignore_body = -1) const;
 
-  // Fraction in [0, 1] of the object's sample points visible from eye.
+  // Fraction in [0, 1] of the object's 27 sample points (its bounds' centre
+  // and 26 points just inside its surface, towards the faces, edges and
+  // corners of its bounds) whose line of sight from eye is not blocked by other
+  // objects or bodies; the object never hides itself. 0 for a stale or
+  // invalid id.
   float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1) const;
-  // Fraction of a body's capsule sample points visible from eye.
+  // The same for a body: the ends and midpoint of each of its capsules'
+  // axes, blocked by objects and other bodies. 0 for an unknown body.
   float body_visibility(const glm::vec3& eye, int body, int ignore_body = -1) const;
 
-  // Renders width × height pixels (each in [1, 8192]) with simple shading.
+  // Renders width × height pixels (each in [1, 8192]) with Lambert shading
+  // from a fixed key light plus ambient; pixel centres, no randomness, so the
+  // same scene and camera give byte-identical buffers. Throws InputError for a
+  // size out of range, a vfov outside (0, pi) or a camera whose target equals
+  // its position.
   void render(const Camera& camera, int width, int height, ViewBuffers& out,
               int ignore_body = -1) const;
 

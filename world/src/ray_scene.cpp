@@ -1,0 +1,705 @@
+#include "vh/world/ray_scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include <embree3/rtcore.h>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "mesh.h"
+
+namespace vh::world {
+namespace {
+
+constexpr unsigned kInvalid = RTC_INVALID_GEOMETRY_ID;
+constexpr std::uint32_t kNoSlot = UINT32_MAX;
+
+// Sample points sit this fraction of the way from the bounds' centre to the
+// surface, so they never touch what the object rests on.
+constexpr float kSampleInset = 0.9f;
+
+// Shading: a fixed key light from above and in front, plus ambient.
+const glm::vec3 kLightDir = glm::normalize(glm::vec3(0.35f, 1.0f, 0.25f));
+constexpr float kAmbient = 0.3f;
+constexpr float kDiffuse = 0.7f;
+const glm::vec3 kDefaultBodyColor = AgentDesc{}.color;
+
+// The context every query passes: Embree hands it to the filter functions,
+// which reject hits on the ignored bodies (any query) and on the ignored object
+// (occlusion queries only, so rendering pays nothing for it).
+struct QueryContext {
+  RTCIntersectContext base;  // first, so Embree's pointer converts back
+  int ignore_body = -1;
+  int ignore_body2 = -1;
+  std::uint32_t ignore_slot = kNoSlot;
+};
+
+QueryContext make_context(int ignore_body, int ignore_body2 = -1,
+                          std::uint32_t ignore_slot = kNoSlot) {
+  QueryContext c;
+  rtcInitIntersectContext(&c.base);
+  c.ignore_body = ignore_body;
+  c.ignore_body2 = ignore_body2;
+  c.ignore_slot = ignore_slot;
+  return c;
+}
+
+void* encode(std::uint32_t v) { return reinterpret_cast<void*>(static_cast<std::uintptr_t>(v)); }
+std::uint32_t decode(void* p) {
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(p));
+}
+
+void reject_all(const RTCFilterFunctionNArguments* args) {
+  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
+void body_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  const int body = static_cast<int>(decode(args->geometryUserPtr));
+  if (body == ctx->ignore_body || body == ctx->ignore_body2) reject_all(args);
+}
+
+void object_occlusion_filter(const RTCFilterFunctionNArguments* args) {
+  const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
+  if (decode(args->geometryUserPtr) == ctx->ignore_slot) reject_all(args);
+}
+
+// Rotation about +Y by yaw, then translation: the object frame to the world.
+struct Pose {
+  glm::vec3 position{0.0f};
+  float c = 1.0f;  // cos(yaw)
+  float s = 0.0f;  // sin(yaw)
+
+  static Pose of(const glm::vec3& position, float yaw) {
+    return {position, std::cos(yaw), std::sin(yaw)};
+  }
+  glm::vec3 rotate(const glm::vec3& v) const {
+    return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
+  }
+  glm::vec3 apply(const glm::vec3& v) const { return position + rotate(v); }
+  // Embree's 3×4 column-major affine matrix.
+  std::array<float, 12> matrix() const {
+    return {c, 0.0f, -s, 0.0f, 1.0f, 0.0f, s, 0.0f, c, position.x, position.y, position.z};
+  }
+};
+
+bool nearly_equal(float a, float b) {
+  return std::abs(a - b) <= 1e-6f * std::max({1.0f, std::abs(a), std::abs(b)});
+}
+
+glm::vec3 closest_on_segment(const glm::vec3& a, const glm::vec3& b, const glm::vec3& p) {
+  const glm::vec3 ab = b - a;
+  const float len2 = glm::dot(ab, ab);
+  if (len2 <= 0.0f) return a;
+  return a + ab * std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
+}
+
+// 4096 steps of linear intensity to 8-bit sRGB: finer than the output's
+// quantisation in the darks, and no pow() per pixel.
+constexpr int kSrgbSteps = 4096;
+const std::array<std::uint8_t, kSrgbSteps + 1>& srgb_table() {
+  static const auto table = [] {
+    std::array<std::uint8_t, kSrgbSteps + 1> t{};
+    for (int i = 0; i <= kSrgbSteps; ++i) {
+      const double l = static_cast<double>(i) / kSrgbSteps;
+      const double e = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+      t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(e * 255.0));
+    }
+    return t;
+  }();
+  return table;
+}
+
+std::uint8_t to_srgb(float linear, const std::array<std::uint8_t, kSrgbSteps + 1>& table) {
+  const float v = std::clamp(linear, 0.0f, 1.0f);
+  return table[static_cast<std::size_t>(v * kSrgbSteps + 0.5f)];
+}
+
+// What a top-level geometry id stands for.
+struct TopEntry {
+  enum class Kind : std::uint8_t { Statics, Object, Body };
+  Kind kind = Kind::Statics;
+  std::uint32_t index = 0;  // slot for Object, body index for Body
+  bool ends = false;        // a body's end spheres: two primitives per capsule
+};
+
+// Capsules as Embree geometry: a round linear curve segment per capsule for
+// the sides and sphere points for the ends, sharing one vertex buffer (x, y,
+// z, radius; vertices 2k and 2k + 1 are capsule k's ends), which the caller
+// keeps alive. The spheres are needed because Embree's curves miss rays
+// within about 1e-4 rad of a segment's direction; such rays can only enter a
+// capsule through an end, where the spheres catch them exactly.
+struct CapsuleGeometry {
+  RTCGeometry sides = nullptr;
+  RTCGeometry ends = nullptr;
+
+  CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, std::uint32_t user,
+                  RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter) {
+    sides = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+    ends = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    rtcSetSharedGeometryBuffer(sides, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
+                               4 * sizeof(float), 2 * capsules);
+    rtcSetSharedGeometryBuffer(ends, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
+                               4 * sizeof(float), 2 * capsules);
+    // Segment k starts at vertex 2k; no two segments share a vertex, so
+    // Embree treats each as having no neighbours.
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        sides, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsules));
+    for (std::size_t k = 0; k < capsules; ++k) idx[k] = static_cast<unsigned>(2 * k);
+    for (RTCGeometry g : {sides, ends}) {
+      rtcSetGeometryUserData(g, encode(user));
+      if (intersect_filter) rtcSetGeometryIntersectFilterFunction(g, intersect_filter);
+      if (occluded_filter) rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
+      rtcCommitGeometry(g);
+    }
+  }
+  // After the shared vertices changed.
+  void update() const {
+    for (RTCGeometry g : {sides, ends}) {
+      rtcUpdateGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0);
+      rtcCommitGeometry(g);
+    }
+  }
+  void release() const {
+    rtcReleaseGeometry(sides);
+    rtcReleaseGeometry(ends);
+  }
+};
+
+void write_capsule_vertices(const Capsule& c, float* v) {
+  v[0] = c.a.x, v[1] = c.a.y, v[2] = c.a.z, v[3] = c.radius;
+  v[4] = c.b.x, v[5] = c.b.y, v[6] = c.b.z, v[7] = c.radius;
+}
+
+}  // namespace
+
+struct RayScene::Impl {
+  struct SlotRecord {
+    bool live = false;
+    bool movable = false;
+    std::uint32_t generation = 0;
+    glm::vec3 position{0.0f};
+    float yaw = 0.0f;
+    Pose pose;
+    glm::vec3 color{0.7f};
+    std::vector<glm::vec3> samples;  // object frame
+    std::vector<float> capsule_vertices;  // for a capsule shape drawn as one
+    RTCScene child = nullptr;        // movable objects only
+    RTCGeometry instance = nullptr;  // movable objects only
+  };
+  struct BodyRecord {
+    std::vector<Capsule> capsules;
+    std::vector<float> vertices;  // shared with the geometry
+    std::optional<CapsuleGeometry> geometry;
+  };
+
+  RTCDevice device = nullptr;
+  RTCScene top = nullptr;
+  RTCScene statics = nullptr;
+  std::uint64_t layout_version = 0;
+  std::vector<SlotRecord> slots;            // by ObjectId::index
+  std::vector<std::uint32_t> static_slots;  // static child geometry id -> slot
+  std::vector<TopEntry> top_entries;        // top-level geometry id -> what it is
+  std::vector<BodyRecord> bodies;
+  std::vector<glm::vec3> body_colors;
+  // Tessellations by shape, so rebuilding after an object is added does not
+  // re-read every OBJ file.
+  std::map<std::tuple<int, float, float, float, std::string>, TriangleMesh> meshes;
+
+  std::mutex error_mutex;
+  std::string error;
+
+  Impl() {
+    device = rtcNewDevice(nullptr);
+    if (!device) {
+      throw std::runtime_error("Embree: cannot create a device (error " +
+                               std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+    }
+    rtcSetDeviceErrorFunction(device, &Impl::on_error, this);
+  }
+  ~Impl() {
+    release();
+    rtcReleaseDevice(device);
+  }
+
+  static void on_error(void* user, RTCError code, const char* message) {
+    auto* self = static_cast<Impl*>(user);
+    const std::lock_guard lock(self->error_mutex);
+    if (self->error.empty()) {
+      self->error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " +
+                    (message ? message : "(no message)");
+    }
+  }
+  // Embree reports through the callback; the error becomes an exception here,
+  // outside Embree's own frames.
+  void check() {
+    const std::lock_guard lock(error_mutex);
+    if (!error.empty()) {
+      std::string e;
+      e.swap(error);
+      throw std::runtime_error(e);
+    }
+  }
+
+  void release() {
+    for (auto& s : slots) {
+      if (s.instance) rtcReleaseGeometry(s.instance);
+      if (s.child) rtcReleaseScene(s.child);
+    }
+    for (auto& b : bodies) {
+      if (b.geometry) b.geometry->release();
+    }
+    if (statics) rtcReleaseScene(statics);
+    if (top) rtcReleaseScene(top);
+    slots.clear();
+    bodies.clear();
+    static_slots.clear();
+    top_entries.clear();
+    statics = nullptr;
+    top = nullptr;
+  }
+
+  const TriangleMesh& mesh_of(const Shape& shape) {
+    auto key = std::make_tuple(static_cast<int>(shape.kind), shape.size.x, shape.size.y,
+                               shape.size.z, shape.kind == ShapeKind::Mesh ? shape.mesh : "");
+    auto it = meshes.find(key);
+    if (it == meshes.end()) it = meshes.emplace(std::move(key), tessellate(shape)).first;
+    return it->second;
+  }
+
+  // Adds one object's geometry to scene, its points mapped by pose (the
+  // identity for a movable object's own child scene).
+  // Returns how many geometries it attached.
+  int add_object_geometry(RTCScene scene, SlotRecord& record, const Shape& shape, const Pose& pose,
+                          std::uint32_t slot) {
+    const glm::vec3& s = shape.size;
+    RTCGeometry g = nullptr;
+    const bool round_xz = nearly_equal(s.x, s.z);
+    if (shape.kind == ShapeKind::Sphere && round_xz && nearly_equal(s.x, s.y)) {
+      g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
+      const glm::vec3 c = pose.apply({0.0f, s.y * 0.5f, 0.0f});
+      v[0] = c.x, v[1] = c.y, v[2] = c.z, v[3] = s.x * 0.5f;
+    } else if (shape.kind == ShapeKind::Capsule && round_xz && s.y > s.x) {
+      const float r = s.x * 0.5f;
+      record.capsule_vertices.assign(8, 0.0f);
+      write_capsule_vertices({pose.apply({0.0f, r, 0.0f}), pose.apply({0.0f, s.y - r, 0.0f}), r},
+                             record.capsule_vertices.data());
+      const CapsuleGeometry c(device, record.capsule_vertices.data(), 1, slot, nullptr,
+                              &object_occlusion_filter);
+      rtcAttachGeometry(scene, c.sides);
+      rtcAttachGeometry(scene, c.ends);
+      c.release();
+      return 2;
+    } else {
+      const TriangleMesh& m = mesh_of(shape);
+      g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
+      for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+        const glm::vec3 p = pose.apply(m.vertices[i]);
+        v[3 * i] = p.x, v[3 * i + 1] = p.y, v[3 * i + 2] = p.z;
+      }
+      auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.indices.size() / 3));
+      std::copy(m.indices.begin(), m.indices.end(), idx);
+    }
+    rtcSetGeometryUserData(g, encode(slot));
+    rtcSetGeometryOccludedFilterFunction(g, &object_occlusion_filter);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    return 1;
+  }
+
+  // The 27 sample points: the bounds' centre and, towards each of the 26
+  // face, edge and corner directions of the bounds, the mean of the surface
+  // vertices furthest along it, pulled in towards the centre.
+  std::vector<glm::vec3> samples_of(const Shape& shape) {
+    const TriangleMesh& m = mesh_of(shape);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const auto& v : m.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float tie = 1e-4f * std::max(1e-3f, glm::length(hi - lo));
+    std::vector<glm::vec3> out{centre};
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const glm::vec3 d = glm::normalize(glm::vec3(dx, dy, dz));
+          float best = -INFINITY;
+          for (const auto& v : m.vertices) best = std::max(best, glm::dot(v - centre, d));
+          glm::vec3 sum(0.0f);
+          int n = 0;
+          for (const auto& v : m.vertices) {
+            if (glm::dot(v - centre, d) >= best - tie) sum += v, ++n;
+          }
+          out.push_back(centre + (sum / static_cast<float>(n) - centre) * kSampleInset);
+        }
+      }
+    }
+    return out;
+  }
+
+  void build(const World& world) {
+    // Every shape is tessellated (and every OBJ read) before the old scene is
+    // let go, so a bad mesh leaves the previous scene usable.
+    world.for_each([&](const Object& o) { mesh_of(o.desc.shape); });
+    release();
+    layout_version = world.layout_version();
+    top = rtcNewScene(device);
+    rtcSetSceneBuildQuality(top, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneFlags(top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
+    statics = rtcNewScene(device);
+    rtcSetSceneFlags(statics, RTC_SCENE_FLAG_ROBUST);
+
+    world.for_each([&](const Object& o) {
+      const std::uint32_t slot = o.id.index;
+      if (slot >= slots.size()) slots.resize(slot + 1);
+      SlotRecord& r = slots[slot];
+      r.live = true;
+      r.movable = (o.desc.flags & kMovable) != 0 || o.held_by >= 0;
+      r.generation = o.id.generation;
+      r.position = o.desc.position;
+      r.yaw = o.desc.yaw;
+      r.pose = Pose::of(o.desc.position, o.desc.yaw);
+      r.color = o.desc.color;
+      r.samples = samples_of(o.desc.shape);
+      if (r.movable) {
+        r.child = rtcNewScene(device);
+        rtcSetSceneFlags(r.child, RTC_SCENE_FLAG_ROBUST);
+        add_object_geometry(r.child, r, o.desc.shape, Pose{}, slot);
+        rtcCommitScene(r.child);
+        r.instance = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(r.instance, r.child);
+        const auto xf = r.pose.matrix();
+        rtcSetGeometryTransform(r.instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xf.data());
+        rtcCommitGeometry(r.instance);
+        attach_top(r.instance, {TopEntry::Kind::Object, slot});
+      } else {
+        const int n = add_object_geometry(statics, r, o.desc.shape, r.pose, slot);
+        static_slots.insert(static_slots.end(), static_cast<std::size_t>(n), slot);
+      }
+    });
+    rtcCommitScene(statics);
+    RTCGeometry inst = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, statics);
+    rtcCommitGeometry(inst);
+    attach_top(inst, {TopEntry::Kind::Statics, 0});
+    rtcReleaseGeometry(inst);
+
+    const auto& bs = world.bodies();
+    for (std::size_t i = 0; i < bs.size(); ++i) {
+      BodyRecord b;
+      b.capsules = bs[i].capsules;
+      if (!b.capsules.empty()) {
+        b.vertices.assign(8 * b.capsules.size(), 0.0f);
+        write_body_vertices(b);
+        const auto index = static_cast<std::uint32_t>(i);
+        b.geometry.emplace(device, b.vertices.data(), b.capsules.size(), index, &body_filter,
+                           &body_filter);
+        attach_top(b.geometry->sides, {TopEntry::Kind::Body, index, false});
+        attach_top(b.geometry->ends, {TopEntry::Kind::Body, index, true});
+      }
+      bodies.push_back(std::move(b));
+    }
+    rtcCommitScene(top);
+    check();
+  }
+
+  void attach_top(RTCGeometry g, TopEntry e) {
+    const unsigned id = rtcAttachGeometry(top, g);
+    if (id >= top_entries.size()) top_entries.resize(id + 1);
+    top_entries[id] = e;
+  }
+
+  static void write_body_vertices(BodyRecord& b) {
+    for (std::size_t k = 0; k < b.capsules.size(); ++k) {
+      write_capsule_vertices(b.capsules[k], &b.vertices[8 * k]);
+    }
+  }
+
+  // Moves instances and bodies in place; false when the change needs a rebuild.
+  bool refresh(const World& world) {
+    if (world.layout_version() != layout_version) return false;
+    bool ok = true;
+    bool dirty = false;
+    world.for_each([&](const Object& o) {
+      if (!ok) return;
+      const std::uint32_t slot = o.id.index;
+      if (slot >= slots.size() || !slots[slot].live || slots[slot].generation != o.id.generation) {
+        ok = false;
+        return;
+      }
+      SlotRecord& r = slots[slot];
+      r.color = o.desc.color;
+      const bool movable = (o.desc.flags & kMovable) != 0 || o.held_by >= 0;
+      const bool moved = o.desc.position != r.position || o.desc.yaw != r.yaw;
+      if (movable != r.movable || (moved && !r.movable)) {
+        ok = false;
+        return;
+      }
+      if (moved) {
+        r.position = o.desc.position;
+        r.yaw = o.desc.yaw;
+        r.pose = Pose::of(o.desc.position, o.desc.yaw);
+        const auto xf = r.pose.matrix();
+        rtcSetGeometryTransform(r.instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xf.data());
+        rtcCommitGeometry(r.instance);
+        dirty = true;
+      }
+    });
+    if (!ok) return false;
+
+    const auto& bs = world.bodies();
+    if (bs.size() != bodies.size()) return false;
+    for (std::size_t i = 0; i < bs.size(); ++i) {
+      BodyRecord& b = bodies[i];
+      const auto& caps = bs[i].capsules;
+      if (caps.size() != b.capsules.size()) return false;
+      bool same = true;
+      for (std::size_t k = 0; k < caps.size() && same; ++k) {
+        same = caps[k].a == b.capsules[k].a && caps[k].b == b.capsules[k].b &&
+               caps[k].radius == b.capsules[k].radius;
+      }
+      if (same) continue;
+      b.capsules.assign(caps.begin(), caps.end());
+      write_body_vertices(b);
+      b.geometry->update();
+      dirty = true;
+    }
+    if (dirty) rtcCommitScene(top);
+    check();
+    return true;
+  }
+
+  // Decodes Embree's hit into the world: what was hit and its world normal
+  // (unit, facing the ray).
+  struct Decoded {
+    RayHit::Kind kind = RayHit::Kind::None;
+    std::uint32_t index = 0;  // slot or body
+    glm::vec3 normal{0.0f};
+  };
+  Decoded decode_hit(const RTCHit& h, const glm::vec3& point, const glm::vec3& dir) const {
+    Decoded d;
+    if (h.geomID == kInvalid) return d;
+    const unsigned top_id = h.instID[0] != kInvalid ? h.instID[0] : h.geomID;
+    const TopEntry& e = top_entries[top_id];
+    glm::vec3 n(h.Ng_x, h.Ng_y, h.Ng_z);
+    switch (e.kind) {
+      case TopEntry::Kind::Statics:
+        d.kind = RayHit::Kind::Object;
+        d.index = static_slots[h.geomID];
+        break;
+      case TopEntry::Kind::Object:
+        d.kind = RayHit::Kind::Object;
+        d.index = e.index;
+        n = slots[e.index].pose.rotate(n);  // Embree gives Ng in the instance's frame
+        break;
+      case TopEntry::Kind::Body: {
+        d.kind = RayHit::Kind::Body;
+        d.index = e.index;
+        const Capsule& c = bodies[e.index].capsules[e.ends ? h.primID / 2 : h.primID];
+        const glm::vec3 radial = point - closest_on_segment(c.a, c.b, point);
+        if (glm::dot(radial, radial) > 0.0f) n = radial;
+        break;
+      }
+    }
+    const float len = glm::length(n);
+    d.normal = len > 0.0f ? n / len : -dir;
+    if (glm::dot(d.normal, dir) > 0.0f) d.normal = -d.normal;
+    return d;
+  }
+
+  // Fraction of points from which the segment to eye is unblocked.
+  float fraction_visible(const glm::vec3& eye, const std::vector<glm::vec3>& points,
+                         QueryContext& ctx) const {
+    if (points.empty()) return 0.0f;
+    int visible = 0;
+    for (const auto& p : points) {
+      const glm::vec3 d = p - eye;
+      if (glm::dot(d, d) < 1e-12f) {
+        ++visible;
+        continue;
+      }
+      RTCRay ray{};
+      ray.org_x = eye.x, ray.org_y = eye.y, ray.org_z = eye.z;
+      ray.dir_x = d.x, ray.dir_y = d.y, ray.dir_z = d.z;
+      ray.tnear = 0.0f;
+      ray.tfar = 1.0f;  // the segment ends at the point
+      ray.mask = UINT32_MAX;
+      ray.flags = 0;
+      rtcOccluded1(top, &ctx.base, &ray);
+      if (ray.tfar >= 0.0f) ++visible;  // Embree sets tfar to -inf when blocked
+    }
+    return static_cast<float>(visible) / static_cast<float>(points.size());
+  }
+};
+
+RayScene::RayScene(const World& world) : impl_(std::make_unique<Impl>()) { impl_->build(world); }
+
+RayScene::~RayScene() = default;
+
+void RayScene::update(const World& world) {
+  if (!impl_->refresh(world)) impl_->build(world);
+}
+
+void RayScene::set_body_color(int body, const glm::vec3& linear_rgb) {
+  if (body < 0) return;
+  auto& colors = impl_->body_colors;
+  if (static_cast<std::size_t>(body) >= colors.size()) {
+    colors.resize(static_cast<std::size_t>(body) + 1, kDefaultBodyColor);
+  }
+  colors[static_cast<std::size_t>(body)] = linear_rgb;
+}
+
+RayHit RayScene::intersect(const glm::vec3& origin, const glm::vec3& dir, float max_distance,
+                           int ignore_body) const {
+  RayHit out;
+  const float len = glm::length(dir);
+  if (!(len > 0.0f) || !(max_distance > 0.0f)) return out;
+  const glm::vec3 d = dir / len;
+  QueryContext ctx = make_context(ignore_body);
+  RTCRayHit rh{};
+  rh.ray.org_x = origin.x, rh.ray.org_y = origin.y, rh.ray.org_z = origin.z;
+  rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = max_distance;
+  rh.ray.mask = UINT32_MAX;
+  rh.hit.geomID = kInvalid;
+  rh.hit.instID[0] = kInvalid;
+  rtcIntersect1(impl_->top, &ctx.base, &rh);
+  if (rh.hit.geomID == kInvalid) return out;
+  const glm::vec3 point = origin + d * rh.ray.tfar;
+  const Impl::Decoded h = impl_->decode_hit(rh.hit, point, d);
+  out.kind = h.kind;
+  out.distance = rh.ray.tfar;
+  out.point = point;
+  out.normal = h.normal;
+  if (h.kind == RayHit::Kind::Object) {
+    out.object = ObjectId{h.index, impl_->slots[h.index].generation};
+  } else {
+    out.body = static_cast<int>(h.index);
+  }
+  return out;
+}
+
+float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_body) const {
+  const auto& slots = impl_->slots;
+  if (!object.valid() || object.index >= slots.size()) return 0.0f;
+  const Impl::SlotRecord& r = slots[object.index];
+  if (!r.live || r.generation != object.generation) return 0.0f;
+  std::vector<glm::vec3> points;
+  points.reserve(r.samples.size());
+  for (const auto& s : r.samples) points.push_back(r.pose.apply(s));
+  QueryContext ctx = make_context(ignore_body, -1, object.index);
+  return impl_->fraction_visible(eye, points, ctx);
+}
+
+float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body) const {
+  if (body < 0 || static_cast<std::size_t>(body) >= impl_->bodies.size()) return 0.0f;
+  std::vector<glm::vec3> points;
+  for (const auto& c : impl_->bodies[static_cast<std::size_t>(body)].capsules) {
+    points.insert(points.end(), {c.a, (c.a + c.b) * 0.5f, c.b});
+  }
+  QueryContext ctx = make_context(body, ignore_body);
+  return impl_->fraction_visible(eye, points, ctx);
+}
+
+void RayScene::render(const Camera& camera, int width, int height, ViewBuffers& out,
+                      int ignore_body) const {
+  const SourceLoc where{"<camera>", 0, 0};
+  if (width < 1 || width > 8192 || height < 1 || height > 8192) {
+    throw InputError(where, "view size " + std::to_string(width) + "x" + std::to_string(height) +
+                                " is out of range (expected 1 to 8192 pixels each way)");
+  }
+  if (!(camera.vfov > 0.0f && camera.vfov < 3.14159265f)) {
+    throw InputError(where, "vertical field of view must be in (0, pi) radians");
+  }
+  const glm::vec3 forward_raw = camera.target - camera.position;
+  if (!(glm::dot(forward_raw, forward_raw) > 0.0f)) {
+    throw InputError(where, "camera target equals its position");
+  }
+  const glm::vec3 forward = glm::normalize(forward_raw);
+  glm::vec3 right = glm::cross(forward, camera.up);
+  if (glm::dot(right, right) < 1e-12f) {
+    // Looking along up: any perpendicular will do, picked deterministically.
+    right = glm::cross(forward, std::abs(forward.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+  }
+  right = glm::normalize(right);
+  const glm::vec3 up = glm::cross(right, forward);
+  const float half_h = std::tan(camera.vfov * 0.5f);
+  const float half_w = half_h * static_cast<float>(width) / static_cast<float>(height);
+
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(3 * n, 0);
+  out.id.assign(n, -1);
+  out.position.assign(n, glm::vec3(0.0f));
+
+  const Impl& im = *impl_;
+  const auto& table = srgb_table();
+  QueryContext ctx = make_context(ignore_body);
+  ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  const glm::vec3& o = camera.position;
+  for (int y = 0; y < height; ++y) {
+    const float sy = (1.0f - 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height)) * half_h;
+    const glm::vec3 row = forward + up * sy;
+    // Sky: a vertical gradient by row, so the background is deterministic too.
+    const float sky = 0.55f + 0.25f * (1.0f - static_cast<float>(y) / static_cast<float>(height));
+    const std::uint8_t sky_rgb[3] = {to_srgb(sky * 0.8f, table), to_srgb(sky * 0.9f, table),
+                                     to_srgb(sky, table)};
+    for (int x = 0; x < width; ++x) {
+      const float sx = (2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f) * half_w;
+      const glm::vec3 d = row + right * sx;
+      RTCRayHit rh;
+      rh.ray.org_x = o.x, rh.ray.org_y = o.y, rh.ray.org_z = o.z;
+      rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
+      rh.ray.tnear = 0.0f;
+      rh.ray.tfar = INFINITY;
+      rh.ray.time = 0.0f;
+      rh.ray.mask = UINT32_MAX;
+      rh.ray.id = 0;
+      rh.ray.flags = 0;
+      rh.hit.geomID = kInvalid;
+      rh.hit.instID[0] = kInvalid;
+      rtcIntersect1(im.top, &ctx.base, &rh);
+
+      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                            static_cast<std::size_t>(x);
+      std::uint8_t* px = &out.rgb[3 * i];
+      if (rh.hit.geomID == kInvalid) {
+        px[0] = sky_rgb[0], px[1] = sky_rgb[1], px[2] = sky_rgb[2];
+        continue;
+      }
+      const glm::vec3 p = o + d * rh.ray.tfar;
+      const Impl::Decoded h = im.decode_hit(rh.hit, p, d);
+      glm::vec3 color;
+      if (h.kind == RayHit::Kind::Object) {
+        out.id[i] = static_cast<std::int32_t>(h.index);
+        color = im.slots[h.index].color;
+      } else {
+        out.id[i] = -2 - static_cast<std::int32_t>(h.index);
+        color = h.index < im.body_colors.size() ? im.body_colors[h.index] : kDefaultBodyColor;
+      }
+      out.position[i] = p;
+      const float shade = kAmbient + kDiffuse * std::max(0.0f, glm::dot(h.normal, kLightDir));
+      px[0] = to_srgb(color.r * shade, table);
+      px[1] = to_srgb(color.g * shade, table);
+      px[2] = to_srgb(color.b * shade, table);
+    }
+  }
+}
+
+}  // namespace vh::world
