@@ -68,7 +68,8 @@ struct ObjectDesc {
 // that owns the parameter validates the name and value.
 struct AgentParam {
   double value = 0.0;
-  SourceLoc loc;
+  SourceLoc loc;       // where the value is (for "out of range")
+  SourceLoc name_loc;  // where its name is (for "unknown parameter")
 };
 
 struct AgentDesc {
