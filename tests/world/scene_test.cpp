@@ -194,6 +194,13 @@ TEST(SceneSyntax, ObjectsMustBeAnArray) {
   expect_error_at("{\n  \"objects\": {}\n}", 2, 14, "expected an array for \"objects\", got an object");
 }
 
+TEST(SceneSyntax, DeepNestingIsRefusedNotRecursedInto) {
+  // Valid JSON, but 301 levels deep. The scene object is level 0 and the n-th
+  // '[' (level n) is at byte 11 + n, so level 257 is refused at column 269.
+  std::string text = "{\"objects\": " + std::string(300, '[') + std::string(300, ']') + "}";
+  expect_error_at(text, 1, 269, "expected at most 256 nested arrays or objects");
+}
+
 TEST(SceneNames, DuplicateObjectNameIsReportedAtTheSecond) {
   std::string text =
       "{\n  \"objects\": [\n"

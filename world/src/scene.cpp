@@ -268,9 +268,8 @@ class SceneReader {
 
   double number(Node n, std::string_view label, Check check) const {
     if (!n.value->is_number()) expected(n, "a number", label);
+    // Always finite: parse_located_json refuses numbers that overflow (1e999).
     double v = n.value->get<double>();
-    // nlohmann already refuses 1e999; this keeps the rule local and explicit.
-    if (!std::isfinite(v)) expected(n, "a finite number", label);
     if (const char* what = check(v)) expected(n, what, label);
     return v;
   }
