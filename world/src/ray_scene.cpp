@@ -521,26 +521,39 @@ struct RayScene::Impl {
     return d;
   }
 
-  // Fraction of points from which the segment to eye is unblocked.
+  // Fraction of points whose segment from eye is unblocked, in packets of 8
+  // (rays from one eye to one object's points are coherent).
   float fraction_visible(const glm::vec3& eye, const std::vector<glm::vec3>& points,
                          QueryContext& ctx) const {
     if (points.empty()) return 0.0f;
     int visible = 0;
-    for (const auto& p : points) {
-      const glm::vec3 d = p - eye;
-      if (glm::dot(d, d) < 1e-12f) {
-        ++visible;
-        continue;
+    for (std::size_t first = 0; first < points.size(); first += 8) {
+      alignas(32) int valid[8];
+      alignas(32) RTCRay8 ray;
+      for (std::size_t k = 0; k < 8; ++k) {
+        const std::size_t i = first + k;
+        const glm::vec3 d = i < points.size() ? points[i] - eye : glm::vec3(0.0f);
+        valid[k] = 0;
+        if (i < points.size()) {
+          if (glm::dot(d, d) < 1e-12f) {
+            ++visible;  // the eye is at the point
+          } else {
+            valid[k] = -1;
+          }
+        }
+        ray.org_x[k] = eye.x, ray.org_y[k] = eye.y, ray.org_z[k] = eye.z;
+        ray.dir_x[k] = d.x, ray.dir_y[k] = d.y, ray.dir_z[k] = d.z;
+        ray.tnear[k] = 0.0f;
+        ray.tfar[k] = 1.0f;  // the segment ends at the point
+        ray.time[k] = 0.0f;
+        ray.mask[k] = UINT32_MAX;
+        ray.id[k] = static_cast<unsigned>(k);
+        ray.flags[k] = 0;
       }
-      RTCRay ray{};
-      ray.org_x = eye.x, ray.org_y = eye.y, ray.org_z = eye.z;
-      ray.dir_x = d.x, ray.dir_y = d.y, ray.dir_z = d.z;
-      ray.tnear = 0.0f;
-      ray.tfar = 1.0f;  // the segment ends at the point
-      ray.mask = UINT32_MAX;
-      ray.flags = 0;
-      rtcOccluded1(top, &ctx.base, &ray);
-      if (ray.tfar >= 0.0f) ++visible;  // Embree sets tfar to -inf when blocked
+      rtcOccluded8(valid, top, &ctx.base, &ray);
+      for (int k = 0; k < 8; ++k) {
+        if (valid[k] && ray.tfar[k] >= 0.0f) ++visible;  // Embree sets tfar to -inf when blocked
+      }
     }
     return static_cast<float>(visible) / static_cast<float>(points.size());
   }
@@ -653,51 +666,77 @@ void RayScene::render(const Camera& camera, int width, int height, ViewBuffers& 
   QueryContext ctx = make_context(ignore_body);
   ctx.base.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   const glm::vec3& o = camera.position;
+  // Sky: a vertical gradient by row, so the background is deterministic too.
+  std::vector<std::array<std::uint8_t, 3>> sky(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
+    const float l = 0.55f + 0.25f * (1.0f - static_cast<float>(y) / static_cast<float>(height));
+    sky[static_cast<std::size_t>(y)] = {to_srgb(l * 0.8f, table), to_srgb(l * 0.9f, table),
+                                        to_srgb(l, table)};
+  }
+  const auto ray_dir = [&](int x, int y) {
+    const float sx = (2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f) * half_w;
     const float sy = (1.0f - 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height)) * half_h;
-    const glm::vec3 row = forward + up * sy;
-    // Sky: a vertical gradient by row, so the background is deterministic too.
-    const float sky = 0.55f + 0.25f * (1.0f - static_cast<float>(y) / static_cast<float>(height));
-    const std::uint8_t sky_rgb[3] = {to_srgb(sky * 0.8f, table), to_srgb(sky * 0.9f, table),
-                                     to_srgb(sky, table)};
-    for (int x = 0; x < width; ++x) {
-      const float sx = (2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f) * half_w;
-      const glm::vec3 d = row + right * sx;
-      RTCRayHit rh;
-      rh.ray.org_x = o.x, rh.ray.org_y = o.y, rh.ray.org_z = o.z;
-      rh.ray.dir_x = d.x, rh.ray.dir_y = d.y, rh.ray.dir_z = d.z;
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = INFINITY;
-      rh.ray.time = 0.0f;
-      rh.ray.mask = UINT32_MAX;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = kInvalid;
-      rh.hit.instID[0] = kInvalid;
-      rtcIntersect1(im.top, &ctx.base, &rh);
+    return forward + up * sy + right * sx;
+  };
+  const auto shade = [&](int x, int y, const glm::vec3& d, float t, const RTCHit& hit) {
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                          static_cast<std::size_t>(x);
+    std::uint8_t* px = &out.rgb[3 * i];
+    if (hit.geomID == kInvalid) {
+      const auto& s = sky[static_cast<std::size_t>(y)];
+      px[0] = s[0], px[1] = s[1], px[2] = s[2];
+      return;
+    }
+    const glm::vec3 p = o + d * t;
+    const Impl::Decoded h = im.decode_hit(hit, p, d);
+    glm::vec3 color;
+    if (h.kind == RayHit::Kind::Object) {
+      out.id[i] = static_cast<std::int32_t>(h.index);
+      color = im.slots[h.index].color;
+    } else {
+      out.id[i] = -2 - static_cast<std::int32_t>(h.index);
+      color = h.index < im.body_colors.size() ? im.body_colors[h.index] : kDefaultBodyColor;
+    }
+    out.position[i] = p;
+    const float lit = kAmbient + kDiffuse * std::max(0.0f, glm::dot(h.normal, kLightDir));
+    px[0] = to_srgb(color.r * lit, table);
+    px[1] = to_srgb(color.g * lit, table);
+    px[2] = to_srgb(color.b * lit, table);
+  };
 
-      const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                            static_cast<std::size_t>(x);
-      std::uint8_t* px = &out.rgb[3 * i];
-      if (rh.hit.geomID == kInvalid) {
-        px[0] = sky_rgb[0], px[1] = sky_rgb[1], px[2] = sky_rgb[2];
-        continue;
+  // Coherent 4 × 2 pixel packets: neighbouring primary rays share most of
+  // their traversal. Hits agree with single-ray queries up to float rounding.
+  constexpr int kTileW = 4, kTileH = 2;
+  for (int y0 = 0; y0 < height; y0 += kTileH) {
+    for (int x0 = 0; x0 < width; x0 += kTileW) {
+      alignas(32) int valid[8];
+      alignas(32) RTCRayHit8 rh;
+      glm::vec3 dirs[8];
+      for (int k = 0; k < 8; ++k) {
+        const int x = x0 + k % kTileW, y = y0 + k / kTileW;
+        valid[k] = x < width && y < height ? -1 : 0;
+        dirs[k] = ray_dir(std::min(x, width - 1), std::min(y, height - 1));
+        rh.ray.org_x[k] = o.x, rh.ray.org_y[k] = o.y, rh.ray.org_z[k] = o.z;
+        rh.ray.dir_x[k] = dirs[k].x, rh.ray.dir_y[k] = dirs[k].y, rh.ray.dir_z[k] = dirs[k].z;
+        rh.ray.tnear[k] = 0.0f;
+        rh.ray.tfar[k] = INFINITY;
+        rh.ray.time[k] = 0.0f;
+        rh.ray.mask[k] = UINT32_MAX;
+        rh.ray.id[k] = static_cast<unsigned>(k);
+        rh.ray.flags[k] = 0;
+        rh.hit.geomID[k] = kInvalid;
+        rh.hit.instID[0][k] = kInvalid;
       }
-      const glm::vec3 p = o + d * rh.ray.tfar;
-      const Impl::Decoded h = im.decode_hit(rh.hit, p, d);
-      glm::vec3 color;
-      if (h.kind == RayHit::Kind::Object) {
-        out.id[i] = static_cast<std::int32_t>(h.index);
-        color = im.slots[h.index].color;
-      } else {
-        out.id[i] = -2 - static_cast<std::int32_t>(h.index);
-        color = h.index < im.body_colors.size() ? im.body_colors[h.index] : kDefaultBodyColor;
+      rtcIntersect8(valid, im.top, &ctx.base, &rh);
+      for (int k = 0; k < 8; ++k) {
+        if (!valid[k]) continue;
+        RTCHit hit;
+        hit.Ng_x = rh.hit.Ng_x[k], hit.Ng_y = rh.hit.Ng_y[k], hit.Ng_z = rh.hit.Ng_z[k];
+        hit.primID = rh.hit.primID[k];
+        hit.geomID = rh.hit.geomID[k];
+        hit.instID[0] = rh.hit.instID[0][k];
+        shade(x0 + k % kTileW, y0 + k / kTileW, dirs[k], rh.ray.tfar[k], hit);
       }
-      out.position[i] = p;
-      const float shade = kAmbient + kDiffuse * std::max(0.0f, glm::dot(h.normal, kLightDir));
-      px[0] = to_srgb(color.r * shade, table);
-      px[1] = to_srgb(color.g * shade, table);
-      px[2] = to_srgb(color.b * shade, table);
     }
   }
 }
