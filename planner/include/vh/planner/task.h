@@ -1,0 +1,52 @@
+#pragma once
+// A task: one primitive the task manager runs for an agent (walk somewhere, look
+// at something, wait, turn, speak). It claims body resources while it runs.
+#include <string>
+#include <vector>
+
+#include "vh/par/par.h"
+#include "vh/planner/agent_body.h"
+
+namespace vh::planner {
+
+enum class TaskStatus : std::uint8_t { Queued, Started, Running, Done, Failed, Interrupted };
+const char* to_string(TaskStatus s);
+
+// What a task sees each tick.
+struct TaskContext {
+  AgentBody& agent;
+  world::World& world;
+  double now = 0.0;  // seconds
+  float dt = 0.0f;   // seconds, > 0
+  std::vector<std::string>& says;  // lines the agent speaks this tick
+};
+
+class Task {
+ public:
+  Task(std::string name, par::Resources resources) : name_(std::move(name)), resources_(resources) {}
+  virtual ~Task() = default;
+
+  const std::string& name() const { return name_; }
+  // What it acts on, by name ("table"), or empty.
+  const std::string& object() const { return object_; }
+  par::Resources resources() const { return resources_; }
+  // Why it failed or what it achieved, in words the agent can say.
+  const std::string& reason() const { return reason_; }
+
+  virtual void start(TaskContext& ctx) = 0;
+  // Running, Done or Failed.
+  virtual TaskStatus step(TaskContext& ctx) = 0;
+  // Called once when the task leaves the running set for any reason: withdraw
+  // attention requests, stop the legs.
+  virtual void finish(TaskContext& ctx, TaskStatus how) = 0;
+
+ protected:
+  std::string reason_;
+  std::string object_;
+
+ private:
+  std::string name_;
+  par::Resources resources_;
+};
+
+}  // namespace vh::planner
