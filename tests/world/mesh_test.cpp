@@ -89,6 +89,13 @@ TEST(Mesh, ObjWithoutFacesThrows) {
   std::filesystem::remove(p);
 }
 
+TEST(Mesh, EmptyObjThrows) {
+  const auto p = temp_file("vh_mesh_test_empty.obj", "");
+  Shape s{ShapeKind::Mesh, glm::vec3(1.0f), p.string()};
+  EXPECT_THROW(tessellate(s), InputError);
+  std::filesystem::remove(p);
+}
+
 TEST(Mesh, ObjFaceWithBadVertexThrows) {
   const auto p = temp_file("vh_mesh_test_badface.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   Shape s{ShapeKind::Mesh, glm::vec3(1.0f), p.string()};
