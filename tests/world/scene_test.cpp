@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <random>
 #include <set>
 #include <string>
 
@@ -199,6 +201,42 @@ TEST(SceneSyntax, DeepNestingIsRefusedNotRecursedInto) {
   // '[' (level n) is at byte 11 + n, so level 257 is refused at column 269.
   std::string text = "{\"objects\": " + std::string(300, '[') + std::string(300, ']') + "}";
   expect_error_at(text, 1, 269, "expected at most 256 nested arrays or objects");
+}
+
+// Corrupting the default scene one edit at a time must only ever produce a scene
+// or an InputError placed inside the text: never a crash or another exception.
+TEST(SceneSyntax, CorruptedFilesGiveLocatedErrorsOnly) {
+  std::ifstream in(std::string(VH_SOURCE_DIR) + "/data/default_scene.json");
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(original.size(), 1000u);
+  const std::string alphabet = "{}[],:\"-.0123456789eE \ntruefalsnl\\x";
+  std::mt19937 rng(20261212);
+  int errors = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = original;
+    std::uniform_int_distribution<std::size_t> pos(0, text.size() - 1);
+    std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1);
+    switch (trial % 3) {
+      case 0: text.erase(pos(rng), 1); break;
+      case 1: text.insert(pos(rng), 1, alphabet[pick(rng)]); break;
+      default: text[pos(rng)] = alphabet[pick(rng)]; break;
+    }
+    try {
+      parse_scene(text, "fuzz.json");
+    } catch (const InputError& e) {
+      ++errors;
+      SourceLoc end = locate("fuzz.json", text, text.size());
+      ASSERT_GE(e.loc().line, 1) << e.what();
+      ASSERT_LE(e.loc().line, end.line) << e.what();
+      ASSERT_GE(e.loc().column, 1) << e.what();
+      bool says_what_was_expected = e.message().find("expected") != std::string::npos ||
+                                    e.message().find("did you mean") != std::string::npos;
+      ASSERT_TRUE(says_what_was_expected) << e.what();
+    }
+  }
+  // Most single edits break a hand-written file; some (a digit changed) do not.
+  EXPECT_GT(errors, 1500);
+  EXPECT_LT(errors, 3000);
 }
 
 TEST(SceneNames, DuplicateObjectNameIsReportedAtTheSecond) {

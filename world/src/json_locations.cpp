@@ -78,7 +78,17 @@ std::string strip_prefix(const std::string& what) {
   if (misplaced_token && c.chars_read >= c.token.size() &&
       text.substr(c.chars_read - c.token.size(), c.token.size()) == c.token)
     at = c.chars_read - c.token.size();
-  throw InputError(locate(file, text, at), "invalid JSON: " + strip_prefix(c.what));
+  std::string message = "invalid JSON: " + strip_prefix(c.what);
+  // nlohmann says what it expected for misplaced tokens, not for bad ones.
+  if (message.find("expected") == std::string::npos) {
+    if (message.find("invalid literal") != std::string::npos)
+      message += "; expected a value: true, false, null, a number, a string, an array or an object";
+    else if (message.find("invalid string") != std::string::npos)
+      message += "; expected a string of UTF-8 text with escapes \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX";
+    else
+      message += "; expected JSON as in RFC 8259";
+  }
+  throw InputError(locate(file, text, at), message);
 }
 
 // Walks text that nlohmann has already accepted, so it only needs to find where

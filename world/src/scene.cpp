@@ -30,7 +30,8 @@ constexpr double kMinHeight = 0.5;          // metres, exclusive
 constexpr double kMaxHeight = 2.5;          // metres, exclusive
 constexpr std::size_t kMaxShown = 40;       // bytes of a bad value quoted in a message
 
-std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+// As JSON writes it, so a control character in a bad value stays visible.
+std::string in_quotes(std::string_view s) { return json(std::string(s)).dump(); }
 
 std::string quoted_list(const std::vector<std::string>& words) {
   std::string out;
