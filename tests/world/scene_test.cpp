@@ -239,6 +239,13 @@ TEST(SceneSyntax, CorruptedFilesGiveLocatedErrorsOnly) {
   EXPECT_LT(errors, 3000);
 }
 
+TEST(SceneSyntax, LongBadValuesAreShortenedBetweenCharacters) {
+  // The 40-byte cut would fall inside the two-byte "\xC3\xA9": it backs off.
+  std::string name = std::string(38, 'a') + "\xC3\xA9 b";
+  std::string text = one_object(R"({"name": ")" + name + R"(", "shape": "box", "size": [1, 1, 1], "position": [0, 0, 0]})");
+  expect_error_at(text, 3, 10, "got \"" + std::string(38, 'a') + "...");
+}
+
 TEST(SceneNames, DuplicateObjectNameIsReportedAtTheSecond) {
   std::string text =
       "{\n  \"objects\": [\n"

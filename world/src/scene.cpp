@@ -223,7 +223,10 @@ class SceneReader {
     if (n.value->is_array()) return "an array";
     std::string_view raw = text_.substr(n.where->offset, n.where->end - n.where->offset);
     if (raw.size() <= kMaxShown) return std::string(raw);
-    return std::string(raw.substr(0, kMaxShown)) + "...";
+    // Cut before a UTF-8 continuation byte, never inside a character.
+    std::size_t cut = kMaxShown;
+    while (cut > 0 && (static_cast<unsigned char>(raw[cut]) & 0xC0) == 0x80) --cut;
+    return std::string(raw.substr(0, cut)) + "...";
   }
 
   static Node element(Node array, std::size_t i) {
