@@ -190,9 +190,9 @@ TEST(RayScene, BoxHidesSphereUntilMovedAway) {
   EXPECT_EQ(scene.intersect(eye, {0, 0, 1}, 10.0f).object, box);
 
   ASSERT_TRUE(w.set_transform(box, {5, 0, 2}, 0.0f, 1));
-  const auto layout = w.layout_version();
+  EXPECT_EQ(scene.build_count(), 1u);
   scene.update(w);
-  EXPECT_EQ(w.layout_version(), layout);  // a move is not a layout change
+  EXPECT_EQ(scene.build_count(), 1u);  // an instance transform update, no rebuild
   EXPECT_FLOAT_EQ(scene.visibility(eye, ball), 1.0f);
   expect_object_hit(scene.intersect(eye, {0, 0, 1}, 10.0f), ball, 3.8f, {0, 0, -1});
   expect_object_hit(scene.intersect({5, 0.5f, 0}, {0, 0, 1}, 10.0f), box, 1.9f, {0, 0, -1});
@@ -240,6 +240,7 @@ TEST(RayScene, BodyCapsuleHidesBall) {
   const Capsule aside{{2, 0.2f, 2}, {2, 1.5f, 2}, 0.3f};
   w.set_body(body, std::span(&aside, 1), 1);
   scene.update(w);
+  EXPECT_EQ(scene.build_count(), 1u);
   EXPECT_FLOAT_EQ(scene.visibility(eye, ball), 1.0f);
   EXPECT_EQ(scene.intersect({2, 0.5f, 0}, {0, 0, 1}, 10.0f).body, body);
 }
@@ -298,6 +299,9 @@ TEST(RayScene, RebuildsWhenObjectsAreAddedOrStaticOnesMove) {
   const ObjectId b = w.add(shape_at("b", ShapeKind::Box, glm::vec3(1.0f), {0, 0, 1.5f}));
   EXPECT_EQ(scene.intersect({0, 0.5f, 0}, {0, 0, 1}, 10.0f).object, a);  // not yet updated
   scene.update(w);
+  EXPECT_EQ(scene.build_count(), 2u);
+  scene.update(w);
+  EXPECT_EQ(scene.build_count(), 2u);  // nothing changed
   expect_object_hit(scene.intersect({0, 0.5f, 0}, {0, 0, 1}, 10.0f), b, 1.0f, {0, 0, -1});
   // A static object moved by a script: rebuilt, not lost.
   ASSERT_TRUE(w.set_transform(a, {0, 0, 0.8f}, 0.0f, 1));
@@ -313,8 +317,10 @@ TEST(RayScene, HeldObjectFollowsItsTransform) {
   ASSERT_TRUE(w.set_transform(cup, {1, 1.0f, 1}, 0.0f, 1));
   scene.update(w);
   expect_object_hit(scene.intersect({1, 3, 1}, {0, -1, 0}, 10.0f), cup, 3.0f - 1.12f, {0, 1, 0});
+  EXPECT_EQ(scene.build_count(), 2u);  // picked up: it becomes an instance
   ASSERT_TRUE(w.set_transform(cup, {1, 1.2f, 1}, 0.0f, 2));
   scene.update(w);
+  EXPECT_EQ(scene.build_count(), 2u);  // carried: moves only
   expect_object_hit(scene.intersect({1, 3, 1}, {0, -1, 0}, 10.0f), cup, 3.0f - 1.32f, {0, 1, 0});
 }
 
@@ -385,6 +391,18 @@ TEST(RayScene, RenderFillsIdsPositionsAndColours) {
   ViewBuffers own;
   scene.render(rig.camera, w, h, own, rig.body);
   for (const auto id : own.id) EXPECT_NE(id, -2 - rig.body);
+}
+
+TEST(RayScene, CameraLookingAlongUpStillRenders) {
+  RenderRig rig;
+  RayScene scene(rig.world);
+  Camera down;
+  down.position = {0, 5, 0};
+  down.target = {0, 0, 0};  // along -up: the renderer picks its own right vector
+  ViewBuffers v;
+  scene.render(down, 31, 31, v);
+  EXPECT_EQ(v.id[15 * 31 + 15], static_cast<std::int32_t>(rig.floor.index));
+  expect_vec(v.position[15 * 31 + 15], {0, 0, 0});
 }
 
 TEST(RayScene, RenderIsDeterministic) {

@@ -206,6 +206,7 @@ struct RayScene::Impl {
   RTCScene top = nullptr;
   RTCScene statics = nullptr;
   std::uint64_t layout_version = 0;
+  std::uint64_t builds = 0;
   std::vector<SlotRecord> slots;            // by ObjectId::index
   std::vector<std::uint32_t> static_slots;  // static child geometry id -> slot
   std::vector<TopEntry> top_entries;        // top-level geometry id -> what it is
@@ -414,6 +415,7 @@ struct RayScene::Impl {
       bodies.push_back(std::move(b));
     }
     rtcCommitScene(top);
+    ++builds;
     check();
   }
 
@@ -566,6 +568,8 @@ RayScene::~RayScene() = default;
 void RayScene::update(const World& world) {
   if (!impl_->refresh(world)) impl_->build(world);
 }
+
+std::uint64_t RayScene::build_count() const { return impl_->builds; }
 
 void RayScene::set_body_color(int body, const glm::vec3& linear_rgb) {
   if (body < 0) return;

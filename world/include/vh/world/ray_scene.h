@@ -65,6 +65,10 @@ class RayScene {
   // the world as of the last update.
   void update(const World& world);
 
+  // How many times the geometry was built, counting the constructor: the
+  // cost signature of update() (moves must not rebuild).
+  std::uint64_t build_count() const;
+
   // Colour (linear RGB in [0, 1]) that render uses for a body; bodies without
   // one use the default agent colour of AgentDesc. Kept across rebuilds.
   void set_body_color(int body, const glm::vec3& linear_rgb);
