@@ -212,9 +212,13 @@ struct RayScene::Impl {
   std::vector<TopEntry> top_entries;        // top-level geometry id -> what it is
   std::vector<BodyRecord> bodies;
   std::vector<glm::vec3> body_colors;
-  // Tessellations by shape, so rebuilding after an object is added does not
-  // re-read every OBJ file.
-  std::map<std::tuple<int, float, float, float, std::string>, TriangleMesh> meshes;
+  // Tessellations and sample points by shape, so rebuilding after an object
+  // is added does not re-read every OBJ file.
+  struct ShapeData {
+    TriangleMesh mesh;
+    std::vector<glm::vec3> samples;  // object frame
+  };
+  std::map<std::tuple<int, float, float, float, std::string>, ShapeData> shapes;
 
   std::mutex error_mutex;
   std::string error;
@@ -269,13 +273,46 @@ struct RayScene::Impl {
     top = nullptr;
   }
 
-  const TriangleMesh& mesh_of(const Shape& shape) {
+  const ShapeData& shape_data(const Shape& shape) {
     auto key = std::make_tuple(static_cast<int>(shape.kind), shape.size.x, shape.size.y,
                                shape.size.z, shape.kind == ShapeKind::Mesh ? shape.mesh : "");
-    auto it = meshes.find(key);
-    if (it == meshes.end()) it = meshes.emplace(std::move(key), tessellate(shape)).first;
+    auto it = shapes.find(key);
+    if (it == shapes.end()) {
+      TriangleMesh m = tessellate(shape);
+      std::vector<glm::vec3> samples = samples_of(m);
+      it = shapes.emplace(std::move(key), ShapeData{std::move(m), std::move(samples)}).first;
+    }
     return it->second;
   }
+
+  // The 27 sample points: the bounds' centre and, towards each of the 26
+  // face, edge and corner directions of the bounds, the mean of the surface
+  // vertices furthest along it, pulled in towards the centre.
+  static std::vector<glm::vec3> samples_of(const TriangleMesh& m) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const auto& v : m.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    const float tie = 1e-4f * std::max(1e-3f, glm::length(hi - lo));
+    std::vector<glm::vec3> out{centre};
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const glm::vec3 d = glm::normalize(glm::vec3(dx, dy, dz));
+          float best = -INFINITY;
+          for (const auto& v : m.vertices) best = std::max(best, glm::dot(v - centre, d));
+          glm::vec3 sum(0.0f);
+          int n = 0;
+          for (const auto& v : m.vertices) {
+            if (glm::dot(v - centre, d) >= best - tie) sum += v, ++n;
+          }
+          out.push_back(centre + (sum / static_cast<float>(n) - centre) * kSampleInset);
+        }
+      }
+    }
+    return out;
+  }
+
 
   // Adds one object's geometry to scene, its points mapped by pose (the
   // identity for a movable object's own child scene).
@@ -303,7 +340,7 @@ struct RayScene::Impl {
       c.release();
       return 2;
     } else {
-      const TriangleMesh& m = mesh_of(shape);
+      const TriangleMesh& m = shape_data(shape).mesh;
       g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
       auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
           g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
@@ -323,39 +360,10 @@ struct RayScene::Impl {
     return 1;
   }
 
-  // The 27 sample points: the bounds' centre and, towards each of the 26
-  // face, edge and corner directions of the bounds, the mean of the surface
-  // vertices furthest along it, pulled in towards the centre.
-  std::vector<glm::vec3> samples_of(const Shape& shape) {
-    const TriangleMesh& m = mesh_of(shape);
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const auto& v : m.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
-    const glm::vec3 centre = (lo + hi) * 0.5f;
-    const float tie = 1e-4f * std::max(1e-3f, glm::length(hi - lo));
-    std::vector<glm::vec3> out{centre};
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
-          if (dx == 0 && dy == 0 && dz == 0) continue;
-          const glm::vec3 d = glm::normalize(glm::vec3(dx, dy, dz));
-          float best = -INFINITY;
-          for (const auto& v : m.vertices) best = std::max(best, glm::dot(v - centre, d));
-          glm::vec3 sum(0.0f);
-          int n = 0;
-          for (const auto& v : m.vertices) {
-            if (glm::dot(v - centre, d) >= best - tie) sum += v, ++n;
-          }
-          out.push_back(centre + (sum / static_cast<float>(n) - centre) * kSampleInset);
-        }
-      }
-    }
-    return out;
-  }
-
   void build(const World& world) {
     // Every shape is tessellated (and every OBJ read) before the old scene is
     // let go, so a bad mesh leaves the previous scene usable.
-    world.for_each([&](const Object& o) { mesh_of(o.desc.shape); });
+    world.for_each([&](const Object& o) { shape_data(o.desc.shape); });
     release();
     layout_version = world.layout_version();
     top = rtcNewScene(device);
@@ -375,7 +383,7 @@ struct RayScene::Impl {
       r.yaw = o.desc.yaw;
       r.pose = Pose::of(o.desc.position, o.desc.yaw);
       r.color = o.desc.color;
-      r.samples = samples_of(o.desc.shape);
+      r.samples = shape_data(o.desc.shape).samples;
       if (r.movable) {
         r.child = rtcNewScene(device);
         rtcSetSceneFlags(r.child, RTC_SCENE_FLAG_ROBUST);
