@@ -6,12 +6,14 @@
 //
 // Geometry: static objects share one child scene (baked in world space); each
 // movable object (kMovable, or held) is an instance of its own child scene, so a
-// move is a transform update; bodies are Embree round linear curves, one segment
-// per capsule, which are exact capsules (a sphere swept along the bone), one
-// geometry per body whose vertices are rewritten per tick. Spheres with equal
-// extents and upright round capsules are Embree's exact sphere and curve
-// primitives; boxes, cylinders, squashed shapes and OBJ meshes are triangles
-// (cylinder sides are 32 facets, within 0.5 % of the true radius).
+// move is a transform update. Capsules — every body bone, and upright round
+// capsule objects — are exact: an Embree round linear curve segment (a sphere
+// swept along the bone) plus sphere points at both ends, because Embree's
+// curves miss rays running within ~1e-4 rad of the segment. Each body is one
+// such geometry pair in the top-level scene whose shared vertices are rewritten
+// per tick. Spheres with equal extents are Embree's exact sphere points; boxes,
+// cylinders, squashed shapes and OBJ meshes are triangles (cylinder sides are
+// 32 facets, within 0.5 % of the true radius).
 #include <cstdint>
 #include <memory>
 #include <vector>
