@@ -34,9 +34,12 @@ struct Chain {
 Chain arm_references(Side side) {
   Chain c;
   c.bend_dir = {0, 0, 1};
+  // Elbow lowest; for a wrist (nearly) straight below or above the shoulder
+  // "lowest" is undefined and the reference turns, over a wide cone so the
+  // elbow does not whip round, to behind (hanging arm) or in front (raised).
   c.ref = {0, -1, 0};
-  c.ref_up = {0, 0, -1};    // hand straight below the shoulder: elbow behind
-  c.ref_down = {0, 0, 1};   // hand straight above: elbow in front
+  c.ref_up = {0, 0, -1};
+  c.ref_down = {0, 0, 1};
   c.outward = side == Side::Left ? 1.0f : -1.0f;
   c.twist_axis = {1, 0, 0};
   return c;
@@ -99,7 +102,7 @@ struct Frame {
 
 Frame swivel_frame(const Chain& c, glm::vec3 n) {
   const float along = glm::dot(n, c.ref);
-  const float w = glm::smoothstep(0.85f, 0.98f, std::abs(along));
+  const float w = glm::smoothstep(0.6f, 0.995f, std::abs(along));
   const glm::vec3 fallback = along > 0.0f ? c.ref_up : c.ref_down;
   glm::vec3 r = glm::mix(c.ref, fallback, w);
   r -= glm::dot(r, n) * n;

@@ -57,8 +57,10 @@ struct LimbRotations {
 // "shoulder frame" EMOTE keypoints use; at rest its axes are the body's: +X
 // left, +Y up, +Z forward).
 //   target  — wrist position, metres, relative to the shoulder joint.
-//   swivel  — radians: 0 puts the elbow as low as it can go; positive swings
-//             it outward (away from the body), for either arm.
+//   swivel  — radians: 0 puts the elbow as low as it can go (for a wrist
+//             near the vertical through the shoulder, behind when below and in
+//             front when above); positive swings it outward (away from the
+//             body), for either arm.
 //   forearm_twist — pronation (+) / supination (-) about the forearm, radians;
 //             it does not move the wrist and is clamped to the elbow's limits.
 IkResult solve_arm_local(const Skeleton& skeleton, Side side, const glm::vec3& target,
