@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -27,6 +29,8 @@ using Resources = std::uint8_t;
 
 enum class Role { Theme, Destination, Source, Instrument, Path, Recipient };
 const char* to_string(Role r);
+// The Role named by to_string's spelling ("theme", …), or nullopt.
+std::optional<Role> role_from_string(std::string_view s);
 
 // A noun phrase as the parser understood it, and the object it resolved to.
 struct ObjectRef {
@@ -34,6 +38,7 @@ struct ObjectRef {
   std::string category;                 // head noun mapped to a scene category: "cup"
   std::vector<std::string> adjectives;  // "red"
   std::string resolved;                 // scene object or agent name; empty if unresolved
+  std::string relation;  // spatial preposition that introduced it: "on", "in", "near", … or empty
 };
 
 struct RoleBinding {
@@ -60,6 +65,12 @@ struct Condition {
 
 enum class Structure { Sequence, ParallelJoin, ParallelIndependent, Select, RepeatWhile };
 const char* to_string(Structure s);
+std::optional<Structure> structure_from_string(std::string_view s);
+
+// Body resources by JSON name: "legs", "left_arm", "right_arm", "either_arm", "voice".
+std::optional<Resource> resource_from_string(std::string_view s);
+// Names of the resources set in r, in the order above.
+std::vector<std::string> resource_names(Resources r);
 
 struct Par {
   std::string action;  // Actionary name: "walk", "look_at", …
@@ -84,6 +95,7 @@ struct Par {
   std::vector<Par> subactions;
   int priority = 0;
   bool queued = false;  // "then …": wait for the agent's current tasks instead of interrupting
+  bool instead = false; // "… instead": replaces the agent's current or last instruction
 
   // The first object in role r, or nullptr.
   const ObjectRef* object(Role r) const;
@@ -101,9 +113,18 @@ struct UPar {
   std::vector<std::string> applicability;  // conditions, by name ("theme_graspable")
   std::vector<std::pair<std::string, std::string>> preparatory;  // ⟨condition, action⟩
   std::string culmination;           // condition name that marks success
+  std::vector<std::string> post_assertions;  // what becomes true afterwards ("holding_theme")
+  std::string core;                  // core semantics: "motion", "force", "contact", "state_change", "perception", "communication"
+  // Sub-actions (Actionary names) and their temporal structure; empty for primitives.
+  std::vector<std::string> subactions;
+  Structure structure = Structure::Sequence;
+
+  bool takes(Role r) const;
 };
 
+// JSON with snake_case fields (see to_json in par.cpp): absent optionals are null.
 void to_json(nlohmann::json& j, const Par& p);
 void to_json(nlohmann::json& j, const Effort& e);
+void to_json(nlohmann::json& j, const UPar& u);
 
 }  // namespace vh::par

@@ -1,0 +1,1802 @@
+#include "grammar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "suggest.h"
+#include "wordnet_lookup.h"
+
+namespace vh::parser {
+namespace {
+
+using Severity = Diagnostic::Severity;
+
+// Bounds on work per input, whatever its shape.
+constexpr int kMaxClauses = 64;
+constexpr int kMaxNpDepth = 8;          // "the cup on the table near the shelf …"
+constexpr std::size_t kMaxNpWords = 6;  // adjectives + head
+constexpr float kMaxDistanceM = 1000.0f;
+constexpr float kMaxDurationS = 3600.0f;
+constexpr float kMaxAngleRad = 62.8318531f;  // ten turns
+constexpr float kNearM = 1.0f;               // "near", "by", "next to": within this of the bounds
+constexpr float kPi = 3.14159265f;
+constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (WordNet gloss, lexicon)
+
+constexpr int kWordNetVerb = 2;
+constexpr int kWordNetNoun = 1;
+
+bool is_possessive(const std::string& w) {
+  return w == "your" || w == "his" || w == "her" || w == "my" || w == "their" || w == "its" || w == "one's" ||
+         w == "our";
+}
+
+bool is_particle(const std::string& w) {
+  return w == "up" || w == "down" || w == "on" || w == "off" || w == "around" || w == "back" || w == "over" ||
+         w == "away" || w == "in" || w == "out";
+}
+
+bool is_selector(const std::string& w) {
+  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" ||
+         w == "first" || w == "second" || w == "third" || w == "last" || w == "same";
+}
+
+std::string spaced(std::string name) {
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return name;
+}
+
+std::string join(const std::vector<std::string>& words, const char* sep) {
+  std::string s;
+  for (const std::string& w : words) s += (s.empty() ? "" : sep) + w;
+  return s;
+}
+
+bool contains(const std::vector<std::string>& v, std::string_view w) {
+  return std::find(v.begin(), v.end(), w) != v.end();
+}
+
+bool lower_equal(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
+// Actions whose "at"/"to" object is what they are about rather than a place.
+bool at_is_theme(const std::string& a) {
+  return a == "look_at" || a == "glance_at" || a == "point_at" || a == "face" || a == "watch" ||
+         a == "monitor" || a == "look_for" || a == "reach_for";
+}
+bool to_is_recipient(const std::string& a) {
+  return a == "give" || a == "say" || a == "answer" || a == "wave" || a == "nod" || a == "shake_head";
+}
+
+}  // namespace
+
+struct Grammar::Clause {
+  par::Par par;
+  std::vector<std::string> agents;  // a subject named inside the clause ("… and ben waves")
+  bool negated = false;
+  bool ok = true;
+  par::Effort shift;
+  float speed = 1.0f;
+  std::vector<par::Effort> manner_shifts;  // each typed phrase's shift, to spot contradictions
+  std::vector<std::string> manner_phrases; // the same phrases
+  struct Ambiguity {
+    std::size_t binding;
+    std::vector<std::string> candidates;
+    std::string question;
+    std::size_t begin, end;
+  };
+  std::vector<Ambiguity> ambiguities;
+  std::vector<par::Par> coordinated;  // "pick up the cup and the ball": the same action on the ball
+  std::optional<NounPhrase> last_np;  // for a modifier that comes after an argument
+  std::optional<std::size_t> last_binding;
+  std::string verb_lemma;
+};
+
+Grammar::Grammar(const Lexicon& lex, const par::Actionary& actionary, const Context& ctx, DialogueState& state,
+                 std::string_view input, ParseResult& out)
+    : lex_(lex), actionary_(actionary), ctx_(ctx), state_(state), input_(input), out_(out) {}
+
+// ---------------------------------------------------------------- utilities
+
+void Grammar::diag(Severity s, std::string msg, std::size_t first_tok, std::size_t last_tok) {
+  if (out_.diagnostics.size() > kMaxDiagnostics) return;
+  std::size_t b = 0, e = input_.size();
+  if (first_tok < toks_.size()) b = toks_[first_tok].begin;
+  if (last_tok > first_tok && last_tok - 1 < toks_.size()) e = toks_[last_tok - 1].end;
+  else if (first_tok < toks_.size()) e = toks_[first_tok].end;
+  out_.diagnostics.push_back({s, std::move(msg), b, e});
+}
+
+std::string Grammar::span_text(std::size_t first_tok, std::size_t last_tok) const {
+  if (first_tok >= toks_.size() || last_tok <= first_tok) return {};
+  const std::size_t b = toks_[first_tok].begin;
+  const std::size_t e = toks_[std::min(last_tok, toks_.size()) - 1].end;
+  return valid_utf8(input_.substr(b, e - b));
+}
+
+std::string Grammar::suggestion_for(const std::string& word) const {
+  std::string s = nearest_word(word, scene_words_);
+  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+}
+
+void Grammar::remember(const Referent& r) {
+  if (r.name.empty()) return;
+  auto& refs = state_.referents;
+  refs.erase(std::remove_if(refs.begin(), refs.end(), [&](const Referent& x) { return x.name == r.name; }),
+             refs.end());
+  refs.push_back(r);
+  if (refs.size() > kMaxReferents) refs.erase(refs.begin());
+}
+
+par::Effort Grammar::base_effort(const std::string& agent) const {
+  auto it = ctx_.agent_effort.find(agent);
+  return it == ctx_.agent_effort.end() ? par::Effort{} : it->second;
+}
+
+bool Grammar::overlaps(const std::string& a, const std::string& b) const {
+  const par::UPar* ua = actionary_.find(a);
+  const par::UPar* ub = actionary_.find(b);
+  if (!ua || !ub) return true;
+  auto arms = [](par::Resources r) {
+    return (r & (par::kLeftArm | par::kRightArm | par::kEitherArm)) != 0;
+  };
+  if ((ua->resources & ub->resources) != 0) return true;
+  // Either arm competes with any arm claim.
+  if (((ua->resources & par::kEitherArm) && arms(ub->resources)) ||
+      ((ub->resources & par::kEitherArm) && arms(ua->resources)))
+    return true;
+  // Two attention actions aimed at different things compete for the eyes.
+  return ua->parent == "attend" && ub->parent == "attend";
+}
+
+std::string Grammar::find_agent(std::string_view word) const {
+  for (const std::string& a : ctx_.agents)
+    if (lower_equal(a, word)) return a;
+  return {};
+}
+
+std::string Grammar::singular(const std::string& n) const {
+  auto ends = [&](const char* s) {
+    const std::size_t k = std::char_traits<char>::length(s);
+    return n.size() > k && n.compare(n.size() - k, k, s) == 0;
+  };
+  if (ends("ies")) return n.substr(0, n.size() - 3) + "y";
+  if (ends("ches") || ends("shes") || ends("xes") || ends("sses")) return n.substr(0, n.size() - 2);
+  if (ends("s") && !ends("ss")) return n.substr(0, n.size() - 1);
+  return n;
+}
+
+std::optional<std::pair<float, std::size_t>> Grammar::number_at(std::size_t i, std::size_t e) const {
+  if (i >= e) return std::nullopt;
+  if (toks_[i].kind == Token::Kind::Number) return std::make_pair(static_cast<float>(toks_[i].number), std::size_t{1});
+  if (toks_[i].kind != Token::Kind::Word) return std::nullopt;
+  auto m = lex_.numbers.match(words_, i);
+  if (!m || i + m->second >= e) return std::nullopt;
+  // A number word counts only before a unit: "one" alone is the anaphor ("the red one").
+  if (!lex_.units.count(words_[i + m->second])) return std::nullopt;
+  return std::make_pair(*m->first, m->second);
+}
+
+// ---------------------------------------------------------------- verbs
+
+std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
+  std::vector<std::string> out{w};
+  if (auto it = lex_.irregular_verbs.find(w); it != lex_.irregular_verbs.end()) out.push_back(it->second);
+  auto ends = [&](const char* s) {
+    const std::size_t k = std::char_traits<char>::length(s);
+    return w.size() > k + 1 && w.compare(w.size() - k, k, s) == 0;
+  };
+  auto stem = [&](std::size_t k) { return w.substr(0, w.size() - k); };
+  if (ends("ies")) out.push_back(stem(3) + "y");
+  if (ends("es")) out.push_back(stem(2));
+  if (ends("s")) out.push_back(stem(1));
+  if (ends("ing")) {
+    const std::string s = stem(3);
+    out.push_back(s);
+    out.push_back(s + "e");
+    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2]) out.push_back(s.substr(0, s.size() - 1));
+  }
+  if (ends("ied")) out.push_back(stem(3) + "y");
+  if (ends("ed")) {
+    const std::string s = stem(2);
+    out.push_back(s);
+    out.push_back(s + "e");
+    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2]) out.push_back(s.substr(0, s.size() - 1));
+  }
+  return out;
+}
+
+std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& lemma) const {
+  WordNet& wn = WordNet::instance();
+  const std::vector<WordSense>& senses = wn.senses(lemma, kWordNetVerb, 3);
+  for (const WordSense& s : senses) {
+    std::vector<std::string> tries;
+    for (const std::string& w : s.words)
+      if (w != lemma) tries.push_back(w);
+    // The gloss usually starts with its genus verb: "walk leisurely", "run or move…".
+    {
+      std::vector<std::string> gw;
+      for (const Token& t : tokenize(s.gloss).tokens)
+        if (t.kind == Token::Kind::Word) gw.push_back(t.text);
+      std::size_t g = 0;
+      if (g < gw.size() && gw[g] == "to") ++g;
+      if (g < gw.size()) {
+        if (g + 1 < gw.size()) tries.push_back(gw[g] + " " + gw[g + 1]);
+        tries.push_back(gw[g]);
+      }
+    }
+    for (const auto& h : s.hypernyms)
+      for (const std::string& w : h) tries.push_back(w);
+    for (const std::string& t : tries) {
+      const par::UPar* u = actionary_.find_verb(t);
+      if (!u) continue;
+      VerbMatch m;
+      m.action = u;
+      m.length = 1;
+      m.lemma = lemma;
+      m.mapping = "wordnet:" + lemma + "→" + t;
+      // The gloss's own adverbs carry the verb's manner ("walk leisurely").
+      std::vector<std::string> gw;
+      for (const Token& tk : tokenize(s.gloss).tokens)
+        if (tk.kind == Token::Kind::Word) gw.push_back(tk.text);
+      for (std::size_t g = 0; g < gw.size();) {
+        MannerMatch mm = match_manner(lex_, gw, g);
+        if (mm.length == 0) {
+          ++g;
+          continue;
+        }
+        m.manner.push_back(mm.phrase);
+        g += mm.length;
+      }
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t e, bool report) const {
+  if (i >= e || toks_[i].kind != Token::Kind::Word) return std::nullopt;
+  const std::string& word = words_[i];
+  const auto& verbs = actionary_.verbs();
+  std::optional<VerbMatch> best;
+  for (const std::string& lemma : verb_lemmas(word)) {
+    for (auto it = verbs.lower_bound(lemma); it != verbs.end(); ++it) {
+      const std::string& v = it->first;
+      if (v.compare(0, lemma.size(), lemma) != 0) break;
+      if (v.size() > lemma.size() && v[lemma.size()] != ' ') continue;
+      // Match the verb's remaining words, allowing a possessive before them
+      // ("shake your head" against "shake head").
+      std::vector<std::string> rest;
+      for (std::size_t p = lemma.size() + 1; p <= v.size();) {
+        const std::size_t q = v.find(' ', p);
+        rest.push_back(v.substr(p, q == std::string::npos ? std::string::npos : q - p));
+        if (q == std::string::npos) break;
+        p = q + 1;
+      }
+      std::size_t k = i + 1;
+      bool ok = true;
+      for (const std::string& r : rest) {
+        if (k < e && words_[k] != r && is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
+        if (k >= e || toks_[k].kind != Token::Kind::Word || words_[k] != r) {
+          ok = false;
+          break;
+        }
+        ++k;
+      }
+      if (!ok) continue;
+      if (!best || k - i > best->length) {
+        VerbMatch m;
+        m.action = actionary_.find(actionary_.actions()[it->second].name);
+        m.length = k - i;
+        m.mapping = "lexicon";
+        m.lemma = lemma;
+        best = m;
+      }
+    }
+    if (best) break;
+  }
+  if (!best) {
+    // "pick the ball up": a phrasal verb whose particle comes after the object.
+    for (const std::string& lemma : verb_lemmas(word)) {
+      for (std::size_t k = i + 2; k < e && k < i + 2 + kMaxNpWords + 2 && !best; ++k) {
+        if (toks_[k].kind != Token::Kind::Word || !is_particle(words_[k])) continue;
+        if (const par::UPar* up = actionary_.find_verb(lemma + " " + words_[k])) {
+          VerbMatch m;
+          m.action = up;
+          m.length = 1;
+          m.mapping = "lexicon";
+          m.lemma = lemma;
+          best = m;
+        }
+      }
+      if (best) break;
+    }
+  }
+  if (best) {
+    if (auto vm = lex_.verb_manner.find(best->lemma); vm != lex_.verb_manner.end()) best->manner = vm->second;
+    return best;
+  }
+  // Words the scene or the grammar already knows are not verbs in disguise.
+  const bool known = lex_.determiners.count(word) || lex_.prepositions.match(words_, i) ||
+                     !find_agent(word).empty() || lex_.places.count(word) ||
+                     std::binary_search(scene_words_.begin(), scene_words_.end(), word) ||
+                     lex_.conjunctions.match(words_, i) || lex_.pronouns.match(words_, i) ||
+                     lex_.directions.count(word) || word == "you" || word == "i";
+  if (!known) {
+    std::vector<std::string> lemmas = verb_lemmas(word);
+    if (auto b = WordNet::instance().base_form(word, kWordNetVerb)) lemmas.insert(lemmas.begin() + 1, *b);
+    for (const std::string& l : lemmas) {
+      if (auto m = verb_from_wordnet(l)) {
+        if (auto vm = lex_.verb_manner.find(l); vm != lex_.verb_manner.end())
+          for (const std::string& p : vm->second)
+            if (!contains(m->manner, p)) m->manner.push_back(p);
+        return m;
+      }
+    }
+  }
+  if (report) {
+    std::vector<std::string> firsts;
+    for (const auto& [v, idx] : verbs) firsts.push_back(v.substr(0, v.find(' ')));
+    firsts.erase(std::unique(firsts.begin(), firsts.end()), firsts.end());
+    std::string s = nearest_word(word, firsts);
+    auto* self = const_cast<Grammar*>(this);
+    if (!find_agent(word).empty() || std::binary_search(scene_words_.begin(), scene_words_.end(), word))
+      self->diag(Severity::Error,
+                 "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i, i + 1);
+    else
+      self->diag(Severity::Error,
+                 "I don't know how to '" + word + "'." + (s.empty() ? std::string() : " Did you mean '" + s + "'?"),
+                 i, i + 1);
+  }
+  return std::nullopt;
+}
+
+bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
+  if (i < e && toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") ++i;
+  for (int guard = 0; guard < 6 && i < e; ++guard) {
+    if (auto p = lex_.politeness.match(words_, i)) { i += p->second; continue; }
+    if (words_[i] == "you" || !find_agent(words_[i]).empty()) { ++i; continue; }
+    if (words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") { i += 2; continue; }
+    if (words_[i] == "never" || words_[i] == "then") { ++i; continue; }
+    MannerMatch mm = match_manner(lex_, words_, i);
+    if (mm.length) { i += mm.length; continue; }
+    break;
+  }
+  if (i >= e) return false;
+  if (lex_.cancel.match(words_, i)) return true;
+  return match_verb(i, e, false).has_value();
+}
+
+// ---------------------------------------------------------------- noun phrases
+
+bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
+  if (i >= e) return true;
+  const Token& t = toks_[i];
+  if (t.kind != Token::Kind::Word) return true;
+  const std::string& w = words_[i];
+  if (lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) || lex_.relations.match(words_, i))
+    return true;
+  if (lex_.determiners.count(w)) return true;
+  if (w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
+      w == "which" || w == "who" || w == "up" || w == "down" || w == "away")
+    return true;
+  if (match_manner(lex_, words_, i).length) return true;
+  if (number_at(i, e)) return true;
+  return false;
+}
+
+std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np,
+                                 int depth) const {
+  np = NounPhrase{};
+  np.first = b;
+  std::size_t i = b;
+  if (i >= e) {
+    np.last = i;
+    return i;
+  }
+  // "it", "that one", "him", "there"
+  if (auto p = lex_.pronouns.match(words_, i)) {
+    const bool det_use = (words_[i] == "that" || words_[i] == "this") && p->second == 1 && i + 1 < e &&
+                         !is_np_stop(i + 1, e);
+    if (!det_use) {
+      np.pronoun = join(std::vector<std::string>(words_.begin() + static_cast<long>(i),
+                                                 words_.begin() + static_cast<long>(i + p->second)),
+                        " ");
+      np.last = i + p->second;
+      return np.last;
+    }
+  }
+  if (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this") ++i;
+  std::vector<std::string> words;
+  while (i < e && words.size() < kMaxNpWords) {
+    const std::string& w = words_[i];
+    if (toks_[i].kind != Token::Kind::Word) break;
+    if (is_selector(w)) {
+      np.selector = w == "closest" ? "nearest" : (w == "furthest" ? "farthest" : w);
+      ++i;
+      continue;
+    }
+    if (!words.empty() && is_np_stop(i, e)) break;
+    if (words.empty() && is_np_stop(i, e) && !lex_.directions.count(w)) break;
+    // A direction word is an adjective only when a noun follows ("the left door").
+    if (lex_.directions.count(w) && (i + 1 >= e || is_np_stop(i + 1, e))) break;
+    words.push_back(w);
+    ++i;
+    // Stop before a verb that starts a new clause without a conjunction.
+    if (!find_agent(w).empty()) break;
+  }
+  if (!words.empty()) {
+    np.head = words.back();
+    words.pop_back();
+    np.adjectives = std::move(words);
+  }
+  if (np.head == "ones") {
+    np.head = "one";
+    np.plural = true;
+  }
+  // Post-modifiers: "on the table", "that is on the shelf", "which is red".
+  for (int guard = 0; guard < 4 && i < e && depth < kMaxNpDepth; ++guard) {
+    std::size_t j = i;
+    bool relative = false;
+    if (words_[j] == "that" || words_[j] == "which" || words_[j] == "who") {
+      ++j;
+      if (j < e && (words_[j] == "is" || words_[j] == "are")) ++j;
+      relative = true;
+    }
+    auto rel = lex_.relations.match(words_, j);
+    if (rel && !rel->first->empty() && (attach_relations || relative)) {
+      NounPhrase inner;
+      const std::size_t k = noun_phrase(j + rel->second, e, true, inner, depth + 1);
+      if (k == j + rel->second) break;
+      np.modifiers.push_back({*rel->first, {inner}});
+      i = k;
+      continue;
+    }
+    if (relative && j < e && toks_[j].kind == Token::Kind::Word && !is_np_stop(j, e)) {
+      // "the cup that is red"
+      while (j < e && toks_[j].kind == Token::Kind::Word && !is_np_stop(j, e) && np.adjectives.size() < kMaxNpWords) {
+        np.adjectives.push_back(words_[j]);
+        ++j;
+      }
+      i = j;
+      continue;
+    }
+    break;
+  }
+  np.last = i;
+  return i;
+}
+
+std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
+  if (!ctx_.world) return std::nullopt;
+  std::set<std::string> cats;
+  ctx_.world->for_each([&](const world::Object& o) {
+    cats.insert(o.desc.category);
+    for (const std::string& s : o.desc.synonyms) cats.insert(s);
+  });
+  auto category_of = [&](const std::string& w) -> std::optional<std::string> {
+    if (!cats.count(w)) return std::nullopt;
+    std::optional<std::string> out;
+    ctx_.world->for_each([&](const world::Object& o) {
+      if (!out && (o.desc.category == w || contains(o.desc.synonyms, w))) out = o.desc.category;
+    });
+    return out;
+  };
+  std::vector<std::string> lemmas{noun};
+  if (auto b = WordNet::instance().base_form(noun, kWordNetNoun)) lemmas.push_back(*b);
+  for (const std::string& l : lemmas) {
+    for (const WordSense& s : WordNet::instance().senses(l, kWordNetNoun, 3)) {
+      for (const std::string& w : s.words)
+        if (auto c = category_of(w)) return c;
+      // "a cup (usually without a handle)": the gloss's head noun.
+      std::vector<std::string> gw;
+      for (const Token& t : tokenize(s.gloss).tokens)
+        if (t.kind == Token::Kind::Word) gw.push_back(t.text);
+      for (std::size_t g = 0; g < gw.size() && g < 4; ++g)
+        if (auto c = category_of(gw[g])) return c;
+      for (const auto& h : s.hypernyms)
+        for (const std::string& w : h)
+          if (auto c = category_of(w)) return c;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const std::string& agent,
+                                                     Resolution& r, int depth) const {
+  const world::World& w = *ctx_.world;
+  std::vector<world::ObjectId> ids;
+  std::string noun = np.head;
+  if (noun == "one") {
+    // The most recent referent's category that has an object fitting the
+    // adjectives ("the red one") or another object ("the other one").
+    noun.clear();
+    for (auto it = state_.referents.rbegin(); it != state_.referents.rend() && noun.empty(); ++it) {
+      if (it->category == "agent" || it->category.empty()) continue;
+      std::size_t fitting = 0;
+      for (world::ObjectId id : w.find(world::ObjectQuery{it->category, {}})) {
+        const world::ObjectDesc& d = w.get(id)->desc;
+        bool ok = !(np.selector == "other" && d.name == it->name);
+        for (const std::string& adj : np.adjectives)
+          ok = ok && (contains(d.adjectives, adj) || (d.state && d.state->value == adj));
+        fitting += ok;
+      }
+      if (fitting > 0) noun = it->category;
+    }
+    if (noun.empty()) {
+      r.kind = Resolution::Kind::Missing;
+      r.message = "I don't know what 'one' refers to here; name the object.";
+      return {};
+    }
+  }
+  // Exact object names first: "red cup" → red_cup, "keys", "crossing light".
+  {
+    std::vector<std::string> parts = np.adjectives;
+    parts.push_back(noun);
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      std::vector<std::string> tail(parts.begin() + static_cast<long>(k), parts.end());
+      if (auto id = w.find_by_name(join(tail, "_"))) {
+        if (k == 0) {
+          r.category = w.get(*id)->desc.category;
+          return {*id};
+        }
+      }
+    }
+  }
+  ids = w.find(world::ObjectQuery{noun, {}});
+  if (ids.empty() && singular(noun) != noun) {
+    noun = singular(noun);
+    ids = w.find(world::ObjectQuery{noun, {}});
+  }
+  if (ids.empty()) {
+    if (auto c = noun_category_wordnet(np.head)) {
+      r.mapping = "wordnet:" + np.head + "→" + *c;
+      noun = *c;
+      ids = w.find(world::ObjectQuery{noun, {}});
+    }
+  }
+  if (ids.empty()) {
+    r.kind = Resolution::Kind::Missing;
+    r.message = "I don't see " + std::string(np.plural ? "any " : "a ") + np.head + " here." + suggestion_for(np.head);
+    return {};
+  }
+  r.category = w.get(ids.front())->desc.category;
+  // Adjectives: the object's own, its state value ("the green light"), or part of its name.
+  for (const std::string& adj : np.adjectives) {
+    std::vector<world::ObjectId> kept;
+    for (world::ObjectId id : ids) {
+      const world::ObjectDesc& d = w.get(id)->desc;
+      const bool name_part = ("_" + d.name + "_").find("_" + adj + "_") != std::string::npos;
+      const bool state = d.state && d.state->value == adj;
+      if (contains(d.adjectives, adj) || name_part || state) kept.push_back(id);
+    }
+    if (kept.empty()) {
+      std::vector<std::string> seen;
+      for (world::ObjectId id : ids) seen.push_back(describe_candidate(id, ids));
+      r.kind = Resolution::Kind::Missing;
+      r.message = "There is no " + adj + " " + noun + " here; I see " + join(seen, ", ") + "." +
+                  [&] {
+                    std::vector<std::string> adjs;
+                    for (world::ObjectId id : ids)
+                      for (const std::string& a : w.get(id)->desc.adjectives) adjs.push_back(a);
+                    const std::string s = nearest_word(adj, adjs);
+                    return s.empty() ? std::string() : " Did you mean '" + s + " " + noun + "'?";
+                  }();
+      return {};
+    }
+    ids = std::move(kept);
+  }
+  // Post-modifiers filter by spatial relation.
+  for (const NounPhrase::Modifier& m : np.modifiers) {
+    if (depth >= kMaxNpDepth || m.np.empty()) break;
+    Resolution inner_r;
+    std::vector<world::ObjectId> inner;
+    const NounPhrase& inp = m.np.front();
+    if (!inp.pronoun.empty()) {
+      Resolution pr = resolve(inp, agent);
+      if (pr.kind == Resolution::Kind::Resolved)
+        if (auto id = w.find_by_name(pr.name)) inner.push_back(*id);
+    } else {
+      inner = candidates_for(inp, agent, inner_r, depth + 1);
+      inner = filter_by_selector(inner, inp, agent);
+    }
+    if (inner_r.kind == Resolution::Kind::Missing) {
+      r = inner_r;
+      return {};
+    }
+    std::vector<world::ObjectId> kept;
+    for (world::ObjectId id : ids) {
+      for (world::ObjectId o : inner) {
+        if (o == id) continue;
+        bool holds = false;
+        if (m.relation == "on") holds = w.is_on(id, o);
+        else if (m.relation == "in") holds = w.is_in(id, o);
+        else if (m.relation == "near" || m.relation == "at") holds = w.distance(id, o) <= kNearM;
+        else if (m.relation == "under") holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
+        else holds = true;  // behind / in front of depend on the viewer: not filtered
+        if (holds) {
+          kept.push_back(id);
+          break;
+        }
+      }
+    }
+    if (kept.empty()) {
+      r.kind = Resolution::Kind::Missing;
+      r.message = "There is no " + noun + " " + m.relation + " the " + inp.head + ".";
+      return {};
+    }
+    ids = std::move(kept);
+  }
+  return ids;
+}
+
+std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::ObjectId> ids, const NounPhrase& np,
+                                                         const std::string& agent) const {
+  if (ids.size() < 2 || np.selector.empty() || !ctx_.world) return ids;
+  const world::World& w = *ctx_.world;
+  if (np.selector == "other") {
+    // Drop the most recently mentioned of these.
+    for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
+      auto found = std::find_if(ids.begin(), ids.end(),
+                                [&](world::ObjectId id) { return w.get(id)->desc.name == it->name; });
+      if (found != ids.end()) {
+        ids.erase(found);
+        break;
+      }
+    }
+    return ids;
+  }
+  if (np.selector == "nearest" || np.selector == "farthest") {
+    const world::Body* body = nullptr;
+    for (const world::Body& b : w.bodies())
+      if (lower_equal(b.agent, agent)) body = &b;
+    if (!body || body->capsules.empty()) return ids;
+    glm::vec3 p{0.0f};
+    for (const world::Capsule& c : body->capsules) p += (c.a + c.b) * 0.5f;
+    p /= static_cast<float>(body->capsules.size());
+    auto dist = [&](world::ObjectId id) {
+      const glm::vec3 c = w.bounds(id).center();
+      return (c.x - p.x) * (c.x - p.x) + (c.z - p.z) * (c.z - p.z);
+    };
+    auto it = np.selector == "nearest"
+                  ? std::min_element(ids.begin(), ids.end(), [&](auto a, auto b) { return dist(a) < dist(b); })
+                  : std::max_element(ids.begin(), ids.end(), [&](auto a, auto b) { return dist(a) < dist(b); });
+    return {*it};
+  }
+  std::size_t k = 0;
+  if (np.selector == "first") k = 0;
+  else if (np.selector == "second") k = 1;
+  else if (np.selector == "third") k = 2;
+  else if (np.selector == "last") k = ids.size() - 1;
+  else return ids;
+  if (k >= ids.size()) return ids;
+  return {ids[k]};
+}
+
+std::string Grammar::describe_candidate(world::ObjectId id, const std::vector<world::ObjectId>& all) const {
+  const world::World& w = *ctx_.world;
+  const world::ObjectDesc& d = w.get(id)->desc;
+  for (const std::string& a : d.adjectives) {
+    bool unique = true;
+    for (world::ObjectId o : all)
+      if (!(o == id) && contains(w.get(o)->desc.adjectives, a)) unique = false;
+    if (unique) return "the " + a + " " + d.category;
+  }
+  return "the " + spaced(d.name);
+}
+
+std::string Grammar::which_question(const std::string& noun, const std::vector<world::ObjectId>& ids) const {
+  std::vector<std::string> descs;
+  for (world::ObjectId id : ids) descs.push_back(describe_candidate(id, ids));
+  std::string list;
+  for (std::size_t k = 0; k < descs.size(); ++k) {
+    if (k > 0) list += (k + 1 == descs.size()) ? " or " : ", ";
+    list += descs[k];
+  }
+  return "Which " + noun + ": " + list + "?";
+}
+
+Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) const {
+  Resolution r;
+  if (!np.pronoun.empty()) {
+    const std::string kind = *lex_.pronouns.match(std::vector<std::string>{np.pronoun.substr(0, np.pronoun.find(' '))}, 0)->first;
+    const std::string& p = np.pronoun;
+    std::string pk = kind;
+    if (auto m = lex_.pronouns.match(words_, np.first)) pk = *m->first;
+    if (pk == "thing" || pk == "place") {
+      for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
+        if (it->category == "agent") continue;
+        r.kind = Resolution::Kind::Resolved;
+        r.name = it->name;
+        r.category = it->category;
+        return r;
+      }
+      if (!ctx_.world) return r;
+      r.kind = Resolution::Kind::Missing;
+      r.message = "I don't know what '" + p + "' refers to; name the object.";
+      return r;
+    }
+    if (pk == "agent") {
+      for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
+        if (it->category == "agent" && !lower_equal(it->name, agent)) {
+          r.kind = Resolution::Kind::Resolved;
+          r.name = it->name;
+          r.category = "agent";
+          return r;
+        }
+      }
+      std::vector<std::string> others;
+      for (const std::string& a : ctx_.agents)
+        if (!lower_equal(a, agent)) others.push_back(a);
+      if (others.size() == 1) {
+        r.kind = Resolution::Kind::Resolved;
+        r.name = others.front();
+        r.category = "agent";
+        return r;
+      }
+      r.category = "agent";
+      return r;
+    }
+    if (pk == "self") {
+      r.kind = Resolution::Kind::Resolved;
+      r.name = agent;
+      r.category = "agent";
+      return r;
+    }
+    r.category = pk;  // speaker
+    return r;
+  }
+  if (const std::string a = find_agent(np.head); !a.empty()) {
+    r.kind = Resolution::Kind::Resolved;
+    r.name = a;
+    r.category = "agent";
+    return r;
+  }
+  if (np.head.empty()) {
+    r.kind = Resolution::Kind::Missing;
+    r.message = "Expected the name of an object here.";
+    return r;
+  }
+  if (lex_.places.count(np.head)) {
+    r.category = "place";
+    return r;
+  }
+  if (!ctx_.world) {
+    r.category = np.head == "one" ? std::string() : singular(np.head);
+    return r;
+  }
+  std::vector<world::ObjectId> ids = candidates_for(np, agent, r, 0);
+  if (r.kind == Resolution::Kind::Missing) return r;
+  ids = filter_by_selector(std::move(ids), np, agent);
+  if (ids.size() == 1) {
+    r.kind = Resolution::Kind::Resolved;
+    r.name = ctx_.world->get(ids.front())->desc.name;
+    r.category = ctx_.world->get(ids.front())->desc.category;
+    return r;
+  }
+  r.kind = Resolution::Kind::Ambiguous;
+  r.candidates = std::move(ids);
+  return r;
+}
+
+// ---------------------------------------------------------------- clauses
+
+std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& text) const {
+  std::size_t i = b;
+  while (i < e) {
+    if (toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") break;
+    if (auto c = lex_.conjunctions.match(words_, i)) {
+      if (*c->first == "then") break;
+      if (*c->first == "and" && starts_clause(i + c->second, e)) break;
+    }
+    ++i;
+  }
+  text = span_text(b, i);
+  return i;
+}
+
+std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
+  std::size_t i = b;
+  c.par.action.clear();
+  // Subject: "ben waves", "you walk".
+  for (int guard = 0; guard < 4 && i < e; ++guard) {
+    if (auto p = lex_.politeness.match(words_, i)) {
+      i += p->second;
+      continue;
+    }
+    if (const std::string a = find_agent(words_[i]); !a.empty() && match_verb(i + 1, e, false)) {
+      c.agents = {a};
+      ++i;
+      continue;
+    }
+    if (words_[i] == "you" && i + 1 < e) {
+      ++i;
+      continue;
+    }
+    break;
+  }
+  if (auto m = lex_.cancel.match(words_, i)) {
+    c.par.action = "stop";
+    c.par.purpose = "cancel";
+    c.par.mapping = "lexicon";
+    c.par.text = span_text(i, i + m->second);
+    return i + m->second;
+  }
+  if (i < e && ((words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") || words_[i] == "never")) {
+    c.negated = true;
+    i += words_[i] == "never" ? 1 : 2;
+  }
+  const std::size_t text_begin = i;
+  auto add_manner = [&](const MannerMatch& mm) {
+    c.par.manner.words.push_back(mm.phrase);
+    c.shift = {c.shift.space + mm.shift.space, c.shift.weight + mm.shift.weight, c.shift.time + mm.shift.time,
+               c.shift.flow + mm.shift.flow};
+    c.speed *= mm.speed;
+    c.manner_shifts.push_back(mm.shift);
+    c.manner_phrases.push_back(mm.phrase);
+  };
+  for (int guard = 0; guard < 4 && i < e; ++guard) {
+    MannerMatch mm = match_manner(lex_, words_, i);
+    if (!mm.length) break;
+    add_manner(mm);
+    i += mm.length;
+  }
+  std::optional<VerbMatch> verb = match_verb(i, e, true);
+  if (!verb) {
+    c.ok = false;
+    // Skip to the next clause boundary.
+    while (i < e && !(lex_.conjunctions.match(words_, i) && starts_clause(i + lex_.conjunctions.match(words_, i)->second, e)))
+      ++i;
+    return i;
+  }
+  const std::size_t verb_begin = i;
+  c.par.action = verb->action->name;
+  c.par.mapping = verb->mapping;
+  c.verb_lemma = verb->lemma;
+  for (const std::string& phrase : verb->manner) {
+    std::vector<std::string> pw;
+    for (const Token& t : tokenize(phrase).tokens) pw.push_back(t.text);
+    MannerMatch mm = match_manner(lex_, pw, 0);
+    if (!mm.length) continue;
+    // A verb's manner is a tendency, not an emphasis: half weight, so that
+    // "dash" is Sudden without every gloss adverb stacking to the limits.
+    mm.shift = {mm.shift.space * kVerbMannerWeight, mm.shift.weight * kVerbMannerWeight,
+                mm.shift.time * kVerbMannerWeight, mm.shift.flow * kVerbMannerWeight};
+    mm.speed = std::pow(mm.speed, kVerbMannerWeight);
+    add_manner(mm);
+    c.manner_shifts.pop_back();
+    c.manner_phrases.pop_back();
+  }
+  i += verb->length;
+  const bool turn_around = c.par.action == "turn" && span_text(i - verb->length, i).find("around") != std::string::npos;
+
+  // "stop walking", "stop looking at the ball": what to stop.
+  if (c.par.action == "stop" && i < e && words_[i].size() > 4 &&
+      words_[i].compare(words_[i].size() - 3, 3, "ing") == 0) {
+    Clause sub;
+    sub.agents = c.agents;
+    const std::size_t k = clause(i, e, sub);
+    if (sub.ok && !sub.par.action.empty()) {
+      c.par.subactions.push_back(sub.par);
+      i = k;
+    }
+  }
+
+  const par::UPar* u_ptr = verb->action;
+  auto bound = [&](par::Role r) { return c.par.object(r) != nullptr; };
+  const std::string agent = !c.agents.empty() ? c.agents.front()
+                            : !ctx_.addressee.empty() ? ctx_.addressee
+                            : ctx_.agents.size() == 1 ? ctx_.agents.front()
+                                                      : std::string();
+  auto bind = [&](par::Role role, const NounPhrase& np, const std::string& relation) {
+    Resolution r = resolve(np, agent);
+    par::ObjectRef ref;
+    ref.text = span_text(np.first, np.last);
+    ref.category = r.category;
+    ref.adjectives = np.adjectives;
+    ref.relation = relation;
+    if (!r.mapping.empty()) c.par.mapping += (c.par.mapping.empty() ? "" : "; ") + r.mapping;
+    switch (r.kind) {
+      case Resolution::Kind::Resolved:
+        ref.resolved = r.name;
+        remember({r.name, r.category});
+        break;
+      case Resolution::Kind::Missing:
+        diag(Severity::Error, r.message, np.first, np.last);
+        break;
+      case Resolution::Kind::Ambiguous: {
+        std::vector<std::string> names;
+        for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
+        const std::string noun = r.category.empty() ? np.head : r.category;
+        const std::size_t bb = np.first < toks_.size() ? toks_[np.first].begin : 0;
+        const std::size_t ee = np.last > np.first ? toks_[np.last - 1].end : bb;
+        c.ambiguities.push_back({c.par.objects.size(), names, which_question(noun, r.candidates), bb, ee});
+        break;
+      }
+      case Resolution::Kind::Unchecked:
+        break;
+    }
+    c.par.objects.push_back({role, ref});
+    c.last_np = np;
+    c.last_binding = c.par.objects.size() - 1;
+  };
+  // A modifier after an argument ("pick up the cup on the table") refines that argument.
+  auto refine_last = [&](const std::string& relation, const NounPhrase& inner) {
+    if (!c.last_np || !c.last_binding) return false;
+    NounPhrase np = *c.last_np;
+    np.modifiers.push_back({relation, {inner}});
+    np.last = inner.last;
+    const std::size_t at = *c.last_binding;
+    const par::Role role = c.par.objects[at].role;
+    const std::string rel = c.par.objects[at].object.relation;
+    c.par.objects.erase(c.par.objects.begin() + static_cast<long>(at));
+    c.ambiguities.erase(std::remove_if(c.ambiguities.begin(), c.ambiguities.end(),
+                                       [&](const Clause::Ambiguity& a) { return a.binding == at; }),
+                        c.ambiguities.end());
+    for (Clause::Ambiguity& a : c.ambiguities)
+      if (a.binding > at) --a.binding;
+    // The removed argument's error (if any) stands; a second one would repeat it.
+    const std::size_t before = out_.diagnostics.size();
+    bind(role, np, rel);
+    (void)before;
+    return true;
+  };
+  auto first_open_role = [&]() -> std::optional<par::Role> {
+    for (par::Role r : {par::Role::Theme, par::Role::Path, par::Role::Recipient, par::Role::Destination})
+      if (u_ptr->takes(r) && !bound(r)) return r;
+    return std::nullopt;
+  };
+  float angle_sign = 1.0f;
+
+  int guard = 0;
+  while (i < e && ++guard < 256) {
+    const Token& t = toks_[i];
+    const std::string& w = words_[i];
+    // Clause boundaries.
+    if (t.kind == Token::Kind::Punct) {
+      if (t.text == "," && (starts_clause(i + 1, e) || (i + 1 < e && lex_.conjunctions.match(words_, i + 1)))) break;
+      ++i;
+      continue;
+    }
+    if (auto cj = lex_.conjunctions.match(words_, i)) {
+      const std::string& kind = *cj->first;
+      // "slowly and carefully": coordinated manner words.
+      if ((kind == "and" || kind == "but") && match_manner(lex_, words_, i + cj->second).length &&
+          !starts_clause(i + cj->second, e)) {
+        i += cj->second;
+        continue;
+      }
+      if (kind == "and" && !starts_clause(i + cj->second, e) && c.last_binding &&
+          i + cj->second < e && !lex_.conjunctions.match(words_, i + cj->second)) {
+        // Coordinated noun phrases: the same action on each.
+        NounPhrase np;
+        const std::size_t k = noun_phrase(i + cj->second, e, true, np, 0);
+        if (k > i + cj->second && (!np.head.empty() || !np.pronoun.empty())) {
+          Clause copy;
+          copy.par = c.par;
+          const par::Role role = c.par.objects[*c.last_binding].role;
+          const std::string rel = c.par.objects[*c.last_binding].object.relation;
+          copy.par.objects.erase(copy.par.objects.begin() + static_cast<long>(*c.last_binding));
+          Resolution r = resolve(np, agent);
+          par::ObjectRef ref;
+          ref.text = span_text(np.first, np.last);
+          ref.category = r.category;
+          ref.adjectives = np.adjectives;
+          ref.relation = rel;
+          if (r.kind == Resolution::Kind::Resolved) {
+            ref.resolved = r.name;
+            remember({r.name, r.category});
+          } else if (r.kind == Resolution::Kind::Missing) {
+            diag(Severity::Error, r.message, np.first, np.last);
+          } else if (r.kind == Resolution::Kind::Ambiguous) {
+            diag(Severity::Error, which_question(r.category, r.candidates) + " Name each object on its own.",
+                 np.first, np.last);
+          }
+          copy.par.objects.push_back({role, ref});
+          copy.par.text = span_text(i + cj->second, k);
+          c.coordinated.push_back(copy.par);
+          i = k;
+          continue;
+        }
+      }
+      break;
+    }
+    // A separated particle completes the verb: "pick the cup up", "turn the lamp on".
+    if (t.kind == Token::Kind::Word && is_particle(w) && c.last_binding) {
+      if (const par::UPar* up = actionary_.find_verb(c.verb_lemma + " " + w)) {
+        if (i + 1 >= e || is_np_stop(i + 1, e)) {
+          if (up->name != c.par.action) {
+            c.par.action = up->name;
+            // "turn the lamp off": the object taken as turn's destination is turn_off's theme.
+            for (par::RoleBinding& rb : c.par.objects)
+              if (!up->takes(rb.role) && up->takes(par::Role::Theme) && !c.par.object(par::Role::Theme)) {
+                rb.role = par::Role::Theme;
+                rb.object.relation.clear();
+              }
+            u_ptr = up;
+          }
+          ++i;
+          continue;
+        }
+      }
+    }
+    if (MannerMatch mm = match_manner(lex_, words_, i); mm.length) {
+      add_manner(mm);
+      i += mm.length;
+      continue;
+    }
+    if (w == "instead") {
+      c.par.instead = true;
+      ++i;
+      continue;
+    }
+    if (w == "please" || w == "again" || w == "now" || w == "too" || w == "also" || w == "here" ||
+        w == "once" || w == "more") {
+      ++i;
+      continue;
+    }
+    if (t.kind == Token::Kind::Quote) {
+      par::ObjectRef ref;
+      ref.text = t.text;
+      ref.category = "utterance";
+      c.par.objects.push_back({par::Role::Theme, ref});
+      ++i;
+      continue;
+    }
+    // Quantities: "3 meters", "for 5 seconds", "90 degrees".
+    if (auto num = number_at(i, e)) {
+      std::size_t k = i + num->second;
+      const float v = num->first;
+      auto unit = k < e ? lex_.units.find(words_[k]) : lex_.units.end();
+      if (unit == lex_.units.end()) {
+        const bool angle_like = c.par.action == "turn";
+        if (angle_like) {
+          c.par.angle_rad = v * kPi / 180.0f;
+          diag(Severity::Warning, "No unit given: taking " + t.text + " as degrees.", i, k);
+        } else if (u_ptr->resources & par::kLegs) {
+          c.par.distance_m = v;
+          diag(Severity::Warning, "No unit given: taking " + t.text + " as metres.", i, k);
+        } else {
+          diag(Severity::Warning, "Ignored the number '" + t.text + "': it fits nothing here.", i, k);
+        }
+        i = k;
+        continue;
+      }
+      const float value = v * unit->second.scale;
+      ++k;
+      if (!(value >= 0.0f)) {
+        diag(Severity::Error, "Expected a positive quantity, not '" + span_text(i, k) + "'.", i, k);
+      } else if (unit->second.kind == UnitKind::Distance) {
+        if (value > kMaxDistanceM)
+          diag(Severity::Error, "The distance '" + span_text(i, k) + "' is out of range (at most 1000 m).", i, k);
+        else
+          c.par.distance_m = value;
+      } else if (unit->second.kind == UnitKind::Duration) {
+        if (value > kMaxDurationS)
+          diag(Severity::Error, "The duration '" + span_text(i, k) + "' is out of range (at most 1 hour).", i, k);
+        else
+          c.par.duration_s = value;
+      } else {
+        if (value > kMaxAngleRad)
+          diag(Severity::Error, "The angle '" + span_text(i, k) + "' is out of range (at most ten turns).", i, k);
+        else
+          c.par.angle_rad = value;
+      }
+      i = k;
+      continue;
+    }
+    if (auto d = lex_.directions.find(w); d != lex_.directions.end() && (i + 1 >= e || is_np_stop(i + 1, e))) {
+      std::string dir = w;
+      if (dir == "backward" || dir == "backwards") dir = "back";
+      if (dir == "forwards" || dir == "ahead" || dir == "straight") dir = "forward";
+      c.par.direction = dir;
+      if (dir == "right") angle_sign = -1.0f;
+      if (c.par.action == "turn" && !c.par.angle_rad) c.par.angle_rad = std::fabs(d->second);
+      ++i;
+      continue;
+    }
+    // Prepositional phrases.
+    if (auto prep = lex_.prepositions.match(words_, i)) {
+      std::size_t j = i + prep->second;
+      const std::string pw = span_text(i, j);
+      std::string p;
+      for (std::size_t q = i; q < j; ++q) p += (q > i ? " " : "") + words_[q];
+      // "to 2 0 3": a location in metres.
+      if ((p == "to" || p == "toward" || p == "towards") && j < e && toks_[j].kind == Token::Kind::Number) {
+        std::vector<float> xs;
+        std::size_t k = j;
+        while (k < e && xs.size() < 3) {
+          if (toks_[k].kind == Token::Kind::Number) xs.push_back(static_cast<float>(toks_[k].number));
+          else if (!(toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == "(" || toks_[k].text == ")")))
+            break;
+          ++k;
+        }
+        if (k < e && toks_[k].kind == Token::Kind::Punct && toks_[k].text == ")") ++k;
+        if (xs.size() == 3) c.par.location = std::array<float, 3>{xs[0], xs[1], xs[2]};
+        else if (xs.size() == 2) c.par.location = std::array<float, 3>{xs[0], 0.0f, xs[1]};
+        if (xs.size() >= 2) {
+          bool bad = false;
+          for (float x : xs) bad = bad || !(std::fabs(x) <= kMaxDistanceM);
+          if (bad) {
+            c.par.location.reset();
+            diag(Severity::Error, "The location is out of range (each coordinate at most 1000 m).", j, k);
+          }
+          i = k;
+          continue;
+        }
+      }
+      if (p == "for" && number_at(j, e)) {
+        i = j;
+        continue;
+      }
+      // "to the left", "to your right"
+      {
+        std::size_t k = j;
+        if (k < e && (words_[k] == "the" || is_possessive(words_[k]))) ++k;
+        if (k < e && lex_.directions.count(words_[k]) && (k + 1 >= e || is_np_stop(k + 1, e))) {
+          i = k;
+          continue;
+        }
+      }
+      par::Role role = *prep->first;
+      std::string relation;
+      if (auto rel = lex_.relations.match(words_, i); rel && rel->second == prep->second) relation = *rel->first;
+      const std::string& a = c.par.action;
+      if (p == "at") role = at_is_theme(a) ? par::Role::Theme : (to_is_recipient(a) ? par::Role::Recipient : par::Role::Destination);
+      if (p == "to" || p == "toward" || p == "towards") {
+        if (to_is_recipient(a)) role = par::Role::Recipient;
+        else if (at_is_theme(a)) role = par::Role::Theme;
+      }
+      if (p == "for" && !(a == "look_for" || a == "wait")) {
+        diag(Severity::Warning, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
+        role = par::Role::Theme;
+      }
+      if (role == par::Role::Theme || role == par::Role::Recipient) relation.clear();
+      NounPhrase np;
+      const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
+      const std::size_t k = noun_phrase(j, e, !open_dest || role == par::Role::Destination, np, 0);
+      if (k == j || (np.head.empty() && np.pronoun.empty())) {
+        diag(Severity::Error, "Expected an object after '" + pw + "'.", i, j);
+        i = j;
+        continue;
+      }
+      // A place phrase the action has no slot for, or a second one, refines the
+      // argument before it ("look at the cup on the table").
+      const bool fits = u_ptr->takes(role) && !bound(role);
+      if (!fits && !relation.empty() && refine_last(relation, np)) {
+        i = k;
+        continue;
+      }
+      if (!fits) {
+        if (u_ptr->takes(role) || role == par::Role::Instrument) {
+          bind(role, np, relation);
+        } else {
+          diag(Severity::Warning, "'" + span_text(i, k) + "' does not fit '" + a + "': ignored.", i, k);
+        }
+        i = k;
+        continue;
+      }
+      bind(role, np, relation);
+      i = k;
+      continue;
+    }
+    // say/tell: the words are the message.
+    if ((c.par.action == "say" || c.par.action == "answer") && !c.par.object(par::Role::Theme)) {
+      if (!find_agent(w).empty() && !bound(par::Role::Recipient)) {
+        NounPhrase np;
+        i = noun_phrase(i, e, false, np, 0);
+        bind(par::Role::Recipient, np, "");
+        continue;
+      }
+      std::size_t k = i;
+      while (k < e && !(words_[k] == "to" && k + 1 < e && !find_agent(words_[k + 1]).empty()) &&
+             !(lex_.conjunctions.match(words_, k) && starts_clause(k + lex_.conjunctions.match(words_, k)->second, e)))
+        ++k;
+      par::ObjectRef ref;
+      ref.text = span_text(i, k);
+      ref.category = "utterance";
+      c.par.objects.push_back({par::Role::Theme, ref});
+      i = k;
+      continue;
+    }
+    // A bare noun phrase fills the action's next open role.
+    if (!is_np_stop(i, e) || lex_.pronouns.match(words_, i) || lex_.determiners.count(w)) {
+      NounPhrase np;
+      const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
+      std::optional<par::Role> role = first_open_role();
+      // "give ben the cup": an agent before another noun phrase is the recipient.
+      if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() && i + 1 < e &&
+          !is_np_stop(i + 1, e) && !lex_.conjunctions.match(words_, i + 1))
+        role = par::Role::Recipient;
+      else if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() &&
+               i + 1 < e && lex_.determiners.count(words_[i + 1]))
+        role = par::Role::Recipient;
+      const std::size_t k = noun_phrase(i, e, !open_dest || role == par::Role::Destination, np, 0);
+      if (k == i) {
+        diag(Severity::Warning, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        ++i;
+        continue;
+      }
+      if (!role) {
+        diag(Severity::Warning, "'" + span_text(i, k) + "' does not fit '" + c.par.action + "': ignored.", i, k);
+        i = k;
+        continue;
+      }
+      bind(*role, np, "");
+      i = k;
+      continue;
+    }
+    diag(Severity::Warning, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+    ++i;
+  }
+  if (c.par.angle_rad) {
+    c.par.angle_rad = std::fabs(*c.par.angle_rad) * angle_sign;
+  } else if (turn_around) {
+    c.par.angle_rad = kPi;
+  }
+  c.par.text = span_text(text_begin, i);
+  // Required roles.
+  for (par::Role r : u_ptr->required_roles) {
+    if (!bound(r)) {
+      const std::string words = span_text(verb_begin, verb_begin + verb->length);
+      diag(Severity::Error,
+           "What should I " + words + "? Say, for example, '" + words + " the " +
+               (r == par::Role::Recipient ? std::string("ben") : std::string("table")) + "'.",
+           text_begin, i);
+      c.ok = false;
+    }
+  }
+  // Contradictory manner words pull one factor both ways.
+  for (std::size_t a = 0; a < c.manner_shifts.size(); ++a) {
+    for (std::size_t bb = a + 1; bb < c.manner_shifts.size(); ++bb) {
+      const par::Effort& x = c.manner_shifts[a];
+      const par::Effort& y = c.manner_shifts[bb];
+      const float fx[4] = {x.space, x.weight, x.time, x.flow};
+      const float fy[4] = {y.space, y.weight, y.time, y.flow};
+      for (int f = 0; f < 4; ++f) {
+        if (fx[f] * fy[f] < -0.09f) {
+          diag(Severity::Warning,
+               "'" + c.manner_phrases[a] + "' and '" + c.manner_phrases[bb] +
+                   "' pull against each other; their effects partly cancel.",
+               text_begin, i);
+          f = 4;
+          a = bb = c.manner_shifts.size();
+        }
+      }
+    }
+  }
+  return i;
+}
+
+// ---------------------------------------------------------------- sentences
+
+bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark) {
+  std::size_t i = b;
+  auto at = [&](std::size_t k, std::initializer_list<const char*> alts) {
+    if (k >= e) return false;
+    for (const char* a : alts)
+      if (words_[k] == a) return true;
+    return false;
+  };
+  // "do you know where …", "tell me where …", "can you tell me what …"
+  if (at(i, {"do", "can", "could"}) && at(i + 1, {"you"}) && at(i + 2, {"know", "tell"})) {
+    i += 3;
+    if (at(i, {"me"})) ++i;
+  } else if (at(i, {"tell"}) && at(i + 1, {"me"}) && at(i + 2, {"where", "what", "who"})) {
+    i += 2;
+  }
+  std::string kind;
+  std::optional<NounPhrase> theme;
+  std::size_t k = i;
+  auto subject = [&](std::size_t s, std::string& who) -> std::size_t {
+    if (at(s, {"you"})) return s + 1;
+    if (s < e && !find_agent(words_[s]).empty()) {
+      who = find_agent(words_[s]);
+      return s + 1;
+    }
+    return s;
+  };
+  std::string about_agent;
+  if (at(k, {"where"})) {
+    ++k;
+    if (at(k, {"is", "are"})) ++k;
+    NounPhrase np;
+    const std::size_t m = noun_phrase(k, e, true, np, 0);
+    if (m > k && (!np.head.empty() || !np.pronoun.empty())) {
+      theme = np;
+      kind = "where";
+    } else if (at(k, {"am"}) || at(k, {"i"})) {
+      kind.clear();
+    }
+    if (kind.empty() && question_mark) {
+      diag(Severity::Error, "Where is what? Ask, for example, 'where is the cup?'.", b, e);
+      return true;
+    }
+  } else if (at(k, {"what"})) {
+    ++k;
+    if (at(k, {"are", "is"})) {
+      const std::size_t s = subject(k + 1, about_agent);
+      if (s > k + 1) {
+        if (at(s, {"doing"})) kind = "what_doing";
+        else if (at(s, {"looking"}) || at(s, {"watching"}) || at(s, {"staring"})) kind = "what_looking_at";
+        else if (at(s, {"holding", "carrying"})) kind = "what_holding";
+        else if (at(s, {"seeing"})) kind = "what_see";
+      } else if (at(k + 1, {"in"}) && at(k + 2, {"your", "his", "her"}) && at(k + 3, {"hand", "hands"})) {
+        kind = "what_holding";
+      } else if (at(k + 1, {"around", "there"}) || (at(k + 1, {"in"}) && at(k + 2, {"front"}))) {
+        kind = "what_see";
+      }
+    } else if (at(k, {"do", "does", "can", "could"})) {
+      const std::size_t s = subject(k + 1, about_agent);
+      if (s > k + 1) {
+        if (at(s, {"see"})) kind = "what_see";
+        else if (at(s, {"have", "hold", "carry"})) kind = "what_holding";
+        else if (at(s, {"look", "watch"})) kind = "what_looking_at";
+        else if (at(s, {"do"})) kind = "what_doing";
+      }
+    } else if (at(k, {"have"}) && at(k + 1, {"you"}) && at(k + 2, {"got"})) {
+      kind = "what_holding";
+    }
+  } else if (at(k, {"who"})) {
+    if (at(k + 1, {"is", "are", "else"}) || at(k + 1, {"do"}) || at(k + 1, {"can"})) kind = "who_is_there";
+  } else if (at(k, {"is", "are"}) && at(k + 1, {"anyone", "anybody", "someone", "somebody"})) {
+    kind = "who_is_there";
+  } else if (at(k, {"can", "could"}) && (at(k + 1, {"you"}) || (k + 1 < e && !find_agent(words_[k + 1]).empty())) &&
+             at(k + 2, {"reach"})) {
+    NounPhrase np;
+    const std::size_t m = noun_phrase(k + 3, e, true, np, 0);
+    if (m > k + 3) theme = np;
+    kind = "can_reach";
+    if (k + 1 < e && !find_agent(words_[k + 1]).empty()) about_agent = find_agent(words_[k + 1]);
+  } else if (at(k, {"is", "are"})) {
+    NounPhrase np;
+    const std::size_t m = noun_phrase(k + 1, e, true, np, 0);
+    if (m > k + 1 && ((at(m, {"within", "in"}) && at(m + 1, {"reach"})) || at(m, {"reachable"}))) {
+      theme = np;
+      kind = "can_reach";
+    }
+  }
+  if (kind.empty()) {
+    const bool wh = at(b, {"where", "what", "who", "which", "why", "how"}) || (question_mark && at(b, {"when"}));
+    const bool yes_no = question_mark && at(b, {"is", "are", "do", "does", "did", "can", "could", "will", "would"});
+    const bool polite_request = at(b, {"can", "could", "would", "will"}) && starts_clause(b + 2, e);
+    if ((wh || yes_no) && !polite_request) {
+      diag(Severity::Error,
+           "I can't answer that. I can answer: where is …?, what are you doing?, what are you looking at?, "
+           "what are you holding?, what do you see?, can you reach …?, who is there?",
+           b, e);
+      return true;
+    }
+    return false;
+  }
+  Clause c;
+  c.par.action = "answer";
+  c.par.purpose = kind;
+  c.par.mapping = "question";
+  c.par.text = span_text(b, e);
+  const std::string agent = !agents.empty() && !agents.front().empty() ? agents.front() : ctx_.addressee;
+  if (theme) {
+    Resolution r = resolve(*theme, agent);
+    par::ObjectRef ref;
+    ref.text = span_text(theme->first, theme->last);
+    ref.category = r.category;
+    ref.adjectives = theme->adjectives;
+    if (r.kind == Resolution::Kind::Resolved) {
+      ref.resolved = r.name;
+      remember({r.name, r.category});
+    } else if (r.kind == Resolution::Kind::Missing) {
+      diag(Severity::Error, r.message, theme->first, theme->last);
+    } else if (r.kind == Resolution::Kind::Ambiguous) {
+      std::vector<std::string> names;
+      for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
+      c.ambiguities.push_back({0, names, which_question(r.category, r.candidates), toks_[theme->first].begin,
+                               toks_[theme->last - 1].end});
+    }
+    c.par.objects.push_back({par::Role::Theme, ref});
+  } else if (!about_agent.empty()) {
+    par::ObjectRef ref;
+    ref.text = about_agent;
+    ref.category = "agent";
+    ref.resolved = about_agent;
+    c.par.objects.push_back({par::Role::Theme, ref});
+  }
+  for (const std::string& a : agents) {
+    par::Par p = c.par;
+    p.agent = a;
+    p.manner.effort = base_effort(a);
+    for (const Clause::Ambiguity& amb : c.ambiguities)
+      slots_.push_back({out_.pars.size(), amb.binding, amb.candidates, amb.question, amb.begin, amb.end});
+    out_.pars.push_back(std::move(p));
+  }
+  return true;
+}
+
+void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>& agents) {
+  std::vector<Clause> clauses;
+  std::optional<par::Condition> carried;  // "when the light turns green, …"
+  bool next_queued = false;
+  bool link_and = false;
+  std::size_t i = b;
+  auto comma = [&](std::size_t k) { return k < e && toks_[k].kind == Token::Kind::Punct && toks_[k].text == ","; };
+  while (i < e && clauses_ < kMaxClauses) {
+    // Leading subordinate clause.
+    if (auto cj = lex_.conjunctions.match(words_, i)) {
+      const std::string& kind = *cj->first;
+      if (kind == "then" || kind == "and" || kind == "but") {
+        next_queued = next_queued || kind == "then";
+        link_and = link_and || kind != "then";
+        i += cj->second;
+        continue;
+      }
+      if (kind == "when" || kind == "until" || kind == "while" || (kind == "after" && !starts_clause(i + cj->second, e)) ||
+          kind == "before") {
+        std::string text;
+        const std::size_t k = condition_text(i + cj->second, e, text);
+        par::ConditionKind ck = kind == "when" ? par::ConditionKind::When
+                                : kind == "until" ? par::ConditionKind::Until
+                                : kind == "while" ? par::ConditionKind::While
+                                                  : par::ConditionKind::After;
+        if (text.empty()) {
+          diag(Severity::Error, "Expected a condition after '" + span_text(i, i + cj->second) + "'.", i,
+               i + cj->second);
+        } else if (clauses.empty() || comma(k) || k >= e) {
+          if (clauses.empty()) carried = par::Condition{ck, text};
+          else clauses.back().par.conditions.push_back({ck, text});
+        } else {
+          clauses.back().par.conditions.push_back({ck, text});
+        }
+        i = comma(k) ? k + 1 : k;
+        continue;
+      }
+      if (kind == "after") {
+        // "after you pick up the cup, walk to the door": that clause comes first.
+        Clause first;
+        ++clauses_;
+        i = clause(i + cj->second, e, first);
+        if (comma(i)) ++i;
+        first.par.queued = next_queued;
+        clauses.push_back(std::move(first));
+        next_queued = true;
+        continue;
+      }
+      if (kind == "or") {
+        diag(Severity::Error, "Tell me one thing to do, not alternatives joined by 'or'.", i, i + cj->second);
+        return;
+      }
+      i += cj->second;
+      continue;
+    }
+    if (comma(i)) {
+      ++i;
+      continue;
+    }
+    Clause c;
+    ++clauses_;
+    const std::size_t k = clause(i, e, c);
+    if (k == i) {
+      ++i;
+      continue;
+    }
+    i = k;
+    if (carried) {
+      c.par.conditions.push_back(*carried);
+      carried.reset();
+    }
+    if (next_queued) c.par.queued = true;
+    else if (link_and && !clauses.empty()) c.par.queued = overlaps(clauses.back().par.action, c.par.action);
+    next_queued = false;
+    link_and = false;
+    // Trailing connective decides how the following clause relates.
+    if (i < e) {
+      std::size_t j = comma(i) ? i + 1 : i;
+      if (auto cj = lex_.conjunctions.match(words_, j)) {
+        const std::string& kind = *cj->first;
+        if (kind == "after" && starts_clause(j + cj->second, e)) {
+          // "walk to the door after you pick up the cup": the second runs first.
+          Clause before;
+          ++clauses_;
+          i = clause(j + cj->second, e, before);
+          before.par.queued = c.par.queued;
+          c.par.queued = true;
+          clauses.push_back(std::move(before));
+          clauses.push_back(std::move(c));
+          continue;
+        }
+        if (kind == "while" && starts_clause(j + cj->second, e)) {
+          Clause during;
+          ++clauses_;
+          i = clause(j + cj->second, e, during);
+          c.par.conditions.push_back({par::ConditionKind::While, during.par.text});
+          during.par.queued = c.par.queued;
+          clauses.push_back(std::move(c));
+          clauses.push_back(std::move(during));
+          continue;
+        }
+        if (kind == "before") {
+          next_queued = true;
+          i = j + cj->second;
+        }
+      }
+    }
+    clauses.push_back(std::move(c));
+  }
+  // Emit one Par per clause (and coordinated object) per agent.
+  for (Clause& c : clauses) {
+    if (!c.ok || c.par.action.empty()) continue;
+    std::vector<par::Par> group{c.par};
+    for (par::Par& p : c.coordinated) {
+      p.queued = true;
+      group.push_back(p);
+    }
+    const std::vector<std::string>& who = !c.agents.empty() ? c.agents : agents;
+    for (std::size_t g = 0; g < group.size(); ++g) {
+      for (const std::string& a : who) {
+        par::Par p = group[g];
+        p.agent = a;
+        p.manner.effort = par::shifted(base_effort(a), c.shift);
+        p.manner.speed = std::clamp(c.speed, 0.2f, 3.0f);
+        if (c.negated) {
+          par::Par inner = p;
+          p = par::Par{};
+          p.action = "stop";
+          p.agent = a;
+          p.purpose = "avoid";
+          p.text = inner.text;
+          p.mapping = "lexicon";
+          p.manner.effort = base_effort(a);
+          p.subactions.push_back(std::move(inner));
+        } else if (g == 0) {
+          for (const Clause::Ambiguity& amb : c.ambiguities)
+            slots_.push_back({out_.pars.size(), amb.binding, amb.candidates, amb.question, amb.begin, amb.end});
+        }
+        out_.pars.push_back(std::move(p));
+      }
+    }
+  }
+}
+
+void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
+  std::size_t i = b;
+  // Greetings and fillers before the vocative: "hey ava, …", "ok ben: …".
+  while (i < e && (words_[i] == "hey" || words_[i] == "ok" || words_[i] == "okay" || words_[i] == "so" ||
+                   words_[i] == "now" || words_[i] == "alright"))
+    ++i;
+  std::vector<std::string> agents;
+  auto punct = [&](std::size_t k) {
+    return k < e && toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == ":");
+  };
+  // Vocatives: "ava,", "ava and ben:", "both of you,", "everyone,".
+  if (auto g = lex_.vocative_groups.match(words_, i); g && (punct(i + g->second) || starts_clause(i + g->second, e))) {
+    agents = ctx_.agents;
+    if (agents.empty()) diag(Severity::Error, "There is no one here to address.", i, i + g->second);
+    i += g->second;
+    if (punct(i)) ++i;
+  } else if (i < e && !find_agent(words_[i]).empty()) {
+    std::size_t k = i;
+    std::vector<std::string> names;
+    while (k < e && !find_agent(words_[k]).empty()) {
+      names.push_back(find_agent(words_[k]));
+      ++k;
+      if (k < e && (words_[k] == "and" || (toks_[k].text == "," && k + 1 < e && !find_agent(words_[k + 1]).empty())))
+        ++k;
+      else
+        break;
+    }
+    if (punct(k) || starts_clause(k, e)) {
+      agents = names;
+      i = punct(k) ? k + 1 : k;
+    }
+  } else if (i + 1 < e && punct(i + 1) && toks_[i].kind == Token::Kind::Word && !ctx_.agents.empty() &&
+             !match_verb(i, e, false) && !lex_.politeness.match(words_, i) && !lex_.cancel.match(words_, i) &&
+             !lex_.conjunctions.match(words_, i) && words_[i] != "please" && words_[i] != "you") {
+    // "carl, walk …" with no carl here.
+    const std::string near = nearest_word(words_[i], [&] {
+      std::vector<std::string> v;
+      for (const std::string& a : ctx_.agents) {
+        std::string l = a;
+        for (char& ch : l)
+          if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+        v.push_back(l);
+      }
+      return v;
+    }());
+    diag(Severity::Error,
+         "There is no one called '" + toks_[i].text + "' here." +
+             (near.empty() ? " I can talk to: " + join(ctx_.agents, ", ") + "." : " Did you mean '" + near + "'?"),
+         i, i + 1);
+    return;
+  }
+  // Trailing vocative: "walk to the table, ava".
+  if (agents.empty() && e >= i + 2 && punct(e - 2) && !find_agent(words_[e - 1]).empty()) {
+    agents = {find_agent(words_[e - 1])};
+    e -= 2;
+  } else if (agents.empty() && e >= i + 2 && punct(e - 2) && lex_.vocative_groups.match(words_, e - 1)) {
+    agents = ctx_.agents;
+    e -= 2;
+  }
+  while (e > i && words_[e - 1] == "please") --e;
+  if (agents.empty()) {
+    if (!ctx_.addressee.empty()) agents = {ctx_.addressee};
+    else if (ctx_.agents.size() == 1) agents = {ctx_.agents.front()};
+    else agents = {std::string()};
+  }
+  if (i >= e) {
+    diag(Severity::Error, "Expected an instruction after the name.", b, e);
+    return;
+  }
+  if (question(i, e, agents, question_mark)) return;
+  body(i, e, agents);
+}
+
+bool Grammar::answer_pending(std::size_t b, std::size_t e) {
+  PendingInstruction& pend = *state_.pending;
+  if (lex_.cancel.match(words_, b)) {
+    state_.pending.reset();
+    out_.diagnostics.push_back({Severity::Warning, "Okay, never mind.", toks_[b].begin, toks_[e - 1].end});
+    return true;
+  }
+  if (starts_clause(b, e) || !find_agent(words_[b]).empty() || lex_.vocative_groups.match(words_, b)) {
+    std::size_t k = b;
+    if (!find_agent(words_[b]).empty() || starts_clause(b, e)) return false;
+    (void)k;
+  }
+  std::size_t i = b;
+  // "I mean the red one", "the red one, please", "it's the blue cup"
+  if (i + 1 < e && words_[i] == "i" && (words_[i + 1] == "mean" || words_[i + 1] == "meant")) i += 2;
+  if (i + 1 < e && words_[i] == "it" && words_[i + 1] == "is") i += 2;
+  if (i + 1 < e && words_[i] == "the" && words_[i + 1] == "one" && i + 2 < e) ++i;
+  NounPhrase np;
+  std::size_t k = noun_phrase(i, e, true, np, 0);
+  // A bare colour ("red") is read as "the red one".
+  if (np.adjectives.empty() && !np.head.empty() && np.pronoun.empty()) {
+    bool is_adj = false;
+    for (const std::string& name : pend.slots.front().candidates)
+      if (auto id = ctx_.world ? ctx_.world->find_by_name(name) : std::nullopt)
+        is_adj = is_adj || contains(ctx_.world->get(*id)->desc.adjectives, np.head);
+    if (is_adj) {
+      np.adjectives.push_back(np.head);
+      np.head = "one";
+    }
+  }
+  while (k < e && (toks_[k].kind == Token::Kind::Punct || words_[k] == "please")) ++k;
+  if (k != e || (np.head.empty() && np.selector.empty())) return false;
+  if (!ctx_.world) return false;
+  const world::World& w = *ctx_.world;
+  PendingSlot slot = pend.slots.front();
+  std::vector<world::ObjectId> ids;
+  for (const std::string& name : slot.candidates)
+    if (auto id = w.find_by_name(name)) ids.push_back(*id);
+  std::vector<world::ObjectId> kept;
+  for (world::ObjectId id : ids) {
+    const world::ObjectDesc& d = w.get(id)->desc;
+    bool ok = np.head == "one" || np.head.empty() || d.category == np.head || d.name == np.head ||
+              contains(d.synonyms, np.head) || singular(np.head) == d.category;
+    for (const std::string& adj : np.adjectives) {
+      const bool name_part = ("_" + d.name + "_").find("_" + adj + "_") != std::string::npos;
+      ok = ok && (contains(d.adjectives, adj) || name_part || (d.state && d.state->value == adj));
+    }
+    for (const NounPhrase::Modifier& m : np.modifiers) {
+      if (m.np.empty()) continue;
+      Resolution ir;
+      std::vector<world::ObjectId> inner = candidates_for(m.np.front(), pend.pars[slot.par].agent, ir, 1);
+      bool any = false;
+      for (world::ObjectId o : inner) {
+        if (m.relation == "on") any = any || w.is_on(id, o);
+        else if (m.relation == "in") any = any || w.is_in(id, o);
+        else any = any || w.distance(id, o) <= kNearM;
+      }
+      ok = ok && any;
+    }
+    if (ok) kept.push_back(id);
+  }
+  if (!np.selector.empty() && kept.size() > 1) kept = filter_by_selector(kept, np, pend.pars[slot.par].agent);
+  if (kept.size() != 1) {
+    out_.diagnostics.push_back({Severity::Question,
+                                (kept.empty() ? "That is none of them. " : "That is still more than one. ") +
+                                    slot.question,
+                                toks_[b].begin, toks_[e - 1].end});
+    return true;
+  }
+  const world::ObjectDesc& chosen = w.get(kept.front())->desc;
+  // Fill every slot asked with the same question (one per addressed agent).
+  const std::string question_text = slot.question;
+  std::vector<PendingSlot> rest;
+  for (const PendingSlot& s : pend.slots) {
+    if (s.question == question_text && s.candidates == slot.candidates) {
+      par::ObjectRef& ref = pend.pars[s.par].objects[s.binding].object;
+      ref.resolved = chosen.name;
+      ref.category = chosen.category;
+    } else {
+      rest.push_back(s);
+    }
+  }
+  remember({chosen.name, chosen.category});
+  pend.slots = std::move(rest);
+  if (!pend.slots.empty()) {
+    const PendingSlot& next = pend.slots.front();
+    out_.diagnostics.push_back({Severity::Question, next.question, next.begin, next.end});
+    return true;
+  }
+  out_.pars = std::move(pend.pars);
+  state_.pending.reset();
+  return true;
+}
+
+void Grammar::run(const std::vector<Token>& tokens) {
+  toks_ = tokens;
+  words_.clear();
+  for (const Token& t : toks_) words_.push_back(t.kind == Token::Kind::Word ? t.text : std::string());
+  // Words for "did you mean": verbs, manner words, scene names and agents.
+  {
+    std::set<std::string> vocab;
+    for (const auto& [verb, idx] : actionary_.verbs())
+      for (std::size_t p = 0; p < verb.size();) {
+        const std::size_t q = verb.find(' ', p);
+        vocab.insert(verb.substr(p, q == std::string::npos ? std::string::npos : q - p));
+        if (q == std::string::npos) break;
+        p = q + 1;
+      }
+    for (const std::string& m : lex_.manner.phrases())
+      if (m.find(' ') == std::string::npos) vocab.insert(m);
+    for (const std::string& a : ctx_.agents) {
+      std::string l = a;
+      for (char& ch : l)
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+      vocab.insert(l);
+    }
+    if (ctx_.world) {
+      ctx_.world->for_each([&](const world::Object& o) {
+        std::string n = o.desc.name;
+        for (std::size_t p = 0; p < n.size();) {
+          const std::size_t q = n.find('_', p);
+          vocab.insert(n.substr(p, q == std::string::npos ? std::string::npos : q - p));
+          if (q == std::string::npos) break;
+          p = q + 1;
+        }
+        vocab.insert(o.desc.category);
+        for (const std::string& s : o.desc.synonyms) vocab.insert(s);
+        for (const std::string& s : o.desc.adjectives) vocab.insert(s);
+      });
+    }
+    scene_words_.assign(vocab.begin(), vocab.end());
+  }
+  std::size_t words = 0;
+  for (const Token& t : toks_) words += t.kind != Token::Kind::Punct;
+  if (words == 0) {
+    if (out_.diagnostics.empty())
+      out_.diagnostics.push_back({Severity::Error, "Nothing to do: the instruction is empty.", 0, input_.size()});
+    return;
+  }
+  if (state_.pending) {
+    if (answer_pending(0, toks_.size())) return;
+    state_.pending.reset();
+  }
+  std::size_t b = 0;
+  for (std::size_t i = 0; i <= toks_.size() && clauses_ < kMaxClauses; ++i) {
+    const bool end = i == toks_.size();
+    const bool stop = !end && toks_[i].kind == Token::Kind::Punct &&
+                      (toks_[i].text == "." || toks_[i].text == "!" || toks_[i].text == "?" || toks_[i].text == ";");
+    if (!end && !stop) continue;
+    if (i > b) sentence(b, i, !end && toks_[i].text == "?");
+    b = i + 1;
+  }
+  if (clauses_ >= kMaxClauses)
+    diag(Severity::Error, "Too many steps in one instruction (at most 64); the rest was not read.", 0, toks_.size());
+  if (slots_.empty()) return;
+  const bool errors = std::any_of(out_.diagnostics.begin(), out_.diagnostics.end(),
+                                  [](const Diagnostic& d) { return d.severity == Severity::Error; });
+  const PendingSlot& first = slots_.front();
+  out_.diagnostics.push_back({Severity::Question, first.question, first.begin, first.end});
+  if (!errors) state_.pending = PendingInstruction{std::move(out_.pars), slots_};
+  out_.pars.clear();
+}
+
+}  // namespace vh::parser

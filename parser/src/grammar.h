@@ -1,0 +1,130 @@
+#pragma once
+// The grammar: sentences → clauses → PARs, with reference resolution against
+// the world and the dialogue state that carries across parse() calls.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lexicon.h"
+#include "tokenizer.h"
+#include "vh/par/actionary.h"
+#include "vh/parser/parser.h"
+
+namespace vh::parser {
+
+// Something an earlier phrase named, for "it", "the other one", "the red one".
+struct Referent {
+  std::string name;      // scene object or agent name
+  std::string category;  // its category ("cup"), "agent" for agents
+};
+
+// An instruction held until a clarification question is answered.
+struct PendingSlot {
+  std::size_t par = 0;      // index into PendingInstruction::pars
+  std::size_t binding = 0;  // index into that Par's objects
+  std::vector<std::string> candidates;  // scene object names, in the order asked
+  std::string question;
+  std::size_t begin = 0, end = 0;       // byte span of the noun phrase asked about
+};
+struct PendingInstruction {
+  std::vector<par::Par> pars;
+  std::vector<PendingSlot> slots;  // the first is the one asked
+};
+
+struct DialogueState {
+  std::vector<Referent> referents;  // most recent last, at most kMaxReferents
+  std::optional<PendingInstruction> pending;
+};
+inline constexpr std::size_t kMaxReferents = 16;
+
+// A noun phrase before resolution.
+struct NounPhrase {
+  std::size_t first = 0, last = 0;  // token indices, last exclusive
+  std::string pronoun;              // "it", "him", "there", … or empty
+  std::vector<std::string> adjectives;
+  std::string head;                 // "cup", "one" (anaphoric), an agent name
+  std::string selector;             // "other", "nearest", "farthest", "first", … or empty
+  bool plural = false;
+  struct Modifier {
+    std::string relation;  // "on", "in", "near", "under", …
+    std::vector<NounPhrase> np;  // one element: the related noun phrase
+  };
+  std::vector<Modifier> modifiers;
+};
+
+struct Resolution {
+  enum class Kind { Resolved, Ambiguous, Missing, Unchecked } kind = Kind::Unchecked;
+  std::string name;      // resolved scene object or agent name
+  std::string category;  // the scene category the head noun reached
+  std::vector<world::ObjectId> candidates;  // Ambiguous: the matching objects
+  std::string message;   // Missing: what is wrong, with a suggestion
+  std::string mapping;   // "wordnet:beaker→cup" when WordNet found the category
+};
+
+class Grammar {
+ public:
+  Grammar(const Lexicon& lex, const par::Actionary& actionary, const Context& ctx, DialogueState& state,
+          std::string_view input, ParseResult& out);
+  void run(const std::vector<Token>& tokens);
+
+ private:
+  struct Clause;
+  struct VerbMatch {
+    const par::UPar* action = nullptr;
+    std::size_t length = 0;     // tokens used
+    std::string mapping;        // "lexicon" or "wordnet:…"
+    std::vector<std::string> manner;  // manner phrases the verb itself carries
+    std::string lemma;          // the verb's base form, for a particle after the object ("pick … up")
+  };
+
+  // Sentences and clauses.
+  void sentence(std::size_t b, std::size_t e, bool question_mark);
+  bool answer_pending(std::size_t b, std::size_t e);
+  bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
+  void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
+  std::size_t clause(std::size_t b, std::size_t e, Clause& c);
+  std::size_t condition_text(std::size_t b, std::size_t e, std::string& text) const;
+  bool starts_clause(std::size_t i, std::size_t e) const;
+  std::optional<VerbMatch> match_verb(std::size_t i, std::size_t e, bool report) const;
+  std::optional<VerbMatch> verb_from_wordnet(const std::string& lemma) const;
+  std::vector<std::string> verb_lemmas(const std::string& word) const;
+
+  // Noun phrases and resolution.
+  std::size_t noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np, int depth) const;
+  bool is_np_stop(std::size_t i, std::size_t e) const;
+  Resolution resolve(const NounPhrase& np, const std::string& agent) const;
+  std::vector<world::ObjectId> candidates_for(const NounPhrase& np, const std::string& agent, Resolution& r,
+                                              int depth) const;
+  std::vector<world::ObjectId> filter_by_selector(std::vector<world::ObjectId> ids, const NounPhrase& np,
+                                                  const std::string& agent) const;
+  std::string describe_candidate(world::ObjectId id, const std::vector<world::ObjectId>& all) const;
+  std::string which_question(const std::string& noun, const std::vector<world::ObjectId>& ids) const;
+  std::optional<std::string> noun_category_wordnet(const std::string& noun) const;
+  std::string find_agent(std::string_view word) const;
+  std::string singular(const std::string& noun) const;
+
+  // Numbers and quantities.
+  std::optional<std::pair<float, std::size_t>> number_at(std::size_t i, std::size_t e) const;
+
+  void diag(Diagnostic::Severity s, std::string msg, std::size_t first_tok, std::size_t last_tok);
+  std::string span_text(std::size_t first_tok, std::size_t last_tok) const;
+  std::string suggestion_for(const std::string& word) const;
+  void remember(const Referent& r);
+  par::Effort base_effort(const std::string& agent) const;
+  bool overlaps(const std::string& a, const std::string& b) const;
+
+  const Lexicon& lex_;
+  const par::Actionary& actionary_;
+  const Context& ctx_;
+  DialogueState& state_;
+  std::string_view input_;
+  ParseResult& out_;
+  std::vector<Token> toks_;
+  std::vector<std::string> words_;  // toks_[i].text, for phrase tables
+  std::vector<PendingSlot> slots_;  // ambiguities found in this input
+  std::vector<std::string> scene_words_;
+  int clauses_ = 0;
+};
+
+}  // namespace vh::parser

@@ -1,0 +1,186 @@
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_scene.h"
+#include "vh/parser/parser.h"
+
+namespace vh::parser {
+namespace {
+
+using Severity = Diagnostic::Severity;
+
+class ParserTest : public ::testing::Test {
+ protected:
+  ParserTest() : world_(testing::test_scene()) {
+    ctx_.world = &world_;
+    ctx_.agents = {"ava", "ben"};
+    ctx_.addressee = "ava";
+  }
+  ParseResult parse(std::string_view text) { return parser_.parse(text, ctx_); }
+  static bool has(const ParseResult& r, Severity s) {
+    for (const Diagnostic& d : r.diagnostics)
+      if (d.severity == s) return true;
+    return false;
+  }
+  world::World world_;
+  Context ctx_;
+  Parser parser_;
+};
+
+TEST_F(ParserTest, WalkToTheTable) {
+  ParseResult r = parse("walk to the table");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 1u);
+  const par::Par& p = r.pars[0];
+  EXPECT_EQ(p.action, "walk");
+  EXPECT_EQ(p.agent, "ava");
+  ASSERT_NE(p.object(par::Role::Destination), nullptr);
+  EXPECT_EQ(p.object(par::Role::Destination)->resolved, "table");
+  EXPECT_EQ(p.object(par::Role::Destination)->text, "the table");
+  EXPECT_EQ(p.mapping, "lexicon");
+  EXPECT_FALSE(p.queued);
+}
+
+TEST_F(ParserTest, VocativeWithComma) {
+  ParseResult r = parse("Ava, look at the red cup");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 1u);
+  EXPECT_EQ(r.pars[0].action, "look_at");
+  EXPECT_EQ(r.pars[0].agent, "ava");
+  const par::ObjectRef* t = r.pars[0].object(par::Role::Theme);
+  ASSERT_NE(t, nullptr);
+  EXPECT_EQ(t->resolved, "red_cup");
+  EXPECT_EQ(t->category, "cup");
+  EXPECT_EQ(t->adjectives, std::vector<std::string>{"red"});
+}
+
+TEST_F(ParserTest, VocativeWithColonAndManner) {
+  ParseResult r = parse("ben: go to the door slowly");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 1u);
+  const par::Par& p = r.pars[0];
+  EXPECT_EQ(p.agent, "ben");
+  EXPECT_EQ(p.action, "go");
+  EXPECT_EQ(p.object(par::Role::Destination)->resolved, "door");
+  EXPECT_EQ(p.manner.words, std::vector<std::string>{"slowly"});
+  EXPECT_LT(p.manner.speed, 1.0f);
+  // Slow motion is Bound, not Sustained.
+  EXPECT_GT(p.manner.effort.flow, std::fabs(p.manner.effort.time));
+}
+
+TEST_F(ParserTest, ThenQueuesTheSecondAction) {
+  ParseResult r = parse("look at the ball and then walk to the chair");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 2u);
+  EXPECT_EQ(r.pars[0].action, "look_at");
+  EXPECT_EQ(r.pars[0].object(par::Role::Theme)->resolved, "ball");
+  EXPECT_FALSE(r.pars[0].queued);
+  EXPECT_EQ(r.pars[1].action, "walk");
+  EXPECT_EQ(r.pars[1].object(par::Role::Destination)->resolved, "chair");
+  EXPECT_TRUE(r.pars[1].queued);
+  ParseResult r2 = parse("pick up the ball. after that, go to the door");
+  ASSERT_EQ(r2.pars.size(), 2u);
+  EXPECT_TRUE(r2.pars[1].queued);
+}
+
+TEST_F(ParserTest, PlainAndQueuesOnlyWhenResourcesOverlap) {
+  ParseResult a = parse("walk to the door and watch the ball");
+  ASSERT_EQ(a.pars.size(), 2u);
+  EXPECT_FALSE(a.pars[1].queued);  // legs vs attention
+  ParseResult b = parse("walk to the table and sit down");
+  ASSERT_EQ(b.pars.size(), 2u);
+  EXPECT_TRUE(b.pars[1].queued);  // both need the legs
+}
+
+TEST_F(ParserTest, QuestionsBecomeAnswerPars) {
+  struct Case {
+    const char* text;
+    const char* kind;
+    const char* theme;
+  };
+  for (const Case& c : {Case{"where is the red cup?", "where", "red_cup"},
+                        Case{"what are you doing?", "what_doing", ""},
+                        Case{"what are you looking at?", "what_looking_at", ""},
+                        Case{"what are you holding?", "what_holding", ""},
+                        Case{"what do you have?", "what_holding", ""},
+                        Case{"what do you see?", "what_see", ""},
+                        Case{"can you reach the keys?", "can_reach", "keys"},
+                        Case{"who is there?", "who_is_there", ""}}) {
+    ParseResult r = parse(c.text);
+    ASSERT_TRUE(r.ok()) << c.text;
+    ASSERT_EQ(r.pars.size(), 1u) << c.text;
+    EXPECT_EQ(r.pars[0].action, "answer") << c.text;
+    EXPECT_EQ(r.pars[0].purpose, c.kind) << c.text;
+    if (*c.theme) {
+      ASSERT_NE(r.pars[0].object(par::Role::Theme), nullptr) << c.text;
+      EXPECT_EQ(r.pars[0].object(par::Role::Theme)->resolved, c.theme) << c.text;
+    }
+  }
+}
+
+TEST_F(ParserTest, AmbiguityAsksAndTheAnswerResolvesThePendingInstruction) {
+  ParseResult q = parse("pick up the cup");
+  EXPECT_FALSE(q.ok());
+  EXPECT_TRUE(q.pars.empty());
+  ASSERT_TRUE(has(q, Severity::Question));
+  EXPECT_EQ(q.diagnostics.back().message, "Which cup: the red cup or the blue cup?");
+  EXPECT_EQ(q.diagnostics.back().begin, 8u);  // "the cup"
+  EXPECT_EQ(q.diagnostics.back().end, 15u);
+  EXPECT_TRUE(parser_.pending());
+  ParseResult a = parse("the red one");
+  ASSERT_TRUE(a.ok());
+  ASSERT_EQ(a.pars.size(), 1u);
+  EXPECT_EQ(a.pars[0].action, "pick_up");
+  EXPECT_EQ(a.pars[0].object(par::Role::Theme)->resolved, "red_cup");
+  EXPECT_FALSE(parser_.pending());
+  // "it" now refers to the red cup, "the other one" to the blue one.
+  ParseResult it = parse("put it on the shelf");
+  ASSERT_TRUE(it.ok());
+  EXPECT_EQ(it.pars[0].object(par::Role::Theme)->resolved, "red_cup");
+  ParseResult other = parse("look at the other one");
+  ASSERT_TRUE(other.ok());
+  EXPECT_EQ(other.pars[0].object(par::Role::Theme)->resolved, "blue_cup");
+}
+
+TEST_F(ParserTest, UnknownWordsAndMissingObjectsAreErrorsWithSuggestions) {
+  ParseResult v = parse("wlak to the table");
+  EXPECT_FALSE(v.ok());
+  ASSERT_FALSE(v.diagnostics.empty());
+  EXPECT_NE(v.diagnostics[0].message.find("'walk'"), std::string::npos) << v.diagnostics[0].message;
+  EXPECT_EQ(v.diagnostics[0].begin, 0u);
+  EXPECT_EQ(v.diagnostics[0].end, 4u);
+  ParseResult n = parse("walk to the tabel");
+  EXPECT_FALSE(n.ok());
+  EXPECT_NE(n.diagnostics[0].message.find("'table'"), std::string::npos) << n.diagnostics[0].message;
+  EXPECT_EQ(n.diagnostics[0].begin, 8u);
+  ParseResult m = parse("pick up the green cup");
+  EXPECT_FALSE(m.ok());
+  EXPECT_NE(m.diagnostics[0].message.find("no green cup"), std::string::npos);
+}
+
+TEST_F(ParserTest, WithoutAWorldNothingIsResolved) {
+  Context bare;
+  Parser p;
+  ParseResult r = p.parse("walk to the table", bare);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 1u);
+  EXPECT_EQ(r.pars[0].object(par::Role::Destination)->category, "table");
+  EXPECT_TRUE(r.pars[0].object(par::Role::Destination)->resolved.empty());
+}
+
+TEST_F(ParserTest, JsonOutputShape) {
+  const std::string input = "walk to the tabel";
+  const nlohmann::json j = to_json(parse(input), input);
+  EXPECT_EQ(j["input"], input);
+  ASSERT_TRUE(j["pars"].is_array());
+  ASSERT_EQ(j["diagnostics"].size(), 1u);
+  EXPECT_EQ(j["diagnostics"][0]["severity"], "error");
+  EXPECT_EQ(j["diagnostics"][0]["span"][0], 8);
+  EXPECT_EQ(j["diagnostics"][0]["span"][1], 17);
+}
+
+}  // namespace
+}  // namespace vh::parser
