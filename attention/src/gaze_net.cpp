@@ -21,6 +21,8 @@ constexpr float kHeadPitchLimitDeg = 40.0f;
 constexpr float kGazePitchLimitDeg = 60.0f;
 // Gaze counts as on a target within this angle (fovea plus a margin).
 constexpr float kOnTargetDeg = 3.0f;
+// Farthest gaze yaw eye and head reach together; beyond it the body must turn.
+constexpr float kGazeYawReachDeg = kHeadYawLimitDeg + kEyeMechanicalDeg;
 
 float wrap(float a) {
   while (a > kPi) a -= 2 * kPi;
@@ -140,16 +142,24 @@ void GazeNet::begin_shift(double now, double posted, float yaw, float pitch, flo
 }
 
 void GazeNet::update(double now, float dt, const BodyFrame& body, const world::World& world) {
-  auto desired = [&](const GazeTarget& t) -> std::optional<std::pair<float, float>> {
+  // Where the gaze should go for a target: body-frame yaw and pitch, clamped to
+  // what eyes and head reach; `reachable` is false when the clamp bit.
+  struct Aim {
+    float yaw, pitch;
+    bool reachable;
+  };
+  auto desired = [&](const GazeTarget& t) -> std::optional<Aim> {
     auto p = target_point(t, world);
     if (!p) return std::nullopt;
     glm::vec3 d = *p - body.eye;
     float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
     if (horizontal < 1e-4f && std::abs(d.y) < 1e-4f) return std::nullopt;
     float yaw = wrap(std::atan2(d.x, d.z) - body.heading);
-    float pitch = std::clamp(std::atan2(d.y, horizontal), -kGazePitchLimitDeg * kDeg,
-                             kGazePitchLimitDeg * kDeg);
-    return std::make_pair(yaw, pitch);
+    float pitch = std::atan2(d.y, horizontal);
+    Aim a{std::clamp(yaw, -kGazeYawReachDeg * kDeg, kGazeYawReachDeg * kDeg),
+          std::clamp(pitch, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg), true};
+    a.reachable = a.yaw == yaw && a.pitch == pitch;
+    return a;
   };
 
   const Entry* w = winner();
@@ -158,7 +168,7 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
     pending_level_ = Level::Deliberate;
     pending_behavior_ = w->request.behavior;
     pending_target_ = w->request.target;
-    if (auto a = desired(pending_target_)) begin_shift(now, w->posted, a->first, a->second,
+    if (auto a = desired(pending_target_)) begin_shift(now, w->posted, a->yaw, a->pitch,
                                                         params_.latency_s);
   } else if (!w && current_id_ != 0) {
     current_id_ = 0;
@@ -178,16 +188,17 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
   // Following a target: pursuit absorbs small errors, larger ones need a saccade.
   if (w && !shift_) {
     if (auto a = desired(w->request.target)) {
-      float err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->first, a->second);
+      float err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
       if (err > params_.pursuit_window_deg + params_.pursuit_max_dps * dt) {
-        begin_shift(now, now, a->first, a->second, params_.correction_latency_s);
+        begin_shift(now, now, a->yaw, a->pitch, params_.correction_latency_s);
       } else {
         float step = std::min(1.0f, params_.pursuit_max_dps * dt / std::max(err, 1e-6f));
-        state_.gaze_yaw += wrap(a->first - state_.gaze_yaw) * step;
-        state_.gaze_pitch += (a->second - state_.gaze_pitch) * step;
-        err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->first, a->second);
-        if (err <= kOnTargetDeg && on_target_since_ < 0.0) on_target_since_ = now;
-        if (err > kOnTargetDeg) on_target_since_ = -1.0;
+        state_.gaze_yaw += wrap(a->yaw - state_.gaze_yaw) * step;
+        state_.gaze_pitch += (a->pitch - state_.gaze_pitch) * step;
+        err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
+        bool on = a->reachable && err <= kOnTargetDeg;
+        if (on && on_target_since_ < 0.0) on_target_since_ = now;
+        if (!on) on_target_since_ = -1.0;
       }
     }
   }
@@ -197,8 +208,8 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
     Shift& s = *shift_;
     if (pending_level_ == Level::Deliberate) {
       if (auto a = desired(pending_target_)) {
-        s.to_yaw = a->first;
-        s.to_pitch = a->second;
+        s.to_yaw = a->yaw;
+        s.to_pitch = a->pitch;
       }
     }
     s.from_yaw = state_.gaze_yaw;
@@ -276,7 +287,6 @@ void GazeNet::advance(double now) {
   if (t >= s.duration && state_.saccade) {
     state_.saccade = false;
     landed_at_ = now;
-    on_target_since_ = now;
   }
   state_.gaze_yaw = wrap(state_.gaze_yaw);
   if (t >= s.duration && head_t >= s.head_duration) shift_.reset();

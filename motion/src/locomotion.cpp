@@ -67,17 +67,20 @@ void Locomotion::update(float dt, glm::vec3& root, float& heading) {
   else
     speed_ = std::max(goal, speed_ - params_.acceleration * 2.0f * dt);
 
-  float step = std::min(speed_ * dt, remaining);
-  root.x += std::sin(heading) * step;
-  root.z += std::cos(heading) * step;
-  walked_ += step;
-
-  if (path_.size() == 1 && horizontal_distance(root, next) <= params_.arrive_radius) {
+  float step = speed_ * dt;
+  float to_next = horizontal_distance(root, next);
+  if (path_.size() == 1 && to_next <= std::max(step, 1e-3f) && !spot_turn) {
+    // The goal is within this tick's step: stand on it.
+    walked_ += to_next;
     root.x = next.x;
     root.z = next.z;
     path_.clear();
     speed_ = 0.0f;
+    return;
   }
+  root.x += std::sin(heading) * step;
+  root.z += std::cos(heading) * step;
+  walked_ += step;
 }
 
 }  // namespace vh::motion

@@ -9,9 +9,6 @@ namespace vh::planner {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-// Targets further than this from the heading are faced before looking: the
-// eyes and head together reach about ±110°.
-constexpr float kFaceBeforeLooking = 1.75f;
 // Gaze holds, seconds: how long "look at" and "glance at" rest on the target.
 constexpr double kLookHold = 2.0;
 constexpr double kGlanceHold = 0.3;
@@ -66,7 +63,7 @@ std::string what(const par::ObjectRef& ref) { return ref.text.empty() ? ref.cate
 
 }  // namespace
 
-Plan expand(const par::Par& par, const AgentBody& agent, const world::World& world) {
+Plan expand(const par::Par& par, const AgentBody&, const world::World& world) {
   Plan plan;
   const std::string& a = par.action;
 
@@ -99,12 +96,6 @@ Plan expand(const par::Par& par, const AgentBody& agent, const world::World& wor
                  : a == "glance_at" ? kGlanceHold
                                     : kLookHold;
     if (par.duration_s) hold = *par.duration_s;
-    if (auto p = place->position(world)) {
-      float bearing = std::atan2(p->x - agent.root.x, p->z - agent.root.z) - agent.heading;
-      bearing = std::atan2(std::sin(bearing), std::cos(bearing));
-      if (std::abs(bearing) > kFaceBeforeLooking)
-        plan.steps.push_back(std::make_unique<TurnTask>(*place));
-    }
     std::string behavior = follow ? (a == "monitor" ? "monitor" : "track") : "look";
     plan.steps.push_back(std::make_unique<LookTask>(a, *place, hold, behavior, 5));
     return plan;

@@ -12,8 +12,14 @@ constexpr float kPi = 3.14159265358979f;
 // How far from an object's footprint an agent stops, metres: close enough to
 // reach it (arm length is about 0.35 × height), clear of touching it.
 constexpr float kStandOff = 0.35f;
+// Radius of another agent's body, metres.
+constexpr float kBodyRadius = 0.25f;
 // A destination that moves further than this re-plans the walk, metres.
 constexpr float kReplanDistance = 0.3f;
+// A look turns the body when the target lies beyond this bearing (radians,
+// about 100°: eyes and head reach about 110°), until it is within kTurnedToLook.
+constexpr float kTurnToLook = 1.75f;
+constexpr float kTurnedToLook = 0.5f;
 // Speaking rate for how long the voice is busy, seconds per word.
 constexpr double kSecondsPerWord = 0.35;
 
@@ -64,21 +70,23 @@ std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   }
   auto centre = place_->position(ctx.world);
   if (!centre) return std::nullopt;
-  glm::vec3 c{centre->x, 0.0f, centre->z};
   glm::vec3 from{a.root.x, 0.0f, a.root.z};
-  float radius = 0.25f;  // another agent's body
+  // Stop kStandOff short of the target's footprint (another agent: a body
+  // radius more), on the side the agent comes from.
+  glm::vec3 near{centre->x, 0.0f, centre->z};
+  float stop = 0.0f;
   if (place_->target.kind == attention::GazeTarget::Kind::Object) {
     world::Aabb b = ctx.world.bounds(place_->target.object);
-    radius = 0.5f * std::max(b.max.x - b.min.x, b.max.z - b.min.z);
-  } else if (place_->target.kind == attention::GazeTarget::Kind::Point) {
-    radius = 0.0f;
+    near = {std::clamp(from.x, b.min.x, b.max.x), 0.0f, std::clamp(from.z, b.min.z, b.max.z)};
+    stop = kStandOff;
+  } else if (place_->target.kind == attention::GazeTarget::Kind::Body) {
+    stop = kStandOff + kBodyRadius;
   }
-  glm::vec3 away = from - c;
+  glm::vec3 away = from - near;
   float len = glm::length(away);
-  if (len < 1e-4f) return from;
-  float stop = radius > 0.0f ? radius + kStandOff : 0.0f;
   if (len <= stop) return from;
-  return c + away / len * stop;
+  if (len < 1e-4f) return from;
+  return near + away / len * stop;
 }
 
 void WalkTask::start(TaskContext& ctx) {
@@ -132,13 +140,22 @@ void LookTask::start(TaskContext& ctx) {
   r.target = place_.target;
   r.priority = priority_;
   request_ = ctx.agent.gaze.post(r, ctx.now);
-  started_ = ctx.now;
 }
 
 TaskStatus LookTask::step(TaskContext& ctx) {
-  if (!place_.position(ctx.world)) {
+  auto p = place_.position(ctx.world);
+  if (!p) {
     reason_ = "The " + place_.name() + " is gone.";
     return TaskStatus::Failed;
+  }
+  AgentBody& a = ctx.agent;
+  float bearing = wrap(std::atan2(p->x - a.root.x, p->z - a.root.z) - a.heading);
+  if (a.locomotion.active()) turning_ = false;
+  else if (std::abs(bearing) > kTurnToLook) turning_ = true;
+  else if (std::abs(bearing) < kTurnedToLook) turning_ = false;
+  if (turning_) {
+    float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
+    a.heading = wrap(a.heading + std::clamp(bearing, -rate, rate));
   }
   if (std::isfinite(hold_s_) && ctx.agent.gaze.fixated_for(request_, ctx.now) >= hold_s_)
     return TaskStatus::Done;

@@ -40,7 +40,9 @@ class WalkTask : public Task {
 };
 
 // Looks at a place until the gaze has rested on it for hold_s seconds
-// (forever for watching, until interrupted).
+// (forever for watching, until interrupted). When the place is behind the
+// agent, beyond what eyes and head reach, and the agent is not walking, the
+// body turns towards it.
 class LookTask : public Task {
  public:
   LookTask(std::string name, Place place, double hold_s, std::string behavior, int priority);
@@ -54,7 +56,7 @@ class LookTask : public Task {
   std::string behavior_;
   int priority_;
   int request_ = 0;
-  double started_ = 0.0;
+  bool turning_ = false;  // turning the body towards a target behind
 };
 
 // Turns on the spot to face a place, or by a relative angle (radians, + = left).

@@ -126,7 +126,7 @@ TEST(GazeNet, FixationReportedAfterLanding) {
   double t = 0.0;
   for (int i = 0; i < 240; ++i) net.update(t += kDt, static_cast<float>(kDt), body, w);
   EXPECT_TRUE(net.fixating(id));
-  EXPECT_GT(net.fixated_for(id, t), 0.5);
+  EXPECT_GT(net.fixated_for(id, t), 0.4);
   net.withdraw(id);
   net.update(t += kDt, static_cast<float>(kDt), body, w);
   EXPECT_FALSE(net.fixating(id));

@@ -2,6 +2,7 @@
 // when the goal is behind.
 #include <cmath>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "vh/motion/locomotion.h"

@@ -15,7 +15,7 @@ struct LocomotionParams {
   float turn_rate = 3.0f;       // rad/s while walking
   float spot_turn_rate = 2.0f;  // rad/s turning on the spot
   float spot_turn_angle = 1.2f; // rad: waypoints further to the side are faced first
-  float arrive_radius = 0.03f;  // m
+  float arrive_radius = 0.03f;  // m: an intermediate waypoint this close counts as passed
 };
 
 class Locomotion {

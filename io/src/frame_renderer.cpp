@@ -1,0 +1,80 @@
+#include "vh/io/frame_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include <OpenImageIO/imageio.h>
+#include <glm/geometric.hpp>
+
+namespace vh::io {
+namespace {
+
+// The camera's vertical field of view, radians (about 50°).
+constexpr float kVfov = 0.87f;
+// How far back and up the camera sits, relative to the framed extent.
+constexpr float kBack = 0.9f;
+constexpr float kUp = 0.75f;
+
+}  // namespace
+
+world::Aabb scene_bounds(const world::World& world) {
+  world::Aabb b{glm::vec3(1e9f), glm::vec3(-1e9f)};
+  bool any = false;
+  world.for_each([&](const world::Object& o) {
+    world::Aabb ob = world.bounds(o.id);
+    b.min = glm::min(b.min, ob.min);
+    b.max = glm::max(b.max, ob.max);
+    any = true;
+  });
+  return any ? b : world::Aabb{glm::vec3(-5.0f, 0.0f, -5.0f), glm::vec3(5.0f, 3.0f, 5.0f)};
+}
+
+world::Camera auto_camera(const world::Aabb& room, std::span<const glm::vec3> focus, float aspect) {
+  glm::vec3 lo = room.min, hi = room.max;
+  for (const glm::vec3& p : focus) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  glm::vec3 centre{(room.min.x + room.max.x) * 0.5f, 0.8f, (room.min.z + room.max.z) * 0.5f};
+  if (!focus.empty()) {
+    glm::vec3 f{0.0f};
+    for (const glm::vec3& p : focus) f += p;
+    f /= static_cast<float>(focus.size());
+    // Lean towards the agents, but keep the room's centre in the frame.
+    centre = glm::vec3(0.5f * (centre.x + f.x), 0.8f, 0.5f * (centre.z + f.z));
+  }
+  float extent = std::max(hi.x - lo.x, (hi.z - lo.z) / std::max(aspect, 0.1f));
+  world::Camera c;
+  c.vfov = kVfov;
+  c.target = centre;
+  // From the -Z side, inside the room's walls' height so walls do not block it:
+  // the camera looks over the south wall from above.
+  c.position = {centre.x, std::max(hi.y, 2.5f) + kUp * extent, room.min.z - kBack * extent * 0.4f};
+  return c;
+}
+
+void write_png(const std::string& path, const world::ViewBuffers& view) {
+  if (view.width <= 0 || view.height <= 0 ||
+      view.rgb.size() != static_cast<std::size_t>(view.width) * view.height * 3)
+    throw std::runtime_error("cannot write " + path + ": empty image");
+  // OpenImageIO picks the format from the extension, so the temporary file
+  // keeps ".png" at its end.
+  std::string tmp = path + ".tmp.png";
+  auto out = OIIO::ImageOutput::create(tmp);
+  if (!out) throw std::runtime_error("cannot write " + path + ": no PNG writer");
+  OIIO::ImageSpec spec(view.width, view.height, 3, OIIO::TypeDesc::UINT8);
+  bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, view.rgb.data());
+  ok = out->close() && ok;
+  std::error_code ec;
+  if (ok) std::filesystem::rename(tmp, path, ec);
+  if (!ok || ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
+  }
+}
+
+}  // namespace vh::io

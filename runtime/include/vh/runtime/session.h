@@ -1,0 +1,42 @@
+#pragma once
+// The REPL's logic, independent of the terminal: one line in (a ':' command or
+// an instruction), text out. The readline front end and piped input both use it,
+// so what a user sees and what a test checks are the same.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vh/runtime/simulation.h"
+
+namespace vh::runtime {
+
+class Session {
+ public:
+  // max_wait_s bounds how long an instruction runs before the prompt returns.
+  Session(const world::SceneDesc& scene, SimOptions options, double max_wait_s = 60.0);
+
+  // Handles one line; returns what to print (may be empty). ":quit" sets quit().
+  std::string handle(std::string_view line);
+  bool quit() const { return quit_; }
+
+  // Words that complete `prefix` at the start of a word: commands (after ':'),
+  // agent names, verbs and object names.
+  std::vector<std::string> completions(std::string_view prefix) const;
+
+  Simulation& sim() { return sim_; }
+  static std::string help();
+
+ private:
+  std::string run_for(double seconds, bool until_idle);
+  std::string scene_summary() const;
+
+  world::SceneDesc scene_;
+  Simulation sim_;
+  double max_wait_s_;
+  bool quit_ = false;
+};
+
+// "[  1.20s] ava: starts to walk to the table"
+std::string format_narration(const Narration& n);
+
+}  // namespace vh::runtime

@@ -1,0 +1,107 @@
+#pragma once
+// The simulation: the world, the agents and the fixed-step loop. Every tick runs
+// the same order (DESIGN.md): world events → task managers → GazeNet → motion →
+// world update (bodies, held objects) → trace sample. Same scene, instructions
+// and seed ⇒ byte-identical trace.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vh/io/trace_writer.h"
+#include "vh/parser/parser.h"
+#include "vh/planner/agent_body.h"
+#include "vh/planner/task_manager.h"
+#include "vh/world/ray_scene.h"
+#include "vh/world/scene.h"
+#include "vh/world/world.h"
+
+namespace vh::runtime {
+
+struct SimOptions {
+  int fps = 60;             // ticks per second, [1, 1000]
+  std::uint64_t seed = 1;   // seeds every agent's random stream
+  int trace_every = 1;      // record a trace frame every N ticks, >= 1
+};
+
+// A line of what happened, for the terminal.
+struct Narration {
+  double t = 0.0;
+  std::string agent;  // empty for the system
+  std::string text;
+};
+
+// Counts for the end-of-run summary.
+struct SimStats {
+  int tasks_done = 0;
+  int tasks_failed = 0;
+  int gaze_shifts[3] = {0, 0, 0};  // by attention::Level
+};
+
+struct Agent {
+  planner::AgentBody body;
+  planner::TaskManager tasks;
+  std::mt19937_64 rng;
+  std::string narrated_gaze;  // last gaze target told on the terminal
+};
+
+class Simulation {
+ public:
+  // Throws InputError if the scene's agent parameters are invalid.
+  Simulation(const world::SceneDesc& scene, SimOptions options);
+  ~Simulation();
+
+  // Parses one instruction and acts on it: plans tasks, answers questions, or
+  // replies with what was not understood. addressee: who it is for when the
+  // text names nobody (empty: the first agent).
+  void instruct(std::string_view text, std::string_view addressee = {});
+
+  // Advances one tick of 1/fps seconds.
+  void step();
+  // Steps until every agent is idle or max_seconds of simulated time pass.
+  void run_until_idle(double max_seconds);
+
+  double time() const { return static_cast<double>(tick_) / options_.fps; }
+  std::uint64_t tick() const { return tick_; }
+  int fps() const { return options_.fps; }
+  bool idle() const;
+
+  const world::World& world() const { return world_; }
+  world::World& world() { return world_; }
+  const world::RayScene& rays() const { return *rays_; }
+  const std::vector<std::unique_ptr<Agent>>& agents() const { return agents_; }
+  Agent* agent(std::string_view name);
+  std::vector<std::string> agent_names() const;
+
+  std::vector<Narration> take_narration();
+  const SimStats& stats() const { return stats_; }
+  const io::TraceWriter& trace() const { return trace_; }
+  void write_trace(const std::string& path) const;
+
+  // Records a line an agent speaks (a say event) and narrates it.
+  void say(Agent& agent, const std::string& text);
+
+ private:
+  void act(Agent& agent, const par::Par& par);
+  void compose_pose(Agent& agent);
+  void record_frame();
+  void narrate(const std::string& agent, std::string text);
+  // "the red cup" for an object, "ben" for an agent.
+  std::string noun_phrase(const std::string& name) const;
+  std::string task_phrase(const planner::TaskEvent& e) const;
+  void event(const std::string& agent, const char* type, nlohmann::ordered_json fields);
+
+  SimOptions options_;
+  world::World world_;
+  std::unique_ptr<world::RayScene> rays_;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  parser::Parser parser_;
+  io::TraceWriter trace_;
+  std::vector<Narration> narration_;
+  std::uint64_t tick_ = 0;
+  SimStats stats_;
+};
+
+}  // namespace vh::runtime

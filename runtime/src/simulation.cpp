@@ -1,0 +1,317 @@
+#include "vh/runtime/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "answers.h"
+#include "vh/planner/planner.h"
+
+namespace vh::runtime {
+namespace {
+
+using nlohmann::ordered_json;
+using motion::Joint;
+using motion::index;
+
+constexpr float kPi = 3.14159265358979f;
+constexpr float kRadToDeg = 180.0f / kPi;
+// Relaxed arms: the T-pose's upper arms lowered this far (radians) toward the sides.
+constexpr float kArmsDown = 1.3f;
+// The head's gaze share is spread over neck and head in this proportion.
+constexpr float kNeckShare = 0.3f;
+
+// Trace numbers are rounded so that the file reads well and diffs stay small;
+// 0.1 mm and 1e-4 rad are below anything a viewer can see.
+double round4(double v) { return std::round(v * 1e4) / 1e4; }
+ordered_json vec(const glm::vec3& v) { return {round4(v.x), round4(v.y), round4(v.z)}; }
+
+ordered_json effort_json(const par::Effort& e) {
+  return {{"space", round4(e.space)}, {"weight", round4(e.weight)}, {"time", round4(e.time)},
+          {"flow", round4(e.flow)}};
+}
+
+glm::quat yaw_pitch(float yaw, float pitch) {
+  // Yaw about +Y (left positive), then pitch about the turned +X (up positive).
+  return glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(-pitch, glm::vec3(1, 0, 0));
+}
+
+std::string plain(std::string s) {
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+
+}  // namespace
+
+Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
+    : options_(options), world_(scene), trace_(options.fps, options.seed) {
+  if (options_.fps < 1 || options_.fps > 1000)
+    throw InputError({}, "--fps must be between 1 and 1000, got " + std::to_string(options_.fps));
+  if (options_.trace_every < 1) options_.trace_every = 1;
+  for (const world::AgentDesc& d : scene.agents) {
+    auto a = std::make_unique<Agent>();
+    a->body.name = d.name;
+    a->body.height = d.height;
+    a->body.root = {d.position.x, 0.0f, d.position.z};
+    a->body.heading = d.heading;
+    a->body.effort = d.effort;
+    a->body.skeleton = motion::Skeleton::humanoid(d.height);
+    a->body.body = world_.add_body(d.name);
+    // Each agent's stream depends on the seed and its name only, so adding an
+    // agent does not change what the others do.
+    a->rng.seed(options_.seed ^ std::hash<std::string>{}(d.name));
+    compose_pose(*a);
+    world_.set_body(a->body.body, motion::body_capsules(a->body.skeleton, a->body.world_pose), 0);
+    ordered_json params = ordered_json::object();
+    for (const auto& [k, v] : d.params) params[k] = v.value;
+    trace_.add_agent({{"name", d.name}, {"height", round4(d.height)},
+                      {"effort", effort_json(d.effort)}, {"parameters", params}});
+    agents_.push_back(std::move(a));
+  }
+  rays_ = std::make_unique<world::RayScene>(world_);
+  for (std::size_t i = 0; i < scene.agents.size(); ++i)
+    rays_->set_body_color(agents_[i]->body.body, scene.agents[i].color);
+}
+
+Simulation::~Simulation() = default;
+
+Agent* Simulation::agent(std::string_view name) {
+  for (auto& a : agents_)
+    if (a->body.name == name) return a.get();
+  return nullptr;
+}
+
+std::vector<std::string> Simulation::agent_names() const {
+  std::vector<std::string> out;
+  for (const auto& a : agents_) out.push_back(a->body.name);
+  return out;
+}
+
+bool Simulation::idle() const {
+  return std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
+    return a->tasks.idle() && !a->body.locomotion.active();
+  });
+}
+
+std::vector<Narration> Simulation::take_narration() {
+  std::vector<Narration> out;
+  out.swap(narration_);
+  return out;
+}
+
+void Simulation::write_trace(const std::string& path) const { trace_.write(path, time()); }
+
+std::string Simulation::noun_phrase(const std::string& name) const {
+  for (const auto& a : agents_)
+    if (a->body.name == name) return name;
+  return "the " + plain(name);
+}
+
+std::string Simulation::task_phrase(const planner::TaskEvent& e) const {
+  std::string what = plain(e.task == "look_at" ? "look at" : e.task);
+  if (e.object.empty()) return what;
+  return what + (e.task == "walk" || e.task == "run" ? " to " : " ") + noun_phrase(e.object);
+}
+
+void Simulation::narrate(const std::string& agent, std::string text) {
+  narration_.push_back({time(), agent, std::move(text)});
+}
+
+void Simulation::event(const std::string& agent, const char* type, ordered_json fields) {
+  ordered_json e = {{"t", round4(time())}, {"agent", agent}, {"type", type}};
+  for (auto& [k, v] : fields.items()) e[k] = v;
+  trace_.add_event(e);
+}
+
+void Simulation::say(Agent& agent, const std::string& text) {
+  event(agent.body.name, "say", {{"text", text}});
+  narrate(agent.body.name, "\"" + text + "\"");
+}
+
+void Simulation::instruct(std::string_view text, std::string_view addressee) {
+  if (agents_.empty()) {
+    narrate("", "There is nobody in the scene to instruct.");
+    return;
+  }
+  parser::Context ctx;
+  ctx.world = &world_;
+  ctx.agents = agent_names();
+  ctx.addressee = addressee.empty() ? agents_.front()->body.name : std::string(addressee);
+  for (const auto& a : agents_) ctx.agent_effort[a->body.name] = a->body.effort;
+  parser::ParseResult result = parser_.parse(text, ctx);
+
+  Agent* to = agent(ctx.addressee);
+  if (!result.pars.empty() && !result.pars.front().agent.empty())
+    if (Agent* named = agent(result.pars.front().agent)) to = named;
+  event(to ? to->body.name : "", "instruction", {{"text", std::string(text)}});
+
+  for (const parser::Diagnostic& d : result.diagnostics) {
+    if (d.severity == parser::Diagnostic::Severity::Warning) continue;
+    if (to) say(*to, d.message);
+  }
+  if (!result.ok()) return;
+  for (const par::Par& p : result.pars) {
+    Agent* who = p.agent.empty() ? to : agent(p.agent);
+    if (!who) continue;
+    nlohmann::json pj;
+    par::to_json(pj, p);
+    event(who->body.name, "par", {{"par", ordered_json(pj)}});
+    act(*who, p);
+  }
+}
+
+void Simulation::act(Agent& agent, const par::Par& par) {
+  if (par.action == "answer") {
+    say(agent, answer(*this, agent, par));
+    return;
+  }
+  if (par.action == "stop") {
+    // "don't …" asks for nothing to start; there is nothing running to stop.
+    if (par.purpose == "avoid") return;
+    std::vector<std::string> says;
+    planner::TaskContext ctx{agent.body, world_, time(), 1.0f / options_.fps, says};
+    auto named = [&](const planner::Task& t) {
+      if (par.subactions.empty()) return true;
+      return std::any_of(par.subactions.begin(), par.subactions.end(),
+                         [&](const par::Par& s) { return s.action == t.name(); });
+    };
+    agent.tasks.stop(ctx, named, par.purpose == "cancel" ? "cancelled" : "told to stop");
+    return;
+  }
+  planner::Plan plan = planner::expand(par, agent.body, world_);
+  if (!plan.error.empty()) {
+    say(agent, plan.error);
+    return;
+  }
+  agent.tasks.submit(std::move(plan.steps), par.queued);
+}
+
+void Simulation::compose_pose(Agent& agent) {
+  planner::AgentBody& b = agent.body;
+  motion::Pose& pose = b.pose;
+  pose = motion::Pose{};
+  pose.root = b.root + b.skeleton.offset[index(Joint::Hips)];
+  pose.rotation[index(Joint::Hips)] = glm::angleAxis(b.heading, glm::vec3(0, 1, 0));
+  pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-kArmsDown, glm::vec3(0, 0, 1));
+  pose.rotation[index(Joint::RightArm)] = glm::angleAxis(kArmsDown, glm::vec3(0, 0, 1));
+  const attention::GazeState& g = b.gaze.state();
+  pose.rotation[index(Joint::Neck)] = yaw_pitch(kNeckShare * g.head_yaw, kNeckShare * g.head_pitch);
+  pose.rotation[index(Joint::Head)] =
+      yaw_pitch((1 - kNeckShare) * g.head_yaw, (1 - kNeckShare) * g.head_pitch);
+  pose.rotation[index(Joint::LeftEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
+  pose.rotation[index(Joint::RightEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
+  motion::forward_kinematics(b.skeleton, pose, b.world_pose);
+}
+
+void Simulation::step() {
+  const float dt = 1.0f / static_cast<float>(options_.fps);
+  ++tick_;
+  const double now = time();
+
+  // Task managers: start, advance and finish tasks; tasks post attention requests.
+  for (auto& a : agents_) {
+    std::vector<std::string> says;
+    planner::TaskContext ctx{a->body, world_, now, dt, says};
+    a->tasks.step(ctx);
+    for (const planner::TaskEvent& e : a->tasks.take_events()) {
+      event(a->body.name, "task",
+            {{"task", e.task}, {"id", e.id}, {"object", e.object.empty() ? ordered_json() : ordered_json(e.object)},
+             {"status", planner::to_string(e.status)},
+             {"reason", e.reason.empty() ? ordered_json() : ordered_json(e.reason)}});
+      if (e.status == planner::TaskStatus::Done) ++stats_.tasks_done;
+      if (e.status == planner::TaskStatus::Failed) ++stats_.tasks_failed;
+      if (e.status == planner::TaskStatus::Started)
+        narrate(a->body.name, "starts to " + task_phrase(e));
+      else if (e.status == planner::TaskStatus::Done)
+        narrate(a->body.name, "done: " + task_phrase(e));
+      else if (e.status == planner::TaskStatus::Interrupted)
+        narrate(a->body.name, "stops: " + task_phrase(e) + " (" + e.reason + ")");
+      else if (e.status == planner::TaskStatus::Failed)
+        says.push_back(e.reason.empty() ? "I couldn't " + task_phrase(e) + "." : e.reason);
+    }
+    for (const std::string& s : says) say(*a, s);
+  }
+
+  // GazeNet: arbitration and eye/head dynamics.
+  for (auto& a : agents_) {
+    attention::BodyFrame frame{a->body.eye(), a->body.heading};
+    a->body.gaze.update(now, dt, frame, world_);
+    for (const attention::GazeShift& s : a->body.gaze.take_shifts()) {
+      ++stats_.gaze_shifts[static_cast<int>(s.level)];
+      event(a->body.name, "gaze_shift",
+            {{"level", attention::to_string(s.level)},
+             {"behavior", s.behavior},
+             {"target", s.target.empty() ? ordered_json() : ordered_json(s.target)},
+             {"point", vec(s.point)},
+             {"amplitude_deg", round4(s.amplitude_deg)},
+             {"duration_s", round4(s.duration_s)},
+             {"peak_velocity_dps", round4(s.peak_velocity_dps)},
+             {"latency_s", round4(s.latency_s)},
+             {"head_amplitude_deg", round4(s.head_amplitude_deg)}});
+      // The terminal hears about new targets; every shift is in the trace.
+      if (!s.target.empty() && s.target != a->narrated_gaze) {
+        a->narrated_gaze = s.target;
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " (%s %s, %.0f deg, head %.0f deg)",
+                      attention::to_string(s.level), s.behavior.c_str(), s.amplitude_deg,
+                      s.head_amplitude_deg);
+        narrate(a->body.name, "looks at " + noun_phrase(s.target) + buf);
+      }
+    }
+  }
+
+  // Motion: locomotion moves the root; the pose is composed from every layer.
+  for (auto& a : agents_) {
+    a->body.locomotion.update(dt, a->body.root, a->body.heading);
+    compose_pose(*a);
+  }
+
+  // World update: bodies follow the poses.
+  for (auto& a : agents_) {
+    auto caps = motion::body_capsules(a->body.skeleton, a->body.world_pose);
+    world_.set_body(a->body.body, caps, tick_);
+  }
+  rays_->update(world_);
+
+  if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();
+}
+
+void Simulation::record_frame() {
+  ordered_json agents = ordered_json::object();
+  for (const auto& a : agents_) {
+    const planner::AgentBody& b = a->body;
+    const attention::GazeState& g = b.gaze.state();
+    ordered_json holding = ordered_json::array();
+    for (const world::ObjectId& h : b.held)
+      if (const world::Object* o = world_.get(h)) holding.push_back(o->desc.name);
+    ordered_json tasks = ordered_json::array();
+    for (const std::string& t : a->tasks.running()) tasks.push_back(t);
+    agents[b.name] = {
+        {"root", vec(b.root)},
+        {"heading_deg", round4(b.heading * kRadToDeg)},
+        {"gaze_target", g.target.empty() ? ordered_json() : ordered_json(g.target)},
+        {"gaze_dir", vec(g.direction)},
+        {"eye_yaw_deg", round4(g.eye_yaw * kRadToDeg)},
+        {"eye_pitch_deg", round4(g.eye_pitch * kRadToDeg)},
+        {"head_yaw_deg", round4(g.head_yaw * kRadToDeg)},
+        {"head_pitch_deg", round4(g.head_pitch * kRadToDeg)},
+        {"left_hand", vec(b.world_pose.position[index(Joint::LeftHand)])},
+        {"right_hand", vec(b.world_pose.position[index(Joint::RightHand)])},
+        {"holding", holding},
+        {"tasks", tasks},
+        {"effort", effort_json(b.effort)}};
+  }
+  trace_.add_frame({{"t", round4(time())}, {"agents", agents}});
+}
+
+void Simulation::run_until_idle(double max_seconds) {
+  const double until = time() + max_seconds;
+  do {
+    step();
+  } while (!idle() && time() < until);
+}
+
+}  // namespace vh::runtime

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages vhuman needs (only those missing; silent and
+# fast when all are there), then configures and builds in Release into build/.
+# Runs as root, or through sudo otherwise. Sourced by scripts/demo and scripts/test.
+set -euo pipefail
+
+VH_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+VH_BUILD="${VH_BUILD:-$VH_ROOT/build}"
+
+VH_PACKAGES=(
+  g++ cmake make pkg-config
+  libglm-dev nlohmann-json3-dev libreadline-dev
+  libembree-dev libtbb-dev libopenimageio-dev librecast-dev
+  wordnet-base wordnet-dev libtinygltf-dev libtinyobjloader-dev libcli11-dev
+  libgtest-dev libbenchmark-dev
+)
+
+vh_missing_packages() {
+  local p
+  for p in "${VH_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+
+vh_install_packages() {
+  local missing
+  missing=$(vh_missing_packages)
+  [ -z "$missing" ] && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "vhuman: installing Debian packages:" $missing
+  $sudo apt-get update -qq
+  # shellcheck disable=SC2086
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing >/dev/null
+}
+
+# Extra CMake options come from VH_CMAKE_ARGS (e.g. "-DASAN=ON"), not from
+# arguments, since the scripts that source this file take their own.
+vh_build() {
+  # shellcheck disable=SC2086
+  cmake -S "$VH_ROOT" -B "$VH_BUILD" -DCMAKE_BUILD_TYPE=Release -DWERROR=ON ${VH_CMAKE_ARGS:-} >/dev/null
+  cmake --build "$VH_BUILD" -j"$(nproc)"
+}
+
+vh_install_packages
+vh_build

@@ -1,0 +1,38 @@
+# Command-line smoke tests: the vhuman binary as a user runs it.
+set(vh $<TARGET_FILE:vhuman>)
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+function(vh_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND ${expect} ${code} ${pattern} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 120)
+endfunction()
+
+vh_cli_test(version 0 "^vhuman [0-9]+\\.[0-9]+\\.[0-9]+" ${vh} --version)
+vh_cli_test(help 0 "run.*storyboard" ${vh} --help)
+vh_cli_test(bad_flag 2 "--frobnicate" ${vh} --frobnicate)
+vh_cli_test(bad_fps 2 "fps" ${vh} run --fps 0)
+vh_cli_test(parse 0 "\"action\": \"walk\"" ${vh} parse walk to the table)
+vh_cli_test(parse_unknown_word 2 "frobnicate" ${vh} parse frobnicate the table)
+vh_cli_test(scene_default 0 "agent +ava" ${vh} scene)
+vh_cli_test(scene_bad 2 "bad_scene.json:4:[0-9]+: error: .*shape" ${vh} scene ${data}/bad_scene.json)
+vh_cli_test(run_demo 0 "wrote .*trace.json" ${vh} run --out ${work}/demo)
+vh_cli_test(run_bad_story 2 "bad.story:3:[0-9]+: error" ${vh} run ${data}/bad.story --out ${work}/bad)
+
+add_test(NAME cli.piped_repl
+         COMMAND sh -c "printf 'ava, walk to the table\\n:agents\\nben, where is the ball?\\n' | \"$0\" 2>&1" ${vh})
+set_tests_properties(cli.piped_repl PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "ava: starts to walk to the table.*ava at \\(.*ben: \"The ball is")
+
+add_test(NAME cli.parse_json_lines
+         COMMAND sh -c "printf 'walk to the door\\nlook at the lamp\\n' | \"$0\" parse --json" ${vh})
+set_tests_properties(cli.parse_json_lines PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "^\\{[^\n]*\"input\":\"walk to the door\"[^\n]*\n\\{[^\n]*\"input\":\"look at the lamp\"")
+
+add_test(NAME cli.deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deterministic.sh ${vh} ${work}/det)
+set_tests_properties(cli.deterministic PROPERTIES TIMEOUT 300)
+
+add_test(NAME cli.no_partial_output
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_partial_output.sh ${vh} ${work}/partial ${data}/bad.story)
+set_tests_properties(cli.no_partial_output PROPERTIES TIMEOUT 60)
