@@ -1,0 +1,393 @@
+#include "vh/world/nav_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <tuple>
+
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
+
+#include <DetourNavMesh.h>
+#include <DetourNavMeshBuilder.h>
+#include <DetourNavMeshQuery.h>
+#include <Recast.h>
+
+#include "mesh.h"
+
+namespace vh::world {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+// Polygons a path may cross, straight-path corners, and the search's node pool:
+// ample for a furnished room or a floor of rooms (a 10 m room is ~150 polys).
+constexpr int kMaxPathPolys = 1024;
+constexpr int kMaxStraight = 256;
+constexpr int kMaxNodes = 4096;
+// Contours may deviate this far from the eroded boundary, in voxels; the erosion
+// adds as many voxels again so paths keep the full agent radius.
+constexpr float kContourError = 1.0f;
+// Islands smaller than this (voxels²) are dropped, regions smaller than the
+// merge size joined to a neighbour (Recast's usual 8² and 20²).
+constexpr int kMinRegionArea = 8 * 8;
+constexpr int kMergeRegionArea = 20 * 20;
+constexpr unsigned short kWalkFlag = 1;
+
+template <class T, void (*Free)(T*)>
+struct RcDeleter {
+  void operator()(T* p) const { Free(p); }
+};
+template <class T, void (*Free)(T*)>
+using RcPtr = std::unique_ptr<T, RcDeleter<T, Free>>;
+
+struct NavMeshFree {
+  void operator()(dtNavMesh* p) const { dtFreeNavMesh(p); }
+};
+struct NavQueryFree {
+  void operator()(dtNavMeshQuery* p) const { dtFreeNavMeshQuery(p); }
+};
+
+// One static object as it took part in the build, to detect changes.
+struct StaticKey {
+  std::uint32_t index, generation;
+  int kind;
+  float sx, sy, sz;
+  std::string mesh;
+  float px, py, pz, yaw;
+  bool operator==(const StaticKey&) const = default;
+};
+
+bool is_static(const Object& o) { return (o.desc.flags & kMovable) == 0 && o.held_by < 0; }
+
+std::vector<StaticKey> static_keys(const World& world) {
+  std::vector<StaticKey> keys;
+  world.for_each([&](const Object& o) {
+    if (!is_static(o)) return;
+    const ObjectDesc& d = o.desc;
+    keys.push_back({o.id.index, o.id.generation, static_cast<int>(d.shape.kind), d.shape.size.x,
+                    d.shape.size.y, d.shape.size.z, d.shape.mesh, d.position.x, d.position.y,
+                    d.position.z, d.yaw});
+  });
+  return keys;
+}
+
+void check_params(const NavMeshParams& p) {
+  const auto in = [](float v, float lo, float hi) { return v >= lo && v <= hi; };
+  if (!(p.agent_radius > 0.0f && p.agent_radius <= 2.0f) || !in(p.agent_height, 0.5f, 3.0f) ||
+      !in(p.max_climb, 0.0f, 1.0f) || !(p.max_slope > 0.0f && p.max_slope <= 1.5f) ||
+      !in(p.cell_size, 0.01f, 0.5f) || !in(p.cell_height, 0.005f, 0.2f))
+    throw std::invalid_argument("NavMesh: parameter out of range (see NavMeshParams)");
+}
+
+float horizontal(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
+
+}  // namespace
+
+NavMeshParams nav_mesh_params(const SceneDesc& scene) {
+  NavMeshParams p;
+  if (!scene.agents.empty()) {
+    p.agent_height = 0.0f;
+    for (const AgentDesc& a : scene.agents) p.agent_height = std::max(p.agent_height, a.height);
+    p.agent_height = std::clamp(p.agent_height, 0.5f, 3.0f);
+  }
+  return p;
+}
+
+const char* to_string(PathStatus s) {
+  switch (s) {
+    case PathStatus::Complete: return "complete";
+    case PathStatus::Partial: return "partial";
+    case PathStatus::None: return "none";
+  }
+  return "";
+}
+
+struct NavMesh::Impl {
+  NavMeshParams params;
+  std::vector<StaticKey> keys;
+  std::uint64_t builds = 0;
+  std::unique_ptr<dtNavMesh, NavMeshFree> mesh;
+  std::unique_ptr<dtNavMeshQuery, NavQueryFree> query;
+  dtQueryFilter filter;
+  std::size_t polys = 0;
+  float area = 0.0f;
+
+  void build(const World& world);
+  // Nearest polygon to p within max_distance horizontally (and kSnapHeight
+  // vertically); 0 when there is none.
+  dtPolyRef nearest(const glm::vec3& p, float max_distance, glm::vec3& out) const;
+};
+
+void NavMesh::Impl::build(const World& world) {
+  ++builds;
+  mesh.reset();
+  query.reset();
+  polys = 0;
+  area = 0.0f;
+  keys = static_keys(world);
+
+  // The static triangles in world space, in slot order (deterministic).
+  std::vector<float> verts;
+  std::vector<int> tris;
+  world.for_each([&](const Object& o) {
+    if (!is_static(o)) return;
+    const TriangleMesh m = tessellate(o.desc.shape);
+    const float c = std::cos(o.desc.yaw), s = std::sin(o.desc.yaw);
+    const int base = static_cast<int>(verts.size() / 3);
+    for (const glm::vec3& v : m.vertices) {
+      verts.push_back(o.desc.position.x + c * v.x + s * v.z);
+      verts.push_back(o.desc.position.y + v.y);
+      verts.push_back(o.desc.position.z - s * v.x + c * v.z);
+    }
+    for (std::uint32_t i : m.indices) tris.push_back(base + static_cast<int>(i));
+  });
+  const int nv = static_cast<int>(verts.size() / 3);
+  const int nt = static_cast<int>(tris.size() / 3);
+  if (nt == 0) return;  // nothing to stand on: every query finds no path
+
+  float bmin[3], bmax[3];
+  bmin[0] = bmin[1] = bmin[2] = std::numeric_limits<float>::max();
+  bmax[0] = bmax[1] = bmax[2] = std::numeric_limits<float>::lowest();
+  for (int i = 0; i < nv; ++i)
+    for (int k = 0; k < 3; ++k) {
+      bmin[k] = std::min(bmin[k], verts[static_cast<std::size_t>(3 * i + k)]);
+      bmax[k] = std::max(bmax[k], verts[static_cast<std::size_t>(3 * i + k)]);
+    }
+  // Headroom above the highest surface, so its top is a span with clearance.
+  bmax[1] += params.agent_height;
+
+  const NavMeshParams& p = params;
+  rcConfig cfg{};
+  cfg.cs = p.cell_size;
+  cfg.ch = p.cell_height;
+  cfg.walkableSlopeAngle = p.max_slope * 180.0f / kPi;
+  cfg.walkableHeight = static_cast<int>(std::ceil(p.agent_height / p.cell_height));
+  cfg.walkableClimb = static_cast<int>(std::floor(p.max_climb / p.cell_height));
+  cfg.walkableRadius = static_cast<int>(std::ceil(p.agent_radius / p.cell_size)) +
+                       static_cast<int>(std::ceil(kContourError));
+  cfg.maxEdgeLen = static_cast<int>(12.0f / p.cell_size);
+  cfg.maxSimplificationError = kContourError;
+  cfg.minRegionArea = kMinRegionArea;
+  cfg.mergeRegionArea = kMergeRegionArea;
+  cfg.maxVertsPerPoly = DT_VERTS_PER_POLYGON;
+  cfg.detailSampleDist = 6.0f * p.cell_size;
+  cfg.detailSampleMaxError = p.cell_height;
+  rcVcopy(cfg.bmin, bmin);
+  rcVcopy(cfg.bmax, bmax);
+  rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &cfg.width, &cfg.height);
+
+  rcContext ctx(false);
+  const auto fail = [](const char* step) {
+    throw std::runtime_error(std::string("NavMesh: Recast failed to ") + step);
+  };
+
+  RcPtr<rcHeightfield, rcFreeHeightField> solid(rcAllocHeightfield());
+  if (!solid || !rcCreateHeightfield(&ctx, *solid, cfg.width, cfg.height, cfg.bmin, cfg.bmax, cfg.cs,
+                                     cfg.ch))
+    fail("create the heightfield");
+  std::vector<unsigned char> areas(static_cast<std::size_t>(nt), 0);
+  rcMarkWalkableTriangles(&ctx, cfg.walkableSlopeAngle, verts.data(), nv, tris.data(), nt, areas.data());
+  if (!rcRasterizeTriangles(&ctx, verts.data(), nv, tris.data(), areas.data(), nt, *solid,
+                            cfg.walkableClimb))
+    fail("rasterize the triangles");
+  rcFilterLowHangingWalkableObstacles(&ctx, cfg.walkableClimb, *solid);
+  rcFilterLedgeSpans(&ctx, cfg.walkableHeight, cfg.walkableClimb, *solid);
+  rcFilterWalkableLowHeightSpans(&ctx, cfg.walkableHeight, *solid);
+
+  RcPtr<rcCompactHeightfield, rcFreeCompactHeightfield> chf(rcAllocCompactHeightfield());
+  if (!chf || !rcBuildCompactHeightfield(&ctx, cfg.walkableHeight, cfg.walkableClimb, *solid, *chf))
+    fail("build the compact heightfield");
+  solid.reset();
+  if (!rcErodeWalkableArea(&ctx, cfg.walkableRadius, *chf)) fail("erode the walkable area");
+  if (!rcBuildDistanceField(&ctx, *chf)) fail("build the distance field");
+  if (!rcBuildRegions(&ctx, *chf, 0, cfg.minRegionArea, cfg.mergeRegionArea)) fail("build regions");
+
+  RcPtr<rcContourSet, rcFreeContourSet> cset(rcAllocContourSet());
+  if (!cset || !rcBuildContours(&ctx, *chf, cfg.maxSimplificationError, cfg.maxEdgeLen, *cset))
+    fail("build contours");
+  RcPtr<rcPolyMesh, rcFreePolyMesh> pmesh(rcAllocPolyMesh());
+  if (!pmesh || !rcBuildPolyMesh(&ctx, *cset, cfg.maxVertsPerPoly, *pmesh)) fail("build the polygon mesh");
+  RcPtr<rcPolyMeshDetail, rcFreePolyMeshDetail> dmesh(rcAllocPolyMeshDetail());
+  if (!dmesh ||
+      !rcBuildPolyMeshDetail(&ctx, *pmesh, *chf, cfg.detailSampleDist, cfg.detailSampleMaxError, *dmesh))
+    fail("build the detail mesh");
+  if (pmesh->npolys == 0) return;  // nowhere wide enough to stand
+
+  std::vector<unsigned short> flags(static_cast<std::size_t>(pmesh->npolys), 0);
+  for (int i = 0; i < pmesh->npolys; ++i)
+    if (pmesh->areas[i] == RC_WALKABLE_AREA) flags[static_cast<std::size_t>(i)] = kWalkFlag;
+
+  dtNavMeshCreateParams dp{};
+  dp.verts = pmesh->verts;
+  dp.vertCount = pmesh->nverts;
+  dp.polys = pmesh->polys;
+  dp.polyAreas = pmesh->areas;
+  dp.polyFlags = flags.data();
+  dp.polyCount = pmesh->npolys;
+  dp.nvp = pmesh->nvp;
+  dp.detailMeshes = dmesh->meshes;
+  dp.detailVerts = dmesh->verts;
+  dp.detailVertsCount = dmesh->nverts;
+  dp.detailTris = dmesh->tris;
+  dp.detailTriCount = dmesh->ntris;
+  dp.walkableHeight = p.agent_height;
+  dp.walkableRadius = p.agent_radius;
+  dp.walkableClimb = p.max_climb;
+  rcVcopy(dp.bmin, pmesh->bmin);
+  rcVcopy(dp.bmax, pmesh->bmax);
+  dp.cs = cfg.cs;
+  dp.ch = cfg.ch;
+  dp.buildBvTree = true;
+
+  unsigned char* data = nullptr;
+  int size = 0;
+  if (!dtCreateNavMeshData(&dp, &data, &size)) throw std::runtime_error("NavMesh: Detour rejected the mesh data");
+  std::unique_ptr<dtNavMesh, NavMeshFree> nav(dtAllocNavMesh());
+  if (!nav) {
+    dtFree(data);
+    throw std::runtime_error("NavMesh: out of memory");
+  }
+  if (dtStatusFailed(nav->init(data, size, DT_TILE_FREE_DATA))) {
+    dtFree(data);
+    throw std::runtime_error("NavMesh: Detour could not initialise the mesh");
+  }
+  std::unique_ptr<dtNavMeshQuery, NavQueryFree> q(dtAllocNavMeshQuery());
+  if (!q || dtStatusFailed(q->init(nav.get(), kMaxNodes)))
+    throw std::runtime_error("NavMesh: Detour could not initialise the query");
+
+  for (int i = 0; i < pmesh->npolys; ++i) {
+    const unsigned short* poly = &pmesh->polys[static_cast<std::size_t>(i) * 2 * pmesh->nvp];
+    int n = 0;
+    while (n < pmesh->nvp && poly[n] != RC_MESH_NULL_IDX) ++n;
+    double twice = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const unsigned short* a = &pmesh->verts[3 * poly[k]];
+      const unsigned short* b = &pmesh->verts[3 * poly[(k + 1) % n]];
+      twice += static_cast<double>(a[0]) * b[2] - static_cast<double>(b[0]) * a[2];
+    }
+    area += static_cast<float>(std::abs(twice) * 0.5 * cfg.cs * cfg.cs);
+  }
+  polys = static_cast<std::size_t>(pmesh->npolys);
+  mesh = std::move(nav);
+  query = std::move(q);
+}
+
+dtPolyRef NavMesh::Impl::nearest(const glm::vec3& p, float max_distance, glm::vec3& out) const {
+  if (!query) return 0;
+  // Grow the search square until it finds a polygon; the nearest one may lie
+  // outside the square's inscribed circle, so search once more out to the
+  // distance found.
+  float extent = std::min(0.5f, max_distance);
+  for (;;) {
+    const float half[3] = {extent, kSnapHeight, extent};
+    dtPolyRef ref = 0;
+    float pt[3];
+    query->findNearestPoly(&p.x, half, &filter, &ref, pt);
+    if (ref) {
+      const float d = horizontal(p, glm::vec3(pt[0], pt[1], pt[2]));
+      if (d > extent && d <= max_distance) {
+        const float wide[3] = {d + 1e-3f, kSnapHeight, d + 1e-3f};
+        dtPolyRef r2 = 0;
+        float pt2[3];
+        query->findNearestPoly(&p.x, wide, &filter, &r2, pt2);
+        if (r2) {
+          ref = r2;
+          std::copy(pt2, pt2 + 3, pt);
+        }
+      }
+      if (horizontal(p, glm::vec3(pt[0], pt[1], pt[2])) > max_distance) return 0;
+      out = glm::vec3(pt[0], pt[1], pt[2]);
+      return ref;
+    }
+    if (extent >= max_distance) return 0;
+    extent = std::min(extent * 4.0f, max_distance);
+  }
+}
+
+NavMesh::NavMesh(const World& world, NavMeshParams params) : impl_(std::make_unique<Impl>()) {
+  check_params(params);
+  impl_->params = params;
+  impl_->filter.setIncludeFlags(kWalkFlag);
+  impl_->filter.setExcludeFlags(0);
+  impl_->build(world);
+}
+
+NavMesh::~NavMesh() = default;
+NavMesh::NavMesh(NavMesh&&) noexcept = default;
+NavMesh& NavMesh::operator=(NavMesh&&) noexcept = default;
+
+bool NavMesh::update(const World& world) {
+  if (static_keys(world) == impl_->keys) return false;
+  impl_->build(world);
+  return true;
+}
+
+std::uint64_t NavMesh::build_count() const { return impl_->builds; }
+std::size_t NavMesh::polygon_count() const { return impl_->polys; }
+float NavMesh::walkable_area() const { return impl_->area; }
+const NavMeshParams& NavMesh::params() const { return impl_->params; }
+
+std::optional<glm::vec3> NavMesh::nearest_point(const glm::vec3& p, float max_distance) const {
+  glm::vec3 out;
+  if (!(max_distance >= 0.0f) || !impl_->nearest(p, max_distance, out)) return std::nullopt;
+  return out;
+}
+
+bool NavMesh::walkable(const glm::vec3& p) const { return nearest_point(p, kGoalTolerance).has_value(); }
+
+NavPath NavMesh::find_path(const glm::vec3& start, const glm::vec3& goal) const {
+  NavPath path;
+  const Impl& m = *impl_;
+  // Anything inside the mesh's bounds is within this distance of it.
+  constexpr float kAnywhere = 1e4f;
+  glm::vec3 from, to;
+  const dtPolyRef start_ref = m.nearest(start, kAnywhere, from);
+  if (!start_ref) {
+    path.reason = "there is nowhere to walk here";
+    return path;
+  }
+  const dtPolyRef goal_ref = m.nearest(goal, kAnywhere, to);
+  if (!goal_ref) {
+    path.reason = "the way is blocked";
+    return path;
+  }
+  std::vector<dtPolyRef> corridor(kMaxPathPolys);
+  int count = 0;
+  const dtStatus st =
+      m.query->findPath(start_ref, goal_ref, &from.x, &to.x, &m.filter, corridor.data(), &count, kMaxPathPolys);
+  if (dtStatusFailed(st) || count == 0 || corridor[static_cast<std::size_t>(count - 1)] != goal_ref) {
+    path.reason = "the way is blocked";
+    return path;
+  }
+  std::vector<float> corners(3 * kMaxStraight);
+  int ncorners = 0;
+  if (dtStatusFailed(m.query->findStraightPath(&from.x, &to.x, corridor.data(), count, corners.data(), nullptr,
+                                               nullptr, &ncorners, kMaxStraight)) ||
+      ncorners == 0) {
+    path.reason = "the way is blocked";
+    return path;
+  }
+  for (int i = 0; i < ncorners; ++i) {
+    const glm::vec3 c(corners[static_cast<std::size_t>(3 * i)], corners[static_cast<std::size_t>(3 * i + 1)],
+                      corners[static_cast<std::size_t>(3 * i + 2)]);
+    if (!path.points.empty() && glm::all(glm::lessThan(glm::abs(c - path.points.back()), glm::vec3(1e-4f))))
+      continue;
+    if (!path.points.empty()) path.length += std::hypot(horizontal(c, path.points.back()), c.y - path.points.back().y);
+    path.points.push_back(c);
+  }
+  path.end = path.points.back();
+  path.goal_gap = horizontal(goal, path.end);
+  if (path.goal_gap <= kGoalTolerance) {
+    path.status = PathStatus::Complete;
+  } else {
+    path.status = PathStatus::Partial;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "I can only get within %.2f m of it", static_cast<double>(path.goal_gap));
+    path.reason = buf;
+  }
+  return path;
+}
+
+}  // namespace vh::world
