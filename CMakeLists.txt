@@ -16,7 +16,10 @@ option(VH_BUILD_BENCH "Build the benchmarks" ON)
 # Warnings and sanitizer flags are INTERFACE targets linked PRIVATE by every
 # project target, so third-party code keeps its own flags.
 add_library(vh_warnings INTERFACE)
-target_compile_options(vh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${WERROR}>:-Werror>)
+# -Wno-restrict: GCC 12 reports std::string concatenation inlined at -O2 as an
+# overlapping memcpy (GCC bug 105329), a false positive.
+target_compile_options(vh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${WERROR}>:-Werror>
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 add_library(vh::warnings ALIAS vh_warnings)
 
 if(ASAN)

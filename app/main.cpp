@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "repl.h"
+#include "vh/data/embedded.h"
 #include "vh/parser/parser.h"
 #include "vh/runtime/session.h"
 #include "vh/runtime/story_runner.h"
@@ -120,6 +121,11 @@ int main(int argc, char** argv) {
   app.add_option("--scene", scene, "scene JSON file (default: the built-in room)")->check(CLI::ExistingFile);
   app.add_option("--fps", fps, "simulation rate, ticks per second")->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed, "random seed");
+  std::string data_dir;
+  app.add_option("--data", data_dir,
+                 "folder whose files replace the built-in data of the same name "
+                 "(default_scene.json, lexicon.json, actions.json, gestures.json, demo.story)")
+      ->check(CLI::ExistingDirectory);
 
   auto* run = app.add_subcommand("run", "run a storyboard (the built-in demo when none is given)");
   std::string story, out = "out";
@@ -156,6 +162,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (!data_dir.empty()) vh::data::set_override_dir(data_dir);
     if (*run) return cmd_run(story, run_scene.empty() ? scene : run_scene, out, run_fps, run_seed,
                                 frames_every);
     if (*parse) return cmd_parse(words, json, no_world, parse_scene.empty() ? scene : parse_scene);

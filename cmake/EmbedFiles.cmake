@@ -1,4 +1,4 @@
-# Run with cmake -P: writes OUT, a C++ source defining vh::data::file() over the
+# Run with cmake -P: writes OUT, a C++ source defining vh::data::embedded_file() over the
 # files in INPUTS (separated by '|'), each keyed by its file name.
 string(REPLACE "|" ";" inputs "${INPUTS}")
 set(body "")
@@ -26,7 +26,7 @@ const std::pair<std::string_view, std::string_view> kFiles[] = {
 ${table}};
 }  // namespace
 
-std::optional<std::string_view> file(std::string_view name) {
+std::optional<std::string_view> embedded_file(std::string_view name) {
   for (const auto& [key, bytes] : kFiles)
     if (key == name) return bytes;
   return std::nullopt;

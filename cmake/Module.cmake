@@ -3,13 +3,6 @@
 function(vh_module name)
   cmake_parse_arguments(ARG "" "" "PUBLIC;PRIVATE;PRIVATE_INCLUDES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-  if(NOT sources)
-    add_library(vh_${name} INTERFACE)
-    add_library(vh::${name} ALIAS vh_${name})
-    target_include_directories(vh_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-    target_link_libraries(vh_${name} INTERFACE ${ARG_PUBLIC})
-    return()
-  endif()
   add_library(vh_${name} STATIC ${sources})
   add_library(vh::${name} ALIAS vh_${name})
   target_include_directories(vh_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

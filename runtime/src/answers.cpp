@@ -124,7 +124,7 @@ std::string answer(const Simulation& sim, const Agent& agent, const par::Par& pa
       world.for_each([&](const world::Object& o) {
         if (o.desc.category == "wall" || o.desc.category == "floor") return;
         if (sim.rays().visibility(eye, o.id, agent.body.body) >= kSeenFraction)
-          seen.push_back(plain(o.desc.name));
+          seen.push_back("the " + plain(o.desc.name));
       });
     }
     for (const auto& other : sim.agents()) {
