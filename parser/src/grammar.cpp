@@ -31,6 +31,10 @@ bool is_possessive(const std::string& w) {
          w == "our";
 }
 
+bool is_copula(const std::string& w) {
+  return w == "is" || w == "are" || w == "am" || w == "was" || w == "were" || w == "be";
+}
+
 bool is_particle(const std::string& w) {
   return w == "up" || w == "down" || w == "on" || w == "off" || w == "around" || w == "back" || w == "over" ||
          w == "away" || w == "in" || w == "out";
@@ -216,13 +220,20 @@ std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
 
 std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& lemma) const {
   WordNet& wn = WordNet::instance();
-  const std::vector<WordSense>& senses = wn.senses(lemma, kWordNetVerb, 3);
-  for (const WordSense& s : senses) {
+  const std::vector<WordSense>& senses = wn.senses(lemma, kWordNetVerb, 4);
+  // First pass: synonyms and the gloss's genus verb in any sense; second pass:
+  // hypernyms. A sense that names the action outright beats a distant one.
+  for (int pass = 0; pass < 2; ++pass)
+  for (std::size_t si = 0; si < senses.size(); ++si) {
+    const WordSense& s = senses[si];
+    // Hypernyms of rarer senses reach too far ("touch" → affect → move).
+    if (pass == 1 && si >= 2) break;
     std::vector<std::string> tries;
+    if (pass == 0)
     for (const std::string& w : s.words)
       if (w != lemma) tries.push_back(w);
     // The gloss usually starts with its genus verb: "walk leisurely", "run or move…".
-    {
+    if (pass == 0) {
       std::vector<std::string> gw;
       for (const Token& t : tokenize(s.gloss).tokens)
         if (t.kind == Token::Kind::Word) gw.push_back(t.text);
@@ -232,9 +243,12 @@ std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& 
         if (g + 1 < gw.size()) tries.push_back(gw[g] + " " + gw[g + 1]);
         tries.push_back(gw[g]);
       }
+    } else {
+      for (const auto& h : s.hypernyms)
+        for (const std::string& w : h) tries.push_back(w);
+      for (const auto& h : s.hypernyms2)
+        for (const std::string& w : h) tries.push_back(w);
     }
-    for (const auto& h : s.hypernyms)
-      for (const std::string& w : h) tries.push_back(w);
     for (const std::string& t : tries) {
       const par::UPar* u = actionary_.find_verb(t);
       if (!u) continue;
@@ -292,6 +306,12 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
         ++k;
       }
       if (!ok) continue;
+      // "turn to the right" is turn + direction, not "turn to" (face).
+      if (!rest.empty() && lex_.prepositions.contains(rest.back())) {
+        std::size_t q = k;
+        if (q < e && (words_[q] == "the" || is_possessive(words_[q]))) ++q;
+        if (q < e && lex_.directions.count(words_[q])) continue;
+      }
       if (!best || k - i > best->length) {
         VerbMatch m;
         m.action = actionary_.find(actionary_.actions()[it->second].name);
@@ -348,7 +368,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
     firsts.erase(std::unique(firsts.begin(), firsts.end()), firsts.end());
     std::string s = nearest_word(word, firsts);
     auto* self = const_cast<Grammar*>(this);
-    if (!find_agent(word).empty() || std::binary_search(scene_words_.begin(), scene_words_.end(), word))
+    if (is_known_word(i) || !find_agent(word).empty())
       self->diag(Severity::Error,
                  "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i, i + 1);
     else
@@ -359,11 +379,20 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   return std::nullopt;
 }
 
+bool Grammar::is_known_word(std::size_t i) const {
+  const std::string& w = words_[i];
+  return lex_.determiners.count(w) || lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) ||
+         lex_.pronouns.match(words_, i) || lex_.politeness.match(words_, i) || lex_.directions.count(w) ||
+         lex_.places.count(w) || lex_.cancel.match(words_, i) || lex_.intensifiers.match(words_, i) ||
+         match_manner(lex_, words_, i).length || w == "instead" || w == "you" || w == "i" ||
+         std::binary_search(scene_words_.begin(), scene_words_.end(), w);
+}
+
 bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
   if (i < e && toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") ++i;
   for (int guard = 0; guard < 6 && i < e; ++guard) {
     if (auto p = lex_.politeness.match(words_, i)) { i += p->second; continue; }
-    if (words_[i] == "you" || !find_agent(words_[i]).empty()) { ++i; continue; }
+    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") { ++i; continue; }
     if (words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") { i += 2; continue; }
     if (words_[i] == "never" || words_[i] == "then") { ++i; continue; }
     MannerMatch mm = match_manner(lex_, words_, i);
@@ -385,7 +414,7 @@ bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
   if (lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) || lex_.relations.match(words_, i))
     return true;
   if (lex_.determiners.count(w)) return true;
-  if (w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
+  if (is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
       w == "which" || w == "who" || w == "up" || w == "down" || w == "away")
     return true;
   if (match_manner(lex_, words_, i).length) return true;
@@ -414,7 +443,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       return np.last;
     }
   }
-  if (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this") ++i;
+  for (int d = 0; d < 3 && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this"); ++d)
+    ++i;
   std::vector<std::string> words;
   while (i < e && words.size() < kMaxNpWords) {
     const std::string& w = words_[i];
@@ -452,7 +482,10 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       relative = true;
     }
     auto rel = lex_.relations.match(words_, j);
-    if (rel && !rel->first->empty() && (attach_relations || relative)) {
+    const bool locative = rel && (*rel->first == "on" || *rel->first == "in" || *rel->first == "near" ||
+                                  *rel->first == "under" || *rel->first == "behind" || *rel->first == "in_front_of");
+    if (locative && match_manner(lex_, words_, j).length) break;  // "in a hurry"
+    if (locative && (attach_relations || relative)) {
       NounPhrase inner;
       const std::size_t k = noun_phrase(j + rel->second, e, true, inner, depth + 1);
       if (k == j + rel->second) break;
@@ -502,9 +535,10 @@ std::optional<std::string> Grammar::noun_category_wordnet(const std::string& nou
         if (t.kind == Token::Kind::Word) gw.push_back(t.text);
       for (std::size_t g = 0; g < gw.size() && g < 4; ++g)
         if (auto c = category_of(gw[g])) return c;
-      for (const auto& h : s.hypernyms)
-        for (const std::string& w : h)
-          if (auto c = category_of(w)) return c;
+      for (const auto* level : {&s.hypernyms, &s.hypernyms2})
+        for (const auto& h : *level)
+          for (const std::string& w : h)
+            if (auto c = category_of(w)) return c;
     }
   }
   return std::nullopt;
@@ -543,15 +577,29 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     parts.push_back(noun);
     for (std::size_t k = 0; k < parts.size(); ++k) {
       std::vector<std::string> tail(parts.begin() + static_cast<long>(k), parts.end());
-      if (auto id = w.find_by_name(join(tail, "_"))) {
-        if (k == 0) {
-          r.category = w.get(*id)->desc.category;
-          return {*id};
-        }
+      if (auto id = w.find_by_name(join(tail, "_")); id && k == 0) {
+        r.category = w.get(*id)->desc.category;
+        ids = {*id};
       }
     }
   }
-  ids = w.find(world::ObjectQuery{noun, {}});
+  std::vector<std::string> adjectives = np.adjectives;
+  if (!ids.empty()) {
+    adjectives.clear();
+  } else {
+  // Multi-word categories and synonyms: "traffic light".
+  for (std::size_t k = 0; k < adjectives.size(); ++k) {
+    std::vector<std::string> parts(adjectives.begin() + static_cast<long>(k), adjectives.end());
+    parts.push_back(noun);
+    std::vector<world::ObjectId> found = w.find(world::ObjectQuery{join(parts, " "), {}});
+    if (!found.empty()) {
+      ids = std::move(found);
+      noun = join(parts, " ");
+      adjectives.resize(k);
+      break;
+    }
+  }
+  if (ids.empty()) ids = w.find(world::ObjectQuery{noun, {}});
   if (ids.empty() && singular(noun) != noun) {
     noun = singular(noun);
     ids = w.find(world::ObjectQuery{noun, {}});
@@ -569,8 +617,9 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     return {};
   }
   r.category = w.get(ids.front())->desc.category;
+  }
   // Adjectives: the object's own, its state value ("the green light"), or part of its name.
-  for (const std::string& adj : np.adjectives) {
+  for (const std::string& adj : adjectives) {
     std::vector<world::ObjectId> kept;
     for (world::ObjectId id : ids) {
       const world::ObjectDesc& d = w.get(id)->desc;
@@ -803,6 +852,63 @@ std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& t
   return i;
 }
 
+void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation,
+                   const std::string& agent) {
+    Resolution r = resolve(np, agent);
+    par::ObjectRef ref;
+    ref.text = span_text(np.first, np.last);
+    ref.category = r.category;
+    ref.adjectives = np.adjectives;
+    ref.relation = relation;
+    if (!r.mapping.empty()) c.par.mapping += (c.par.mapping.empty() ? "" : "; ") + r.mapping;
+    switch (r.kind) {
+      case Resolution::Kind::Resolved:
+        ref.resolved = r.name;
+        remember({r.name, r.category});
+        break;
+      case Resolution::Kind::Missing:
+        diag(Severity::Error, r.message, np.first, np.last);
+        break;
+      case Resolution::Kind::Ambiguous: {
+        std::vector<std::string> names;
+        for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
+        bool same = true;
+        for (world::ObjectId id : r.candidates) same = same && ctx_.world->get(id)->desc.category == r.category;
+        const std::string noun = (r.category.empty() || !same) ? singular(np.head) : r.category;
+        const std::size_t bb = np.first < toks_.size() ? toks_[np.first].begin : 0;
+        const std::size_t ee = np.last > np.first ? toks_[np.last - 1].end : bb;
+        c.ambiguities.push_back({c.par.objects.size(), names, which_question(noun, r.candidates), bb, ee});
+        break;
+      }
+      case Resolution::Kind::Unchecked:
+        break;
+    }
+    c.par.objects.push_back({role, ref});
+    c.last_np = np;
+    c.last_binding = c.par.objects.size() - 1;
+  }
+
+bool Grammar::elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out) {
+  if (prev.par.objects.empty() || !prev.last_binding || !prev.ok) return false;
+  NounPhrase np;
+  const std::size_t k = noun_phrase(i, e, true, np, 0);
+  if (k == i || (np.head.empty() && np.pronoun.empty())) return false;
+  // "look at the ball, then the lamp": the same action on the new object.
+  out = Clause{};
+  out.par = prev.par;
+  out.agents = prev.agents;
+  out.shift = prev.shift;
+  out.speed = prev.speed;
+  out.verb_lemma = prev.verb_lemma;
+  const par::RoleBinding old = out.par.objects[*prev.last_binding];
+  out.par.objects.erase(out.par.objects.begin() + static_cast<long>(*prev.last_binding));
+  const std::string agent = !out.agents.empty() ? out.agents.front() : current_agent_;
+  bind(out, old.role, np, old.object.relation, agent);
+  out.par.text = span_text(i, k);
+  i = k;
+  return true;
+}
+
 std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   std::size_t i = b;
   c.par.action.clear();
@@ -812,12 +918,19 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i += p->second;
       continue;
     }
-    if (const std::string a = find_agent(words_[i]); !a.empty() && match_verb(i + 1, e, false)) {
+    if (const std::string a = find_agent(words_[i]); !a.empty() && (match_verb(i + 1, e, false) ||
+                                                                   (i + 2 < e && is_copula(words_[i + 1]) &&
+                                                                    match_verb(i + 2, e, false)))) {
       c.agents = {a};
       ++i;
       continue;
     }
     if (words_[i] == "you" && i + 1 < e) {
+      ++i;
+      continue;
+    }
+    // "ava is walking to the table", "you are looking at the ball"
+    if (is_copula(words_[i]) && i + 1 < e && match_verb(i + 1, e, false)) {
       ++i;
       continue;
     }
@@ -843,11 +956,26 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     c.manner_shifts.push_back(mm.shift);
     c.manner_phrases.push_back(mm.phrase);
   };
-  for (int guard = 0; guard < 4 && i < e; ++guard) {
+  for (int guard = 0; guard < 6 && i < e; ++guard) {
+    if (words_[i] == "instead") {
+      c.par.instead = true;
+      ++i;
+      continue;
+    }
+    if (toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") {
+      ++i;
+      continue;
+    }
     MannerMatch mm = match_manner(lex_, words_, i);
     if (!mm.length) break;
     add_manner(mm);
     i += mm.length;
+  }
+  if (i < e && toks_[i].kind != Token::Kind::Word) {
+    diag(Severity::Error, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.",
+         i, i + 1);
+    c.ok = false;
+    return e;
   }
   std::optional<VerbMatch> verb = match_verb(i, e, true);
   if (!verb) {
@@ -893,40 +1021,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   const par::UPar* u_ptr = verb->action;
   auto bound = [&](par::Role r) { return c.par.object(r) != nullptr; };
   const std::string agent = !c.agents.empty() ? c.agents.front()
+                            : !current_agent_.empty() ? current_agent_
                             : !ctx_.addressee.empty() ? ctx_.addressee
                             : ctx_.agents.size() == 1 ? ctx_.agents.front()
                                                       : std::string();
   auto bind = [&](par::Role role, const NounPhrase& np, const std::string& relation) {
-    Resolution r = resolve(np, agent);
-    par::ObjectRef ref;
-    ref.text = span_text(np.first, np.last);
-    ref.category = r.category;
-    ref.adjectives = np.adjectives;
-    ref.relation = relation;
-    if (!r.mapping.empty()) c.par.mapping += (c.par.mapping.empty() ? "" : "; ") + r.mapping;
-    switch (r.kind) {
-      case Resolution::Kind::Resolved:
-        ref.resolved = r.name;
-        remember({r.name, r.category});
-        break;
-      case Resolution::Kind::Missing:
-        diag(Severity::Error, r.message, np.first, np.last);
-        break;
-      case Resolution::Kind::Ambiguous: {
-        std::vector<std::string> names;
-        for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
-        const std::string noun = r.category.empty() ? np.head : r.category;
-        const std::size_t bb = np.first < toks_.size() ? toks_[np.first].begin : 0;
-        const std::size_t ee = np.last > np.first ? toks_[np.last - 1].end : bb;
-        c.ambiguities.push_back({c.par.objects.size(), names, which_question(noun, r.candidates), bb, ee});
-        break;
-      }
-      case Resolution::Kind::Unchecked:
-        break;
-    }
-    c.par.objects.push_back({role, ref});
-    c.last_np = np;
-    c.last_binding = c.par.objects.size() - 1;
+    this->bind(c, role, np, relation, agent);
   };
   // A modifier after an argument ("pick up the cup on the table") refines that argument.
   auto refine_last = [&](const std::string& relation, const NounPhrase& inner) {
@@ -966,7 +1066,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
-    if (auto cj = lex_.conjunctions.match(words_, i)) {
+    auto cj = lex_.conjunctions.match(words_, i);
+    if (auto pp = lex_.prepositions.match(words_, i); cj && pp && pp->second > cj->second) cj.reset();
+    if (cj) {
       const std::string& kind = *cj->first;
       // "slowly and carefully": coordinated manner words.
       if ((kind == "and" || kind == "but") && match_manner(lex_, words_, i + cj->second).length &&
@@ -1163,6 +1265,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       NounPhrase np;
       const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
       const std::size_t k = noun_phrase(j, e, !open_dest || role == par::Role::Destination, np, 0);
+      if ((k == j || (np.head.empty() && np.pronoun.empty())) && j < e && lex_.prepositions.match(words_, j) &&
+          j + lex_.prepositions.match(words_, j)->second < e) {
+        // "walk over to the chair": the first preposition only colours the second.
+        i = j;
+        continue;
+      }
       if (k == j || (np.head.empty() && np.pronoun.empty())) {
         diag(Severity::Error, "Expected an object after '" + pw + "'.", i, j);
         i = j;
@@ -1212,6 +1320,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       NounPhrase np;
       const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
       std::optional<par::Role> role = first_open_role();
+      if (auto pr = lex_.pronouns.match(words_, i); pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) &&
+                                                    !bound(par::Role::Destination))
+        role = par::Role::Destination;
       // "give ben the cup": an agent before another noun phrase is the recipient.
       if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() && i + 1 < e &&
           !is_np_stop(i + 1, e) && !lex_.conjunctions.match(words_, i + 1))
@@ -1243,8 +1354,13 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     c.par.angle_rad = kPi;
   }
   c.par.text = span_text(text_begin, i);
-  // Required roles.
-  for (par::Role r : u_ptr->required_roles) {
+  // Required roles; a verb ending in a preposition ("look at") needs its object too.
+  std::vector<par::Role> required = u_ptr->required_roles;
+  if (required.empty() && c.par.objects.empty() && c.par.direction.empty() && verb->length > 1 &&
+      lex_.prepositions.contains(words_[verb_begin + verb->length - 1]) &&
+      !is_particle(words_[verb_begin + verb->length - 1]) && !u_ptr->roles.empty())
+    required.push_back(u_ptr->roles.front());
+  for (par::Role r : required) {
     if (!bound(r)) {
       const std::string words = span_text(verb_begin, verb_begin + verb->length);
       diag(Severity::Error,
@@ -1358,7 +1474,7 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     if (k + 1 < e && !find_agent(words_[k + 1]).empty()) about_agent = find_agent(words_[k + 1]);
   } else if (at(k, {"is", "are"})) {
     NounPhrase np;
-    const std::size_t m = noun_phrase(k + 1, e, true, np, 0);
+    const std::size_t m = noun_phrase(k + 1, e, false, np, 0);
     if (m > k + 1 && ((at(m, {"within", "in"}) && at(m + 1, {"reach"})) || at(m, {"reachable"}))) {
       theme = np;
       kind = "can_reach";
@@ -1389,6 +1505,7 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     ref.text = span_text(theme->first, theme->last);
     ref.category = r.category;
     ref.adjectives = theme->adjectives;
+    if (!r.mapping.empty()) c.par.mapping += "; " + r.mapping;
     if (r.kind == Resolution::Kind::Resolved) {
       ref.resolved = r.name;
       remember({r.name, r.category});
@@ -1420,6 +1537,8 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
 }
 
 void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>& agents) {
+  current_agent_ = agents.empty() ? std::string() : agents.front();
+  const std::size_t diagnostics_before = out_.diagnostics.size();
   std::vector<Clause> clauses;
   std::optional<par::Condition> carried;  // "when the light turns green, …"
   bool next_queued = false;
@@ -1480,7 +1599,12 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
     }
     Clause c;
     ++clauses_;
-    const std::size_t k = clause(i, e, c);
+    std::size_t k = i;
+    if (!clauses.empty() && !starts_clause(i, e) && elliptic(clauses.back(), k, e, c)) {
+      // c is the previous action on a new object.
+    } else {
+      k = clause(i, e, c);
+    }
     if (k == i) {
       ++i;
       continue;
@@ -1528,6 +1652,8 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
     }
     clauses.push_back(std::move(c));
   }
+  if (clauses.empty() && out_.diagnostics.size() == diagnostics_before)
+    diag(Severity::Error, "Expected an instruction, such as 'walk to the table'.", b, e);
   // Emit one Par per clause (and coordinated object) per agent.
   for (Clause& c : clauses) {
     if (!c.ok || c.par.action.empty()) continue;
@@ -1595,8 +1721,7 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
       i = punct(k) ? k + 1 : k;
     }
   } else if (i + 1 < e && punct(i + 1) && toks_[i].kind == Token::Kind::Word && !ctx_.agents.empty() &&
-             !match_verb(i, e, false) && !lex_.politeness.match(words_, i) && !lex_.cancel.match(words_, i) &&
-             !lex_.conjunctions.match(words_, i) && words_[i] != "please" && words_[i] != "you") {
+             !is_known_word(i) && !match_verb(i, e, false)) {
     // "carl, walk …" with no carl here.
     const std::string near = nearest_word(words_[i], [&] {
       std::vector<std::string> v;

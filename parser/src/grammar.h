@@ -125,6 +125,10 @@ class Grammar {
   std::vector<PendingSlot> slots_;  // ambiguities found in this input
   std::vector<std::string> scene_words_;
   int clauses_ = 0;
+  std::string current_agent_;  // the addressed agent of the sentence being parsed
+  bool is_known_word(std::size_t i) const;
+  bool elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out);
+  void bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation, const std::string& agent);
 };
 
 }  // namespace vh::parser

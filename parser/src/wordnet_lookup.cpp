@@ -102,7 +102,7 @@ const std::vector<WordSense>& WordNet::senses(const std::string& lemma, int pos,
         if (h->ptrtyp[p] != HYPERPTR) continue;
         SynsetPtr hh = read_synset(pos, h->ptroff[p], nullptr);
         if (hh) {
-          sense.hypernyms.push_back(synset_words(hh));
+          sense.hypernyms2.push_back(synset_words(hh));
           free_synset(hh);
         }
       }

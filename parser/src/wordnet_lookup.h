@@ -12,7 +12,8 @@ namespace vh::parser {
 struct WordSense {
   std::vector<std::string> words;      // the synset's lemmas, '_' replaced by ' '
   std::string gloss;                   // definition without the examples
-  std::vector<std::vector<std::string>> hypernyms;  // lemmas of each hypernym, up to 2 levels
+  std::vector<std::vector<std::string>> hypernyms;   // lemmas of each direct hypernym
+  std::vector<std::vector<std::string>> hypernyms2;  // lemmas of the hypernyms' hypernyms
 };
 
 class WordNet {
