@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
@@ -39,6 +38,13 @@ glm::quat yaw_pitch(float yaw, float pitch) {
   return glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(-pitch, glm::vec3(1, 0, 0));
 }
 
+// FNV-1a: a name hash that is the same on every platform and library.
+std::uint64_t fnv1a(std::string_view s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 std::string plain(std::string s) {
   std::replace(s.begin(), s.end(), '_', ' ');
   return s;
@@ -51,29 +57,43 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
   if (options_.fps < 1 || options_.fps > 1000)
     throw InputError({}, "--fps must be between 1 and 1000, got " + std::to_string(options_.fps));
   if (options_.trace_every < 1) options_.trace_every = 1;
-  for (const world::AgentDesc& d : scene.agents) {
-    auto a = std::make_unique<Agent>();
-    a->body.name = d.name;
-    a->body.height = d.height;
-    a->body.root = {d.position.x, 0.0f, d.position.z};
-    a->body.heading = d.heading;
-    a->body.effort = d.effort;
-    a->body.skeleton = motion::Skeleton::humanoid(d.height);
-    a->body.body = world_.add_body(d.name);
-    // Each agent's stream depends on the seed and its name only, so adding an
-    // agent does not change what the others do.
-    a->rng.seed(options_.seed ^ std::hash<std::string>{}(d.name));
-    compose_pose(*a);
-    world_.set_body(a->body.body, motion::body_capsules(a->body.skeleton, a->body.world_pose), 0);
-    ordered_json params = ordered_json::object();
-    for (const auto& [k, v] : d.params) params[k] = v.value;
-    trace_.add_agent({{"name", d.name}, {"height", round4(d.height)},
-                      {"effort", effort_json(d.effort)}, {"parameters", params}});
-    agents_.push_back(std::move(a));
-  }
+  for (const world::AgentDesc& d : scene.agents) add_agent(d);
   rays_ = std::make_unique<world::RayScene>(world_);
   for (std::size_t i = 0; i < scene.agents.size(); ++i)
     rays_->set_body_color(agents_[i]->body.body, scene.agents[i].color);
+}
+
+Agent& Simulation::add_agent(const world::AgentDesc& d) {
+  if (agent(d.name) || world_.find_by_name(d.name))
+    throw InputError(d.loc, "there is already something called '" + d.name + "' in the scene");
+  auto a = std::make_unique<Agent>();
+  a->body.name = d.name;
+  a->body.height = d.height;
+  a->body.root = {d.position.x, 0.0f, d.position.z};
+  a->body.heading = d.heading;
+  a->body.effort = d.effort;
+  a->body.skeleton = motion::Skeleton::humanoid(d.height);
+  a->body.body = world_.add_body(d.name);
+  // Each agent's stream depends on the seed and its name only, so adding an
+  // agent does not change what the others do.
+  a->rng.seed(options_.seed ^ fnv1a(d.name));
+  compose_pose(*a);
+  world_.set_body(a->body.body, motion::body_capsules(a->body.skeleton, a->body.world_pose), tick_);
+  ordered_json params = ordered_json::object();
+  for (const auto& [k, v] : d.params) params[k] = v.value;
+  trace_.add_agent({{"name", d.name}, {"height", round4(d.height)},
+                    {"effort", effort_json(d.effort)}, {"parameters", params}});
+  agents_.push_back(std::move(a));
+  if (rays_) {
+    rays_->update(world_);
+    rays_->set_body_color(agents_.back()->body.body, d.color);
+  }
+  return *agents_.back();
+}
+
+void Simulation::world_event(const std::string& text) {
+  event("", "world", {{"text", text}});
+  narrate("world", text);
 }
 
 Simulation::~Simulation() = default;
@@ -128,6 +148,7 @@ void Simulation::event(const std::string& agent, const char* type, ordered_json 
 
 void Simulation::say(Agent& agent, const std::string& text) {
   event(agent.body.name, "say", {{"text", text}});
+  said_.push_back({time(), agent.body.name, text});
   narrate(agent.body.name, "\"" + text + "\"");
 }
 

@@ -82,6 +82,14 @@ class Simulation {
 
   // Records a line an agent speaks (a say event) and narrates it.
   void say(Agent& agent, const std::string& text);
+  // Every line spoken so far, in order (agent = the speaker).
+  const std::vector<Narration>& said() const { return said_; }
+
+  // Brings a new agent into the running scene (a person entering the room).
+  // Throws InputError if the name is taken.
+  Agent& add_agent(const world::AgentDesc& desc);
+  // Records a scripted world event in the trace and narrates it.
+  void world_event(const std::string& text);
 
  private:
   void act(Agent& agent, const par::Par& par);
@@ -100,6 +108,7 @@ class Simulation {
   parser::Parser parser_;
   io::TraceWriter trace_;
   std::vector<Narration> narration_;
+  std::vector<Narration> said_;
   std::uint64_t tick_ = 0;
   SimStats stats_;
 };
