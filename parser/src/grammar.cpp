@@ -219,6 +219,8 @@ std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
 }
 
 std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& lemma) const {
+  if (wordnet_budget_ <= 0) return std::nullopt;
+  --wordnet_budget_;
   WordNet& wn = WordNet::instance();
   const std::vector<WordSense>& senses = wn.senses(lemma, kWordNetVerb, 4);
   // First pass: synonyms and the gloss's genus verb in any sense; second pass:
@@ -509,7 +511,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
 }
 
 std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
-  if (!ctx_.world) return std::nullopt;
+  if (!ctx_.world || wordnet_budget_ <= 0) return std::nullopt;
+  --wordnet_budget_;
   std::set<std::string> cats;
   ctx_.world->for_each([&](const world::Object& o) {
     cats.insert(o.desc.category);
@@ -1032,6 +1035,10 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   auto refine_last = [&](const std::string& relation, const NounPhrase& inner) {
     if (!c.last_np || !c.last_binding) return false;
     NounPhrase np = *c.last_np;
+    if (np.modifiers.size() >= static_cast<std::size_t>(kMaxNpDepth)) {
+      diag(Severity::Warning, "Too many place phrases on one object; ignored the rest.", inner.first, inner.last);
+      return true;
+    }
     np.modifiers.push_back({relation, {inner}});
     np.last = inner.last;
     const std::size_t at = *c.last_binding;
@@ -1204,6 +1211,15 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       if (c.par.action == "turn" && !c.par.angle_rad) c.par.angle_rad = std::fabs(d->second);
       ++i;
       continue;
+    }
+    // "tell ben to walk to the table": the instruction is for ben.
+    if (c.par.action == "say" && w == "to" && bound(par::Role::Recipient) &&
+        c.par.object(par::Role::Recipient)->category == "agent" && starts_clause(i + 1, e)) {
+      Clause relayed;
+      relayed.agents = {c.par.object(par::Role::Recipient)->resolved};
+      const std::size_t k = clause(i + 1, e, relayed);
+      c = std::move(relayed);
+      return k;
     }
     // Prepositional phrases.
     if (auto prep = lex_.prepositions.match(words_, i)) {

@@ -75,7 +75,7 @@ Tokenized tokenize(std::string_view text) {
     if (c == '"') {
       const std::size_t close = text.find('"', i + 1);
       if (close != std::string_view::npos) {
-        out.tokens.push_back({Token::Kind::Quote, std::string(text.substr(i + 1, close - i - 1)), i, close + 1, 0.0});
+        out.tokens.push_back({Token::Kind::Quote, valid_utf8(text.substr(i + 1, close - i - 1)), i, close + 1, 0.0});
         i = close + 1;
         continue;
       }
