@@ -106,7 +106,8 @@ struct Grammar::Clause {
 
 Grammar::Grammar(const Lexicon& lex, const par::Actionary& actionary, const Context& ctx, DialogueState& state,
                  std::string_view input, ParseResult& out)
-    : lex_(lex), actionary_(actionary), ctx_(ctx), state_(state), input_(input), out_(out) {}
+    : lex_(lex), actionary_(actionary), ctx_(ctx), state_(state), input_(input), out_(out),
+      scene_words_(state.vocabulary) {}
 
 // ---------------------------------------------------------------- utilities
 
@@ -1876,17 +1877,23 @@ void Grammar::run(const std::vector<Token>& tokens) {
   words_.clear();
   for (const Token& t : toks_) words_.push_back(t.kind == Token::Kind::Word ? t.text : std::string());
   // Words for "did you mean": verbs, manner words, scene names and agents.
-  {
-    std::set<std::string> vocab;
-    for (const auto& [verb, idx] : actionary_.verbs())
-      for (std::size_t p = 0; p < verb.size();) {
-        const std::size_t q = verb.find(' ', p);
-        vocab.insert(verb.substr(p, q == std::string::npos ? std::string::npos : q - p));
-        if (q == std::string::npos) break;
-        p = q + 1;
-      }
-    for (const std::string& m : lex_.manner.phrases())
-      if (m.find(' ') == std::string::npos) vocab.insert(m);
+  const std::uint64_t layout = ctx_.world ? ctx_.world->layout_version() : 0;
+  if (state_.vocabulary_world != ctx_.world || state_.vocabulary_layout != layout ||
+      state_.vocabulary_agents != ctx_.agents) {
+    static const std::set<std::string> kBase = [&] {
+      std::set<std::string> vocab;
+      for (const auto& [verb, idx] : actionary_.verbs())
+        for (std::size_t p = 0; p < verb.size();) {
+          const std::size_t q = verb.find(' ', p);
+          vocab.insert(verb.substr(p, q == std::string::npos ? std::string::npos : q - p));
+          if (q == std::string::npos) break;
+          p = q + 1;
+        }
+      for (const std::string& m : lex_.manner.phrases())
+        if (m.find(' ') == std::string::npos) vocab.insert(m);
+      return vocab;
+    }();
+    std::set<std::string> vocab = kBase;
     for (const std::string& a : ctx_.agents) {
       std::string l = a;
       for (char& ch : l)
@@ -1895,7 +1902,7 @@ void Grammar::run(const std::vector<Token>& tokens) {
     }
     if (ctx_.world) {
       ctx_.world->for_each([&](const world::Object& o) {
-        std::string n = o.desc.name;
+        const std::string& n = o.desc.name;
         for (std::size_t p = 0; p < n.size();) {
           const std::size_t q = n.find('_', p);
           vocab.insert(n.substr(p, q == std::string::npos ? std::string::npos : q - p));
@@ -1903,11 +1910,14 @@ void Grammar::run(const std::vector<Token>& tokens) {
           p = q + 1;
         }
         vocab.insert(o.desc.category);
-        for (const std::string& s : o.desc.synonyms) vocab.insert(s);
-        for (const std::string& s : o.desc.adjectives) vocab.insert(s);
+        for (const std::string& syn : o.desc.synonyms) vocab.insert(syn);
+        for (const std::string& adj : o.desc.adjectives) vocab.insert(adj);
       });
     }
-    scene_words_.assign(vocab.begin(), vocab.end());
+    state_.vocabulary.assign(vocab.begin(), vocab.end());
+    state_.vocabulary_world = ctx_.world;
+    state_.vocabulary_layout = layout;
+    state_.vocabulary_agents = ctx_.agents;
   }
   std::size_t words = 0;
   for (const Token& t : toks_) words += t.kind != Token::Kind::Punct;

@@ -1,6 +1,7 @@
 #pragma once
 // The grammar: sentences → clauses → PARs, with reference resolution against
 // the world and the dialogue state that carries across parse() calls.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -35,6 +36,12 @@ struct PendingInstruction {
 struct DialogueState {
   std::vector<Referent> referents;  // most recent last, at most kMaxReferents
   std::optional<PendingInstruction> pending;
+  // Sorted words for suggestions and "is this a known word", rebuilt only when
+  // the world's layout or the agents change.
+  std::vector<std::string> vocabulary;
+  const world::World* vocabulary_world = nullptr;
+  std::uint64_t vocabulary_layout = UINT64_MAX;
+  std::vector<std::string> vocabulary_agents;
 };
 inline constexpr std::size_t kMaxReferents = 16;
 
@@ -123,7 +130,7 @@ class Grammar {
   std::vector<Token> toks_;
   std::vector<std::string> words_;  // toks_[i].text, for phrase tables
   std::vector<PendingSlot> slots_;  // ambiguities found in this input
-  std::vector<std::string> scene_words_;
+  const std::vector<std::string>& scene_words_;
   int clauses_ = 0;
   // WordNet lookups left for this input: a line of unknown words costs at most
   // this many database searches (each up to a few milliseconds).
