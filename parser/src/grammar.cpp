@@ -247,9 +247,8 @@ std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& 
         tries.push_back(gw[g]);
       }
     } else {
+      // Direct hypernyms only: two levels up, most verbs become "move".
       for (const auto& h : s.hypernyms)
-        for (const std::string& w : h) tries.push_back(w);
-      for (const auto& h : s.hypernyms2)
         for (const std::string& w : h) tries.push_back(w);
     }
     for (const std::string& t : tries) {
@@ -581,6 +580,9 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     parts.push_back(noun);
     for (std::size_t k = 0; k < parts.size(); ++k) {
       std::vector<std::string> tail(parts.begin() + static_cast<long>(k), parts.end());
+      // A one-word name is found with the category below, so that "the chair"
+      // also meets the armchair whose category is chair.
+      if (parts.size() < 2) break;
       if (auto id = w.find_by_name(join(tail, "_")); id && k == 0) {
         r.category = w.get(*id)->desc.category;
         ids = {*id};

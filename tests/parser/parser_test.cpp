@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -6,6 +8,7 @@
 
 #include "test_scene.h"
 #include "vh/parser/parser.h"
+#include "vh/world/scene.h"
 
 namespace vh::parser {
 namespace {
@@ -180,6 +183,95 @@ TEST_F(ParserTest, JsonOutputShape) {
   EXPECT_EQ(j["diagnostics"][0]["severity"], "error");
   EXPECT_EQ(j["diagnostics"][0]["span"][0], 8);
   EXPECT_EQ(j["diagnostics"][0]["span"][1], 17);
+}
+
+
+TEST(DefaultScene, MilestoneSentences) {
+  world::World w(world::default_scene());
+  Context ctx;
+  ctx.world = &w;
+  ctx.agents = {"ava", "ben"};
+  ctx.addressee = "ava";
+  Parser p;
+  struct Case {
+    const char* text;
+    const char* action;
+    par::Role role;
+    const char* object;
+  };
+  for (const Case& c : {Case{"walk to the table", "walk", par::Role::Destination, "table"},
+                        Case{"Ava, look at the red cup", "look_at", par::Role::Theme, "red_cup"},
+                        Case{"ben: go to the door slowly", "go", par::Role::Destination, "door"},
+                        Case{"look at the traffic light", "look_at", par::Role::Theme, "crossing_light"},
+                        Case{"watch the light", "watch", par::Role::Theme, "crossing_light"},
+                        Case{"turn on the floor lamp", "turn_on", par::Role::Theme, "lamp"},
+                        Case{"look at the picture", "look_at", par::Role::Theme, "painting"},
+                        Case{"walk to the rug", "walk", par::Role::Destination, "rug"},
+                        Case{"pick up the gold keys", "pick_up", par::Role::Theme, "keys"},
+                        Case{"kick the football", "", par::Role::Theme, ""}}) {
+    ParseResult r = p.parse(c.text, ctx);
+    if (!*c.action) {
+      EXPECT_FALSE(r.ok()) << c.text;
+      continue;
+    }
+    ASSERT_TRUE(r.ok()) << c.text << (r.diagnostics.empty() ? "" : ": " + r.diagnostics[0].message);
+    ASSERT_EQ(r.pars.size(), 1u) << c.text;
+    EXPECT_EQ(r.pars[0].action, c.action) << c.text;
+    ASSERT_NE(r.pars[0].object(c.role), nullptr) << c.text;
+    EXPECT_EQ(r.pars[0].object(c.role)->resolved, c.object) << c.text;
+  }
+  ParseResult both = p.parse("look at the ball and then walk to the chair", ctx);
+  ASSERT_EQ(both.pars.size(), 2u);
+  EXPECT_TRUE(both.pars[1].queued);
+}
+
+TEST(Nearest, UsesTheAgentsBody) {
+  world::SceneDesc scene = testing::test_scene();
+  scene.objects.push_back(testing::object("armchair", "chair", {4.0f, 0.0f, 4.0f}, {0.8f, 0.9f, 0.8f}, {"soft"}));
+  world::World w(scene);
+  const int body = w.add_body("ava");
+  const world::Capsule c{{3.5f, 0.2f, 3.5f}, {3.5f, 1.6f, 3.5f}, 0.2f};
+  w.set_body(body, std::span<const world::Capsule>(&c, 1), 0);
+  Context ctx;
+  ctx.world = &w;
+  ctx.agents = {"ava", "ben"};
+  ctx.addressee = "ava";
+  Parser p;
+  ParseResult near = p.parse("walk to the nearest chair", ctx);
+  ASSERT_TRUE(near.ok());
+  EXPECT_EQ(near.pars[0].object(par::Role::Destination)->resolved, "armchair");
+  ParseResult far = p.parse("walk to the farthest chair", ctx);
+  ASSERT_TRUE(far.ok());
+  EXPECT_EQ(far.pars[0].object(par::Role::Destination)->resolved, "chair");
+  // Without a body to measure from, "nearest" cannot decide: ask.
+  ParseResult ben = p.parse("ben, walk to the closest chair", ctx);
+  EXPECT_FALSE(ben.ok());
+  EXPECT_EQ(ben.diagnostics.back().severity, Severity::Question);
+  EXPECT_NE(ben.diagnostics.back().message.find("Which chair"), std::string::npos);
+}
+
+TEST_F(ParserTest, StatesActAsAdjectives) {
+  ParseResult r = parse("look at the red light");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.pars[0].object(par::Role::Theme)->resolved, "crossing_light");
+}
+
+TEST_F(ParserTest, CompletionsOfferVerbsAgentsAndObjects) {
+  const std::vector<std::string> c = parser_.completions("b", ctx_);
+  EXPECT_NE(std::find(c.begin(), c.end(), "ben"), c.end());
+  EXPECT_NE(std::find(c.begin(), c.end(), "ball"), c.end());
+  EXPECT_NE(std::find(c.begin(), c.end(), "blue cup"), c.end());
+  const std::vector<std::string> p = parser_.completions("pick", ctx_);
+  EXPECT_NE(std::find(p.begin(), p.end(), "pick up"), p.end());
+  EXPECT_TRUE(std::is_sorted(c.begin(), c.end()));
+}
+
+TEST_F(ParserTest, SpansPointAtTheWordsAtFault) {
+  const std::string text = "Ava, pick up the purple ball and wave";
+  ParseResult r = parse(text);
+  ASSERT_FALSE(r.ok());
+  const Diagnostic& d = r.diagnostics[0];
+  EXPECT_EQ(text.substr(d.begin, d.end - d.begin), "the purple ball");
 }
 
 }  // namespace
