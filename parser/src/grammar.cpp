@@ -41,8 +41,8 @@ bool is_particle(const std::string& w) {
 }
 
 bool is_selector(const std::string& w) {
-  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" ||
-         w == "first" || w == "second" || w == "third" || w == "last" || w == "same";
+  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" || w == "first" ||
+         w == "second" || w == "third" || w == "last" || w == "same";
 }
 
 std::string spaced(std::string name) {
@@ -73,8 +73,8 @@ bool lower_equal(std::string_view a, std::string_view b) {
 
 // Actions whose "at"/"to" object is what they are about rather than a place.
 bool at_is_theme(const std::string& a) {
-  return a == "look_at" || a == "glance_at" || a == "point_at" || a == "face" || a == "watch" ||
-         a == "monitor" || a == "look_for" || a == "reach_for";
+  return a == "look_at" || a == "glance_at" || a == "point_at" || a == "face" || a == "watch" || a == "monitor" ||
+         a == "look_for" || a == "reach_for";
 }
 bool to_is_recipient(const std::string& a) {
   return a == "give" || a == "say" || a == "answer" || a == "wave" || a == "nod" || a == "shake_head";
@@ -89,8 +89,8 @@ struct Grammar::Clause {
   bool ok = true;
   par::Effort shift;
   float speed = 1.0f;
-  std::vector<par::Effort> manner_shifts;  // each typed phrase's shift, to spot contradictions
-  std::vector<std::string> manner_phrases; // the same phrases
+  std::vector<par::Effort> manner_shifts;   // each typed phrase's shift, to spot contradictions
+  std::vector<std::string> manner_phrases;  // the same phrases
   struct Ambiguity {
     std::size_t binding;
     std::vector<std::string> candidates;
@@ -106,7 +106,12 @@ struct Grammar::Clause {
 
 Grammar::Grammar(const Lexicon& lex, const par::Actionary& actionary, const Context& ctx, DialogueState& state,
                  std::string_view input, ParseResult& out)
-    : lex_(lex), actionary_(actionary), ctx_(ctx), state_(state), input_(input), out_(out),
+    : lex_(lex),
+      actionary_(actionary),
+      ctx_(ctx),
+      state_(state),
+      input_(input),
+      out_(out),
       scene_words_(state.vocabulary) {}
 
 // ---------------------------------------------------------------- utilities
@@ -115,8 +120,10 @@ void Grammar::diag(Severity s, std::string msg, std::size_t first_tok, std::size
   if (out_.diagnostics.size() > kMaxDiagnostics) return;
   std::size_t b = 0, e = input_.size();
   if (first_tok < toks_.size()) b = toks_[first_tok].begin;
-  if (last_tok > first_tok && last_tok - 1 < toks_.size()) e = toks_[last_tok - 1].end;
-  else if (first_tok < toks_.size()) e = toks_[first_tok].end;
+  if (last_tok > first_tok && last_tok - 1 < toks_.size())
+    e = toks_[last_tok - 1].end;
+  else if (first_tok < toks_.size())
+    e = toks_[first_tok].end;
   out_.diagnostics.push_back({s, std::move(msg), b, e});
 }
 
@@ -135,8 +142,7 @@ std::string Grammar::suggestion_for(const std::string& word) const {
 void Grammar::remember(const Referent& r) {
   if (r.name.empty()) return;
   auto& refs = state_.referents;
-  refs.erase(std::remove_if(refs.begin(), refs.end(), [&](const Referent& x) { return x.name == r.name; }),
-             refs.end());
+  refs.erase(std::remove_if(refs.begin(), refs.end(), [&](const Referent& x) { return x.name == r.name; }), refs.end());
   refs.push_back(r);
   if (refs.size() > kMaxReferents) refs.erase(refs.begin());
 }
@@ -150,16 +156,13 @@ bool Grammar::overlaps(const std::string& a, const std::string& b) const {
   const par::UPar* ua = actionary_.find(a);
   const par::UPar* ub = actionary_.find(b);
   if (!ua || !ub) return true;
-  auto arms = [](par::Resources r) {
-    return (r & (par::kLeftArm | par::kRightArm | par::kEitherArm)) != 0;
-  };
-  if ((ua->resources & ub->resources) != 0) return true;
-  // Either arm competes with any arm claim.
-  if (((ua->resources & par::kEitherArm) && arms(ub->resources)) ||
-      ((ub->resources & par::kEitherArm) && arms(ua->resources)))
-    return true;
   // Two attention actions aimed at different things compete for the eyes.
-  return ua->parent == "attend" && ub->parent == "attend";
+  if (ua->parent == "attend" && ub->parent == "attend") return true;
+  // "walk to the door and watch the ball": an action that claims no body
+  // resource runs beside one that does. Two bodily actions joined by "and" are
+  // steps ("walk to the shelf and put it there"), even on different limbs: the
+  // second usually needs where the first ends.
+  return ua->resources != par::kNoResource && ub->resources != par::kNoResource;
 }
 
 std::string Grammar::find_agent(std::string_view word) const {
@@ -227,54 +230,54 @@ std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& 
   // First pass: synonyms and the gloss's genus verb in any sense; second pass:
   // hypernyms. A sense that names the action outright beats a distant one.
   for (int pass = 0; pass < 2; ++pass)
-  for (std::size_t si = 0; si < senses.size(); ++si) {
-    const WordSense& s = senses[si];
-    // Hypernyms of rarer senses reach too far ("touch" → affect → move).
-    if (pass == 1 && si >= 2) break;
-    std::vector<std::string> tries;
-    if (pass == 0)
-    for (const std::string& w : s.words)
-      if (w != lemma) tries.push_back(w);
-    // The gloss usually starts with its genus verb: "walk leisurely", "run or move…".
-    if (pass == 0) {
-      std::vector<std::string> gw;
-      for (const Token& t : tokenize(s.gloss).tokens)
-        if (t.kind == Token::Kind::Word) gw.push_back(t.text);
-      std::size_t g = 0;
-      if (g < gw.size() && gw[g] == "to") ++g;
-      if (g < gw.size()) {
-        if (g + 1 < gw.size()) tries.push_back(gw[g] + " " + gw[g + 1]);
-        tries.push_back(gw[g]);
-      }
-    } else {
-      // Direct hypernyms only: two levels up, most verbs become "move".
-      for (const auto& h : s.hypernyms)
-        for (const std::string& w : h) tries.push_back(w);
-    }
-    for (const std::string& t : tries) {
-      const par::UPar* u = actionary_.find_verb(t);
-      if (!u) continue;
-      VerbMatch m;
-      m.action = u;
-      m.length = 1;
-      m.lemma = lemma;
-      m.mapping = "wordnet:" + lemma + "→" + t;
-      // The gloss's own adverbs carry the verb's manner ("walk leisurely").
-      std::vector<std::string> gw;
-      for (const Token& tk : tokenize(s.gloss).tokens)
-        if (tk.kind == Token::Kind::Word) gw.push_back(tk.text);
-      for (std::size_t g = 0; g < gw.size();) {
-        MannerMatch mm = match_manner(lex_, gw, g);
-        if (mm.length == 0) {
-          ++g;
-          continue;
+    for (std::size_t si = 0; si < senses.size(); ++si) {
+      const WordSense& s = senses[si];
+      // Hypernyms of rarer senses reach too far ("touch" → affect → move).
+      if (pass == 1 && si >= 2) break;
+      std::vector<std::string> tries;
+      if (pass == 0)
+        for (const std::string& w : s.words)
+          if (w != lemma) tries.push_back(w);
+      // The gloss usually starts with its genus verb: "walk leisurely", "run or move…".
+      if (pass == 0) {
+        std::vector<std::string> gw;
+        for (const Token& t : tokenize(s.gloss).tokens)
+          if (t.kind == Token::Kind::Word) gw.push_back(t.text);
+        std::size_t g = 0;
+        if (g < gw.size() && gw[g] == "to") ++g;
+        if (g < gw.size()) {
+          if (g + 1 < gw.size()) tries.push_back(gw[g] + " " + gw[g + 1]);
+          tries.push_back(gw[g]);
         }
-        m.manner.push_back(mm.phrase);
-        g += mm.length;
+      } else {
+        // Direct hypernyms only: two levels up, most verbs become "move".
+        for (const auto& h : s.hypernyms)
+          for (const std::string& w : h) tries.push_back(w);
       }
-      return m;
+      for (const std::string& t : tries) {
+        const par::UPar* u = actionary_.find_verb(t);
+        if (!u) continue;
+        VerbMatch m;
+        m.action = u;
+        m.length = 1;
+        m.lemma = lemma;
+        m.mapping = "wordnet:" + lemma + "→" + t;
+        // The gloss's own adverbs carry the verb's manner ("walk leisurely").
+        std::vector<std::string> gw;
+        for (const Token& tk : tokenize(s.gloss).tokens)
+          if (tk.kind == Token::Kind::Word) gw.push_back(tk.text);
+        for (std::size_t g = 0; g < gw.size();) {
+          MannerMatch mm = match_manner(lex_, gw, g);
+          if (mm.length == 0) {
+            ++g;
+            continue;
+          }
+          m.manner.push_back(mm.phrase);
+          g += mm.length;
+        }
+        return m;
+      }
     }
-  }
   return std::nullopt;
 }
 
@@ -347,9 +350,8 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
     return best;
   }
   // Words the scene or the grammar already knows are not verbs in disguise.
-  const bool known = lex_.determiners.count(word) || lex_.prepositions.match(words_, i) ||
-                     !find_agent(word).empty() || lex_.places.count(word) ||
-                     std::binary_search(scene_words_.begin(), scene_words_.end(), word) ||
+  const bool known = lex_.determiners.count(word) || lex_.prepositions.match(words_, i) || !find_agent(word).empty() ||
+                     lex_.places.count(word) || std::binary_search(scene_words_.begin(), scene_words_.end(), word) ||
                      lex_.conjunctions.match(words_, i) || lex_.pronouns.match(words_, i) ||
                      lex_.directions.count(word) || word == "you" || word == "i";
   if (!known) {
@@ -375,8 +377,8 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
                  "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i, i + 1);
     else
       self->diag(Severity::Error,
-                 "I don't know how to '" + word + "'." + (s.empty() ? std::string() : " Did you mean '" + s + "'?"),
-                 i, i + 1);
+                 "I don't know how to '" + word + "'." + (s.empty() ? std::string() : " Did you mean '" + s + "'?"), i,
+                 i + 1);
   }
   return std::nullopt;
 }
@@ -393,12 +395,27 @@ bool Grammar::is_known_word(std::size_t i) const {
 bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
   if (i < e && toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") ++i;
   for (int guard = 0; guard < 6 && i < e; ++guard) {
-    if (auto p = lex_.politeness.match(words_, i)) { i += p->second; continue; }
-    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") { ++i; continue; }
-    if (words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") { i += 2; continue; }
-    if (words_[i] == "never" || words_[i] == "then") { ++i; continue; }
+    if (auto p = lex_.politeness.match(words_, i)) {
+      i += p->second;
+      continue;
+    }
+    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") {
+      ++i;
+      continue;
+    }
+    if (words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") {
+      i += 2;
+      continue;
+    }
+    if (words_[i] == "never" || words_[i] == "then") {
+      ++i;
+      continue;
+    }
     MannerMatch mm = match_manner(lex_, words_, i);
-    if (mm.length) { i += mm.length; continue; }
+    if (mm.length) {
+      i += mm.length;
+      continue;
+    }
     break;
   }
   if (i >= e) return false;
@@ -424,8 +441,7 @@ bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
   return false;
 }
 
-std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np,
-                                 int depth) const {
+std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np, int depth) const {
   np = NounPhrase{};
   np.first = b;
   std::size_t i = b;
@@ -435,8 +451,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
   }
   // "it", "that one", "him", "there"
   if (auto p = lex_.pronouns.match(words_, i)) {
-    const bool det_use = (words_[i] == "that" || words_[i] == "this") && p->second == 1 && i + 1 < e &&
-                         !is_np_stop(i + 1, e);
+    const bool det_use =
+        (words_[i] == "that" || words_[i] == "this") && p->second == 1 && i + 1 < e && !is_np_stop(i + 1, e);
     if (!det_use) {
       np.pronoun = join(std::vector<std::string>(words_.begin() + static_cast<long>(i),
                                                  words_.begin() + static_cast<long>(i + p->second)),
@@ -445,7 +461,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       return np.last;
     }
   }
-  for (int d = 0; d < 3 && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this"); ++d)
+  for (int d = 0; d < 3 && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this");
+       ++d)
     ++i;
   std::vector<std::string> words;
   while (i < e && words.size() < kMaxNpWords) {
@@ -547,8 +564,8 @@ std::optional<std::string> Grammar::noun_category_wordnet(const std::string& nou
   return std::nullopt;
 }
 
-std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const std::string& agent,
-                                                     Resolution& r, int depth) const {
+std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const std::string& agent, Resolution& r,
+                                                     int depth) const {
   const world::World& w = *ctx_.world;
   std::vector<world::ObjectId> ids;
   std::string noun = np.head;
@@ -593,36 +610,37 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
   if (!ids.empty()) {
     adjectives.clear();
   } else {
-  // Multi-word categories and synonyms: "traffic light".
-  for (std::size_t k = 0; k < adjectives.size(); ++k) {
-    std::vector<std::string> parts(adjectives.begin() + static_cast<long>(k), adjectives.end());
-    parts.push_back(noun);
-    std::vector<world::ObjectId> found = w.find(world::ObjectQuery{join(parts, " "), {}});
-    if (!found.empty()) {
-      ids = std::move(found);
-      noun = join(parts, " ");
-      adjectives.resize(k);
-      break;
+    // Multi-word categories and synonyms: "traffic light".
+    for (std::size_t k = 0; k < adjectives.size(); ++k) {
+      std::vector<std::string> parts(adjectives.begin() + static_cast<long>(k), adjectives.end());
+      parts.push_back(noun);
+      std::vector<world::ObjectId> found = w.find(world::ObjectQuery{join(parts, " "), {}});
+      if (!found.empty()) {
+        ids = std::move(found);
+        noun = join(parts, " ");
+        adjectives.resize(k);
+        break;
+      }
     }
-  }
-  if (ids.empty()) ids = w.find(world::ObjectQuery{noun, {}});
-  if (ids.empty() && singular(noun) != noun) {
-    noun = singular(noun);
-    ids = w.find(world::ObjectQuery{noun, {}});
-  }
-  if (ids.empty()) {
-    if (auto c = noun_category_wordnet(np.head)) {
-      r.mapping = "wordnet:" + np.head + "→" + *c;
-      noun = *c;
+    if (ids.empty()) ids = w.find(world::ObjectQuery{noun, {}});
+    if (ids.empty() && singular(noun) != noun) {
+      noun = singular(noun);
       ids = w.find(world::ObjectQuery{noun, {}});
     }
-  }
-  if (ids.empty()) {
-    r.kind = Resolution::Kind::Missing;
-    r.message = "I don't see " + std::string(np.plural ? "any " : "a ") + np.head + " here." + suggestion_for(np.head);
-    return {};
-  }
-  r.category = w.get(ids.front())->desc.category;
+    if (ids.empty()) {
+      if (auto c = noun_category_wordnet(np.head)) {
+        r.mapping = "wordnet:" + np.head + "→" + *c;
+        noun = *c;
+        ids = w.find(world::ObjectQuery{noun, {}});
+      }
+    }
+    if (ids.empty()) {
+      r.kind = Resolution::Kind::Missing;
+      r.message =
+          "I don't see " + std::string(np.plural ? "any " : "a ") + np.head + " here." + suggestion_for(np.head);
+      return {};
+    }
+    r.category = w.get(ids.front())->desc.category;
   }
   // Adjectives: the object's own, its state value ("the green light"), or part of its name.
   for (const std::string& adj : adjectives) {
@@ -637,14 +655,13 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       std::vector<std::string> seen;
       for (world::ObjectId id : ids) seen.push_back(describe_candidate(id, ids));
       r.kind = Resolution::Kind::Missing;
-      r.message = "There is no " + adj + " " + noun + " here; I see " + join(seen, ", ") + "." +
-                  [&] {
-                    std::vector<std::string> adjs;
-                    for (world::ObjectId id : ids)
-                      for (const std::string& a : w.get(id)->desc.adjectives) adjs.push_back(a);
-                    const std::string s = nearest_word(adj, adjs);
-                    return s.empty() ? std::string() : " Did you mean '" + s + " " + noun + "'?";
-                  }();
+      r.message = "There is no " + adj + " " + noun + " here; I see " + join(seen, ", ") + "." + [&] {
+        std::vector<std::string> adjs;
+        for (world::ObjectId id : ids)
+          for (const std::string& a : w.get(id)->desc.adjectives) adjs.push_back(a);
+        const std::string s = nearest_word(adj, adjs);
+        return s.empty() ? std::string() : " Did you mean '" + s + " " + noun + "'?";
+      }();
       return {};
     }
     ids = std::move(kept);
@@ -672,11 +689,16 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       for (world::ObjectId o : inner) {
         if (o == id) continue;
         bool holds = false;
-        if (m.relation == "on") holds = w.is_on(id, o);
-        else if (m.relation == "in") holds = w.is_in(id, o);
-        else if (m.relation == "near" || m.relation == "at") holds = w.distance(id, o) <= kNearM;
-        else if (m.relation == "under") holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
-        else holds = true;  // behind / in front of depend on the viewer: not filtered
+        if (m.relation == "on")
+          holds = w.is_on(id, o);
+        else if (m.relation == "in")
+          holds = w.is_in(id, o);
+        else if (m.relation == "near" || m.relation == "at")
+          holds = w.distance(id, o) <= kNearM;
+        else if (m.relation == "under")
+          holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
+        else
+          holds = true;  // behind / in front of depend on the viewer: not filtered
         if (holds) {
           kept.push_back(id);
           break;
@@ -700,8 +722,8 @@ std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::Obje
   if (np.selector == "other") {
     // Drop the most recently mentioned of these.
     for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
-      auto found = std::find_if(ids.begin(), ids.end(),
-                                [&](world::ObjectId id) { return w.get(id)->desc.name == it->name; });
+      auto found =
+          std::find_if(ids.begin(), ids.end(), [&](world::ObjectId id) { return w.get(id)->desc.name == it->name; });
       if (found != ids.end()) {
         ids.erase(found);
         break;
@@ -727,11 +749,16 @@ std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::Obje
     return {*it};
   }
   std::size_t k = 0;
-  if (np.selector == "first") k = 0;
-  else if (np.selector == "second") k = 1;
-  else if (np.selector == "third") k = 2;
-  else if (np.selector == "last") k = ids.size() - 1;
-  else return ids;
+  if (np.selector == "first")
+    k = 0;
+  else if (np.selector == "second")
+    k = 1;
+  else if (np.selector == "third")
+    k = 2;
+  else if (np.selector == "last")
+    k = ids.size() - 1;
+  else
+    return ids;
   if (k >= ids.size()) return ids;
   return {ids[k]};
 }
@@ -762,18 +789,23 @@ std::string Grammar::which_question(const std::string& noun, const std::vector<w
 Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) const {
   Resolution r;
   if (!np.pronoun.empty()) {
-    const std::string kind = *lex_.pronouns.match(std::vector<std::string>{np.pronoun.substr(0, np.pronoun.find(' '))}, 0)->first;
+    const std::string kind =
+        *lex_.pronouns.match(std::vector<std::string>{np.pronoun.substr(0, np.pronoun.find(' '))}, 0)->first;
     const std::string& p = np.pronoun;
     std::string pk = kind;
     if (auto m = lex_.pronouns.match(words_, np.first)) pk = *m->first;
     if (pk == "thing" || pk == "place") {
-      for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
-        if (it->category == "agent") continue;
-        r.kind = Resolution::Kind::Resolved;
-        r.name = it->name;
-        r.category = it->category;
-        return r;
-      }
+      // "it" prefers what was acted on, "there" a place something went to.
+      const bool want_theme = pk == "thing";
+      for (int pass = 0; pass < 2; ++pass)
+        for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
+          if (it->category == "agent") continue;
+          if (pass == 0 && it->theme != want_theme) continue;
+          r.kind = Resolution::Kind::Resolved;
+          r.name = it->name;
+          r.category = it->category;
+          return r;
+        }
       if (!ctx_.world) return r;
       r.kind = Resolution::Kind::Missing;
       r.message = "I don't know what '" + p + "' refers to; name the object.";
@@ -860,39 +892,39 @@ std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& t
 
 void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation,
                    const std::string& agent) {
-    Resolution r = resolve(np, agent);
-    par::ObjectRef ref;
-    ref.text = span_text(np.first, np.last);
-    ref.category = r.category;
-    ref.adjectives = np.adjectives;
-    ref.relation = relation;
-    if (!r.mapping.empty()) c.par.mapping += (c.par.mapping.empty() ? "" : "; ") + r.mapping;
-    switch (r.kind) {
-      case Resolution::Kind::Resolved:
-        ref.resolved = r.name;
-        remember({r.name, r.category});
-        break;
-      case Resolution::Kind::Missing:
-        diag(Severity::Error, r.message, np.first, np.last);
-        break;
-      case Resolution::Kind::Ambiguous: {
-        std::vector<std::string> names;
-        for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
-        bool same = true;
-        for (world::ObjectId id : r.candidates) same = same && ctx_.world->get(id)->desc.category == r.category;
-        const std::string noun = (r.category.empty() || !same) ? singular(np.head) : r.category;
-        const std::size_t bb = np.first < toks_.size() ? toks_[np.first].begin : 0;
-        const std::size_t ee = np.last > np.first ? toks_[np.last - 1].end : bb;
-        c.ambiguities.push_back({c.par.objects.size(), names, which_question(noun, r.candidates), bb, ee});
-        break;
-      }
-      case Resolution::Kind::Unchecked:
-        break;
+  Resolution r = resolve(np, agent);
+  par::ObjectRef ref;
+  ref.text = span_text(np.first, np.last);
+  ref.category = r.category;
+  ref.adjectives = np.adjectives;
+  ref.relation = relation;
+  if (!r.mapping.empty()) c.par.mapping += (c.par.mapping.empty() ? "" : "; ") + r.mapping;
+  switch (r.kind) {
+    case Resolution::Kind::Resolved:
+      ref.resolved = r.name;
+      remember({r.name, r.category, role == par::Role::Theme});
+      break;
+    case Resolution::Kind::Missing:
+      diag(Severity::Error, r.message, np.first, np.last);
+      break;
+    case Resolution::Kind::Ambiguous: {
+      std::vector<std::string> names;
+      for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
+      bool same = true;
+      for (world::ObjectId id : r.candidates) same = same && ctx_.world->get(id)->desc.category == r.category;
+      const std::string noun = (r.category.empty() || !same) ? singular(np.head) : r.category;
+      const std::size_t bb = np.first < toks_.size() ? toks_[np.first].begin : 0;
+      const std::size_t ee = np.last > np.first ? toks_[np.last - 1].end : bb;
+      c.ambiguities.push_back({c.par.objects.size(), names, which_question(noun, r.candidates), bb, ee});
+      break;
     }
-    c.par.objects.push_back({role, ref});
-    c.last_np = np;
-    c.last_binding = c.par.objects.size() - 1;
+    case Resolution::Kind::Unchecked:
+      break;
   }
+  c.par.objects.push_back({role, ref});
+  c.last_np = np;
+  c.last_binding = c.par.objects.size() - 1;
+}
 
 bool Grammar::elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out) {
   if (prev.par.objects.empty() || !prev.last_binding || !prev.ok) return false;
@@ -924,9 +956,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i += p->second;
       continue;
     }
-    if (const std::string a = find_agent(words_[i]); !a.empty() && (match_verb(i + 1, e, false) ||
-                                                                   (i + 2 < e && is_copula(words_[i + 1]) &&
-                                                                    match_verb(i + 2, e, false)))) {
+    if (const std::string a = find_agent(words_[i]);
+        !a.empty() &&
+        (match_verb(i + 1, e, false) || (i + 2 < e && is_copula(words_[i + 1]) && match_verb(i + 2, e, false)))) {
       c.agents = {a};
       ++i;
       continue;
@@ -978,8 +1010,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     i += mm.length;
   }
   if (i < e && toks_[i].kind != Token::Kind::Word) {
-    diag(Severity::Error, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.",
-         i, i + 1);
+    diag(Severity::Error, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i,
+         i + 1);
     c.ok = false;
     return e;
   }
@@ -987,7 +1019,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   if (!verb) {
     c.ok = false;
     // Skip to the next clause boundary.
-    while (i < e && !(lex_.conjunctions.match(words_, i) && starts_clause(i + lex_.conjunctions.match(words_, i)->second, e)))
+    while (i < e &&
+           !(lex_.conjunctions.match(words_, i) && starts_clause(i + lex_.conjunctions.match(words_, i)->second, e)))
       ++i;
     return i;
   }
@@ -1026,7 +1059,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
 
   const par::UPar* u_ptr = verb->action;
   auto bound = [&](par::Role r) { return c.par.object(r) != nullptr; };
-  const std::string agent = !c.agents.empty() ? c.agents.front()
+  const std::string agent = !c.agents.empty()         ? c.agents.front()
                             : !current_agent_.empty() ? current_agent_
                             : !ctx_.addressee.empty() ? ctx_.addressee
                             : ctx_.agents.size() == 1 ? ctx_.agents.front()
@@ -1086,8 +1119,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         i += cj->second;
         continue;
       }
-      if (kind == "and" && !starts_clause(i + cj->second, e) && c.last_binding &&
-          i + cj->second < e && !lex_.conjunctions.match(words_, i + cj->second)) {
+      if (kind == "and" && !starts_clause(i + cj->second, e) && c.last_binding && i + cj->second < e &&
+          !lex_.conjunctions.match(words_, i + cj->second)) {
         // Coordinated noun phrases: the same action on each.
         NounPhrase np;
         const std::size_t k = noun_phrase(i + cj->second, e, true, np, 0);
@@ -1105,12 +1138,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           ref.relation = rel;
           if (r.kind == Resolution::Kind::Resolved) {
             ref.resolved = r.name;
-            remember({r.name, r.category});
+            remember({r.name, r.category, role == par::Role::Theme});
           } else if (r.kind == Resolution::Kind::Missing) {
             diag(Severity::Error, r.message, np.first, np.last);
           } else if (r.kind == Resolution::Kind::Ambiguous) {
-            diag(Severity::Error, which_question(r.category, r.candidates) + " Name each object on its own.",
-                 np.first, np.last);
+            diag(Severity::Error, which_question(r.category, r.candidates) + " Name each object on its own.", np.first,
+                 np.last);
           }
           copy.par.objects.push_back({role, ref});
           copy.par.text = span_text(i + cj->second, k);
@@ -1148,10 +1181,15 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     if (w == "instead") {
       c.par.instead = true;
       ++i;
+      // "instead of the door": the alternative given up names nothing to do.
+      if (i < e && words_[i] == "of") {
+        NounPhrase dropped;
+        i = noun_phrase(i + 1, e, true, dropped, 0);
+      }
       continue;
     }
-    if (w == "please" || w == "again" || w == "now" || w == "too" || w == "also" || w == "here" ||
-        w == "once" || w == "more") {
+    if (w == "please" || w == "again" || w == "now" || w == "too" || w == "also" || w == "here" || w == "once" ||
+        w == "more") {
       ++i;
       continue;
     }
@@ -1235,14 +1273,18 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         std::vector<float> xs;
         std::size_t k = j;
         while (k < e && xs.size() < 3) {
-          if (toks_[k].kind == Token::Kind::Number) xs.push_back(static_cast<float>(toks_[k].number));
-          else if (!(toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == "(" || toks_[k].text == ")")))
+          if (toks_[k].kind == Token::Kind::Number)
+            xs.push_back(static_cast<float>(toks_[k].number));
+          else if (!(toks_[k].kind == Token::Kind::Punct &&
+                     (toks_[k].text == "," || toks_[k].text == "(" || toks_[k].text == ")")))
             break;
           ++k;
         }
         if (k < e && toks_[k].kind == Token::Kind::Punct && toks_[k].text == ")") ++k;
-        if (xs.size() == 3) c.par.location = std::array<float, 3>{xs[0], xs[1], xs[2]};
-        else if (xs.size() == 2) c.par.location = std::array<float, 3>{xs[0], 0.0f, xs[1]};
+        if (xs.size() == 3)
+          c.par.location = std::array<float, 3>{xs[0], xs[1], xs[2]};
+        else if (xs.size() == 2)
+          c.par.location = std::array<float, 3>{xs[0], 0.0f, xs[1]};
         if (xs.size() >= 2) {
           bool bad = false;
           for (float x : xs) bad = bad || !(std::fabs(x) <= kMaxDistanceM);
@@ -1254,7 +1296,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           continue;
         }
       }
-      if (p == "for" && number_at(j, e)) {
+      if ((p == "for" || p == "by") && number_at(j, e)) {
         i = j;
         continue;
       }
@@ -1271,10 +1313,13 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       std::string relation;
       if (auto rel = lex_.relations.match(words_, i); rel && rel->second == prep->second) relation = *rel->first;
       const std::string& a = c.par.action;
-      if (p == "at") role = at_is_theme(a) ? par::Role::Theme : (to_is_recipient(a) ? par::Role::Recipient : par::Role::Destination);
+      if (p == "at")
+        role = at_is_theme(a) ? par::Role::Theme : (to_is_recipient(a) ? par::Role::Recipient : par::Role::Destination);
       if (p == "to" || p == "toward" || p == "towards") {
-        if (to_is_recipient(a)) role = par::Role::Recipient;
-        else if (at_is_theme(a)) role = par::Role::Theme;
+        if (to_is_recipient(a))
+          role = par::Role::Recipient;
+        else if (at_is_theme(a))
+          role = par::Role::Theme;
       }
       if (p == "for" && !(a == "look_for" || a == "wait")) {
         diag(Severity::Warning, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
@@ -1339,8 +1384,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       NounPhrase np;
       const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
       std::optional<par::Role> role = first_open_role();
-      if (auto pr = lex_.pronouns.match(words_, i); pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) &&
-                                                    !bound(par::Role::Destination))
+      if (auto pr = lex_.pronouns.match(words_, i);
+          pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination))
         role = par::Role::Destination;
       // "give ben the cup": an agent before another noun phrase is the recipient.
       if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() && i + 1 < e &&
@@ -1460,10 +1505,14 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     if (at(k, {"are", "is"})) {
       const std::size_t s = subject(k + 1, about_agent);
       if (s > k + 1) {
-        if (at(s, {"doing"})) kind = "what_doing";
-        else if (at(s, {"looking"}) || at(s, {"watching"}) || at(s, {"staring"})) kind = "what_looking_at";
-        else if (at(s, {"holding", "carrying"})) kind = "what_holding";
-        else if (at(s, {"seeing"})) kind = "what_see";
+        if (at(s, {"doing"}))
+          kind = "what_doing";
+        else if (at(s, {"looking"}) || at(s, {"watching"}) || at(s, {"staring"}))
+          kind = "what_looking_at";
+        else if (at(s, {"holding", "carrying"}))
+          kind = "what_holding";
+        else if (at(s, {"seeing"}))
+          kind = "what_see";
       } else if (at(k + 1, {"in"}) && at(k + 2, {"your", "his", "her"}) && at(k + 3, {"hand", "hands"})) {
         kind = "what_holding";
       } else if (at(k + 1, {"around", "there"}) || (at(k + 1, {"in"}) && at(k + 2, {"front"}))) {
@@ -1472,10 +1521,14 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     } else if (at(k, {"do", "does", "can", "could"})) {
       const std::size_t s = subject(k + 1, about_agent);
       if (s > k + 1) {
-        if (at(s, {"see"})) kind = "what_see";
-        else if (at(s, {"have", "hold", "carry"})) kind = "what_holding";
-        else if (at(s, {"look", "watch"})) kind = "what_looking_at";
-        else if (at(s, {"do"})) kind = "what_doing";
+        if (at(s, {"see"}))
+          kind = "what_see";
+        else if (at(s, {"have", "hold", "carry"}))
+          kind = "what_holding";
+        else if (at(s, {"look", "watch"}))
+          kind = "what_looking_at";
+        else if (at(s, {"do"}))
+          kind = "what_doing";
       }
     } else if (at(k, {"have"}) && at(k + 1, {"you"}) && at(k + 2, {"got"})) {
       kind = "what_holding";
@@ -1527,14 +1580,14 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     if (!r.mapping.empty()) c.par.mapping += "; " + r.mapping;
     if (r.kind == Resolution::Kind::Resolved) {
       ref.resolved = r.name;
-      remember({r.name, r.category});
+      remember({r.name, r.category, true});
     } else if (r.kind == Resolution::Kind::Missing) {
       diag(Severity::Error, r.message, theme->first, theme->last);
     } else if (r.kind == Resolution::Kind::Ambiguous) {
       std::vector<std::string> names;
       for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
-      c.ambiguities.push_back({0, names, which_question(r.category, r.candidates), toks_[theme->first].begin,
-                               toks_[theme->last - 1].end});
+      c.ambiguities.push_back(
+          {0, names, which_question(r.category, r.candidates), toks_[theme->first].begin, toks_[theme->last - 1].end});
     }
     c.par.objects.push_back({par::Role::Theme, ref});
   } else if (!about_agent.empty()) {
@@ -1574,11 +1627,11 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
         i += cj->second;
         continue;
       }
-      if (kind == "when" || kind == "until" || kind == "while" || (kind == "after" && !starts_clause(i + cj->second, e)) ||
-          kind == "before") {
+      if (kind == "when" || kind == "until" || kind == "while" ||
+          (kind == "after" && !starts_clause(i + cj->second, e)) || kind == "before") {
         std::string text;
         const std::size_t k = condition_text(i + cj->second, e, text);
-        par::ConditionKind ck = kind == "when" ? par::ConditionKind::When
+        par::ConditionKind ck = kind == "when"    ? par::ConditionKind::When
                                 : kind == "until" ? par::ConditionKind::Until
                                 : kind == "while" ? par::ConditionKind::While
                                                   : par::ConditionKind::After;
@@ -1586,8 +1639,10 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
           diag(Severity::Error, "Expected a condition after '" + span_text(i, i + cj->second) + "'.", i,
                i + cj->second);
         } else if (clauses.empty() || comma(k) || k >= e) {
-          if (clauses.empty()) carried = par::Condition{ck, text};
-          else clauses.back().par.conditions.push_back({ck, text});
+          if (clauses.empty())
+            carried = par::Condition{ck, text};
+          else
+            clauses.back().par.conditions.push_back({ck, text});
         } else {
           clauses.back().par.conditions.push_back({ck, text});
         }
@@ -1633,8 +1688,10 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       c.par.conditions.push_back(*carried);
       carried.reset();
     }
-    if (next_queued) c.par.queued = true;
-    else if (link_and && !clauses.empty()) c.par.queued = overlaps(clauses.back().par.action, c.par.action);
+    if (next_queued)
+      c.par.queued = true;
+    else if (link_and && !clauses.empty())
+      c.par.queued = overlaps(clauses.back().par.action, c.par.action);
     next_queued = false;
     link_and = false;
     // Trailing connective decides how the following clause relates.
@@ -1676,6 +1733,10 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
   // Emit one Par per clause (and coordinated object) per agent.
   for (Clause& c : clauses) {
     if (!c.ok || c.par.action.empty()) continue;
+    // Urgency words raise the priority: the scheduler may interrupt for it.
+    for (const std::string& w : c.par.manner.words)
+      if (w == "immediately" || w == "right away" || w == "at once" || w == "urgently" || w == "in a hurry")
+        c.par.priority = 1;
     std::vector<par::Par> group{c.par};
     for (par::Par& p : c.coordinated) {
       p.queued = true;
@@ -1768,9 +1829,12 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
   }
   while (e > i && words_[e - 1] == "please") --e;
   if (agents.empty()) {
-    if (!ctx_.addressee.empty()) agents = {ctx_.addressee};
-    else if (ctx_.agents.size() == 1) agents = {ctx_.agents.front()};
-    else agents = {std::string()};
+    if (!ctx_.addressee.empty())
+      agents = {ctx_.addressee};
+    else if (ctx_.agents.size() == 1)
+      agents = {ctx_.agents.front()};
+    else
+      agents = {std::string()};
   }
   if (i >= e) {
     diag(Severity::Error, "Expected an instruction after the name.", b, e);
@@ -1833,9 +1897,12 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
       std::vector<world::ObjectId> inner = candidates_for(m.np.front(), pend.pars[slot.par].agent, ir, 1);
       bool any = false;
       for (world::ObjectId o : inner) {
-        if (m.relation == "on") any = any || w.is_on(id, o);
-        else if (m.relation == "in") any = any || w.is_in(id, o);
-        else any = any || w.distance(id, o) <= kNearM;
+        if (m.relation == "on")
+          any = any || w.is_on(id, o);
+        else if (m.relation == "in")
+          any = any || w.is_in(id, o);
+        else
+          any = any || w.distance(id, o) <= kNearM;
       }
       ok = ok && any;
     }
@@ -1843,10 +1910,10 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
   }
   if (!np.selector.empty() && kept.size() > 1) kept = filter_by_selector(kept, np, pend.pars[slot.par].agent);
   if (kept.size() != 1) {
-    out_.diagnostics.push_back({Severity::Question,
-                                (kept.empty() ? "That is none of them. " : "That is still more than one. ") +
-                                    slot.question,
-                                toks_[b].begin, toks_[e - 1].end});
+    out_.diagnostics.push_back(
+        {Severity::Question,
+         (kept.empty() ? "That is none of them. " : "That is still more than one. ") + slot.question, toks_[b].begin,
+         toks_[e - 1].end});
     return true;
   }
   const world::ObjectDesc& chosen = w.get(kept.front())->desc;
@@ -1862,7 +1929,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
       rest.push_back(s);
     }
   }
-  remember({chosen.name, chosen.category});
+  remember({chosen.name, chosen.category, pend.pars[slot.par].objects[slot.binding].role == par::Role::Theme});
   pend.slots = std::move(rest);
   if (!pend.slots.empty()) {
     const PendingSlot& next = pend.slots.front();

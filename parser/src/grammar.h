@@ -18,6 +18,7 @@ namespace vh::parser {
 struct Referent {
   std::string name;      // scene object or agent name
   std::string category;  // its category ("cup"), "agent" for agents
+  bool theme = false;    // it was what an action acted on ("it" prefers these)
 };
 
 // An instruction held until a clarification question is answered.

@@ -24,10 +24,11 @@
 //    last instruction), "avoid" for a negated instruction ("don't look at the
 //    ball": the subaction must not be started).
 //  * Par::queued is true when the instruction waits for what comes before it
-//    ("then", "after that", "… before …"), and for a plain "and" whose actions
-//    need a common body resource ("walk to the table and sit down"); a plain
-//    "and" joining actions on different resources ("walk to the door and watch
-//    the ball") starts both at once.
+//    ("then", "after that", "… before …"), and for a plain "and" between two
+//    actions that both claim body resources ("walk to the shelf and put it
+//    there") or both direct the eyes; a plain "and" joining a bodily action and
+//    one that claims no resource ("walk to the door and watch the ball", "walk
+//    and nod") starts both at once.
 //  * Par::instead is true for "… instead": the instruction replaces the
 //    agent's current one.
 //  * Conditions ("when the light turns green", "until ben arrives") stay as
@@ -35,6 +36,8 @@
 //    While condition on A naming B's words.
 //  * A group vocative ("Ava and Ben, …", "everyone, …", "both of you, …")
 //    produces one Par per agent.
+//  * Par::priority is 1 for urgent instructions ("immediately", "right away",
+//    "at once", "urgently", "in a hurry"), else 0.
 //  * Par::manner.effort is the agent's default Effort (Context::agent_effort)
 //    shifted by the manner words; speed multiplies the action's neutral speed.
 #include <cstddef>
