@@ -47,16 +47,27 @@ TEST(GestureLibrary, ReportsMalformedFilesWithLocations) {
   EXPECT_NE(e.message().find("\"nod\""), std::string::npos);
   EXPECT_NE(e.message().find("at least two"), std::string::npos);
 
-  const InputError field = parse_error(
-      "{\"format\": \"vhuman-gestures\", \"gestures\": [\n"
-      "  {\"name\": \"x\", \"keypoints\": [{\"p\": [0, 0, 0.3]}, {\"pos\": [0, 0, 0.4]}]}]}");
+  // Field errors point at the offending value.
+  const std::string line2 = "  {\"name\": \"x\", \"keypoints\": [{\"p\": [0, 0, 0.3]}, {\"pos\": [0, 0, 0.4]}]}]}";
+  const InputError field = parse_error("{\"format\": \"vhuman-gestures\", \"gestures\": [\n" + line2);
   EXPECT_NE(field.message().find("unknown field \"pos\""), std::string::npos);
   EXPECT_NE(field.message().find("keypoint 2"), std::string::npos);
+  EXPECT_EQ(field.loc().line, 2);
+  EXPECT_EQ(field.loc().column, static_cast<int>(line2.find("[0, 0, 0.4]")) + 1);
 
-  const InputError bad_p = parse_error(
+  const std::string bad_line = "  {\"name\": \"x\", \"keypoints\": [{\"p\": [0, \"up\", 1]}, {\"p\": [0, 0, 0.4]}]}]}";
+  const InputError bad_p = parse_error("{\"format\": \"vhuman-gestures\", \"gestures\": [\n" + bad_line);
+  EXPECT_NE(bad_p.message().find("three numbers"), std::string::npos);
+  EXPECT_EQ(bad_p.loc().column, static_cast<int>(bad_line.find("\"up\"")) + 1);
+
+  const InputError short_p = parse_error(
       "{\"format\": \"vhuman-gestures\", \"gestures\": [\n"
       "  {\"name\": \"x\", \"keypoints\": [{\"p\": [0, 0]}, {\"p\": [0, 0, 0.4]}]}]}");
-  EXPECT_NE(bad_p.message().find("[x, y, z]"), std::string::npos);
+  EXPECT_NE(short_p.message().find("[x, y, z]"), std::string::npos);
+
+  const std::string arm_line = "  {\"name\": \"x\", \"arm\": \"middle\", \"keypoints\": []}]}";
+  const InputError arm = parse_error("{\"format\": \"vhuman-gestures\", \"gestures\": [\n" + arm_line);
+  EXPECT_EQ(arm.loc().column, static_cast<int>(arm_line.find("\"middle\"")) + 1);
 
   const InputError dup = parse_error(
       "{\"format\": \"vhuman-gestures\", \"gestures\": [\n"

@@ -52,8 +52,8 @@ struct Gesture {
 class GestureLibrary {
  public:
   // Parses the JSON text; file names it in errors. Throws vh::InputError at
-  // file:line:column for malformed JSON, and at the offending gesture for a
-  // missing or invalid field.
+  // file:line:column: of the syntax error for malformed JSON, of the offending
+  // value for a bad field, of the enclosing object for a missing one.
   static GestureLibrary parse(std::string_view json, const std::string& file);
   // The embedded data/gestures.json, parsed once.
   static const GestureLibrary& builtin();
