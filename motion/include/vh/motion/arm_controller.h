@@ -98,8 +98,8 @@ class ArmController {
 glm::vec3 carry_wrist(const Skeleton& skeleton, Side side);
 
 // Nod (pitch) or shake (yaw) of the head: two cycles of a sine, additive on
-// Neck (40%) and Head (60%). amplitude radians, duration seconds; both scale
-// with Effort speed as arm motions do.
+// Neck (40%) and Head (60%). amplitude in radians; duration in neutral
+// seconds, scaled by 2 / speed of the Effort as arm motions are.
 class HeadGesture {
  public:
   enum class Kind : std::uint8_t { Nod, Shake };
