@@ -1,0 +1,544 @@
+#include "vh/motion/gait.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace vh::motion {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+constexpr float kTwoPi = 2.0f * kPi;
+const glm::vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
+
+// Root travel below this in one tick counts as standing still, m.
+constexpr float kStill = 1e-5f;
+// Time constants: the speed estimate and the landing-target filter, s.
+constexpr float kSpeedSmoothing = 0.1f;
+constexpr float kTargetSmoothing = 0.06f;
+// A foot further than this from its standing spot (m), or turned further
+// (rad), gets a closing step once the root stops.
+constexpr float kSquareDistance = 0.03f;
+constexpr float kSquareYaw = 0.15f;
+// A planted foot pivots about its ball to stay within this yaw of the pelvis
+// (the ankle's twist range is ±20°).
+constexpr float kPivot = 0.25f;
+// Distance (m) either side of the hip passing over a planted ball across
+// which the heel takes over the leg's reach from the pelvis.
+constexpr float kBallPass = 0.05f;
+// Rounds of placing the feet and setting the pelvis height.
+constexpr int kPasses = 4;
+// Re-solves of a planted leg whose foot the ankle's limits turned.
+constexpr int kBallIterations = 3;
+// Kept from the ankle's dorsiflexion and the hip's extension limits (rad), and
+// from the leg's full length, so the IK never has to clamp a planted foot.
+constexpr float kDorsiMargin = 0.05f;
+constexpr float kReachFraction = 0.99f;
+// The stance progress at which the scheduled heel rise starts.
+constexpr float kHeelOffStart = 0.55f;
+// 1 / max of t^1.5 (1 - t)^2, reached at t = 3/7.
+constexpr float kLiftNorm = 10.911f;
+// The pelvis never drops more than this fraction of height to reach the feet.
+constexpr float kMaxDrop = 0.15f;
+
+float wrap(float a) {
+  while (a > kPi) a -= kTwoPi;
+  while (a <= -kPi) a += kTwoPi;
+  return a;
+}
+
+float frac(float x) { return x - std::floor(x); }
+
+float min_jerk(float t) {
+  t = std::clamp(t, 0.0f, 1.0f);
+  return t * t * t * (10.0f + t * (-15.0f + 6.0f * t));
+}
+
+float smooth(float lo, float hi, float x) {
+  const float t = std::clamp((x - lo) / (hi - lo), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+glm::vec3 forward_of(float heading) { return {std::sin(heading), 0.0f, std::cos(heading)}; }
+glm::vec3 left_of(float heading) { return {std::cos(heading), 0.0f, -std::sin(heading)}; }
+
+float horizontal(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
+
+glm::quat foot_rotation(float yaw, float pitch) {
+  return glm::angleAxis(yaw, kY) * glm::angleAxis(pitch, kX);
+}
+
+float side_sign(int side) { return side == 0 ? 1.0f : -1.0f; }
+
+// Neutral step length at the preferred speed, m.
+float preferred_step(const GaitParams& p, float height) {
+  return std::sqrt(60.0f * p.walk_ratio * (height / p.reference_height) * p.preferred_speed);
+}
+
+GaitStyle mix(const GaitStyle& a, const GaitStyle& b, float k) {
+  const auto m = [k](float x, float y) { return x + (y - x) * k; };
+  GaitStyle r;
+  r.walk_ratio = m(a.walk_ratio, b.walk_ratio);
+  r.duty_shift = m(a.duty_shift, b.duty_shift);
+  r.clearance = m(a.clearance, b.clearance);
+  r.heel_rise = m(a.heel_rise, b.heel_rise);
+  r.crouch = m(a.crouch, b.crouch);
+  r.bob = m(a.bob, b.bob);
+  r.list = m(a.list, b.list);
+  r.pelvis = m(a.pelvis, b.pelvis);
+  r.torso = m(a.torso, b.torso);
+  r.arms = m(a.arms, b.arms);
+  r.step_time = m(a.step_time, b.step_time);
+  return r;
+}
+
+}  // namespace
+
+GaitStyle gait_style(const par::Effort& effort) {
+  const par::Effort e = par::clamped(effort);
+  GaitStyle s;
+  s.walk_ratio = 1.0f - 0.2f * e.time;
+  s.step_time = 1.0f - 0.25f * e.time;
+  s.duty_shift = 0.04f * e.weight;
+  s.clearance = 1.0f - 0.3f * e.weight;
+  s.heel_rise = 1.0f - 0.3f * e.weight;
+  s.crouch = 1.0f + 0.8f * e.weight;
+  s.bob = 1.0f + 0.3f * e.weight;
+  s.list = 1.0f + 0.5f * e.weight;
+  s.pelvis = 1.0f - 0.3f * e.flow;
+  s.torso = 1.0f - 0.6f * e.flow;
+  s.arms = 1.0f - 0.5f * e.flow;
+  return s;
+}
+
+Gait::Gait(const Skeleton& skeleton, GaitParams params) : skeleton_(skeleton), params_(params) {
+  legs_.fill(glm::quat(1.0f, 0.0f, 0.0f, 0.0f));
+  reset(glm::vec3(0.0f), 0.0f);
+  started_ = false;
+}
+
+float Gait::step_length() const {
+  const float w = params_.walk_ratio * (skeleton_.height / params_.reference_height) * style_.walk_ratio;
+  return std::min(std::sqrt(60.0f * w * std::max(speed_, 0.0f)), 0.6f * skeleton_.height);
+}
+
+float Gait::duty_factor() const {
+  const float rel = std::min(speed_ / params_.preferred_speed, 2.0f);
+  return std::clamp(params_.duty_factor + style_.duty_shift - 0.05f * (rel - 1.0f), 0.52f, 0.72f);
+}
+
+bool Gait::standing() const {
+  if (moving_) return false;
+  for (int s = 0; s < 2; ++s) {
+    const FootState& f = feet_[static_cast<std::size_t>(s)].state;
+    if (!f.planted) return false;
+    if (horizontal(f.ball, standing_ball(s, root_, heading_)) > kSquareDistance) return false;
+    if (std::abs(wrap(f.yaw - heading_)) > kSquareYaw) return false;
+  }
+  return true;
+}
+
+glm::vec3 Gait::standing_ball(int side, const glm::vec3& root, float heading) const {
+  const float h = skeleton_.height;
+  const glm::vec3 toe = skeleton_.offset[index(Joint::LeftToeBase)];
+  const float ball_height = skeleton_.offset[index(Joint::Hips)].y + skeleton_.offset[index(Joint::LeftLeg)].y +
+                            skeleton_.offset[index(Joint::LeftFoot)].y + toe.y;
+  return glm::vec3(root.x, root.y + ball_height, root.z) + forward_of(heading) * toe.z +
+         left_of(heading) * (side_sign(side) * params_.stance_width * h);
+}
+
+glm::vec3 Gait::walking_ball(int side, float phase_of_foot) const {
+  const float step = std::max(step_length(), 0.05f);
+  const float ahead = (1.0f - phase_of_foot) * 2.0f * step + params_.landing_reach * step;
+  glm::vec3 b = standing_ball(side, root_, heading_) + forward_of(heading_) * ahead;
+  b += left_of(heading_) * (side_sign(side) * (params_.step_width - params_.stance_width) * skeleton_.height);
+  return b;
+}
+
+void Gait::reset(const glm::vec3& root, float heading, const par::Effort& effort) {
+  started_ = true;
+  style_ = gait_style(effort);
+  root_ = root;
+  heading_ = heading;
+  speed_ = 0.0f;
+  phase_ = 0.0f;
+  cadence_ = 0.0f;
+  moving_ = false;
+  for (int s = 0; s < 2; ++s) {
+    Foot& f = feet_[static_cast<std::size_t>(s)];
+    f = Foot{};
+    f.state.planted = true;
+    f.state.ball = standing_ball(s, root, heading);
+    f.state.yaw = heading;
+    f.target = f.state.ball;
+    f.target_yaw = heading;
+  }
+  solve_pose();
+}
+
+void Gait::lift_off(int side, const glm::vec3& target, float target_yaw) {
+  Foot& f = feet_[static_cast<std::size_t>(side)];
+  f.state.planted = false;
+  f.state.swing = 0.0f;
+  f.from = f.state.ball;
+  f.from_yaw = f.state.yaw;
+  f.from_pitch = f.state.pitch;
+  f.target = target;
+  f.target_yaw = target_yaw;
+  f.lift_duty = duty_factor();
+  // A full swing carries the foot a stride; shorter ones lift less.
+  const float stride = 2.0f * preferred_step(params_, skeleton_.height);
+  const float travel = horizontal(target, f.from) / stride;
+  f.lift = params_.foot_clearance * skeleton_.height * style_.clearance * std::clamp(travel, 0.35f, 1.0f);
+  f.rate = 0.0f;
+}
+
+void Gait::land(int side) {
+  Foot& f = feet_[static_cast<std::size_t>(side)];
+  f.state.planted = true;
+  f.state.swing = 0.0f;
+  f.state.ball = f.target;
+  f.state.yaw = f.target_yaw;
+  f.state.pitch = 0.0f;
+  ++steps_;
+}
+
+void Gait::swing_pose(int side) {
+  Foot& f = feet_[static_cast<std::size_t>(side)];
+  const float t = f.state.swing;
+  const float s = min_jerk(t);
+  f.state.ball = f.from + (f.target - f.from) * s;
+  // Lift peaks early (at 3/7 of the swing) and sets the foot down softly.
+  f.state.ball.y += f.lift * kLiftNorm * t * std::sqrt(t) * (1.0f - t) * (1.0f - t);
+  f.state.yaw = f.from_yaw + wrap(f.target_yaw - f.from_yaw) * s;
+  f.state.pitch = f.from_pitch * (1.0f - smooth(0.0f, 0.7f, t));
+}
+
+void Gait::update(float dt, const glm::vec3& root, float heading, const par::Effort& effort) {
+  if (!started_ || horizontal(root, root_) > 1.0f) {
+    reset(root, heading, effort);
+    return;
+  }
+  style_ = mix(style_, gait_style(effort), 1.0f - std::exp(-dt / params_.effort_smoothing));
+  const float ds = horizontal(root, root_);
+  const bool moving = ds > kStill;
+  speed_ += (ds / dt - speed_) * (1.0f - std::exp(-dt / kSpeedSmoothing));
+  root_ = root;
+  heading_ = heading;
+  const float target_k = 1.0f - std::exp(-dt / kTargetSmoothing);
+  const float beta = duty_factor();
+
+  if (moving) {
+    if (!moving_) {
+      // Resuming: put the stride phase where the feet are. A foot mid-step
+      // carries on; otherwise the foot further behind steps first.
+      int side = -1;
+      for (int s = 0; s < 2; ++s)
+        if (!feet_[static_cast<std::size_t>(s)].state.planted) side = s;
+      float psi = beta;
+      if (side >= 0) {
+        Foot& f = feet_[static_cast<std::size_t>(side)];
+        f.lift_duty = beta;
+        psi = beta + f.state.swing * (1.0f - beta);
+      } else {
+        const glm::vec3 fwd = forward_of(heading_);
+        const float l = glm::dot(feet_[0].state.ball - root_, fwd);
+        const float r = glm::dot(feet_[1].state.ball - root_, fwd);
+        side = l < r - 0.01f ? 0 : 1;
+      }
+      phase_ = frac(psi - (side == 0 ? 0.0f : 0.5f));
+    }
+    const float dphi = std::min(ds / (2.0f * std::max(step_length(), 0.05f)), 0.25f);
+    cadence_ = 120.0f * dphi / dt;
+    for (int s = 0; s < 2; ++s) {
+      Foot& f = feet_[static_cast<std::size_t>(s)];
+      const float psi_old = frac(phase_ + (s == 0 ? 0.0f : 0.5f));
+      const float psi = psi_old + dphi;
+      if (f.state.planted) {
+        if (psi < beta || psi >= 1.0f) continue;
+        lift_off(s, walking_ball(s, psi), heading_);
+      }
+      if (psi >= 1.0f) {
+        land(s);
+        continue;
+      }
+      const float tau = std::clamp((psi - f.lift_duty) / (1.0f - f.lift_duty), 0.0f, 1.0f);
+      f.rate = (tau - f.state.swing) / dt;
+      f.state.swing = tau;
+      f.target += (walking_ball(s, psi) - f.target) * target_k;
+      f.target_yaw = heading_;
+    }
+    phase_ = frac(phase_ + dphi);
+  } else {
+    cadence_ = 0.0f;
+    const float settle_rate = 1.0f / (params_.settle_step_time * style_.step_time);
+    bool swinging = false;
+    for (int s = 0; s < 2; ++s) {
+      Foot& f = feet_[static_cast<std::size_t>(s)];
+      if (f.state.planted) continue;
+      f.target += (standing_ball(s, root_, heading_) - f.target) * target_k;
+      f.target_yaw = heading_;
+      f.rate = std::max(f.rate, settle_rate);
+      f.state.swing = std::min(1.0f, f.state.swing + f.rate * dt);
+      if (f.state.swing >= 1.0f) {
+        land(s);
+      } else {
+        swinging = true;
+      }
+    }
+    if (!swinging) {
+      // Square up: the foot furthest from its standing spot steps first.
+      int worst = -1;
+      float worst_error = 0.0f;
+      for (int s = 0; s < 2; ++s) {
+        const FootState& f = feet_[static_cast<std::size_t>(s)].state;
+        const float d = horizontal(f.ball, standing_ball(s, root_, heading_)) / kSquareDistance;
+        const float y = std::abs(wrap(f.yaw - heading_)) / kSquareYaw;
+        const float e = std::max(d, y);
+        if (e > 1.0f && e > worst_error) {
+          worst = s;
+          worst_error = e;
+        }
+      }
+      if (worst >= 0) {
+        lift_off(worst, standing_ball(worst, root_, heading_), heading_);
+        feet_[static_cast<std::size_t>(worst)].rate = settle_rate;
+      }
+    }
+  }
+  moving_ = moving;
+  for (int s = 0; s < 2; ++s)
+    if (!feet_[static_cast<std::size_t>(s)].state.planted) swing_pose(s);
+  solve_pose();
+}
+
+void Gait::solve_pose() {
+  const Skeleton& sk = skeleton_;
+  const float h = sk.height;
+  const GaitParams& p = params_;
+  const GaitStyle& st = style_;
+  const float a = std::clamp(speed_ / p.preferred_speed, 0.0f, 1.3f);
+  const float phi = phase_;
+  const float beta = duty_factor();
+  const float mid = beta * 0.5f;  // left mid-stance
+
+  const LegJoints legs[2] = {leg_joints(Side::Left), leg_joints(Side::Right)};
+  const float l1 = glm::length(sk.offset[index(Joint::LeftLeg)]);
+  const float l2 = glm::length(sk.offset[index(Joint::LeftFoot)]);
+  const float reach = kReachFraction * (l1 + l2);
+  const glm::vec3 toe = sk.offset[index(Joint::LeftToeBase)];
+  const float ankle_height = sk.offset[index(Joint::Hips)].y + sk.offset[index(Joint::LeftLeg)].y +
+                             sk.offset[index(Joint::LeftFoot)].y;
+  const float dorsi_max = -sk.limits[index(Joint::LeftFoot)].min.x - kDorsiMargin;
+  const float extension_max = sk.limits[index(Joint::LeftUpLeg)].max.x - kDorsiMargin;
+  const float pitch_max = -sk.limits[index(Joint::LeftToeBase)].min.x - kDorsiMargin;
+  const float step_scale = std::min(1.0f, step_length() / preferred_step(p, h));
+
+  const float pelvis_yaw = -p.pelvis_rotation * st.pelvis * a * std::cos(kTwoPi * phi);
+  const float list = p.pelvis_list * st.list * a * std::cos(kTwoPi * (phi - mid));
+  const glm::quat qp = glm::angleAxis(heading_ + pelvis_yaw, kY) * glm::angleAxis(list, kZ);
+  const float sway = p.lateral_sway * h * a * std::cos(kTwoPi * (phi - mid));
+  // Height: highest between footfalls, lowest as each foot lands, where it
+  // must be low enough for the landing leg to reach its ankle.
+  const float high = sk.offset[index(Joint::Hips)].y - p.crouch * h * st.crouch * a;
+  const float land_ahead = p.landing_reach * step_length();
+  const float land_side = (p.stance_width - p.step_width) * h;
+  const float land =
+      ankle_height + std::sqrt(std::max(0.0f, reach * reach - land_ahead * land_ahead - land_side * land_side));
+  const float range = std::min(a, 1.0f) * st.bob * std::max(high - land, 2.0f * p.vertical_bob * h);
+  const float height = high - 0.5f * range * (1.0f + std::cos(2.0f * kTwoPi * phi));
+  glm::vec3 pelvis = root_ + left_of(heading_) * sway + glm::vec3(0.0f, height, 0.0f);
+
+  // The ankle of a foot with its ball where it is, turned by its yaw and
+  // heel-raised by pitch.
+  const auto ankle_of = [&](const FootState& f, float pitch) {
+    return f.ball - foot_rotation(f.yaw, pitch) * toe;
+  };
+  // Sagittal-plane estimates of the leg the IK will pose (knee ahead) for a
+  // hip joint and an ankle, in radians past a limit (positive: broken).
+  // The hip's extension: the thigh's angle behind the vertical.
+  // A leg longer than its reach is judged as it will be once the pelvis has
+  // come down to reach it.
+  const glm::vec3 leg_forward = forward_of(heading_ + pelvis_yaw);  // the knees' plane
+  const auto extension = [&](const glm::vec3& hip, const glm::vec3& ankle) {
+    const glm::vec3 d = hip - ankle;
+    const float len = std::min(glm::length(d), reach);
+    const float line = std::atan2(glm::dot(d, leg_forward), d.y);
+    const float at_hip = std::acos(std::clamp((l1 * l1 + len * len - l2 * l2) / (2.0f * l1 * len), -1.0f, 1.0f));
+    return line - at_hip - extension_max;
+  };
+  // The ankle's dorsiflexion for a foot pitched by `pitch` (in the foot's
+  // own heading; the planted foot is within kPivot of the knees' plane): the
+  // shank's forward tilt less the heel rise.
+  const auto dorsiflexion = [&](const glm::vec3& hip, const glm::vec3& ankle, float pitch) {
+    const glm::vec3 d = hip - ankle;
+    const float len = std::min(glm::length(d), reach);
+    const float line = std::atan2(glm::dot(d, leg_forward), d.y);
+    const float at_ankle =
+        std::acos(std::clamp((l2 * l2 + len * len - l1 * l1) / (2.0f * l2 * len), -1.0f, 1.0f));
+    return line + at_ankle - pitch - dorsi_max;
+  };
+  // The smallest value in [lo, hi] where fn is not positive (fn falls as its
+  // argument grows); hi when even that breaks it.
+  const auto least = [](float lo, float hi, const auto& fn) {
+    if (fn(lo) <= 0.0f) return lo;
+    if (fn(hi) > 0.0f) return hi;
+    for (int k = 0; k < 16; ++k) {
+      const float m = 0.5f * (lo + hi);
+      (fn(m) > 0.0f ? lo : hi) = m;
+    }
+    return hi;
+  };
+
+  // Place the feet and set the pelvis height in turn until they agree: the
+  // pelvis as high as the desired height and every leg's reach allow.
+  const float top = pelvis.y;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    const bool last = pass == kPasses - 1;
+    float allowed = top;
+    for (int s = 0; s < 2; ++s) {
+      Foot& foot = feet_[static_cast<std::size_t>(s)];
+      FootState& f = foot.state;
+      const glm::vec3 hip = pelvis + qp * sk.offset[index(legs[s].hip)];
+      const float past_ball = glm::dot(hip - f.ball, leg_forward);  // m the hip is ahead of the ball
+      const bool behind = past_ball > 0.0f;
+      if (f.planted) {
+        const float pelvis_heading = heading_ + pelvis_yaw;
+        f.yaw = pelvis_heading + std::clamp(wrap(f.yaw - pelvis_heading), -kPivot, kPivot);
+        const float psi = frac(phi + (s == 0 ? 0.0f : 0.5f));
+        const float progress = psi < beta ? psi / beta : 1.0f;
+        const float lo = std::min(
+            pitch_max, p.heel_rise * st.heel_rise * step_scale * smooth(kHeelOffStart, 1.0f, progress));
+        // The heel rises as far as the hip's extension and the ankle's
+        // dorsiflexion need, and, once the hip has passed over the ball, the
+        // leg's reach (blended in over kBallPass, so the pitch and the
+        // pelvis height trade smoothly); before that the pelvis drops.
+        const float passed = smooth(-kBallPass, kBallPass, past_ball);
+        const auto broken = [&](float pitch) {
+          const glm::vec3 ankle = ankle_of(f, pitch);
+          const float long_by = 10.0f * (glm::distance(hip, ankle) - reach) - (1.0f - passed);
+          return std::max({extension(hip, ankle), dorsiflexion(hip, ankle, pitch), long_by});
+        };
+        f.pitch = least(lo, pitch_max, broken);
+        if (last && behind && moving_ && broken(f.pitch) > 0.0f) {
+          // Even on tiptoe the leg cannot stay: toe off now.
+          lift_off(s, walking_ball(s, psi), heading_);
+          foot.lift_duty = psi;
+        }
+      }
+      f.ankle = ankle_of(f, f.pitch);
+      // The highest pelvis from which this leg reaches its ankle; a swinging
+      // foot's say fades out after lift-off and back in for landing.
+      const glm::vec3 d = hip - f.ankle;
+      const float reachable = pelvis.y - d.y + std::sqrt(std::max(0.0f, reach * reach - d.x * d.x - d.z * d.z));
+      const float pull =
+          f.planted ? 1.0f : std::max(1.0f - smooth(0.0f, 0.2f, f.swing), smooth(0.8f, 1.0f, f.swing));
+      allowed = std::min(allowed, top - pull * (top - std::min(top, reachable)));
+      if (!last || f.planted) continue;
+      if (behind) {
+        // A trailing swing foot is drawn forward as far as the hip needs
+        // (it has just toed off at the limit of the leg's reach).
+        const glm::vec3 a0 = f.ankle;
+        const glm::vec3 fwd = leg_forward;
+        const auto too_far = [&](float ahead) {
+          const glm::vec3 ankle = a0 + fwd * ahead;
+          return std::max(10.0f * (glm::distance(hip, ankle) - reach), extension(hip, ankle));
+        };
+        const float ahead = least(0.0f, std::max(0.0f, glm::dot(hip - a0, fwd)), too_far);
+        f.ankle += fwd * ahead;
+        f.ball += fwd * ahead;
+      } else {
+        // A leading swing foot reaches as far as the leg goes.
+        const glm::vec3 e = f.ankle - hip;
+        const float len = glm::length(e);
+        if (len > reach) {
+          const glm::vec3 shift = e * (reach / len) - e;
+          f.ankle += shift;
+          f.ball += shift;
+        }
+      }
+    }
+    if (!last) pelvis.y = std::max(top - kMaxDrop * h, allowed);
+  }
+
+  // Legs by IK from the pelvis.
+  Pose pose;
+  pose.root = pelvis;
+  pose.rotation[index(Joint::Hips)] = qp;
+  WorldPose world;
+  forward_kinematics(sk, pose, world);
+  ik_error_ = 0.0f;
+  for (int s = 0; s < 2; ++s) {
+    FootState& f = feet_[static_cast<std::size_t>(s)].state;
+    const Side side = s == 0 ? Side::Left : Side::Right;
+    const glm::quat wanted = foot_rotation(f.yaw, f.pitch);
+    IkResult r = solve_leg(sk, side, world, f.ankle, 0.0f, pose, wanted);
+    // Where the ankle's limits turn a planted foot from the wanted
+    // orientation, move the ankle so the foot turns about its ball instead.
+    for (int k = 0; k < kBallIterations && f.planted; ++k) {
+      const glm::quat actual =
+          qp * pose.rotation[index(legs[s].hip)] * pose.rotation[index(legs[s].knee)] * pose.rotation[index(legs[s].ankle)];
+      if (std::abs(glm::dot(actual, wanted)) > 1.0f - 1e-7f) break;
+      f.ankle = f.ball - actual * toe;
+      r = solve_leg(sk, side, world, f.ankle, 0.0f, pose, wanted);
+    }
+    ik_error_ = std::max(ik_error_, r.error);
+    const auto base = static_cast<std::size_t>(4 * s);
+    legs_[base + 0] = pose.rotation[index(legs[s].hip)];
+    legs_[base + 1] = pose.rotation[index(legs[s].knee)];
+    legs_[base + 2] = pose.rotation[index(legs[s].ankle)];
+    // Toes stay flat on the floor while the heel rises.
+    legs_[base + 3] = glm::angleAxis(-f.pitch, kX);
+  }
+  hips_position_ = pelvis;
+  hips_rotation_ = qp;
+
+  // Torso: counter-rotate the thorax, level the shoulders, lean with speed.
+  const float yaw_total = -pelvis_yaw * (1.0f + p.thorax_counter * st.torso);
+  const float roll_total = -0.9f * list;
+  const float lean = p.trunk_lean * st.torso * a;
+  spine_ = glm::angleAxis(yaw_total / 3.0f, kY) * glm::angleAxis(roll_total / 3.0f, kZ) *
+           glm::angleAxis(lean / 3.0f, kX);
+
+  // Arms swing opposite the legs: the left arm is forward when the right foot lands.
+  const float swing = p.arm_swing * st.arms * a;
+  arm_swing_[0] = swing * std::cos(kTwoPi * (phi - 0.5f));
+  arm_swing_[1] = swing * std::cos(kTwoPi * phi);
+  for (int s = 0; s < 2; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    const float front = swing > 0.0f ? 0.5f * (1.0f + arm_swing_[i] / swing) : 0.0f;
+    elbow_bend_[i] = p.elbow_flexion * std::min(a, 1.0f) + p.elbow_swing * st.arms * a * front;
+  }
+}
+
+void Gait::apply(Pose& pose, float arm_weight) const {
+  pose.root = hips_position_;
+  pose.rotation[index(Joint::Hips)] = hips_rotation_;
+  const LegJoints legs[2] = {leg_joints(Side::Left), leg_joints(Side::Right)};
+  for (int s = 0; s < 2; ++s) {
+    const auto base = static_cast<std::size_t>(4 * s);
+    pose.rotation[index(legs[s].hip)] = legs_[base + 0];
+    pose.rotation[index(legs[s].knee)] = legs_[base + 1];
+    pose.rotation[index(legs[s].ankle)] = legs_[base + 2];
+    pose.rotation[index(legs[s].toe)] = legs_[base + 3];
+  }
+  for (Joint j : {Joint::Spine, Joint::Spine1, Joint::Spine2})
+    pose.rotation[index(j)] = glm::normalize(spine_ * pose.rotation[index(j)]);
+
+  const float w = std::clamp(arm_weight, 0.0f, 1.0f);
+  if (w == 0.0f) return;
+  const ArmJoints arms[2] = {arm_joints(Side::Left), arm_joints(Side::Right)};
+  for (int s = 0; s < 2; ++s) {
+    const auto i = static_cast<std::size_t>(s);
+    // Forward flexion of a hanging arm is a negative turn about the lateral
+    // axis; elbow flexion is about -Y for the left forearm, +Y for the right.
+    pose.rotation[index(arms[s].shoulder)] =
+        glm::normalize(glm::angleAxis(-w * arm_swing_[i], kX) * pose.rotation[index(arms[s].shoulder)]);
+    pose.rotation[index(arms[s].elbow)] = glm::normalize(
+        glm::angleAxis(-side_sign(s) * w * elbow_bend_[i], kY) * pose.rotation[index(arms[s].elbow)]);
+  }
+}
+
+}  // namespace vh::motion
