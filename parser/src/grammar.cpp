@@ -1583,6 +1583,20 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
       remember({r.name, r.category, true});
     } else if (r.kind == Resolution::Kind::Missing) {
       diag(Severity::Error, r.message, theme->first, theme->last);
+    } else if (r.kind == Resolution::Kind::Ambiguous && kind == "where") {
+      // "where is the cup?" with two cups: tell where each one is.
+      for (const std::string& a : agents) {
+        for (world::ObjectId id : r.candidates) {
+          par::Par p = c.par;
+          par::ObjectRef one = ref;
+          one.resolved = ctx_.world->get(id)->desc.name;
+          p.objects.push_back({par::Role::Theme, one});
+          p.agent = a;
+          p.manner.effort = base_effort(a);
+          out_.pars.push_back(std::move(p));
+        }
+      }
+      return true;
     } else if (r.kind == Resolution::Kind::Ambiguous) {
       std::vector<std::string> names;
       for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);

@@ -11,7 +11,8 @@
 //  * Actions are Actionary names ("walk", "look_at", "pick_up", …).
 //  * Questions become a Par with action "answer" whose `purpose` names the
 //    question kind and whose Role::Theme object (if any) is what is asked about:
-//      "where"            where is the cup?                (Theme: the cup)
+//      "where"            where is the cup?                (Theme: the cup; with
+//                         several cups, one Par per cup instead of a question)
 //      "what_doing"       what are you doing?
 //      "what_looking_at"  what are you looking at?
 //      "what_holding"     what are you holding? / what do you have?
