@@ -12,8 +12,9 @@ namespace vh::motion {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-constexpr float kSwivelStep = 2.5f * kPi / 180.0f;
-constexpr int kSwivelSteps = 72;  // ± 180°
+constexpr float kSwivelStep = 10.0f * kPi / 180.0f;  // coarse search step
+constexpr int kSwivelSteps = 18;                      // ± 180°
+constexpr int kBisections = 8;                        // refines the step to 0.04°
 
 // One two-segment limb, described in its parent's frame.
 struct Chain {
@@ -158,16 +159,48 @@ IkResult solve_chain(const Chain& c, const glm::vec3& target, float swivel, floa
   Candidate best = pose_for(c, f, d, bend, swivel, tw);
   float best_phi = swivel;
   float best_violation = limit_violation(best.upper, c.upper_limits);
-  for (int k = 1; k <= kSwivelSteps && best_violation > 0.0f; ++k) {
+  if (best_violation > 0.0f) {
+    // Walk outward on both sides in coarse steps; at the first feasible step,
+    // bisect back to the edge of the feasible range, so the swivel used moves
+    // continuously as the target does. Keep the least-violating pose in case
+    // nothing is feasible.
+    float nearest = -1.0f;  // |phi - swivel| of the best feasible edge so far
     for (float sign : {1.0f, -1.0f}) {
-      const float phi = swivel + sign * static_cast<float>(k) * kSwivelStep;
-      const Candidate cand = pose_for(c, f, d, bend, phi, tw);
-      const float v = limit_violation(cand.upper, c.upper_limits);
-      if (v < best_violation) {
-        best = cand;
-        best_phi = phi;
-        best_violation = v;
-        if (v == 0.0f) break;
+      float outside = swivel;
+      for (int k = 1; k <= kSwivelSteps; ++k) {
+        const float step = static_cast<float>(k) * kSwivelStep;
+        if (nearest >= 0.0f && step - kSwivelStep >= nearest) break;  // cannot beat the other side
+        const float phi = swivel + sign * step;
+        Candidate cand = pose_for(c, f, d, bend, phi, tw);
+        const float v = limit_violation(cand.upper, c.upper_limits);
+        if (v > 0.0f) {
+          if (nearest < 0.0f && v < best_violation) {
+            best = cand;
+            best_phi = phi;
+            best_violation = v;
+          }
+          outside = phi;
+          continue;
+        }
+        float inside = phi;
+        for (int b = 0; b < kBisections; ++b) {
+          const float mid = 0.5f * (inside + outside);
+          Candidate m = pose_for(c, f, d, bend, mid, tw);
+          if (limit_violation(m.upper, c.upper_limits) > 0.0f) {
+            outside = mid;
+          } else {
+            inside = mid;
+            cand = m;
+          }
+        }
+        const float dist = std::abs(inside - swivel);
+        if (nearest < 0.0f || dist < nearest) {
+          nearest = dist;
+          best = cand;
+          best_phi = inside;
+          best_violation = 0.0f;
+        }
+        break;
       }
     }
   }

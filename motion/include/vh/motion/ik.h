@@ -5,8 +5,9 @@
 // shoulder–wrist distance by the law of cosines; the elbow then lies on a circle
 // about the shoulder–wrist axis, and the swivel angle picks the point on it.
 // Joint limits are respected: when the asked-for swivel puts the shoulder out
-// of its range, the nearest feasible swivel is used (searched in 2.5° steps, not
-// Tolani's closed-form interval intersection) and the result says so. A target
+// of its range, the nearest feasible swivel is used (found by 10° steps each
+// way, then bisection to 0.04° of the range's edge, rather than Tolani's
+// closed-form interval intersection) and the result says so. A target
 // that cannot be reached is reported, with the nearest pose, not clamped away.
 #include <cstdint>
 #include <optional>
