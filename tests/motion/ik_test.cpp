@@ -131,6 +131,25 @@ TEST(ArmIk, InfeasibleSwivelIsAdjustedWithinLimits) {
   EXPECT_STREQ(ik_status_name(behind.status), "joint limit");
 }
 
+TEST(ArmIk, AdjustedSwivelMovesContinuouslyWithTheTarget) {
+  const Skeleton s = Skeleton::humanoid(1.75f);
+  glm::vec3 prev_elbow(0.0f);
+  int adjusted = 0;
+  for (int i = 0; i <= 200; ++i) {
+    // Sweep 30 cm across the chest asking for an elbow swung up and inward.
+    const glm::vec3 target(0.15f - 0.0015f * static_cast<float>(i), -0.1f, 0.3f);
+    LimbRotations r;
+    const IkResult res = solve_arm_local(s, Side::Left, target, -2.0f, 0.0f, r);
+    ASSERT_TRUE(res.reached());
+    if (res.swivel_adjusted) ++adjusted;
+    if (i > 0) {
+      EXPECT_LT(glm::length(res.elbow - prev_elbow), 0.005f) << i;  // 1.5 mm target steps
+    }
+    prev_elbow = res.elbow;
+  }
+  EXPECT_GT(adjusted, 100);
+}
+
 TEST(LegIk, PlacesTheFootWithTheKneeForward) {
   for (Side side : {Side::Left, Side::Right}) {
     Fixture f;
