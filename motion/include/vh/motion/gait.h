@@ -10,13 +10,17 @@
 //     in m·min/step scaled with body height, v in m/s; so cadence = 60 v / L.
 //     At 1.35 m/s a 1.75 m adult steps ≈ 0.74 m at ≈ 110 steps/min.
 //   * Each foot is planted (stance) or swinging. A planted foot's ball
-//     (the ToeBase joint) stays where it landed: the heel lifts about it when
-//     the leg would otherwise over-reach or over-flex the ankle, and the foot
-//     may pivot about it in turns. Swing feet travel on a minimum-jerk path
-//     to where the foot will land, predicted from the root's motion.
-//   * The pelvis rotates and lists with the stride, bobs (highest at
-//     mid-stance) and is lowered as far as the legs need to reach the planted
-//     feet; legs are posed by leg IK (ik.h, solve_leg).
+//     (the ToeBase joint) stays where it landed: the heel lifts about it as
+//     the hip's extension and the ankle's dorsiflexion limits (and, past the
+//     ball, the leg's reach) need, and the foot may pivot about it in turns.
+//     A rear foot that cannot stay even on tiptoe toes off early, so at long
+//     steps stance is ≈ 0.56 of the stride rather than the human ≈ 0.6.
+//     Swing feet travel on a minimum-jerk path to where the foot will land,
+//     predicted from the root's motion.
+//   * The pelvis rotates and lists with the stride, bobs (highest between
+//     footfalls, as low at each footfall as the landing leg needs: ≈ 5 cm
+//     peak to peak at 1.35 m/s) and is lowered further wherever a leg must
+//     reach a planted foot; legs are posed by leg IK (ik.h, solve_leg).
 //   * When the root stops moving, the gait finishes the step in progress and
 //     takes closing steps until both feet stand square under the hips; spot
 //     turns are stepped through the same way.
@@ -49,7 +53,7 @@ struct GaitParams {
   float step_width = 0.035f;      // (× H) foot centreline to body midline, walking
   float stance_width = 0.05f;     // (× H) the same, standing (under the hip joints)
   float foot_clearance = 0.045f;  // (× H) peak lift of the ball in a full swing
-  float heel_rise = 0.6f;         // rad, heel lift at toe-off (besides reach needs), <= 0.87
+  float heel_rise = 0.6f;         // rad, least heel lift at toe-off (limits may lift it more)
   float crouch = 0.012f;          // (× H) pelvis lowered while walking
   float vertical_bob = 0.007f;    // (× H) least pelvis bob amplitude; more when the landing leg needs it
   float lateral_sway = 0.01f;     // (× H) pelvis sway toward the stance foot
