@@ -1,9 +1,13 @@
 #include "vh/attention/gaze_net.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string_view>
 
 #include <glm/geometric.hpp>
+
+#include "vh/attention/spontaneous_looking.h"
 
 namespace vh::attention {
 namespace {
@@ -11,9 +15,6 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr float kDeg = kPi / 180.0f;
 
-// Saccade peak velocity Vp = eta (1 - exp(-A / c)) (Bahill et al. 1975).
-constexpr float kPeakEtaDps = 650.0f;
-constexpr float kPeakCDeg = 10.0f;
 // Mechanical limits: eye in head, and head on the body (yaw, pitch).
 constexpr float kEyeMechanicalDeg = 45.0f;
 constexpr float kHeadYawLimitDeg = 75.0f;
@@ -23,6 +24,17 @@ constexpr float kGazePitchLimitDeg = 60.0f;
 constexpr float kOnTargetDeg = 3.0f;
 // Farthest gaze yaw eye and head reach together; beyond it the body must turn.
 constexpr float kGazeYawReachDeg = kHeadYawLimitDeg + kEyeMechanicalDeg;
+// A captured event is dropped if the gaze has not reached it within this, s.
+constexpr double kCaptureTimeoutS = 1.5;
+// Bodies are re-checked for visibility (entering the field) at most this often, s.
+constexpr double kBodyRecheckS = 0.2;
+// A sweep fixation or prediction point is placed this far along its direction, m.
+constexpr float kSweepDistanceM = 4.0f;
+// Minimum summed RGB distance (sRGB units) for a pixel to be conspicuous: below
+// it a view is blank (Lambert-shaded flat walls differ by 0 between neighbours).
+constexpr float kMinConspicuity = 24.0f;
+// Sub-key of a search or track bid that is the request's own target.
+constexpr int kTargetSub = 1 << 20;
 
 float wrap(float a) {
   while (a > kPi) a -= 2 * kPi;
@@ -41,6 +53,22 @@ float angle_between(float y0, float p0, float y1, float p1) {
   return std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f)) / kDeg;
 }
 
+float angle_between(const glm::vec3& a, const glm::vec3& b) {
+  float la = glm::length(a), lb = glm::length(b);
+  if (la < 1e-6f || lb < 1e-6f) return 0.0f;
+  return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f)) / kDeg;
+}
+
+// Body-frame yaw and pitch of a world point seen from the eye.
+struct YawPitch {
+  float yaw, pitch;
+};
+YawPitch yaw_pitch_of(const glm::vec3& p, const BodyFrame& body) {
+  glm::vec3 d = p - body.eye;
+  float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
+  return {wrap(std::atan2(d.x, d.z) - body.heading), std::atan2(d.y, horizontal)};
+}
+
 float minimum_jerk(float tau) {
   tau = std::clamp(tau, 0.0f, 1.0f);
   return tau * tau * tau * (10.0f + tau * (-15.0f + 6.0f * tau));
@@ -49,9 +77,9 @@ float minimum_jerk(float tau) {
 // Eye profile for a saccade of amplitude a_deg and duration d: minimum jerk,
 // flattened towards constant velocity where the main sequence's saturating peak
 // velocity is below minimum jerk's 1.875·A/D. Returns the mix weight of minimum jerk.
-float saccade_mix(float a_deg, float d) {
+float saccade_mix(float a_deg, float d, const GazeParams& p) {
   if (a_deg <= 0.0f || d <= 0.0f) return 1.0f;
-  float vp = kPeakEtaDps * (1.0f - std::exp(-a_deg / kPeakCDeg));
+  float vp = p.peak_velocity_eta_dps * (1.0f - std::exp(-a_deg / p.peak_velocity_c_deg));
   float ratio = vp * d / a_deg;  // 1 = constant velocity, 1.875 = minimum jerk
   return std::clamp((ratio - 1.0f) / 0.875f, 0.0f, 1.0f);
 }
@@ -59,6 +87,35 @@ float saccade_mix(float a_deg, float d) {
 float saccade_progress(float tau, float mix) {
   tau = std::clamp(tau, 0.0f, 1.0f);
   return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
+}
+
+using Mode = GazeNet::Mode;
+
+const char* mode_behavior(Mode m, const std::string& asked) {
+  switch (m) {
+    case Mode::Search: return "search";
+    case Mode::Track: return "track";
+    case Mode::Monitor: return "monitor";
+    case Mode::Limit: return "limit";
+    case Mode::Locomotion: return "locomotion";
+    case Mode::Reach: return "reach";
+    case Mode::Look: break;
+  }
+  return asked.c_str();
+}
+
+// Signal states, by how close to critical they are (limit monitoring).
+constexpr std::array<std::string_view, 5> kCaution = {"yellow", "amber", "caution", "warning", "orange"};
+constexpr std::array<std::string_view, 5> kCritical = {"red", "critical", "danger", "alarm", "stop"};
+
+bool one_of(std::string_view v, std::span<const std::string_view> words) {
+  return std::find(words.begin(), words.end(), v) != words.end();
+}
+
+bool is_signal(const world::ObjectState& s) {
+  return std::any_of(s.values.begin(), s.values.end(), [](const std::string& v) {
+    return one_of(v, kCaution) || one_of(v, kCritical);
+  });
 }
 
 }  // namespace
@@ -72,12 +129,66 @@ const char* to_string(Level l) {
   return "deliberate";
 }
 
-GazeNet::GazeNet(GazeParams params) : params_(params) {}
+const char* to_string(RequestStatus s) {
+  switch (s) {
+    case RequestStatus::Unknown: return "unknown";
+    case RequestStatus::Pending: return "pending";
+    case RequestStatus::Fixating: return "fixating";
+    case RequestStatus::Searching: return "searching";
+    case RequestStatus::Found: return "found";
+    case RequestStatus::NotFound: return "not_found";
+    case RequestStatus::Hidden: return "hidden";
+  }
+  return "unknown";
+}
+
+struct GazeNet::Bid {
+  Key key;
+  std::string behavior;
+  GazeTarget target;
+  std::string site;        // aim at this site of an object target ("grasp")
+  double priority = 0.0;
+  double posted = 0.0;     // for latency
+  bool pursue = true;
+  bool is_target = false;  // the request's own target (fixating() reports it)
+};
+
+struct GazeNet::Tick {
+  double now;
+  float dt;
+  BodyFrame body;
+  const Perception& p;
+  std::mt19937_64& rng;
+  glm::vec3 own_velocity;
+};
+
+GazeNet::GazeNet(GazeParams params) : params_(params), own_rng_(params.seed) {}
+
+void GazeNet::set_params(const GazeParams& params) {
+  if (params.seed != params_.seed) own_rng_.seed(params.seed);
+  params_ = params;
+}
 
 int GazeNet::post(const AttentionRequest& request, double now) {
-  int id = next_id_++;
-  intentions_.push_back(Entry{id, request, now});
-  return id;
+  Entry e;
+  e.id = next_id_++;
+  e.request = request;
+  e.posted = now;
+  const std::string& b = request.behavior;
+  if (b == "search") e.mode = Mode::Search;
+  else if (b == "track") e.mode = Mode::Track;
+  else if (b == "limit") e.mode = Mode::Limit;
+  else if (b == "monitor") e.mode = Mode::Monitor;
+  else if (b == "locomotion") e.mode = Mode::Locomotion;
+  else if (b == "reach") e.mode = Mode::Reach;
+  if (e.mode == Mode::Search) e.status = RequestStatus::Searching;
+  // What a task asks to monitor is looked at first: it starts due.
+  e.due = true;
+  e.due_since = now;
+  e.last_fixated = now;
+  e.ground_last = now;
+  intentions_.push_back(std::move(e));
+  return intentions_.back().id;
 }
 
 void GazeNet::withdraw(int request_id) {
@@ -85,11 +196,32 @@ void GazeNet::withdraw(int request_id) {
 }
 
 bool GazeNet::fixating(int request_id) const {
-  return request_id == current_id_ && on_target_since_ >= 0.0;
+  return current_ && current_->level == Level::Deliberate && current_->entry == request_id &&
+         current_is_target_ && on_target_since_ >= 0.0;
 }
 
 double GazeNet::fixated_for(int request_id, double now) const {
   return fixating(request_id) ? now - on_target_since_ : 0.0;
+}
+
+RequestStatus GazeNet::status(int request_id) const {
+  for (const Entry& e : intentions_) {
+    if (e.id != request_id) continue;
+    if (e.mode == Mode::Search) return e.status;
+    if (e.status == RequestStatus::Hidden) return e.status;
+    return fixating(request_id) ? RequestStatus::Fixating : RequestStatus::Pending;
+  }
+  return RequestStatus::Unknown;
+}
+
+std::optional<glm::vec3> GazeNet::known_position(int request_id) const {
+  for (const Entry& e : intentions_) {
+    if (e.id != request_id) continue;
+    if (e.mode == Mode::Search) return e.known;
+    if (e.seen.ever_seen) return e.seen.seen_position;
+    return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 std::vector<GazeShift> GazeNet::take_shifts() {
@@ -98,11 +230,10 @@ std::vector<GazeShift> GazeNet::take_shifts() {
   return out;
 }
 
-const GazeNet::Entry* GazeNet::winner() const {
-  const Entry* best = nullptr;
-  for (const Entry& e : intentions_)
-    if (!best || e.request.priority >= best->request.priority) best = &e;
-  return best;
+std::vector<CaptureEvent> GazeNet::take_captures() {
+  std::vector<CaptureEvent> out;
+  out.swap(captures_);
+  return out;
 }
 
 std::optional<glm::vec3> GazeNet::target_point(const GazeTarget& t, const world::World& w) const {
@@ -129,6 +260,635 @@ std::optional<glm::vec3> GazeNet::target_point(const GazeTarget& t, const world:
   return std::nullopt;
 }
 
+namespace {
+
+std::optional<glm::vec3> site_point(const world::World& w, const GazeTarget& t, const std::string& site) {
+  if (site.empty() || t.kind != GazeTarget::Kind::Object) return std::nullopt;
+  return w.site(t.object, site);
+}
+
+}  // namespace
+
+std::optional<glm::vec3> GazeNet::aim_point(const Entry& e, const world::World& w) const {
+  if (e.mode == Mode::Reach)
+    if (auto s = site_point(w, e.request.target, "grasp")) return s;
+  return target_point(e.request.target, w);
+}
+
+bool GazeNet::on_entry_target(const Entry& e) const {
+  return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
+         current_is_target_ && on_target_since_ >= 0.0;
+}
+
+float GazeNet::load() const {
+  // Distinct items: two requests on the same thing count once, at the larger weight.
+  struct Item {
+    GazeTarget::Kind kind;
+    std::uint32_t index;
+    int body;
+    glm::vec3 point;
+    float weight;
+  };
+  std::vector<Item> items;
+  for (const Entry& e : intentions_) {
+    bool monitor = e.mode == Mode::Monitor || e.mode == Mode::Limit || e.mode == Mode::Locomotion;
+    float w = monitor ? params_.load_weight_monitor : params_.load_weight_task;
+    const GazeTarget& t = e.request.target;
+    auto same = std::find_if(items.begin(), items.end(), [&](const Item& i) {
+      if (i.kind != t.kind) return false;
+      switch (t.kind) {
+        case GazeTarget::Kind::Object: return i.index == t.object.index;
+        case GazeTarget::Kind::Body: return i.body == t.body;
+        case GazeTarget::Kind::Point: return glm::length(i.point - t.point) < 0.05f;
+      }
+      return false;
+    });
+    if (same != items.end()) same->weight = std::max(same->weight, w);
+    else items.push_back({t.kind, t.object.index, t.body, t.point, w});
+  }
+  float total = 0.0f;
+  for (const Item& i : items) total += i.weight;
+  return total + params_.load_weight_distractor * static_cast<float>(plist_.size() + threats_.size());
+}
+
+float GazeNet::latency() const {
+  float l = params_.latency_s + params_.load_latency_s * std::max(0.0f, load() - 1.0f);
+  return std::min(l, std::max(params_.latency_max_s, params_.latency_s));
+}
+
+float GazeNet::diffuseness() const {
+  if (!current_ || current_->level == Level::Idle) return 1.0f;
+  if (current_->level == Level::Exogenous) return 1.0f;
+  for (const Entry& e : intentions_) {
+    if (e.id != current_->entry) continue;
+    switch (e.mode) {
+      case Mode::Search: return params_.diffuse_search;
+      case Mode::Monitor:
+      case Mode::Limit: return params_.diffuse_monitor;
+      case Mode::Locomotion: return params_.diffuse_locomotion;
+      case Mode::Track: return params_.diffuse_track;
+      case Mode::Reach: return params_.diffuse_reach;
+      case Mode::Look: return params_.diffuse_look;
+    }
+  }
+  // A collision threat is being tracked: attention is focused.
+  return params_.diffuse_track;
+}
+
+namespace {
+
+// True when a body-frame direction lies in the visual field around the head.
+bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
+  return std::abs(wrap(d.yaw - s.head_yaw)) <= p.field_half_width_deg * kDeg &&
+         std::abs(d.pitch - s.head_pitch) <= p.field_half_height_deg * kDeg;
+}
+
+float target_visibility(const GazeTarget& t, const Perception& p, const glm::vec3& eye) {
+  if (!p.rays) return 1.0f;
+  switch (t.kind) {
+    case GazeTarget::Kind::Object: return p.rays->visibility(eye, t.object, p.self_body);
+    case GazeTarget::Kind::Body: return p.rays->body_visibility(eye, t.body, p.self_body);
+    case GazeTarget::Kind::Point: return 1.0f;
+  }
+  return 0.0f;
+}
+
+// Updates a percept's sampled position and smoothed velocity.
+void sample(double now, const glm::vec3& pos, float smoothing, auto& pc) {
+  if (pc.valid && now > pc.sampled) {
+    glm::vec3 v = (pos - pc.position) / static_cast<float>(now - pc.sampled);
+    pc.velocity = pc.velocity + (v - pc.velocity) * smoothing;
+  } else if (!pc.valid) {
+    pc.velocity = glm::vec3(0.0f);
+  }
+  pc.position = pos;
+  pc.sampled = now;
+  pc.valid = true;
+}
+
+}  // namespace
+
+void GazeNet::perceive(Entry& e, const Tick& k) {
+  auto pos = target_point(e.request.target, k.p.world);
+  Percept& pc = e.seen;
+  if (!pos) {
+    pc.visible = false;
+    return;
+  }
+  if (k.now - pc.checked >= params_.visibility_refresh_s - 1e-9) {
+    bool field = in_field(yaw_pitch_of(*pos, k.body), state_, params_);
+    pc.visible = field && target_visibility(e.request.target, k.p, k.body.eye) >= params_.min_visible_fraction;
+    pc.checked = k.now;
+  }
+  // Position and velocity are what the agent saw, not what is.
+  if (pc.visible) {
+    sample(k.now, *pos, params_.track_velocity_smoothing, pc);
+    pc.seen_position = *pos;
+    pc.seen_at = k.now;
+    pc.ever_seen = true;
+  }
+}
+
+void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
+  using Phase = Entry::Phase;
+  auto dwell_done = [&](int sub, float dwell) {
+    return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
+           current_->sub == sub && on_target_since_ >= 0.0 && k.now - on_target_since_ >= dwell;
+  };
+  if (e.phase == Phase::Start) {
+    if (e.seen.visible) {
+      e.phase = Phase::Approach;
+    } else {
+      // Serpentine sweep of the field, starting from the side the gaze is on.
+      e.phase = Phase::Sweep;
+      float span = params_.search_sweep_yaw_deg;
+      int n = std::max(1, static_cast<int>(std::ceil(2.0f * span / params_.search_sweep_step_deg)) + 1);
+      bool from_left = state_.gaze_yaw > 0.0f;
+      std::array<float, 2> rows = {params_.search_sweep_upper_pitch_deg, params_.search_sweep_lower_pitch_deg};
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        for (int i = 0; i < n; ++i) {
+          float f = n == 1 ? 0.5f : static_cast<float>(i) / static_cast<float>(n - 1);
+          bool left_to_right = from_left == (r % 2 == 0);
+          float yaw = left_to_right ? span - 2.0f * span * f : -span + 2.0f * span * f;
+          e.sweep.push_back(k.body.eye +
+                            direction_of(k.body.heading, yaw * kDeg, rows[r] * kDeg) * kSweepDistanceM);
+        }
+      }
+      e.sweep_next = 0;
+      e.step_asked = k.now;
+    }
+  }
+  if (e.phase == Phase::Sweep) {
+    if (e.seen.visible) {
+      e.phase = Phase::Approach;
+      e.step_point.reset();
+    } else {
+      if (e.sweep_next < e.sweep.size() && dwell_done(100 + static_cast<int>(e.sweep_next),
+                                                      params_.search_fixation_s)) {
+        ++e.sweep_next;
+        e.step_asked = k.now;
+      }
+      if (e.sweep_next >= e.sweep.size()) {
+        e.phase = Phase::Done;
+        e.status = RequestStatus::NotFound;
+        return;
+      }
+      Bid b;
+      b.key = {Level::Deliberate, e.id, 100 + static_cast<int>(e.sweep_next)};
+      b.behavior = "search";
+      b.target.point = e.sweep[e.sweep_next];
+      b.priority = e.request.priority;
+      b.posted = e.step_asked;
+      b.pursue = false;
+      bids.push_back(b);
+      return;
+    }
+  }
+  if (e.phase == Phase::Approach || e.phase == Phase::Done) {
+    auto pos = aim_point(e, k.p.world);
+    if (!pos) {
+      if (e.status == RequestStatus::Found) e.phase = Phase::Done;
+      return;
+    }
+    if (e.phase == Phase::Done && e.status == RequestStatus::NotFound) return;
+    YawPitch want = yaw_pitch_of(*pos, k.body);
+    // The next intermediate point is chosen where the last one was fixated.
+    bool need_step = !e.step_point || dwell_done(e.sub, params_.search_fixation_s);
+    if (need_step && e.status != RequestStatus::Found) {
+      float remaining = angle_between(state_.gaze_yaw, state_.gaze_pitch, want.yaw, want.pitch);
+      ++e.sub;
+      e.step_asked = k.now;
+      if (remaining <= params_.search_step_deg) {
+        e.step_point = *pos;
+        e.sub = kTargetSub;
+      } else {
+        glm::vec3 from = direction_of(0.0f, state_.gaze_yaw, state_.gaze_pitch);
+        glm::vec3 to = direction_of(0.0f, want.yaw, want.pitch);
+        float f = params_.search_step_deg / remaining;
+        float omega = remaining * kDeg;
+        glm::vec3 d = (std::sin((1 - f) * omega) * from + std::sin(f * omega) * to) / std::sin(omega);
+        float yaw = std::atan2(d.x, d.z);
+        float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+        e.step_point = k.body.eye + direction_of(k.body.heading, yaw, pitch) * glm::length(*pos - k.body.eye);
+      }
+    }
+    if (e.sub == kTargetSub && dwell_done(kTargetSub, params_.search_fixation_s) &&
+        e.status != RequestStatus::Found) {
+      e.status = RequestStatus::Found;
+      e.phase = Phase::Done;
+      e.known = *pos;
+    }
+    if (e.status == RequestStatus::Found) e.known = e.seen.visible ? *pos : e.known;
+    Bid b;
+    b.key = {Level::Deliberate, e.id, e.sub};
+    b.behavior = "search";
+    b.priority = e.request.priority;
+    b.posted = e.step_asked;
+    if (e.sub == kTargetSub) {
+      b.target = e.request.target;
+      b.is_target = true;
+      b.pursue = true;
+    } else {
+      b.target.point = *e.step_point;
+      b.pursue = false;
+    }
+    bids.push_back(b);
+  }
+}
+
+void GazeNet::step_track(Entry& e, const Tick& k, std::vector<Bid>& bids) {
+  Percept& pc = e.seen;
+  Bid b;
+  b.behavior = "track";
+  b.priority = e.request.priority;
+  // Glances when outranked: uncertainty grows at track_rate_per_s.
+  float u = params_.track_rate_per_s * static_cast<float>(k.now - e.last_fixated);
+  b.priority += params_.overdue_priority_gain * std::max(0.0f, u / params_.monitor_threshold - 1.0f);
+  if (pc.visible || !pc.ever_seen) {
+    if (e.exit_point) {
+      e.exit_point.reset();
+      e.sub += 2;
+      e.exit_asked = k.now;
+    }
+    e.status = RequestStatus::Pending;
+    b.key = {Level::Deliberate, e.id, e.sub};
+    b.target = e.request.target;
+    b.is_target = true;
+    b.posted = e.sub == 0 ? e.posted : e.exit_asked;
+    bids.push_back(b);
+    return;
+  }
+  // Hidden: predict where it comes out from its last perceived heading and
+  // speed, and look there ahead of it.
+  if (!e.exit_point) {
+    e.exit_asked = k.now;
+    glm::vec3 v = pc.velocity;
+    float radius = 0.05f;
+    if (e.request.target.kind == GazeTarget::Kind::Object) {
+      world::Aabb bb = k.p.world.bounds(e.request.target.object);
+      radius = 0.5f * std::min({bb.max.x - bb.min.x, bb.max.y - bb.min.y, bb.max.z - bb.min.z});
+    }
+    glm::vec3 exit = pc.seen_position;
+    if (k.p.rays && glm::length(v) >= params_.motion_threshold_mps) {
+      bool occluded_seen = false;
+      double since = k.now - pc.seen_at;
+      for (float tau = 0.0f; tau <= params_.track_predict_horizon_s; tau += params_.track_predict_step_s) {
+        glm::vec3 q = pc.seen_position + v * static_cast<float>(since + tau);
+        glm::vec3 d = q - k.body.eye;
+        float len = glm::length(d);
+        world::RayHit h = k.p.rays->intersect(k.body.eye, d, len, k.p.self_body);
+        bool clear = h.kind == world::RayHit::Kind::None || h.distance >= len - radius ||
+                     (h.kind == world::RayHit::Kind::Object && h.object == e.request.target.object);
+        if (!clear) occluded_seen = true;
+        if (clear && occluded_seen) {
+          exit = q;
+          break;
+        }
+      }
+    }
+    e.exit_point = exit;
+    e.sub += 1;
+  }
+  e.status = RequestStatus::Hidden;
+  b.key = {Level::Deliberate, e.id, e.sub};
+  b.target.point = *e.exit_point;
+  b.target.name = e.request.target.name;
+  b.posted = e.exit_asked;
+  b.pursue = false;
+  bids.push_back(b);
+}
+
+void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
+  auto dwell_on = [&](int sub) {
+    if (!current_ || current_->level != Level::Deliberate || current_->entry != e.id ||
+        current_->sub != sub || on_target_since_ < 0.0)
+      return -1.0;
+    return k.now - on_target_since_;
+  };
+  float overdue_gain = params_.overdue_priority_gain;
+  float thr = params_.monitor_threshold;
+  switch (e.mode) {
+    case Mode::Search: step_search(e, k, bids); return;
+    case Mode::Track: step_track(e, k, bids); return;
+    case Mode::Monitor:
+    case Mode::Limit: {
+      float rate = params_.monitor_rate_per_s *
+                   (1.0f + params_.monitor_speed_gain * glm::length(e.seen.velocity));
+      bool limit = e.mode == Mode::Limit;
+      if (e.request.target.kind == GazeTarget::Kind::Object) {
+        if (const world::Object* o = k.p.world.get(e.request.target.object); o && o->desc.state) {
+          const std::string& v = o->desc.state->value;
+          if (e.mode == Mode::Monitor && is_signal(*o->desc.state)) limit = true;
+          if (limit && one_of(v, kCaution)) rate *= params_.limit_caution_gain;
+          else if (limit && one_of(v, kCritical)) rate *= params_.limit_critical_gain;
+        }
+      }
+      float u = rate * static_cast<float>(k.now - e.last_fixated);
+      if (!e.due && u >= thr) {
+        e.due = true;
+        e.due_since = k.now;
+        ++e.sub;
+      }
+      if (e.due && dwell_on(e.sub) >= params_.monitor_dwell_s) {
+        e.due = false;
+        e.last_fixated = k.now;
+      }
+      if (!e.due) return;
+      Bid b;
+      b.key = {Level::Deliberate, e.id, e.sub};
+      b.behavior = limit ? "limit" : "monitor";
+      b.target = e.request.target;
+      b.priority = e.request.priority + overdue_gain * std::max(0.0f, u / thr - 1.0f);
+      b.posted = e.due_since;
+      b.is_target = true;
+      bids.push_back(b);
+      return;
+    }
+    case Mode::Locomotion: {
+      float ug = params_.ground_rate_per_s * static_cast<float>(k.now - e.ground_last);
+      if (!e.ground_due && ug >= thr) {
+        e.ground_due = true;
+        e.ground_since = k.now;
+        ++e.sub;
+      }
+      if (e.ground_due) {
+        // The ground ground_ahead_m ahead, moving with the walker so the eyes
+        // hold a constant angle; where something stands there, its surface.
+        glm::vec3 fwd = direction_of(k.body.heading, 0.0f, 0.0f);
+        glm::vec3 p = glm::vec3(k.body.eye.x, 0.0f, k.body.eye.z) + fwd * params_.ground_ahead_m;
+        if (k.p.rays) {
+          world::RayHit h = k.p.rays->intersect(k.body.eye, p - k.body.eye,
+                                                glm::length(p - k.body.eye) + 0.5f, k.p.self_body);
+          if (h.kind != world::RayHit::Kind::None) p = h.point;
+        }
+        e.ground_point = p;
+      }
+      if (e.ground_due && dwell_on(e.sub) >= params_.ground_dwell_s) {
+        e.ground_due = false;
+        e.ground_last = k.now;
+      }
+      float ud = params_.destination_rate_per_s * static_cast<float>(k.now - e.last_fixated);
+      Bid home;
+      home.key = {Level::Deliberate, e.id, 0};
+      home.behavior = "locomotion";
+      home.target = e.request.target;
+      home.priority = e.request.priority + overdue_gain * std::max(0.0f, ud / thr - 1.0f);
+      home.posted = e.posted;
+      home.is_target = true;
+      if (e.ground_due) {
+        Bid g;
+        g.key = {Level::Deliberate, e.id, e.sub};
+        g.behavior = "locomotion";
+        g.target.point = e.ground_point;
+        g.target.name = "ground";
+        g.priority = home.priority + 1.0 + overdue_gain * std::max(0.0f, ug / thr - 1.0f);
+        g.posted = e.ground_since;
+        g.pursue = false;
+        bids.push_back(g);
+        home.posted = e.ground_since;  // coming back is a new shift
+      }
+      bids.push_back(home);
+      return;
+    }
+    case Mode::Look:
+    case Mode::Reach: {
+      Bid b;
+      b.key = {Level::Deliberate, e.id, 0};
+      b.behavior = mode_behavior(e.mode, e.request.behavior);
+      b.target = e.request.target;
+      if (e.mode == Mode::Reach) b.site = "grasp";
+      b.priority = e.request.priority;
+      b.posted = e.posted;
+      b.is_target = true;
+      bids.push_back(b);
+      return;
+    }
+  }
+}
+
+void GazeNet::sense_periphery(const Tick& k) {
+  threats_.clear();
+  if (!k.p.rays) return;
+  const world::World& w = k.p.world;
+  int budget = params_.max_visibility_checks;
+  glm::vec3 gaze_dir = direction_of(k.body.heading, state_.gaze_yaw, state_.gaze_pitch);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  const float diffuse = diffuseness();
+  const bool first = last_now_ < 0.0;
+
+  auto already_attended = [&](const GazeTarget& t) {
+    for (const Capture& c : plist_)
+      if (c.target.kind == t.kind && c.target.object == t.object && c.target.body == t.body) return true;
+    return current_ && current_target_.kind == t.kind &&
+           ((t.kind == GazeTarget::Kind::Object && current_target_.object == t.object) ||
+            (t.kind == GazeTarget::Kind::Body && current_target_.body == t.body));
+  };
+  // Rolls for capture by something moving or appearing in the periphery.
+  auto roll = [&](const GazeTarget& t, Percept& pc, float probability, bool person, bool collision) {
+    pc.rolled = k.now;
+    CaptureEvent ev;
+    ev.t = k.now;
+    ev.object = t.name;
+    ev.person = person;
+    ev.collision = collision;
+    ev.probability = probability;
+    ev.noticed = probability > 0.0f && uniform(k.rng) < probability;
+    captures_.push_back(ev);
+    if (ev.noticed) plist_.push_back({next_capture_++, t, k.now, false});
+  };
+  auto visible_now = [&](const GazeTarget& t, Percept& pc) {
+    if (k.now - pc.checked < params_.visibility_refresh_s) return pc.visible;
+    if (budget <= 0) return false;
+    --budget;
+    pc.visible = target_visibility(t, k.p, k.body.eye) >= params_.min_visible_fraction;
+    pc.checked = k.now;
+    return pc.visible;
+  };
+  auto collision_course = [&](const glm::vec3& pos, const glm::vec3& vel, float& t_closest, float& closest) {
+    glm::vec3 r = pos - k.body.eye, v = vel - k.own_velocity;
+    r.y = 0.0f;
+    v.y = 0.0f;
+    float vv = glm::dot(v, v);
+    if (vv < 1e-6f) return false;
+    t_closest = -glm::dot(r, v) / vv;
+    closest = glm::length(r + v * t_closest);
+    return t_closest > 0.0f && t_closest < params_.collision_horizon_s && closest < params_.collision_radius_m;
+  };
+
+  // Objects that moved since the last update.
+  w.for_each([&](const world::Object& o) {
+    if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
+    Percept& pc = object_percepts_[o.id.index];
+    if (pc.generation != o.id.generation) pc = Percept{o.id.generation};
+    bool moved = !first && o.moved_tick > last_tick_ && k.p.tick > last_tick_;
+    if (!moved) {
+      pc.valid = false;
+      pc.velocity = glm::vec3(0.0f);
+      return;
+    }
+    glm::vec3 c = w.bounds(o.id).center();
+    sample(k.now, c, 1.0f, pc);
+    if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
+    if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
+    YawPitch yp = yaw_pitch_of(c, k.body);
+    if (!in_field(yp, state_, params_)) return;
+    GazeTarget t;
+    t.kind = GazeTarget::Kind::Object;
+    t.object = o.id;
+    t.name = o.desc.name;
+    float tc = 0, closest = 0;
+    bool threat = collision_course(c, pc.velocity, tc, closest);
+    if (threat && visible_now(t, pc)) {
+      threats_.push_back({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
+      return;
+    }
+    if (already_attended(t)) return;
+    bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
+    if (!peripheral || k.now - pc.rolled < params_.capture_refractory_s) return;
+    if (!visible_now(t, pc)) return;
+    roll(t, pc, params_.distractibility * diffuse, false, false);
+  });
+
+  // Other agents' bodies: moving in the periphery, or entering the field.
+  const auto& bodies = w.bodies();
+  if (body_percepts_.size() < bodies.size()) body_percepts_.resize(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
+    Percept& pc = body_percepts_[i];
+    glm::vec3 c(0.0f);
+    for (const world::Capsule& cap : bodies[i].capsules) c += cap.a + cap.b;
+    c /= static_cast<float>(2 * bodies[i].capsules.size());
+    sample(k.now, c, 1.0f, pc);
+    GazeTarget t;
+    t.kind = GazeTarget::Kind::Body;
+    t.body = static_cast<int>(i);
+    t.name = bodies[i].agent;
+    bool field = glm::length(c - k.body.eye) <= params_.sense_range_m &&
+                 in_field(yaw_pitch_of(c, k.body), state_, params_);
+    if (!field) {
+      pc.in_view = false;
+      continue;
+    }
+    bool moving = glm::length(pc.velocity) >= params_.motion_threshold_mps;
+    float tc = 0, closest = 0;
+    if (moving && collision_course(c, pc.velocity, tc, closest) && visible_now(t, pc)) {
+      threats_.push_back({bodies[i].agent, {}, static_cast<int>(i), c, pc.velocity, tc, closest});
+      pc.in_view = true;
+      continue;
+    }
+    if (first) {
+      pc.in_view = visible_now(t, pc);
+      continue;
+    }
+    if (already_attended(t)) {
+      pc.in_view = true;
+      continue;
+    }
+    if (!pc.in_view) {
+      // Entering: re-check now and then until it is seen.
+      if (k.now - pc.checked < kBodyRecheckS) continue;
+      if (!visible_now(t, pc)) continue;
+      pc.in_view = true;
+      roll(t, pc, params_.person_notice_probability, true, false);
+      continue;
+    }
+    bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
+    if (moving && peripheral && k.now - pc.rolled >= params_.capture_refractory_s && visible_now(t, pc))
+      roll(t, pc, params_.distractibility * diffuse, true, false);
+  }
+}
+
+void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
+  auto rest = [&] {
+    if (k.now - idle_since_ < params_.rest_after_s ||
+        angle_between(state_.gaze_yaw, state_.gaze_pitch, 0.0f, 0.0f) <= kOnTargetDeg)
+      return;
+    Bid b;
+    b.key = {Level::Idle, 0, 0};
+    b.behavior = "rest";
+    b.target.point = k.body.eye + direction_of(k.body.heading, 0.0f, 0.0f) * 10.0f;
+    b.priority = -1e9;
+    b.posted = k.now;
+    b.pursue = false;
+    bids.push_back(b);
+  };
+  if (!k.p.rays) {
+    rest();
+    return;
+  }
+  // A fresh view when the old one no longer shows what the agent faces.
+  bool stale = views_rendered_ == 0 || k.now - view_time_ >= params_.idle_refresh_s ||
+               glm::length(k.body.eye - view_eye_) > params_.idle_moved_m ||
+               std::abs(wrap(k.body.heading - view_heading_)) > params_.idle_turned_deg * kDeg ||
+               k.p.world.layout_version() != view_layout_;
+  if (stale) {
+    world::Camera cam;
+    cam.position = k.body.eye;
+    cam.target = k.body.eye + direction_of(k.body.heading, 0.0f, -10.0f * kDeg);
+    cam.vfov = params_.idle_view_vfov_deg * kDeg;
+    k.p.rays->render(cam, params_.idle_view_width, params_.idle_view_height, view_, k.p.self_body);
+    auto pts = conspicuous_points(view_, k.body.eye, params_.idle_points, params_.idle_separation_px,
+                                  kMinConspicuity, scratch_);
+    idle_points_.clear();
+    for (const ConspicuousPoint& c : pts) idle_points_.push_back({c.point, c.score});
+    view_time_ = k.now;
+    view_eye_ = k.body.eye;
+    view_heading_ = k.body.heading;
+    view_layout_ = k.p.world.layout_version();
+    ++views_rendered_;
+  }
+  bool serving = current_ && current_->level == Level::Idle && current_->entry == 1 && idle_point_;
+  bool done = serving && on_target_since_ >= 0.0 && k.now - on_target_since_ >= idle_dwell_;
+  if (!serving || done) {
+    // The most conspicuous points not looked at lately; pick among the best
+    // three, weighted by conspicuity.
+    // When every point is inhibited, the oldest inhibition lapses first.
+    std::vector<const IdlePoint*> options;
+    for (;;) {
+      for (const IdlePoint& p : idle_points_) {
+        bool inhibited = std::any_of(ior_.begin(), ior_.end(), [&](const glm::vec3& q) {
+          return angle_between(p.point - k.body.eye, q - k.body.eye) < params_.ior_radius_deg;
+        });
+        YawPitch yp = yaw_pitch_of(p.point, k.body);
+        if (!inhibited && std::abs(yp.yaw) < kGazeYawReachDeg * kDeg) options.push_back(&p);
+        if (options.size() == 3) break;
+      }
+      if (!options.empty() || ior_.size() <= 1) break;
+      ior_.erase(ior_.begin());
+    }
+    if (options.empty()) {
+      idle_point_.reset();
+      rest();
+      return;
+    }
+    float total = 0.0f;
+    for (const IdlePoint* p : options) total += p->score;
+    float pick = std::uniform_real_distribution<float>(0.0f, total)(k.rng);
+    const IdlePoint* chosen = options.back();
+    for (const IdlePoint* p : options) {
+      if (pick < p->score) {
+        chosen = p;
+        break;
+      }
+      pick -= p->score;
+    }
+    idle_point_ = chosen->point;
+    ior_.push_back(chosen->point);
+    while (static_cast<int>(ior_.size()) > std::max(1, params_.ior_memory)) ior_.erase(ior_.begin());
+    float lo = params_.idle_fixation_min_s, hi = std::max(lo, params_.idle_fixation_max_s);
+    idle_dwell_ = std::uniform_real_distribution<float>(lo, hi)(k.rng);
+    ++idle_sub_;
+  }
+  Bid b;
+  b.key = {Level::Idle, 1, idle_sub_};
+  b.behavior = "spontaneous";
+  b.target.point = *idle_point_;
+  b.priority = -1e9;
+  b.posted = k.now;
+  b.pursue = false;
+  bids.push_back(b);
+}
+
 void GazeNet::begin_shift(double now, double posted, float yaw, float pitch, float delay) {
   double start = now + delay;
   if (landed_at_ >= 0.0) start = std::max(start, landed_at_ + params_.min_fixation_s);
@@ -142,52 +902,123 @@ void GazeNet::begin_shift(double now, double posted, float yaw, float pitch, flo
 }
 
 void GazeNet::update(double now, float dt, const BodyFrame& body, const world::World& world) {
-  // Where the gaze should go for a target: body-frame yaw and pitch, clamped to
+  run(now, dt, body, Perception{world});
+}
+
+void GazeNet::update(double now, float dt, const BodyFrame& body, const Perception& perception) {
+  run(now, dt, body, perception);
+}
+
+void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception& perception) {
+  const world::World& world = perception.world;
+  glm::vec3 own_velocity(0.0f);
+  if (have_last_eye_ && now > last_now_)
+    own_velocity = (body.eye - last_eye_) / static_cast<float>(now - last_now_);
+  Tick k{now, dt, body, perception, perception.rng ? *perception.rng : own_rng_, own_velocity};
+
+  // Where the gaze should go for a point: body-frame yaw and pitch, clamped to
   // what eyes and head reach; `reachable` is false when the clamp bit.
   struct Aim {
     float yaw, pitch;
     bool reachable;
   };
-  auto desired = [&](const GazeTarget& t) -> std::optional<Aim> {
-    auto p = target_point(t, world);
-    if (!p) return std::nullopt;
-    glm::vec3 d = *p - body.eye;
-    float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
-    if (horizontal < 1e-4f && std::abs(d.y) < 1e-4f) return std::nullopt;
-    float yaw = wrap(std::atan2(d.x, d.z) - body.heading);
-    float pitch = std::atan2(d.y, horizontal);
-    Aim a{std::clamp(yaw, -kGazeYawReachDeg * kDeg, kGazeYawReachDeg * kDeg),
-          std::clamp(pitch, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg), true};
-    a.reachable = a.yaw == yaw && a.pitch == pitch;
+  auto aim_at = [&](const glm::vec3& p) -> std::optional<Aim> {
+    glm::vec3 d = p - body.eye;
+    if (glm::length(d) < 1e-4f) return std::nullopt;
+    YawPitch yp = yaw_pitch_of(p, body);
+    Aim a{std::clamp(yp.yaw, -kGazeYawReachDeg * kDeg, kGazeYawReachDeg * kDeg),
+          std::clamp(yp.pitch, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg), true};
+    a.reachable = a.yaw == yp.yaw && a.pitch == yp.pitch;
     return a;
   };
+  auto point_of = [&](const GazeTarget& t, const std::string& site) {
+    if (auto s = site_point(world, t, site)) return s;
+    return target_point(t, world);
+  };
+  auto desired = [&](const GazeTarget& t, const std::string& site) -> std::optional<Aim> {
+    auto p = point_of(t, site);
+    if (!p) return std::nullopt;
+    return aim_at(*p);
+  };
 
-  const Entry* w = winner();
-  if (w && w->id != current_id_) {
-    current_id_ = w->id;
-    pending_level_ = Level::Deliberate;
-    pending_behavior_ = w->request.behavior;
-    pending_target_ = w->request.target;
-    if (auto a = desired(pending_target_)) begin_shift(now, w->posted, a->yaw, a->pitch,
-                                                        params_.latency_s);
-  } else if (!w && current_id_ != 0) {
-    current_id_ = 0;
-    idle_since_ = now;
+  // 1. Perception: the requests' targets, then the periphery.
+  for (Entry& e : intentions_) perceive(e, k);
+  sense_periphery(k);
+
+  // 2. Bids from every level.
+  std::vector<Bid> bids;
+  for (Entry& e : intentions_) step_entry(e, k, bids);
+  for (const CollisionThreat& t : threats_) {
+    Bid b;
+    b.key = {Level::Deliberate, -1 - (t.body >= 0 ? 100000 + t.body : static_cast<int>(t.id.index)), 0};
+    b.behavior = "collision";
+    b.target.kind = t.body >= 0 ? GazeTarget::Kind::Body : GazeTarget::Kind::Object;
+    b.target.object = t.id;
+    b.target.body = t.body;
+    b.target.name = t.object;
+    b.priority = params_.collision_priority;
+    b.posted = now;
+    bids.push_back(b);
+  }
+  std::erase_if(plist_, [&](const Capture& c) {
+    bool serving = current_ && current_->level == Level::Exogenous && current_->entry == c.key;
+    bool dwelt = serving && on_target_since_ >= 0.0 && now - on_target_since_ >= params_.capture_dwell_s;
+    bool gone = !target_point(c.target, world);
+    bool stale = !serving && now - c.since > kCaptureTimeoutS;
+    return dwelt || gone || stale;
+  });
+  for (const Capture& c : plist_) {
+    Bid b;
+    b.key = {Level::Exogenous, c.key, 0};
+    b.behavior = "peripheral";
+    b.target = c.target;
+    b.priority = params_.capture_priority;
+    b.posted = c.since;
+    bids.push_back(b);
+  }
+  if (bids.empty()) {
+    if (current_ && current_->level != Level::Idle) idle_since_ = now;
+    idle_bid(k, bids);
+  } else {
+    idle_point_.reset();
+  }
+
+  // 3. Arbitration: the highest bid wins; ties go to the most recent.
+  const Bid* win = nullptr;
+  for (const Bid& b : bids)
+    if (!win || b.priority > win->priority || (b.priority == win->priority && b.posted >= win->posted))
+      win = &b;
+  state_.load = load();
+  if (win && (!current_ || !(*current_ == win->key))) {
+    auto a = desired(win->target, win->site);
+    if (a) {
+      current_ = win->key;
+      current_target_ = win->target;
+      current_is_target_ = win->is_target;
+      current_pursue_ = win->pursue;
+      pending_level_ = win->key.level;
+      pending_behavior_ = win->behavior;
+      pending_target_ = win->target;
+      float delay = win->key.level == Level::Exogenous ? params_.exogenous_latency_s : latency();
+      // Latency runs from when the bid was asked for, not from now.
+      delay = std::max(0.0f, delay - static_cast<float>(now - win->posted));
+      begin_shift(now, win->posted, a->yaw, a->pitch, delay);
+      if (win->site.empty()) pending_site_.clear();
+      else pending_site_ = win->site;
+    }
+  } else if (win && current_) {
+    // Same bid: a point that moves with the body (the ground ahead) is re-aimed.
+    current_target_ = win->target;
+    pending_target_ = win->target;
+  } else if (!win && current_) {
+    current_.reset();
     on_target_since_ = -1.0;
   }
 
-  if (!w && !shift_ && now - idle_since_ >= params_.rest_after_s &&
-      angle_between(state_.gaze_yaw, state_.gaze_pitch, 0.0f, 0.0f) > kOnTargetDeg) {
-    pending_level_ = Level::Idle;
-    pending_behavior_ = "rest";
-    pending_target_ = GazeTarget{};
-    pending_target_.point = body.eye + direction_of(body.heading, 0.0f, 0.0f) * 10.0f;
-    begin_shift(now, now, 0.0f, 0.0f, params_.latency_s);
-  }
-
-  // Following a target: pursuit absorbs small errors, larger ones need a saccade.
-  if (w && !shift_) {
-    if (auto a = desired(w->request.target)) {
+  // 4. Following the current target: pursuit absorbs small errors, larger ones
+  // need a catch-up saccade.
+  if (current_ && !shift_) {
+    if (auto a = desired(current_target_, pending_site_)) {
       float err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
       if (err > params_.pursuit_window_deg + params_.pursuit_max_dps * dt) {
         begin_shift(now, now, a->yaw, a->pitch, params_.correction_latency_s);
@@ -203,20 +1034,22 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
     }
   }
 
+  // 5. A pending shift whose latency is over starts now.
   if (shift_ && now >= shift_->start && !shift_->reported) {
     // The target may have moved during the latency: aim at where it is now.
     Shift& s = *shift_;
-    if (pending_level_ == Level::Deliberate) {
-      if (auto a = desired(pending_target_)) {
+    std::optional<glm::vec3> where = point_of(pending_target_, pending_site_);
+    bool reachable = true;
+    if (where)
+      if (auto a = aim_at(*where)) {
         s.to_yaw = a->yaw;
         s.to_pitch = a->pitch;
+        reachable = a->reachable;
       }
-    }
     s.from_yaw = state_.gaze_yaw;
     s.from_pitch = state_.gaze_pitch;
     s.to_yaw = state_.gaze_yaw + wrap(s.to_yaw - state_.gaze_yaw);
     float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-    s.duration = params_.saccade_intercept_s + params_.saccade_slope_s_per_deg * amp;
 
     // The head's share grows with amplitude beyond the threshold, and at least
     // keeps the final eye-in-head position within the used range.
@@ -233,8 +1066,10 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
     s.head_to_yaw = std::clamp(hy, -kHeadYawLimitDeg * kDeg, kHeadYawLimitDeg * kDeg);
     s.head_to_pitch = std::clamp(hp, -kHeadPitchLimitDeg * kDeg, kHeadPitchLimitDeg * kDeg);
     // The gaze cannot go beyond what eye and head together reach.
+    float unclamped = s.to_yaw;
     s.to_yaw = std::clamp(s.to_yaw, s.head_to_yaw - kEyeMechanicalDeg * kDeg,
                           s.head_to_yaw + kEyeMechanicalDeg * kDeg);
+    s.reachable = reachable && unclamped == s.to_yaw;
     amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
     s.duration = params_.saccade_intercept_s + params_.saccade_slope_s_per_deg * amp;
     float head_amp = angle_between(s.head_from_yaw, s.head_from_pitch, s.head_to_yaw, s.head_to_pitch);
@@ -242,21 +1077,20 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
     s.head_duration = head_amp > 0.0f ? 1.875f * head_amp / std::max(head_peak, 1.0f) : 0.0f;
     s.reported = true;
 
-    float mix = saccade_mix(amp, s.duration);
+    float mix = saccade_mix(amp, s.duration, params_);
     GazeShift g;
     g.t = now;
     g.level = pending_level_;
     g.behavior = pending_behavior_;
     g.target = pending_target_.name;
     g.point = body.eye + direction_of(body.heading, s.to_yaw, s.to_pitch) *
-                             (target_point(pending_target_, world)
-                                  ? glm::length(*target_point(pending_target_, world) - body.eye)
-                                  : 10.0f);
+                             (where ? glm::length(*where - body.eye) : 10.0f);
     g.amplitude_deg = amp;
     g.duration_s = s.duration;
     g.peak_velocity_dps = amp / s.duration * (mix * 1.875f + (1.0f - mix));
     g.latency_s = static_cast<float>(now - s.posted);
     g.head_amplitude_deg = head_amp;
+    g.load = state_.load;
     shifts_.push_back(g);
     state_.target = pending_target_.name;
     state_.saccade = true;
@@ -269,7 +1103,16 @@ void GazeNet::update(double now, float dt, const BodyFrame& body, const world::W
   state_.eye_pitch = std::clamp(state_.gaze_pitch - state_.head_pitch, -kEyeMechanicalDeg * kDeg,
                                 kEyeMechanicalDeg * kDeg);
   state_.direction = direction_of(body.heading, state_.gaze_yaw, state_.gaze_pitch);
-  if (!w && pending_level_ == Level::Deliberate && !shift_) state_.target.clear();
+  if (!current_ && !shift_) state_.target.clear();
+
+  // 6. Uncertainty resets while an item is fixated.
+  for (Entry& e : intentions_)
+    if (on_entry_target(e)) e.last_fixated = now;
+
+  last_tick_ = perception.tick;
+  last_now_ = now;
+  last_eye_ = body.eye;
+  have_last_eye_ = true;
 }
 
 void GazeNet::advance(double now) {
@@ -277,7 +1120,7 @@ void GazeNet::advance(double now) {
   Shift& s = *shift_;
   float t = static_cast<float>(now - s.start);
   float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-  float eye = saccade_progress(t / s.duration, saccade_mix(amp, s.duration));
+  float eye = saccade_progress(t / s.duration, saccade_mix(amp, s.duration, params_));
   state_.gaze_yaw = s.from_yaw + (s.to_yaw - s.from_yaw) * eye;
   state_.gaze_pitch = s.from_pitch + (s.to_pitch - s.from_pitch) * eye;
   float head_t = t - params_.head_lag_s;
@@ -287,6 +1130,8 @@ void GazeNet::advance(double now) {
   if (t >= s.duration && state_.saccade) {
     state_.saccade = false;
     landed_at_ = now;
+    // Fixation begins when the eyes land; the head may still be moving (VOR).
+    if (current_ && s.reachable) on_target_since_ = now;
   }
   state_.gaze_yaw = wrap(state_.gaze_yaw);
   if (t >= s.duration && head_t >= s.head_duration) shift_.reset();

@@ -1,25 +1,39 @@
 #pragma once
-// GazeNet (AVA): every tick, picks where an agent looks from the attention
-// requests its tasks posted, and moves the eyes and head there with human
-// dynamics (../shared/reference/ava.md, human-data.md).
+// GazeNet (AVA): every tick, picks where an agent looks and moves the eyes and
+// head there with human dynamics (../shared/reference/ava.md, human-data.md,
+// docs/attention.md).
 //
-// Arbitration: the deliberate request with the highest priority (ties: the most
-// recent) wins; with none, gaze rests straight ahead. Involuntary capture and
-// spontaneous looking come in with their own behaviours.
+// Three levels compete for the line of sight:
+//  1. deliberate — the IntentionList: requests posted by tasks, each run by a
+//     small behaviour (look, search, track, monitor/limit, locomotion, reach);
+//     a behaviour bids for the gaze with a priority that grows when an item is
+//     overdue (its uncertainty crossed the threshold);
+//  2. exogenous — the PList: things that moved in the periphery and captured
+//     attention (probability distractibility × how diffuse the task is), and
+//     objects on a collision course;
+//  3. idle — spontaneous looking at the most conspicuous points of the
+//     agent's rendered view, with inhibition of return.
+// The highest bid wins (ties: the most recent). Only what the scene shows is
+// found or captured: visibility comes from world::RayScene.
 //
-// Dynamics: a gaze shift starts after a latency; the eyes make a saccade whose
-// duration follows the main sequence (D = intercept + slope·A) with a minimum-jerk
-// profile, so peak velocity 1.875·A/D saturates near 700 °/s; the head joins
-// shifts beyond head_threshold_deg, starting head_lag_s after the eyes, and the
-// eyes counter-rotate while it moves (VOR) so gaze stays on target.
+// Dynamics: a gaze shift starts after a latency that grows with cognitive load;
+// the eyes make a saccade whose duration follows the main sequence
+// (D = intercept + slope·A) with a minimum-jerk profile flattened so the peak
+// velocity saturates (Vp = eta (1 − e^(−A/c))); the head joins shifts beyond
+// head_threshold_deg, head_lag_s after the eyes, and the eyes counter-rotate
+// (VOR) so gaze stays on target; pursuit follows targets slower than
+// pursuit_max_dps, catch-up saccades the rest.
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "vh/attention/gaze_params.h"
+#include "vh/world/ray_scene.h"
 #include "vh/world/world.h"
 
 namespace vh::attention {
@@ -38,12 +52,36 @@ struct GazeTarget {
   std::string name;       // for the trace and narration; empty for a bare point
 };
 
-// A deliberate request from a task: the IntentionList's entries.
+// A deliberate request from a task: the IntentionList's entries. behavior
+// selects the behaviour that runs it:
+//   "look"       fixate the target and follow it;
+//   "search"     visual search: intermediate saccades toward the target if it
+//                is visible, else a sweep of the field; status() says found /
+//                not_found;
+//   "track"      follow with pursuit and catch-up saccades; predict where a
+//                hidden target reappears and look there first;
+//   "monitor"    glance whenever the item's uncertainty crosses the threshold;
+//                on an object with a signal state (green/yellow/red…) this is
+//                limit monitoring ("limit" asks for it explicitly);
+//   "locomotion" the destination, with glances at the ground ahead;
+//   "reach"      the object's "grasp" site (eye leads hand).
+// Any other word behaves as "look" and is reported under its own name.
 struct AttentionRequest {
-  std::string behavior = "look";  // "look", "locomotion", "reach", "search", …
+  std::string behavior = "look";
   GazeTarget target;
   int priority = 0;  // higher wins
 };
+
+enum class RequestStatus : std::uint8_t {
+  Unknown,    // no such request (withdrawn or never posted)
+  Pending,    // waiting for the gaze (a monitor below threshold, or outranked)
+  Fixating,   // the gaze is on the request's target
+  Searching,  // search under way
+  Found,      // search found the target: known_position() says where
+  NotFound,   // search swept the whole field without seeing it
+  Hidden,     // tracking a target that is occluded: looking where it should reappear
+};
+const char* to_string(RequestStatus s);
 
 // One gaze shift, as the trace reports it.
 struct GazeShift {
@@ -57,28 +95,45 @@ struct GazeShift {
   float peak_velocity_dps = 0.0f;   // eye peak velocity
   float latency_s = 0.0f;           // from request to movement
   float head_amplitude_deg = 0.0f;  // head's share of the shift
+  float load = 0.0f;                // cognitive load when it was issued
 };
 
-struct GazeParams {
-  float latency_s = 0.2f;             // saccade latency, seconds [0.1, 0.3] in people
-  float correction_latency_s = 0.12f; // for catch-up saccades on a moving target
-  float min_fixation_s = 0.2f;        // fixation before another voluntary saccade
-  float saccade_intercept_s = 0.021f; // main sequence: D = intercept + slope·A
-  float saccade_slope_s_per_deg = 0.0022f;
-  float head_threshold_deg = 20.0f;   // no head movement below this amplitude
-  float head_gain = 0.75f;            // head share per degree above the threshold
-  float eye_range_deg = 35.0f;        // eye-in-head used before the head must take over
-  float head_lag_s = 0.03f;           // head starts this long after the eyes
-  float head_peak_velocity_dps = 250.0f;  // for the largest shifts
-  float pursuit_max_dps = 30.0f;      // smooth pursuit works below this target speed
-  float pursuit_window_deg = 2.0f;    // error that pursuit absorbs without a saccade
-  float rest_after_s = 2.0f;          // with nothing to look at, return to rest after this
+// A peripheral event and whether it captured attention (trace "capture").
+struct CaptureEvent {
+  double t = 0.0;
+  std::string object;        // object or agent name
+  bool person = false;       // another agent's body
+  bool noticed = false;
+  bool collision = false;    // on a collision course with the agent
+  float probability = 0.0f;  // of capture, as rolled
+};
+
+// Something on a collision course, for locomotion to slow down or step aside.
+struct CollisionThreat {
+  std::string object;
+  world::ObjectId id;        // invalid for a body
+  int body = -1;
+  glm::vec3 position{0.0f};  // where it is now, world frame
+  glm::vec3 velocity{0.0f};  // m/s, relative to the ground
+  float time_to_closest_s = 0.0f;
+  float closest_m = 0.0f;    // predicted closest horizontal distance
 };
 
 // Where the eyes are and which way the body faces, for one tick.
 struct BodyFrame {
   glm::vec3 eye{0.0f};  // midpoint between the eyes, world frame
   float heading = 0.0f; // body heading, radians (0 faces +Z)
+};
+
+// What the agent can sense this tick. With rays null nothing is sensed from
+// the scene: every target counts as visible, there is no peripheral capture
+// and no spontaneous looking (the gaze rests ahead when idle).
+struct Perception {
+  const world::World& world;
+  const world::RayScene* rays = nullptr;  // up to date with world
+  int self_body = -1;                     // the agent's own body (its eyes sit inside it)
+  std::uint64_t tick = 0;                 // World's tick, for Object::moved_tick
+  std::mt19937_64* rng = nullptr;         // null: the GazeNet's own stream (GazeParams::seed)
 };
 
 struct GazeState {
@@ -88,6 +143,7 @@ struct GazeState {
   glm::vec3 direction{0.0f, 0.0f, 1.0f};     // unit gaze direction, world frame
   std::string target;                        // name of what is fixated, or empty
   bool saccade = false;                      // eyes in flight
+  float load = 0.0f;                         // cognitive load (see GazeParams)
 };
 
 class GazeNet {
@@ -101,21 +157,77 @@ class GazeNet {
   bool fixating(int request_id) const;
   // Seconds the gaze has been on this request's target (0 if it is not).
   double fixated_for(int request_id, double now) const;
+  RequestStatus status(int request_id) const;
+  // Where the agent last perceived the request's target (search: once found).
+  std::optional<glm::vec3> known_position(int request_id) const;
 
   // Arbitrates and advances eye/head dynamics by dt seconds (dt > 0).
+  void update(double now, float dt, const BodyFrame& body, const Perception& perception);
+  // Without scene sensing (Perception with rays null).
   void update(double now, float dt, const BodyFrame& body, const world::World& world);
 
   const GazeState& state() const { return state_; }
   const GazeParams& params() const { return params_; }
+  void set_params(const GazeParams& params);
   // Gaze shifts begun since the last call.
   std::vector<GazeShift> take_shifts();
+  // Peripheral events rolled for capture since the last call.
+  std::vector<CaptureEvent> take_captures();
+  // What is on a collision course now.
+  const std::vector<CollisionThreat>& collision_threats() const { return threats_; }
+  // Views rendered for spontaneous looking so far (its cost signature).
+  std::uint64_t views_rendered() const { return views_rendered_; }
+
+  // The behaviour that runs a request, chosen from AttentionRequest::behavior.
+  enum class Mode : std::uint8_t { Look, Search, Track, Monitor, Limit, Locomotion, Reach };
 
  private:
-  struct Entry {
-    int id;
-    AttentionRequest request;
-    double posted;
+  // What was perceived of one thing: visibility (checked at most every
+  // visibility_refresh_s), last seen position and a smoothed velocity.
+  struct Percept {
+    std::uint32_t generation = 0;
+    bool valid = false;          // position/velocity have been sampled
+    bool visible = false;
+    double checked = -1e9;       // when visibility was last computed
+    glm::vec3 position{0.0f};    // last sampled (actual) position
+    double sampled = -1e9;
+    glm::vec3 velocity{0.0f};    // m/s
+    glm::vec3 seen_position{0.0f};  // last position while visible
+    double seen_at = -1e9;
+    bool ever_seen = false;
+    double rolled = -1e9;        // last capture roll
+    bool in_view = false;        // bodies: in the field and visible at the last check
   };
+
+  struct Entry {
+    int id = 0;
+    AttentionRequest request;
+    double posted = 0.0;
+    Mode mode = Mode::Look;
+    RequestStatus status = RequestStatus::Pending;
+    Percept seen;
+    double last_fixated = 0.0;  // uncertainty grows from here
+    bool due = false;
+    double due_since = 0.0;
+    int sub = 0;
+    // search
+    enum class Phase : std::uint8_t { Start, Approach, Sweep, Done } phase = Phase::Start;
+    std::vector<glm::vec3> sweep;  // world points, in order
+    std::size_t sweep_next = 0;
+    std::optional<glm::vec3> step_point;
+    double step_asked = 0.0;
+    std::optional<glm::vec3> known;
+    // track
+    std::optional<glm::vec3> exit_point;
+    double exit_asked = 0.0;
+    // locomotion
+    double ground_last = 0.0;
+    bool ground_due = false;
+    double ground_since = 0.0;
+    glm::vec3 ground_point{0.0f};
+  };
+
+  struct Bid;
   struct Shift {
     double start;            // when the eyes start moving
     double posted;           // when it was asked for (latency)
@@ -123,19 +235,44 @@ class GazeNet {
     float duration;          // eye saccade duration, s
     float head_from_yaw, head_from_pitch, head_to_yaw, head_to_pitch;
     float head_duration;     // s
+    bool reachable = true;   // the clamps to eye and head range did not bite
     bool reported = false;
   };
+  struct Tick;  // this update's inputs
 
-  const Entry* winner() const;
   std::optional<glm::vec3> target_point(const GazeTarget& t, const world::World& w) const;
+  std::optional<glm::vec3> aim_point(const Entry& e, const world::World& w) const;
+  void perceive(Entry& e, const Tick& k);
+  void sense_periphery(const Tick& k);
+  void step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids);
+  void step_search(Entry& e, const Tick& k, std::vector<Bid>& bids);
+  void step_track(Entry& e, const Tick& k, std::vector<Bid>& bids);
+  void idle_bid(const Tick& k, std::vector<Bid>& bids);
+  float load() const;
+  float latency() const;
+  float diffuseness() const;
+  bool on_entry_target(const Entry& e) const;
   void begin_shift(double now, double posted, float yaw, float pitch, float delay);
   void advance(double now);
+  void run(double now, float dt, const BodyFrame& body, const Perception& p);
 
   GazeParams params_;
   GazeState state_;
+  std::mt19937_64 own_rng_;
   std::vector<Entry> intentions_;
   int next_id_ = 1;
-  int current_id_ = 0;          // request being served (0: none, resting)
+  // The bid being served: level, entry (request id, or the PList/idle index)
+  // and a sub-key that changes for each new point a behaviour asks for.
+  struct Key {
+    Level level = Level::Idle;
+    int entry = 0;
+    int sub = 0;
+    bool operator==(const Key&) const = default;
+  };
+  std::optional<Key> current_;
+  bool current_is_target_ = false;  // the current bid is its request's own target
+  GazeTarget current_target_;
+  bool current_pursue_ = false;
   std::optional<Shift> shift_;  // the movement in progress or pending
   double landed_at_ = -1.0;     // when the last saccade ended
   double on_target_since_ = -1.0;
@@ -143,8 +280,44 @@ class GazeNet {
   Level pending_level_ = Level::Deliberate;
   std::string pending_behavior_;
   GazeTarget pending_target_;
-  glm::vec3 pending_point_{0.0f};
+  std::string pending_site_;
   std::vector<GazeShift> shifts_;
+  std::vector<CaptureEvent> captures_;
+  std::vector<CollisionThreat> threats_;
+
+  // Peripheral sensing: what was seen of each object slot / body.
+  std::vector<Percept> object_percepts_;
+  std::vector<Percept> body_percepts_;
+  std::uint64_t last_tick_ = 0;
+  double last_now_ = -1.0;
+  glm::vec3 last_eye_{0.0f};
+  bool have_last_eye_ = false;
+  struct Capture {
+    int key;
+    GazeTarget target;
+    double since;
+    bool threat;
+  };
+  std::vector<Capture> plist_;
+  int next_capture_ = 1;
+
+  // Spontaneous looking.
+  struct IdlePoint {
+    glm::vec3 point;
+    float score;
+  };
+  std::vector<IdlePoint> idle_points_;
+  std::vector<glm::vec3> ior_;  // recent idle fixations, newest last
+  world::ViewBuffers view_;
+  std::vector<float> scratch_;
+  double view_time_ = -1e9;
+  glm::vec3 view_eye_{0.0f};
+  float view_heading_ = 0.0f;
+  std::uint64_t view_layout_ = 0;
+  std::uint64_t views_rendered_ = 0;
+  int idle_sub_ = 0;
+  double idle_dwell_ = 0.0;
+  std::optional<glm::vec3> idle_point_;
 };
 
 }  // namespace vh::attention
