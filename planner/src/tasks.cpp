@@ -89,11 +89,30 @@ std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   return near + away / len * stop;
 }
 
+bool WalkTask::route(TaskContext& ctx, const glm::vec3& goal) {
+  planned_ = goal;
+  if (!ctx.nav) {
+    ctx.agent.locomotion.follow({goal}, speed_factor_);
+    return true;
+  }
+  world::NavPath path = ctx.nav->find_path(ctx.agent.root, goal);
+  if (!path.found()) {
+    std::string where = place_ ? "the " + place_->name() : "there";
+    std::replace(where.begin(), where.end(), '_', ' ');
+    reason_ = "I can't get to " + where + ": " + path.reason + ".";
+    return false;
+  }
+  // The first point is where the agent stands.
+  std::vector<glm::vec3> points(path.points.begin() + (path.points.size() > 1 ? 1 : 0),
+                                path.points.end());
+  ctx.agent.locomotion.follow(std::move(points), speed_factor_);
+  return true;
+}
+
 void WalkTask::start(TaskContext& ctx) {
   auto g = goal(ctx);
   if (!g) return;
-  planned_ = *g;
-  ctx.agent.locomotion.follow({planned_}, speed_factor_);
+  blocked_ = !route(ctx, *g);
   if (place_) {
     attention::AttentionRequest r;
     r.behavior = "locomotion";
@@ -109,10 +128,8 @@ TaskStatus WalkTask::step(TaskContext& ctx) {
     reason_ = "I can't see the " + place_->name() + " any more.";
     return TaskStatus::Failed;
   }
-  if (glm::length(*g - planned_) > kReplanDistance) {
-    planned_ = *g;
-    ctx.agent.locomotion.follow({planned_}, speed_factor_);
-  }
+  if (blocked_) return TaskStatus::Failed;
+  if (glm::length(*g - planned_) > kReplanDistance && !route(ctx, *g)) return TaskStatus::Failed;
   if (ctx.agent.locomotion.arrived()) {
     reason_ = place_ ? "I'm at the " + place_->name() + "." : "";
     return TaskStatus::Done;

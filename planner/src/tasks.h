@@ -30,6 +30,8 @@ class WalkTask : public Task {
 
  private:
   std::optional<glm::vec3> goal(const TaskContext& ctx) const;
+  // Sends the legs along a path to goal; false (with reason_ set) if there is none.
+  bool route(TaskContext& ctx, const glm::vec3& goal);
 
   std::optional<Place> place_;
   float direction_ = 0.0f;
@@ -37,6 +39,7 @@ class WalkTask : public Task {
   float speed_factor_;
   glm::vec3 planned_{0.0f};
   int gaze_request_ = 0;
+  bool blocked_ = false;  // no path: fails on the next step
 };
 
 // Looks at a place until the gaze has rested on it for hold_s seconds

@@ -59,6 +59,7 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
   if (options_.trace_every < 1) options_.trace_every = 1;
   for (const world::AgentDesc& d : scene.agents) add_agent(d);
   rays_ = std::make_unique<world::RayScene>(world_);
+  nav_ = std::make_unique<world::NavMesh>(world_, world::nav_mesh_params(scene));
   for (std::size_t i = 0; i < scene.agents.size(); ++i)
     rays_->set_body_color(agents_[i]->body.body, scene.agents[i].color);
 }
@@ -193,7 +194,7 @@ void Simulation::act(Agent& agent, const par::Par& par) {
     // "don't …" asks for nothing to start; there is nothing running to stop.
     if (par.purpose == "avoid") return;
     std::vector<std::string> says;
-    planner::TaskContext ctx{agent.body, world_, time(), 1.0f / options_.fps, says};
+    planner::TaskContext ctx{agent.body, world_, time(), 1.0f / options_.fps, says, nav_.get()};
     auto named = [&](const planner::Task& t) {
       if (par.subactions.empty()) return true;
       return std::any_of(par.subactions.begin(), par.subactions.end(),
@@ -235,7 +236,7 @@ void Simulation::step() {
   // Task managers: start, advance and finish tasks; tasks post attention requests.
   for (auto& a : agents_) {
     std::vector<std::string> says;
-    planner::TaskContext ctx{a->body, world_, now, dt, says};
+    planner::TaskContext ctx{a->body, world_, now, dt, says, nav_.get()};
     a->tasks.step(ctx);
     for (const planner::TaskEvent& e : a->tasks.take_events()) {
       event(a->body.name, "task",
@@ -296,6 +297,7 @@ void Simulation::step() {
     world_.set_body(a->body.body, caps, tick_);
   }
   rays_->update(world_);
+  nav_->update(world_);
 
   if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();
 }

@@ -1,5 +1,6 @@
 // The whole pipeline on the default scene: text → PAR → tasks → motion and gaze
 // → trace, checked by what the agents end up doing.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -66,6 +67,31 @@ TEST(Simulation, WalkToTheTableArrivesAndLooksAtIt) {
   }
   EXPECT_GT(peak, 1.2f);
   EXPECT_LT(peak, 1.5f);
+}
+
+TEST(Simulation, WalksGoAroundFurniture) {
+  // Wherever ava walks, her root never enters a static object's footprint
+  // grown by 0.2 m (the body's radius is 0.25 m, the navmesh keeps that clear).
+  for (const char* place : {"door", "shelf", "cabinet", "lamp", "crossing light", "chair", "table"}) {
+    Simulation sim(world::default_scene(), {});
+    sim.instruct(std::string("walk to the ") + place, "ava");
+    sim.run_until_idle(40.0);
+    std::string name = place;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    EXPECT_LT(distance_to(sim, "ava", name), 0.5f) << place;
+    nlohmann::json t = trace_of(sim);
+    for (const auto& f : t["frames"]) {
+      float x = f["agents"]["ava"]["root"][0], z = f["agents"]["ava"]["root"][2];
+      sim.world().for_each([&](const world::Object& o) {
+        if (!(o.desc.flags & world::kStatic) || o.desc.category == "floor" || o.desc.category == "rug") return;
+        world::Aabb b = sim.world().bounds(o.id);
+        if (b.min.y > 0.3f) return;  // hangs on a wall: nothing to walk into
+        bool inside = x > b.min.x - 0.2f && x < b.max.x + 0.2f && z > b.min.z - 0.2f && z < b.max.z + 0.2f;
+        EXPECT_FALSE(inside) << "walking to the " << place << ", ava at (" << x << ", " << z
+                             << ") is inside " << o.desc.name;
+      });
+    }
+  }
 }
 
 TEST(Simulation, WalkAndLookRunInParallel) {

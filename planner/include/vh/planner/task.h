@@ -6,6 +6,7 @@
 
 #include "vh/par/par.h"
 #include "vh/planner/agent_body.h"
+#include "vh/world/nav_mesh.h"
 
 namespace vh::planner {
 
@@ -19,6 +20,7 @@ struct TaskContext {
   double now = 0.0;  // seconds
   float dt = 0.0f;   // seconds, > 0
   std::vector<std::string>& says;  // lines the agent speaks this tick
+  const world::NavMesh* nav = nullptr;  // walkable area; null: walk straight lines
 };
 
 class Task {

@@ -14,6 +14,7 @@
 #include "vh/parser/parser.h"
 #include "vh/planner/agent_body.h"
 #include "vh/planner/task_manager.h"
+#include "vh/world/nav_mesh.h"
 #include "vh/world/ray_scene.h"
 #include "vh/world/scene.h"
 #include "vh/world/world.h"
@@ -71,6 +72,7 @@ class Simulation {
   const world::World& world() const { return world_; }
   world::World& world() { return world_; }
   const world::RayScene& rays() const { return *rays_; }
+  const world::NavMesh& nav() const { return *nav_; }
   const std::vector<std::unique_ptr<Agent>>& agents() const { return agents_; }
   Agent* agent(std::string_view name);
   std::vector<std::string> agent_names() const;
@@ -104,6 +106,7 @@ class Simulation {
   SimOptions options_;
   world::World world_;
   std::unique_ptr<world::RayScene> rays_;
+  std::unique_ptr<world::NavMesh> nav_;
   std::vector<std::unique_ptr<Agent>> agents_;
   parser::Parser parser_;
   io::TraceWriter trace_;
