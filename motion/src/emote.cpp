@@ -157,6 +157,24 @@ glm::vec3 apply_shape(const Shape& shape, Side side, const glm::vec3& p) {
   return moved;
 }
 
+Pose torso_shape(const Shape& shape) {
+  const float v = std::clamp(shape.vertical, -1.0f, 1.0f);
+  const float h = std::clamp(shape.horizontal, -1.0f, 1.0f);
+  const float sg = std::clamp(shape.sagittal, -1.0f, 1.0f);
+  const glm::vec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  Pose p;
+  // +x flexes the spine forward, so rising is -x.
+  p.rotation[index(Joint::Spine)] = glm::angleAxis(0.12f * sg, x);
+  p.rotation[index(Joint::Spine1)] = glm::angleAxis(-0.08f * v, x);
+  p.rotation[index(Joint::Spine2)] = glm::angleAxis(-0.08f * v, x);
+  p.rotation[index(Joint::Neck)] = glm::angleAxis(-0.06f * v + 0.03f * sg, x);
+  // Left clavicle (along +X): +y swings its outer end back (retraction), +z
+  // lifts it; the right one mirrors (y and z negated).
+  p.rotation[index(Joint::LeftShoulder)] = glm::angleAxis(0.15f * h, y) * glm::angleAxis(0.05f * h, z);
+  p.rotation[index(Joint::RightShoulder)] = glm::angleAxis(-0.15f * h, y) * glm::angleAxis(-0.05f * h, z);
+  return p;
+}
+
 float default_segment_duration(float length_m) { return 0.25f + 1.1f * std::max(0.0f, length_m); }
 
 bool ArmMotionDef::Validate(std::string* why) const {

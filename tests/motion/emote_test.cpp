@@ -476,6 +476,38 @@ TEST(Shape, MovesKeypointsInItsPlanes) {
   EXPECT_GT(m.keypoints()[1].position.y, kReachTo.y);
 }
 
+TEST(Shape, TorsoShapeMovesSpineNeckAndClavicles) {
+  const Skeleton& s = skel();
+  auto world_for = [&](const Shape& sh) {
+    WorldPose w;
+    forward_kinematics(s, torso_shape(sh), w);
+    return w;
+  };
+  const Pose zero = torso_shape(Shape{});
+  for (const glm::quat& q : zero.rotation) EXPECT_NEAR(std::abs(q.w), 1.0f, 1e-6f);
+  const WorldPose rest = world_for(Shape{});
+  const WorldPose rising = world_for(Shape{0, 1, 0});
+  const WorldPose sinking = world_for(Shape{0, -1, 0});
+  const auto head = index(Joint::Head);
+  // Rising lifts and draws back the head; sinking curls it forward and down.
+  EXPECT_LT(rising.position[head].z, rest.position[head].z);
+  EXPECT_GT(sinking.position[head].z, rest.position[head].z + 0.02f);
+  EXPECT_LT(sinking.position[head].y, rest.position[head].y);
+  // Spreading draws both shoulders back and apart; enclosing brings them forward.
+  const WorldPose spread = world_for(Shape{1, 0, 0});
+  const WorldPose enclose = world_for(Shape{-1, 0, 0});
+  for (Joint j : {Joint::LeftArm, Joint::RightArm}) {
+    EXPECT_LT(spread.position[index(j)].z, rest.position[index(j)].z - 0.005f);
+    EXPECT_GT(enclose.position[index(j)].z, rest.position[index(j)].z + 0.005f);
+  }
+  // Advancing leans the trunk forward.
+  const WorldPose adv = world_for(Shape{0, 0, 1});
+  EXPECT_GT(adv.position[index(Joint::Neck)].z, rest.position[index(Joint::Neck)].z + 0.02f);
+  // Everything stays within the joint limits, even for out-of-range input.
+  const Pose big = torso_shape(Shape{3, -3, 3});
+  for (std::size_t j = 0; j < kJointCount; ++j) EXPECT_TRUE(within_limits(big.rotation[j], s.limits[j]));
+}
+
 TEST(Emote, InterpolationSpaceCanBeChosen) {
   for (InterpolationSpace sp :
        {InterpolationSpace::EndEffector, InterpolationSpace::JointAngles, InterpolationSpace::ElbowPosition}) {

@@ -112,6 +112,15 @@ struct Shape {
 };
 glm::vec3 apply_shape(const Shape& shape, Side side, const glm::vec3& keypoint);
 
+// Torso Shape as joint rotations to add (add_pose, pose_layers.h) onto a pose:
+// Vertical extends (rising) or curls (sinking) Spine1, Spine2 and Neck by up
+// to 0.08, 0.08 and 0.06 rad; Horizontal retracts and lifts (spreading) or
+// protracts and drops (enclosing) both clavicles by up to 0.15 and 0.05 rad
+// (the reference's "a little pelvis" has no joint to act on here); Sagittal
+// leans the trunk forward (advancing) or back (retreating) at Spine by up to
+// 0.12 rad and the neck by 0.03 rad. Values outside [-1, 1] are clamped.
+Pose torso_shape(const Shape& shape);
+
 constexpr float kDefaultSwivel = 0.4f;  // radians: elbow a little out from its lowest
 
 struct Keypoint {
