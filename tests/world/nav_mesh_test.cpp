@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -307,6 +308,90 @@ TEST_F(NavMeshDefaultScene, PathAcrossTheTableGoesRoundIt) {
   EXPECT_GT(path.length, glm::distance(start, goal) + 0.5f);
   EXPECT_GE(clearance(path, tf), kRadius);
   for (const auto& [name, f] : obstacles()) EXPECT_GE(clearance(path, f), kRadius) << name;
+}
+
+TEST(NavCrowd, RejectsBadArguments) {
+  World w = floor_world();
+  NavMesh nav(w);
+  EXPECT_THROW(NavCrowd(nav, 0), std::invalid_argument);
+  NavCrowd crowd(nav, 2);
+  CrowdAgentParams bad;
+  bad.radius = 0.0f;
+  EXPECT_THROW(crowd.add({0, 0, 0}, bad), std::invalid_argument);
+  EXPECT_THROW(crowd.position(0), std::out_of_range);
+  EXPECT_EQ(crowd.add({20.0f, 0.0f, 20.0f}), -1) << "nowhere walkable near";
+  EXPECT_GE(crowd.add({0, 0, 0}), 0);
+  EXPECT_GE(crowd.add({1, 0, 0}), 0);
+  EXPECT_EQ(crowd.add({2, 0, 0}), -1) << "full";
+  EXPECT_EQ(crowd.agent_count(), 2);
+}
+
+// Two agents walking straight at each other, ticked at 60 Hz for `seconds`.
+struct Swap {
+  std::vector<glm::vec3> a, b;
+};
+Swap swap_places(const NavMesh& nav, float seconds) {
+  NavCrowd crowd(nav);
+  const int a = crowd.add({-3.0f, 0.0f, 0.0f});
+  const int b = crowd.add({3.0f, 0.0f, 0.02f});
+  EXPECT_TRUE(crowd.set_goal(a, {3.0f, 0.0f, 0.0f}));
+  EXPECT_TRUE(crowd.set_goal(b, {-3.0f, 0.0f, 0.0f}));
+  Swap out;
+  for (int i = 0; i < static_cast<int>(seconds * 60.0f); ++i) {
+    crowd.update(1.0f / 60.0f);
+    out.a.push_back(crowd.position(a));
+    out.b.push_back(crowd.position(b));
+  }
+  return out;
+}
+
+TEST(NavCrowd, AgentsSwapPlacesWithoutColliding) {
+  World w = floor_world();
+  NavMesh nav(w);
+  const Swap s = swap_places(nav, 12.0f);
+  float closest = INFINITY;
+  for (std::size_t i = 0; i < s.a.size(); ++i) closest = std::min(closest, glm::distance(s.a[i], s.b[i]));
+  EXPECT_GE(closest, 2 * kRadius - 0.05f) << "the two bodies (0.25 m each) barely touch at most";
+  // They met almost head on (0.02 m apart sideways): someone stepped aside.
+  float aside = 0.0f;
+  for (std::size_t i = 0; i < s.a.size(); ++i) aside = std::max({aside, std::abs(s.a[i].z), std::abs(s.b[i].z)});
+  EXPECT_GT(aside, kRadius);
+  EXPECT_LT(glm::distance(s.a.back(), glm::vec3(3, 0, 0)), 0.3f);
+  EXPECT_LT(glm::distance(s.b.back(), glm::vec3(-3, 0, 0)), 0.3f);
+  // Nobody walks faster than asked.
+  for (std::size_t i = 1; i < s.a.size(); ++i) EXPECT_LE(glm::distance(s.a[i], s.a[i - 1]) * 60.0f, 1.36f);
+  // Deterministic.
+  const Swap again = swap_places(nav, 12.0f);
+  EXPECT_EQ(again.a.back(), s.a.back());
+  EXPECT_EQ(again.b.back(), s.b.back());
+}
+
+TEST(NavCrowd, WalksRoundStaticGeometryAndFollowsRebuilds) {
+  World w = floor_world();
+  NavMesh nav(w);
+  NavCrowd crowd(nav);
+  const int a = crowd.add({0.0f, 0.0f, -3.0f});
+  ASSERT_GE(a, 0);
+  ASSERT_TRUE(crowd.set_goal(a, {0.0f, 0.0f, 3.0f}));
+  for (int i = 0; i < 30; ++i) crowd.update(1.0f / 60.0f);
+  // A wall appears across the way; the mesh rebuilds and the crowd re-plans.
+  const ObjectDesc wall = box("wall", {4.0f, 1.0f, 0.2f}, {0.0f, 0.0f, 0.0f});
+  w.add(wall);
+  ASSERT_TRUE(nav.update(w));
+  float clear = INFINITY;
+  for (int i = 0; i < 60 * 15; ++i) {
+    crowd.update(1.0f / 60.0f);
+    const glm::vec3 p = crowd.position(a);
+    clear = std::min(clear, segment_footprint(p, p, footprint(wall)));
+  }
+  EXPECT_GE(clear, kRadius - 0.01f);
+  EXPECT_LT(glm::distance(crowd.position(a), glm::vec3(0, 0, 3)), 0.3f);
+  ASSERT_TRUE(crowd.goal(a));
+  crowd.stop(a);
+  EXPECT_FALSE(crowd.goal(a));
+  crowd.remove(a);
+  EXPECT_EQ(crowd.agent_count(), 0);
+  EXPECT_THROW(crowd.velocity(a), std::out_of_range);
 }
 
 }  // namespace

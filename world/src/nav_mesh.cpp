@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
+#include <DetourCrowd.h>
 #include <DetourNavMesh.h>
 #include <DetourNavMeshBuilder.h>
 #include <DetourNavMeshQuery.h>
@@ -48,6 +49,14 @@ struct NavMeshFree {
 struct NavQueryFree {
   void operator()(dtNavMeshQuery* p) const { dtFreeNavMeshQuery(p); }
 };
+struct CrowdFree {
+  void operator()(dtCrowd* p) const { dtFreeCrowd(p); }
+};
+
+// Crowd agents may be this wide at most (m); CrowdAgentParams checks it.
+constexpr float kMaxCrowdRadius = 2.0f;
+// How far from the walkable area a new crowd agent may stand, m.
+constexpr float kCrowdPlacement = 2.0f;
 
 // One static object as it took part in the build, to detect changes.
 struct StaticKey {
@@ -388,6 +397,140 @@ NavPath NavMesh::find_path(const glm::vec3& start, const glm::vec3& goal) const 
     path.reason = buf;
   }
   return path;
+}
+
+struct NavCrowd::Impl {
+  struct Member {
+    bool live = false;
+    CrowdAgentParams params;
+    int index = -1;  // in the dtCrowd, -1 while there is no mesh to walk on
+    glm::vec3 position{0.0f};
+    glm::vec3 velocity{0.0f};
+    std::optional<glm::vec3> goal;
+  };
+
+  const NavMesh* mesh = nullptr;
+  int max_agents = 0;
+  std::uint64_t built_at = 0;
+  std::unique_ptr<dtCrowd, CrowdFree> crowd;
+  std::vector<Member> members;
+
+  Member& member(int id) {
+    if (id < 0 || id >= static_cast<int>(members.size()) || !members[static_cast<std::size_t>(id)].live)
+      throw std::out_of_range("NavCrowd: unknown agent " + std::to_string(id));
+    return members[static_cast<std::size_t>(id)];
+  }
+
+  // (Re)creates the Detour crowd on the mesh as it is now and puts every
+  // live member back, heading for its goal again.
+  void init() {
+    crowd.reset();
+    built_at = mesh->build_count();
+    dtNavMesh* nav = mesh->impl_->mesh.get();
+    if (nav) {
+      crowd.reset(dtAllocCrowd());
+      if (!crowd || !crowd->init(max_agents, kMaxCrowdRadius, nav))
+        throw std::runtime_error("NavCrowd: Detour could not initialise the crowd");
+    }
+    for (Member& m : members) {
+      if (!m.live) continue;
+      m.index = place(m);
+      if (m.goal && !head_for(m, *m.goal)) m.goal.reset();
+    }
+  }
+
+  int place(Member& m) {
+    if (!crowd) return -1;
+    const auto at = mesh->nearest_point(m.position, kCrowdPlacement);
+    if (!at) return -1;
+    m.position = *at;
+    dtCrowdAgentParams ap{};
+    ap.radius = m.params.radius;
+    ap.height = m.params.height;
+    ap.maxAcceleration = m.params.max_acceleration;
+    ap.maxSpeed = m.params.max_speed;
+    // Neighbours within 12 radii are steered round; corridors are
+    // straightened over 30 radii (Detour's sample values).
+    ap.collisionQueryRange = 12.0f * m.params.radius;
+    ap.pathOptimizationRange = 30.0f * m.params.radius;
+    ap.separationWeight = 2.0f;
+    ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION |
+                     DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO;
+    ap.obstacleAvoidanceType = 0;
+    ap.queryFilterType = 0;
+    return crowd->addAgent(&m.position.x, &ap);
+  }
+
+  bool head_for(Member& m, const glm::vec3& goal) {
+    if (!crowd || m.index < 0) return false;
+    glm::vec3 at;
+    constexpr float kAnywhere = 1e4f;
+    const dtPolyRef ref = mesh->impl_->nearest(goal, kAnywhere, at);
+    if (!ref || !crowd->requestMoveTarget(m.index, ref, &at.x)) return false;
+    m.goal = at;
+    return true;
+  }
+};
+
+NavCrowd::NavCrowd(const NavMesh& mesh, int max_agents) : impl_(std::make_unique<Impl>()) {
+  if (max_agents < 1 || max_agents > 256) throw std::invalid_argument("NavCrowd: max_agents must be in [1, 256]");
+  impl_->mesh = &mesh;
+  impl_->max_agents = max_agents;
+  impl_->init();
+}
+
+NavCrowd::~NavCrowd() = default;
+NavCrowd::NavCrowd(NavCrowd&&) noexcept = default;
+NavCrowd& NavCrowd::operator=(NavCrowd&&) noexcept = default;
+
+int NavCrowd::add(const glm::vec3& position, const CrowdAgentParams& params) {
+  if (!(params.radius > 0.0f && params.radius <= kMaxCrowdRadius) || !(params.height > 0.0f) ||
+      !(params.max_speed > 0.0f) || !(params.max_acceleration > 0.0f))
+    throw std::invalid_argument("NavCrowd: agent parameter out of range (see CrowdAgentParams)");
+  Impl::Member m;
+  m.live = true;
+  m.params = params;
+  m.position = position;
+  m.index = impl_->place(m);
+  if (m.index < 0) return -1;
+  impl_->members.push_back(m);
+  return static_cast<int>(impl_->members.size()) - 1;
+}
+
+void NavCrowd::remove(int agent) {
+  Impl::Member& m = impl_->member(agent);
+  if (impl_->crowd && m.index >= 0) impl_->crowd->removeAgent(m.index);
+  m = Impl::Member{};
+}
+
+bool NavCrowd::set_goal(int agent, const glm::vec3& goal) { return impl_->head_for(impl_->member(agent), goal); }
+
+void NavCrowd::stop(int agent) {
+  Impl::Member& m = impl_->member(agent);
+  if (impl_->crowd && m.index >= 0) impl_->crowd->resetMoveTarget(m.index);
+  m.goal.reset();
+}
+
+void NavCrowd::update(float dt) {
+  if (impl_->mesh->build_count() != impl_->built_at) impl_->init();
+  if (!impl_->crowd) return;
+  impl_->crowd->update(dt, nullptr);
+  for (Impl::Member& m : impl_->members) {
+    if (!m.live || m.index < 0) continue;
+    const dtCrowdAgent* a = impl_->crowd->getAgent(m.index);
+    m.position = glm::vec3(a->npos[0], a->npos[1], a->npos[2]);
+    m.velocity = glm::vec3(a->vel[0], a->vel[1], a->vel[2]);
+  }
+}
+
+glm::vec3 NavCrowd::position(int agent) const { return impl_->member(agent).position; }
+glm::vec3 NavCrowd::velocity(int agent) const { return impl_->member(agent).velocity; }
+std::optional<glm::vec3> NavCrowd::goal(int agent) const { return impl_->member(agent).goal; }
+
+int NavCrowd::agent_count() const {
+  int n = 0;
+  for (const Impl::Member& m : impl_->members) n += m.live ? 1 : 0;
+  return n;
 }
 
 }  // namespace vh::world

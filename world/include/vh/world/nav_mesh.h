@@ -17,7 +17,8 @@
 // below it, so the tops of tables and shelves (walkable to Recast, but out of
 // reach) are never chosen.
 //
-// Same world and parameters ⇒ the same mesh and the same paths.
+// Same world and parameters ⇒ the same mesh and the same paths. NavCrowd
+// (below) steers several agents on one mesh round each other.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -105,6 +106,53 @@ class NavMesh {
   // Total walkable area, m² (of the surfaces at any height).
   float walkable_area() const;
   const NavMeshParams& params() const;
+
+ private:
+  friend class NavCrowd;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One member of a crowd.
+struct CrowdAgentParams {
+  float radius = 0.25f;           // m, (0, 2]: how much room it keeps from other agents
+  float height = 1.8f;            // m, > 0
+  float max_speed = 1.35f;        // m/s, > 0
+  float max_acceleration = 1.2f;  // m/s², > 0
+};
+
+// Several agents walking on one NavMesh and steering round each other
+// (DetourCrowd: corridor following, velocity-obstacle avoidance, separation).
+// Agents are identified by small integers from add(). The mesh must outlive
+// the crowd; when it rebuilds, the next update() moves every agent onto the
+// new mesh and re-plans its goal. Deterministic for the same calls.
+class NavCrowd {
+ public:
+  // max_agents in [1, 256]; out of range throws std::invalid_argument.
+  explicit NavCrowd(const NavMesh& mesh, int max_agents = 16);
+  ~NavCrowd();
+  NavCrowd(NavCrowd&&) noexcept;
+  NavCrowd& operator=(NavCrowd&&) noexcept;
+  NavCrowd(const NavCrowd&) = delete;
+  NavCrowd& operator=(const NavCrowd&) = delete;
+
+  // Places an agent on the walkable point nearest to position (within 2 m).
+  // Returns its id, or -1 when the crowd is full or nothing walkable is near.
+  // Parameters out of range throw std::invalid_argument.
+  int add(const glm::vec3& position, const CrowdAgentParams& params = {});
+  void remove(int agent);
+  // Walks toward the walkable point nearest to goal; false if there is none.
+  bool set_goal(int agent, const glm::vec3& goal);
+  // Stops where it is (decelerating).
+  void stop(int agent);
+  // Advances every agent by dt seconds (> 0).
+  void update(float dt);
+
+  glm::vec3 position(int agent) const;  // floor point
+  glm::vec3 velocity(int agent) const;  // m/s
+  // The walkable goal it walks to, if any.
+  std::optional<glm::vec3> goal(int agent) const;
+  int agent_count() const;
 
  private:
   struct Impl;
