@@ -21,6 +21,7 @@ constexpr float kMaxDurationS = 3600.0f;
 constexpr float kMaxAngleRad = 62.8318531f;  // ten turns
 constexpr float kNearM = 1.0f;               // "near", "by", "next to": within this of the bounds
 constexpr float kPi = 3.14159265f;
+constexpr int kMaxRepeat = 10;  // "wave 10 times" at most
 constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (WordNet gloss, lexicon)
 
 constexpr int kWordNetVerb = 2;
@@ -87,6 +88,7 @@ struct Grammar::Clause {
   std::vector<std::string> agents;  // a subject named inside the clause ("… and ben waves")
   bool negated = false;
   bool ok = true;
+  int repeat = 1;  // "wave twice", "nod three times": that many Pars in sequence
   par::Effort shift;
   float speed = 1.0f;
   std::vector<par::Effort> manner_shifts;   // each typed phrase's shift, to spot contradictions
@@ -1109,6 +1111,11 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
+    // A final "once" is one time, not "as soon as".
+    if (w == "once" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct)) {
+      ++i;
+      continue;
+    }
     auto cj = lex_.conjunctions.match(words_, i);
     if (auto pp = lex_.prepositions.match(words_, i); cj && pp && pp->second > cj->second) cj.reset();
     if (cj) {
@@ -1199,6 +1206,26 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ref.category = "utterance";
       c.par.objects.push_back({par::Role::Theme, ref});
       ++i;
+      continue;
+    }
+    // Repetition: "twice", "three times".
+    if (w == "twice" || w == "thrice") {
+      c.repeat = w == "twice" ? 2 : 3;
+      ++i;
+      continue;
+    }
+    if (i + 1 < e && (words_[i + 1] == "times" || words_[i + 1] == "time") &&
+        (toks_[i].kind == Token::Kind::Number || lex_.numbers.match(words_, i))) {
+      const float n = toks_[i].kind == Token::Kind::Number ? static_cast<float>(toks_[i].number)
+                                                           : *lex_.numbers.match(words_, i)->first;
+      if (n >= 1.0f && n <= static_cast<float>(kMaxRepeat) && n == std::floor(n)) {
+        c.repeat = static_cast<int>(n);
+      } else {
+        diag(Severity::Error, "Expected between 1 and " + std::to_string(kMaxRepeat) + " times, not '" +
+                                  span_text(i, i + 2) + "'.",
+             i, i + 2);
+      }
+      i += 2;
       continue;
     }
     // Quantities: "3 meters", "for 5 seconds", "90 degrees".
@@ -1755,6 +1782,10 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
     for (par::Par& p : c.coordinated) {
       p.queued = true;
       group.push_back(p);
+    }
+    for (int k = 1; k < c.repeat; ++k) {
+      group.push_back(c.par);
+      group.back().queued = true;
     }
     const std::vector<std::string>& who = !c.agents.empty() ? c.agents : agents;
     for (std::size_t g = 0; g < group.size(); ++g) {

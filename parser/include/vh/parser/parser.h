@@ -37,6 +37,8 @@
 //    While condition on A naming B's words.
 //  * A group vocative ("Ava and Ben, …", "everyone, …", "both of you, …")
 //    produces one Par per agent.
+//  * Repetition ("wave twice", "nod three times", at most 10) becomes that many
+//    Pars, each after the one before (queued).
 //  * Par::priority is 1 for urgent instructions ("immediately", "right away",
 //    "at once", "urgently", "in a hurry"), else 0.
 //  * Par::manner.effort is the agent's default Effort (Context::agent_effort)
