@@ -19,6 +19,14 @@
 //      "what_see"         what do you see? / what can you see?
 //      "can_reach"        can you reach the cup?           (Theme: the cup)
 //      "who_is_there"     who is there? / who is here?
+//    A question about another agent ("what is ben doing?") puts that agent in
+//    Role::Theme (category "agent"); Par::agent is who answers.
+//  * say/tell: Role::Theme holds the words (category "utterance", the words in
+//    `text`, nothing resolved), Role::Recipient the listener.
+//  * Objects that need no scene object have category "place" ("the street",
+//    "the room") or "speaker" ("me"), and an empty `resolved`.
+//  * Par::mapping records how the words were understood: "lexicon",
+//    "question", "wordnet:stroll→walk", plus "; wordnet:desk→table" for a noun.
 //  * "stop" (and "stop walking", "never mind", "don't …") become a Par with
 //    action "stop". Its subactions list the actions to stop (empty: all of the
 //    agent's tasks). purpose is "cancel" for "never mind"/"cancel that" (drop the
