@@ -21,7 +21,7 @@ constexpr float kMaxDurationS = 3600.0f;
 constexpr float kMaxAngleRad = 62.8318531f;  // ten turns
 constexpr float kNearM = 1.0f;               // "near", "by", "next to": within this of the bounds
 constexpr float kPi = 3.14159265f;
-constexpr int kMaxRepeat = 10;  // "wave 10 times" at most
+constexpr int kMaxRepeat = 10;             // "wave 10 times" at most
 constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (WordNet gloss, lexicon)
 
 constexpr int kWordNetVerb = 2;
@@ -93,6 +93,7 @@ struct Grammar::Clause {
   float speed = 1.0f;
   std::vector<par::Effort> manner_shifts;   // each typed phrase's shift, to spot contradictions
   std::vector<std::string> manner_phrases;  // the same phrases
+  std::vector<float> manner_speeds;         // and their speed factors
   struct Ambiguity {
     std::size_t binding;
     std::vector<std::string> candidates;
@@ -141,8 +142,9 @@ std::string Grammar::suggestion_for(const std::string& word) const {
   return s.empty() ? std::string() : " Did you mean '" + s + "'?";
 }
 
-void Grammar::remember(const Referent& r) {
+void Grammar::remember(Referent r) {
   if (r.name.empty()) return;
+  r.turn = state_.turn;
   auto& refs = state_.referents;
   refs.erase(std::remove_if(refs.begin(), refs.end(), [&](const Referent& x) { return x.name == r.name; }), refs.end());
   refs.push_back(r);
@@ -799,10 +801,12 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
     if (pk == "thing" || pk == "place") {
       // "it" prefers what was acted on, "there" a place something went to.
       const bool want_theme = pk == "thing";
+      // Within this input first ("pick up the cup, walk to the shelf and put it
+      // there"), else the most recent of any kind ("walk to the door, open it").
       for (int pass = 0; pass < 2; ++pass)
         for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
           if (it->category == "agent") continue;
-          if (pass == 0 && it->theme != want_theme) continue;
+          if (pass == 0 && (it->theme != want_theme || it->turn != state_.turn)) continue;
           r.kind = Resolution::Kind::Resolved;
           r.name = it->name;
           r.category = it->category;
@@ -995,6 +999,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     c.speed *= mm.speed;
     c.manner_shifts.push_back(mm.shift);
     c.manner_phrases.push_back(mm.phrase);
+    c.manner_speeds.push_back(mm.speed);
   };
   for (int guard = 0; guard < 6 && i < e; ++guard) {
     if (words_[i] == "instead") {
@@ -1016,6 +1021,14 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
          i + 1);
     c.ok = false;
     return e;
+  }
+  // "keep looking at the ball", "start walking": the gerund is the action.
+  if (i + 1 < e &&
+      (words_[i] == "keep" || words_[i] == "continue" || words_[i] == "start" || words_[i] == "begin" ||
+       words_[i] == "go" || words_[i] == "try") &&
+      words_[i + 1].size() > 4 && words_[i + 1].compare(words_[i + 1].size() - 3, 3, "ing") == 0) {
+    std::optional<VerbMatch> here = match_verb(i, e, false);
+    if ((!here || here->length == 1) && match_verb(i + 1, e, false)) ++i;
   }
   std::optional<VerbMatch> verb = match_verb(i, e, true);
   if (!verb) {
@@ -1043,6 +1056,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     add_manner(mm);
     c.manner_shifts.pop_back();
     c.manner_phrases.pop_back();
+    c.manner_speeds.pop_back();
   }
   i += verb->length;
   const bool turn_around = c.par.action == "turn" && span_text(i - verb->length, i).find("around") != std::string::npos;
@@ -1221,9 +1235,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       if (n >= 1.0f && n <= static_cast<float>(kMaxRepeat) && n == std::floor(n)) {
         c.repeat = static_cast<int>(n);
       } else {
-        diag(Severity::Error, "Expected between 1 and " + std::to_string(kMaxRepeat) + " times, not '" +
-                                  span_text(i, i + 2) + "'.",
-             i, i + 2);
+        diag(Severity::Error,
+             "Expected between 1 and " + std::to_string(kMaxRepeat) + " times, not '" + span_text(i, i + 2) + "'.", i,
+             i + 2);
       }
       i += 2;
       continue;
@@ -1415,11 +1429,15 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination))
         role = par::Role::Destination;
       // "give ben the cup": an agent before another noun phrase is the recipient.
-      if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() && i + 1 < e &&
+      // So is "me", "him", "her" there: "bring me the ball".
+      const auto pro = lex_.pronouns.match(words_, i);
+      const bool person =
+          !find_agent(w).empty() || (pro && (*pro->first == "speaker" || *pro->first == "agent") && pro->second == 1);
+      if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && person && i + 1 < e &&
           !is_np_stop(i + 1, e) && !lex_.conjunctions.match(words_, i + 1))
         role = par::Role::Recipient;
-      else if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && !find_agent(w).empty() &&
-               i + 1 < e && lex_.determiners.count(words_[i + 1]))
+      else if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && person && i + 1 < e &&
+               lex_.determiners.count(words_[i + 1]))
         role = par::Role::Recipient;
       const std::size_t k = noun_phrase(i, e, !open_dest || role == par::Role::Destination, np, 0);
       if (k == i) {
@@ -1468,8 +1486,10 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       const par::Effort& y = c.manner_shifts[bb];
       const float fx[4] = {x.space, x.weight, x.time, x.flow};
       const float fy[4] = {y.space, y.weight, y.time, y.flow};
+      const float sx = c.manner_speeds[a], sy = c.manner_speeds[bb];
+      const bool speeds_clash = (sx <= 0.7f && sy >= 1.3f) || (sy <= 0.7f && sx >= 1.3f);
       for (int f = 0; f < 4; ++f) {
-        if (fx[f] * fy[f] < -0.09f) {
+        if (speeds_clash || (fx[f] * fy[f] < 0.0f && std::fabs(fx[f]) >= 0.4f && std::fabs(fy[f]) >= 0.4f)) {
           diag(Severity::Warning,
                "'" + c.manner_phrases[a] + "' and '" + c.manner_phrases[bb] +
                    "' pull against each other; their effects partly cancel.",
@@ -1709,6 +1729,8 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       continue;
     }
     if (comma(i)) {
+      // "walk to the door, open it": a comma joins steps like "and".
+      link_and = true;
       ++i;
       continue;
     }
@@ -1987,6 +2009,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
 }
 
 void Grammar::run(const std::vector<Token>& tokens) {
+  ++state_.turn;
   toks_ = tokens;
   words_.clear();
   for (const Token& t : toks_) words_.push_back(t.kind == Token::Kind::Word ? t.text : std::string());

@@ -19,6 +19,7 @@ struct Referent {
   std::string name;      // scene object or agent name
   std::string category;  // its category ("cup"), "agent" for agents
   bool theme = false;    // it was what an action acted on ("it" prefers these)
+  std::uint64_t turn = 0;  // the parse() call that mentioned it
 };
 
 // An instruction held until a clarification question is answered.
@@ -37,6 +38,7 @@ struct PendingInstruction {
 struct DialogueState {
   std::vector<Referent> referents;  // most recent last, at most kMaxReferents
   std::optional<PendingInstruction> pending;
+  std::uint64_t turn = 0;  // parse() calls so far
   // Sorted words for suggestions and "is this a known word", rebuilt only when
   // the world's layout or the agents change.
   std::vector<std::string> vocabulary;
@@ -118,7 +120,7 @@ class Grammar {
   void diag(Diagnostic::Severity s, std::string msg, std::size_t first_tok, std::size_t last_tok);
   std::string span_text(std::size_t first_tok, std::size_t last_tok) const;
   std::string suggestion_for(const std::string& word) const;
-  void remember(const Referent& r);
+  void remember(Referent r);
   par::Effort base_effort(const std::string& agent) const;
   bool overlaps(const std::string& a, const std::string& b) const;
 
