@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -364,6 +365,18 @@ TEST(NavCrowd, AgentsSwapPlacesWithoutColliding) {
   const Swap again = swap_places(nav, 12.0f);
   EXPECT_EQ(again.a.back(), s.a.back());
   EXPECT_EQ(again.b.back(), s.b.back());
+}
+
+TEST(NavCrowd, SurvivesTheMeshBeingMoved) {
+  World w = floor_world();
+  auto nav = std::make_unique<NavMesh>(w);
+  NavCrowd crowd(*nav);
+  const int a = crowd.add({0.0f, 0.0f, -1.0f});
+  NavMesh moved = std::move(*nav);
+  nav.reset();
+  ASSERT_TRUE(crowd.set_goal(a, {0.0f, 0.0f, 1.0f}));
+  for (int i = 0; i < 240; ++i) crowd.update(1.0f / 60.0f);
+  EXPECT_LT(glm::distance(crowd.position(a), glm::vec3(0, 0, 1)), 0.3f);
 }
 
 TEST(NavCrowd, WalksRoundStaticGeometryAndFollowsRebuilds) {

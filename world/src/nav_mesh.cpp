@@ -409,7 +409,7 @@ struct NavCrowd::Impl {
     std::optional<glm::vec3> goal;
   };
 
-  const NavMesh* mesh = nullptr;
+  const NavMesh::Impl* mesh = nullptr;  // stable when the NavMesh object is moved
   int max_agents = 0;
   std::uint64_t built_at = 0;
   std::unique_ptr<dtCrowd, CrowdFree> crowd;
@@ -425,8 +425,8 @@ struct NavCrowd::Impl {
   // live member back, heading for its goal again.
   void init() {
     crowd.reset();
-    built_at = mesh->build_count();
-    dtNavMesh* nav = mesh->impl_->mesh.get();
+    built_at = mesh->builds;
+    dtNavMesh* nav = mesh->mesh.get();
     if (nav) {
       crowd.reset(dtAllocCrowd());
       if (!crowd || !crowd->init(max_agents, kMaxCrowdRadius, nav))
@@ -441,9 +441,9 @@ struct NavCrowd::Impl {
 
   int place(Member& m) {
     if (!crowd) return -1;
-    const auto at = mesh->nearest_point(m.position, kCrowdPlacement);
-    if (!at) return -1;
-    m.position = *at;
+    glm::vec3 at;
+    if (!mesh->nearest(m.position, kCrowdPlacement, at)) return -1;
+    m.position = at;
     dtCrowdAgentParams ap{};
     ap.radius = m.params.radius;
     ap.height = m.params.height;
@@ -465,7 +465,7 @@ struct NavCrowd::Impl {
     if (!crowd || m.index < 0) return false;
     glm::vec3 at;
     constexpr float kAnywhere = 1e4f;
-    const dtPolyRef ref = mesh->impl_->nearest(goal, kAnywhere, at);
+    const dtPolyRef ref = mesh->nearest(goal, kAnywhere, at);
     if (!ref || !crowd->requestMoveTarget(m.index, ref, &at.x)) return false;
     m.goal = at;
     return true;
@@ -474,7 +474,7 @@ struct NavCrowd::Impl {
 
 NavCrowd::NavCrowd(const NavMesh& mesh, int max_agents) : impl_(std::make_unique<Impl>()) {
   if (max_agents < 1 || max_agents > 256) throw std::invalid_argument("NavCrowd: max_agents must be in [1, 256]");
-  impl_->mesh = &mesh;
+  impl_->mesh = mesh.impl_.get();
   impl_->max_agents = max_agents;
   impl_->init();
 }
@@ -512,7 +512,7 @@ void NavCrowd::stop(int agent) {
 }
 
 void NavCrowd::update(float dt) {
-  if (impl_->mesh->build_count() != impl_->built_at) impl_->init();
+  if (impl_->mesh->builds != impl_->built_at) impl_->init();
   if (!impl_->crowd) return;
   impl_->crowd->update(dt, nullptr);
   for (Impl::Member& m : impl_->members) {

@@ -124,8 +124,9 @@ struct CrowdAgentParams {
 // Several agents walking on one NavMesh and steering round each other
 // (DetourCrowd: corridor following, velocity-obstacle avoidance, separation).
 // Agents are identified by small integers from add(). The mesh must outlive
-// the crowd; when it rebuilds, the next update() moves every agent onto the
-// new mesh and re-plans its goal. Deterministic for the same calls.
+// the crowd (moving the NavMesh object is fine, assigning over it is not);
+// when it rebuilds, the next update() moves every agent onto the new mesh and
+// re-plans its goal. Deterministic for the same calls.
 class NavCrowd {
  public:
   // max_agents in [1, 256]; out of range throws std::invalid_argument.
