@@ -217,6 +217,7 @@ void Gait::swing_pose(int side) {
 }
 
 void Gait::update(float dt, const glm::vec3& root, float heading, const par::Effort& effort) {
+  if (!(dt > 0.0f)) return;  // no time passed (or a caller's bug): nothing moves
   if (!started_ || horizontal(root, root_) > 1.0f) {
     reset(root, heading, effort);
     return;

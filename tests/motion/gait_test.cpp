@@ -392,6 +392,11 @@ TEST(Gait, TeleportResetsTheStance) {
   w.gait.update(w.dt, w.root, 1.0f, {});
   EXPECT_TRUE(w.gait.standing());
   for (Side s : {Side::Left, Side::Right}) EXPECT_LT(glm::distance(w.gait.foot(s).ball, w.root), 0.3f);
+  // No time passing moves nothing.
+  const glm::vec3 left = w.gait.foot(Side::Left).ball;
+  w.gait.update(0.0f, {9.0f, 0.0f, 9.0f}, 0.0f, {});
+  w.gait.update(-1.0f, {9.0f, 0.0f, 9.0f}, 0.0f, {});
+  EXPECT_EQ(w.gait.foot(Side::Left).ball, left);
 }
 
 TEST(Gait, Deterministic) {

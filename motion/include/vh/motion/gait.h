@@ -102,7 +102,8 @@ class Gait {
   // planted, with the style of effort taken at once (no smoothing).
   void reset(const glm::vec3& root, float heading, const par::Effort& effort = {});
 
-  // Advances by dt seconds (> 0) to the root's new floor point and heading.
+  // Advances by dt seconds to the root's new floor point and heading (dt <= 0
+  // changes nothing).
   // The root's travel since the last call drives the stride; a jump of more
   // than 1 m in one tick is taken as a teleport and resets the stance. The
   // first update without a reset() resets at root.
