@@ -1383,6 +1383,24 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       }
       // A place phrase the action has no slot for, or a second one, refines the
       // argument before it ("look at the cup on the table").
+      // "take the ball to the table", "move the chair to the door": an object
+      // taken somewhere is carried (graspable) or pushed.
+      if (role == par::Role::Destination && !u_ptr->takes(role) && c.par.object(par::Role::Theme) &&
+          (c.par.action == "pick_up" || c.par.action == "reach_for") && (p == "to" || p == "into" || p == "onto")) {
+        u_ptr = actionary_.find("carry");
+        c.par.action = "carry";
+      }
+      if (role == par::Role::Destination && c.par.action == "go" && c.verb_lemma == "move" &&
+          c.par.object(par::Role::Path) && !c.par.object(par::Role::Path)->resolved.empty() && ctx_.world) {
+        for (par::RoleBinding& rb : c.par.objects) {
+          if (rb.role != par::Role::Path) continue;
+          const auto id = ctx_.world->find_by_name(rb.object.resolved);
+          const bool graspable = id && (ctx_.world->get(*id)->desc.flags & world::kGraspable);
+          c.par.action = graspable ? "carry" : "push";
+          u_ptr = actionary_.find(c.par.action);
+          rb.role = par::Role::Theme;
+        }
+      }
       const bool fits = u_ptr->takes(role) && !bound(role);
       if (!fits && !relation.empty() && refine_last(relation, np)) {
         i = k;
