@@ -2,6 +2,8 @@
 // (an output that could not be written), 2 a usage or input error.
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -22,6 +24,8 @@ namespace {
 
 constexpr int kUsageError = 2;
 constexpr int kRunError = 1;
+// `vhuman test`: an expectation failed.
+constexpr int kTestFailed = 1;
 
 vh::world::SceneDesc scene_from(const std::string& path) {
   return path.empty() ? vh::world::default_scene() : vh::world::load_scene_file(path);
@@ -35,34 +39,120 @@ int cmd_repl(const std::string& scene_path, int fps, std::uint64_t seed) {
   return isatty(STDIN_FILENO) ? vh::app::run_interactive(session) : vh::app::run_piped(session);
 }
 
-int cmd_run(const std::string& story_path, const std::string& scene, const std::string& out,
-            std::optional<int> fps, std::optional<std::uint64_t> seed, int frames_every) {
-  vh::runtime::Story story =
-      story_path.empty() ? vh::runtime::demo_story() : vh::runtime::load_story_file(story_path);
+// A progress bar on standard error, only on a terminal and only once a run has
+// taken more than a second of wall time (it never reaches the outputs).
+class Progress {
+ public:
+  Progress() : on_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()) {}
+  void update(double t, double end) {
+    if (!on_) return;
+    auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    constexpr int kWidth = 30;
+    double f = end > 0.0 ? std::clamp(t / end, 0.0, 1.0) : 0.0;
+    int filled = static_cast<int>(f * kWidth);
+    std::fprintf(stderr, "\r[%s%s] %6.1f / %.1f s", std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), t, std::max(t, end));
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  // Clears the bar before other output goes to the terminal.
+  void clear() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
+  }
+
+ private:
+  bool on_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_{};
+};
+
+struct RunFlags {
+  std::string scene, out = "out";
+  std::optional<int> fps;
+  std::optional<std::uint64_t> seed;
+  int frames_every = 0;
+  int sheet_every = 0;
+};
+
+vh::runtime::Story story_from(const std::string& path) {
+  return path.empty() ? vh::runtime::demo_story() : vh::runtime::load_story_file(path);
+}
+
+int cmd_run(const std::string& story_path, const RunFlags& f) {
+  vh::runtime::Story story = story_from(story_path);
   vh::runtime::RunOptions o;
-  o.scene = scene;
-  o.out_dir = out;
-  o.fps = fps;
-  o.seed = seed;
-  o.frames_every = frames_every;
-  o.on_narration = [](const vh::runtime::Narration& n) {
-    std::cout << vh::runtime::format_narration(n) << "\n";
+  o.scene = f.scene;
+  o.out_dir = f.out;
+  o.fps = f.fps;
+  o.seed = f.seed;
+  o.frames_every = f.frames_every;
+  o.sheet_every = f.sheet_every;
+  Progress progress;
+  o.on_narration = [&](const vh::runtime::Narration& n) {
+    progress.clear();
+    std::cout << vh::runtime::format_narration(n) << std::endl;
   };
+  o.on_progress = [&](double t, double end) { progress.update(t, end); };
   vh::runtime::RunSummary s = vh::runtime::run_story(story, o);
+  progress.clear();
   std::printf("\n%.2f s simulated; tasks: %d done, %d failed; gaze shifts: %d deliberate, "
               "%d exogenous, %d idle\n",
               s.duration, s.stats.tasks_done, s.stats.tasks_failed, s.stats.gaze_shifts[0],
               s.stats.gaze_shifts[1], s.stats.gaze_shifts[2]);
+  if (!s.expectations.empty()) {
+    for (const auto& r : s.expectations)
+      if (!r.passed) std::printf("%s\n", vh::runtime::format_failure(r).c_str());
+    std::printf("expectations: %d passed, %d failed\n", s.passed(), s.failed());
+  }
   std::size_t frames = 0;
-  for (const std::string& f : s.files) {
-    if (f.find("/frames/") != std::string::npos) {
+  for (const std::string& file : s.files) {
+    if (file.find("/frames/") != std::string::npos) {
       ++frames;
       continue;
     }
-    std::printf("wrote %s\n", f.c_str());
+    std::printf("wrote %s\n", file.c_str());
   }
-  if (frames) std::printf("wrote %zu frames in %s/frames\n", frames, out.c_str());
+  if (frames) std::printf("wrote %zu frames in %s/frames\n", frames, f.out.c_str());
   return 0;
+}
+
+// Runs each story headless; prints every failed expectation, then one closing
+// line. Exit 0 when none failed, 1 when one did, 2 when a story is malformed.
+int cmd_test(const std::vector<std::string>& stories, const RunFlags& f) {
+  int passed = 0, failed = 0;
+  bool malformed = false;
+  Progress progress;
+  for (const std::string& path : stories) {
+    try {
+      vh::runtime::Story story = vh::runtime::load_story_file(path);
+      vh::runtime::RunOptions o;
+      o.scene = f.scene;
+      o.fps = f.fps;
+      o.seed = f.seed;
+      o.write_outputs = false;
+      o.on_progress = [&](double t, double end) { progress.update(t, end); };
+      vh::runtime::RunSummary s = vh::runtime::run_story(story, o);
+      progress.clear();
+      for (const auto& r : s.expectations)
+        if (!r.passed) std::printf("%s\n", vh::runtime::format_failure(r).c_str());
+      if (s.expectations.empty()) std::printf("%s: no expectations\n", path.c_str());
+      passed += s.passed();
+      failed += s.failed();
+    } catch (const vh::InputError& e) {
+      progress.clear();
+      std::printf("%s\n", e.what());
+      malformed = true;
+    }
+  }
+  std::printf("%d passed, %d failed\n", passed, failed);
+  std::fflush(stdout);
+  if (malformed) return kUsageError;
+  return failed > 0 ? kTestFailed : 0;
 }
 
 int cmd_parse(const std::vector<std::string>& words, bool json, bool no_world,
@@ -128,18 +218,27 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
 
   auto* run = app.add_subcommand("run", "run a storyboard (the built-in demo when none is given)");
-  std::string story, out = "out";
-  std::optional<int> run_fps;
-  std::optional<std::uint64_t> run_seed;
+  std::string story;
+  RunFlags rf;
   std::string run_scene;
   run->add_option("story", story, "storyboard file (.story)")->check(CLI::ExistingFile);
   run->add_option("--scene", run_scene, "scene JSON file, overriding the story's")->check(CLI::ExistingFile);
-  run->add_option("--out", out, "output folder (created if missing)");
-  run->add_option("--fps", run_fps, "simulation rate, overriding the story's")->check(CLI::Range(1, 1000));
-  run->add_option("--seed", run_seed, "random seed, overriding the story's");
-  int frames_every = 0;
-  run->add_option("--frames", frames_every, "also write a PNG frame every N ticks into OUT/frames")
+  run->add_option("--out", rf.out, "output folder (created if missing)");
+  run->add_option("--fps", rf.fps, "simulation rate, overriding the story's")->check(CLI::Range(1, 1000));
+  run->add_option("--seed", rf.seed, "random seed, overriding the story's");
+  run->add_option("--frames", rf.frames_every, "also write a PNG frame every N ticks into OUT/frames")
       ->check(CLI::Range(1, 1000000));
+  run->add_option("--sheet", rf.sheet_every, "also write OUT/sheet.png: a frame every N ticks, tiled")
+      ->check(CLI::Range(1, 1000000));
+
+  auto* test = app.add_subcommand("test", "run storyboards headless and check their expect lines");
+  std::vector<std::string> test_stories;
+  RunFlags tf;
+  std::string test_scene;
+  test->add_option("stories", test_stories, "storyboard files (.story)")->required()->check(CLI::ExistingFile);
+  test->add_option("--scene", test_scene, "scene JSON file, overriding the stories'")->check(CLI::ExistingFile);
+  test->add_option("--fps", tf.fps, "simulation rate, overriding the stories'")->check(CLI::Range(1, 1000));
+  test->add_option("--seed", tf.seed, "random seed, overriding the stories'");
 
   auto* parse = app.add_subcommand("parse", "print the PARs for an instruction (or each stdin line)");
   std::vector<std::string> words;
@@ -163,8 +262,14 @@ int main(int argc, char** argv) {
 
   try {
     if (!data_dir.empty()) vh::data::set_override_dir(data_dir);
-    if (*run) return cmd_run(story, run_scene.empty() ? scene : run_scene, out, run_fps, run_seed,
-                                frames_every);
+    if (*run) {
+      rf.scene = run_scene.empty() ? scene : run_scene;
+      return cmd_run(story, rf);
+    }
+    if (*test) {
+      tf.scene = test_scene.empty() ? scene : test_scene;
+      return cmd_test(test_stories, tf);
+    }
     if (*parse) return cmd_parse(words, json, no_world, parse_scene.empty() ? scene : parse_scene);
     if (*scene_cmd) return cmd_scene(scene_file.empty() ? scene : scene_file);
     return cmd_repl(scene, fps, seed);

@@ -1,149 +1,409 @@
 #include "vh/runtime/story.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "story_text.h"
 #include "vh/data/embedded.h"
 
 namespace vh::runtime {
 namespace {
 
-// Largest time a story may name, seconds (a day): beyond it is a typo.
-constexpr double kMaxTime = 86400.0;
+using story_text::LineError;
+using story_text::trim;
 
-struct Line {
-  std::string_view text;
-  int number;
+const std::vector<std::string> kStatements = {"scene", "seed", "fps", "end", "camera",
+                                              "at", "after", "when", "expect"};
+const std::vector<std::string> kWorldVerbs = {"move", "set", "bring", "remove"};
+const char* kWorldForms =
+    "'move X to X Y Z [over T]', 'set X to VALUE', 'bring in NAME at PLACE' or 'remove X'";
+
+// Effort words and the factor each sets (Laban's poles: DESIGN.md).
+struct EffortWord {
+  const char* word;
+  float par::Effort::*factor;
+  float sign;
+};
+constexpr EffortWord kEffortWords[] = {
+    {"direct", &par::Effort::space, 1.0f},   {"indirect", &par::Effort::space, -1.0f},
+    {"strong", &par::Effort::weight, 1.0f},  {"light", &par::Effort::weight, -1.0f},
+    {"sudden", &par::Effort::time, 1.0f},    {"sustained", &par::Effort::time, -1.0f},
+    {"bound", &par::Effort::flow, 1.0f},     {"free", &par::Effort::flow, -1.0f},
 };
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
+std::vector<std::string> effort_words() {
+  std::vector<std::string> out;
+  for (const auto& e : kEffortWords) out.push_back(e.word);
+  return out;
 }
 
-// Column (1-based) of `part` inside `line`, both views into the same text.
-int column_of(std::string_view line, std::string_view part) {
-  return static_cast<int>(part.data() - line.data()) + 1;
+// Strips the punctuation people put around coordinates: "(2," → "2".
+std::string_view bare_number(std::string_view w) {
+  while (!w.empty() && (w.front() == '(' || w.front() == '[')) w.remove_prefix(1);
+  while (!w.empty() && (w.back() == ',' || w.back() == ')' || w.back() == ']')) w.remove_suffix(1);
+  return w;
 }
 
-std::optional<double> parse_seconds(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.back() == 's') s.remove_suffix(1);
-  if (s.empty()) return std::nullopt;
-  double v = 0.0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v) || v < 0.0 ||
-      v > kMaxTime)
-    return std::nullopt;
-  return v;
+// Three numbers from words[i..i+2]; throws at the first that is not one.
+glm::vec3 parse_point(const std::vector<std::string_view>& w, std::size_t i, std::string_view end_of,
+                      const char* what) {
+  float v[3];
+  for (int k = 0; k < 3; ++k) {
+    if (i + k >= w.size())
+      throw LineError(end_of, std::string("expected three numbers (x y z, metres) for ") + what);
+    auto n = story_text::number(bare_number(w[i + k]));
+    if (!n)
+      throw LineError(w[i + k], std::string("expected a number (x y z, metres) for ") + what +
+                                    ", got '" + std::string(w[i + k]) + "'");
+    v[k] = static_cast<float>(*n);
+  }
+  return {v[0], v[1], v[2]};
 }
 
-template <typename T>
-std::optional<T> parse_integer(std::string_view s, T lo, T hi) {
-  s = trim(s);
-  T v{};
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || s.empty() || v < lo || v > hi)
-    return std::nullopt;
-  return v;
+// The view of `line` from `from` to its end (both views into the same text).
+std::string_view from_here(std::string_view line, std::string_view from) {
+  return line.substr(static_cast<std::size_t>(from.data() - line.data()));
 }
 
-}  // namespace
+std::string_view end_of(std::string_view s) { return s.substr(s.size()); }
 
-Story parse_story(std::string_view text, const std::string& filename) {
-  Story story;
-  story.file = filename;
-  std::vector<std::string> errors;
-  SourceLoc first;
-  auto error = [&](int line, int column, const std::string& msg) {
-    SourceLoc loc{filename, line, column};
-    if (errors.empty()) first = loc;
-    errors.push_back(loc.str() + ": error: " + msg);
+// Finds " WORD " (a whole word) in s; npos if absent.
+std::size_t find_word(std::string_view s, std::string_view word) {
+  for (std::size_t p = s.find(word); p != std::string_view::npos; p = s.find(word, p + 1)) {
+    bool left = p == 0 || story_text::is_space(s[p - 1]);
+    bool right = p + word.size() == s.size() || story_text::is_space(s[p + word.size()]);
+    if (left && right) return p;
+  }
+  return std::string_view::npos;
+}
+
+WorldEvent parse_world_event(std::string_view text) {
+  auto w = story_text::words(text);
+  WorldEvent e;
+  std::string verb = story_text::lower(w.front());
+  auto phrase_between = [&](std::string_view after, std::string_view before, const char* what) {
+    std::string_view s = trim(text.substr(static_cast<std::size_t>(after.data() + after.size() - text.data()),
+                                          static_cast<std::size_t>(before.data() - after.data() - after.size())));
+    if (s.empty()) throw LineError(before, std::string("expected ") + what + " before '" + std::string(before) + "'");
+    return s;
   };
+  if (verb == "move") {
+    std::size_t to = find_word(text, "to");
+    if (to == std::string_view::npos)
+      throw LineError(end_of(text), "expected 'move X to X Y Z [over T]' (missing 'to')");
+    std::string_view to_view = text.substr(to, 2);
+    std::string_view obj = phrase_between(w.front(), to_view, "what to move");
+    e.kind = WorldEvent::Kind::Move;
+    e.object = std::string(obj);
+    e.object_loc.column = static_cast<int>(obj.data() - text.data());
+    auto rest = story_text::words(trim(text.substr(to + 2)));
+    e.to = parse_point(rest, 0, end_of(text), "where to move it");
+    if (rest.size() > 3) {
+      if (story_text::lower(rest[3]) != "over")
+        throw LineError(rest[3], "expected 'over T' after the destination, got '" + std::string(rest[3]) + "'");
+      if (rest.size() < 5) throw LineError(end_of(text), "expected a duration in seconds after 'over'");
+      auto d = story_text::seconds(rest[4]);
+      if (!d) throw LineError(rest[4], "expected a duration in seconds after 'over' (like 1.5s), got '" +
+                                           std::string(rest[4]) + "'");
+      if (rest.size() > 5) throw LineError(rest[5], "unexpected '" + std::string(rest[5]) + "' after the duration");
+      e.over_s = *d;
+    }
+    return e;
+  }
+  if (verb == "set") {
+    std::size_t to = find_word(text, "to");
+    if (to == std::string_view::npos) throw LineError(end_of(text), "expected 'set X to VALUE' (missing 'to')");
+    std::string_view obj = phrase_between(w.front(), text.substr(to, 2), "what to set");
+    std::string_view value = trim(text.substr(to + 2));
+    if (value.empty() || story_text::words(value).size() != 1)
+      throw LineError(value.empty() ? end_of(text) : value, "expected one state value after 'to' (like 'yellow')");
+    e.kind = WorldEvent::Kind::SetState;
+    e.object = std::string(obj);
+    e.object_loc.column = static_cast<int>(obj.data() - text.data());
+    e.value = story_text::lower(value);
+    e.value_loc.column = static_cast<int>(value.data() - text.data());
+    return e;
+  }
+  if (verb == "bring") {
+    if (w.size() < 2 || story_text::lower(w[1]) != "in")
+      throw LineError(w.size() < 2 ? end_of(text) : w[1], "expected 'bring in NAME at PLACE'");
+    if (w.size() < 3) throw LineError(end_of(text), "expected the newcomer's name after 'bring in'");
+    if (w.size() < 5 || story_text::lower(w[3]) != "at")
+      throw LineError(w.size() < 4 ? end_of(text) : w[3], "expected 'at PLACE' after the name (like 'at the door')");
+    e.kind = WorldEvent::Kind::BringIn;
+    e.value = story_text::lower(w[2]);
+    e.value_loc.column = static_cast<int>(w[2].data() - text.data());
+    std::string_view place = trim(from_here(text, w[4]));
+    e.object = std::string(place);
+    e.object_loc.column = static_cast<int>(place.data() - text.data());
+    return e;
+  }
+  if (verb == "remove") {
+    std::string_view obj = story_text::after_word(text, w.front());
+    if (obj.empty()) throw LineError(end_of(text), "expected what to remove (like 'remove the ball')");
+    e.kind = WorldEvent::Kind::Remove;
+    e.object = std::string(obj);
+    e.object_loc.column = static_cast<int>(obj.data() - text.data());
+    return e;
+  }
+  throw LineError(w.front(), "expected a world event: " + std::string(kWorldForms) + ", got '" +
+                                 std::string(w.front()) + "'" + story_text::did_you_mean(verb, kWorldVerbs));
+}
 
-  int number = 0;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    std::size_t nl = text.find('\n', pos);
-    std::string_view raw = text.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
-    pos = nl == std::string_view::npos ? text.size() + 1 : nl + 1;
-    ++number;
-    std::string_view line = raw;
-    if (auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    line = trim(line);
-    if (line.empty()) continue;
+class Parser {
+ public:
+  Parser(std::string_view text, const std::string& file) : text_(text) { story_.file = file; }
 
-    std::size_t sp = line.find_first_of(" \t");
-    std::string_view word = line.substr(0, sp);
-    std::string_view rest = sp == std::string_view::npos ? std::string_view() : trim(line.substr(sp));
-    int rest_col = rest.empty() ? column_of(raw, line) + static_cast<int>(line.size())
-                                : column_of(raw, rest);
+  Story run() {
+    int number = 0;
+    std::size_t pos = 0;
+    while (pos <= text_.size()) {
+      std::size_t nl = text_.find('\n', pos);
+      std::string_view raw = text_.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
+      pos = nl == std::string_view::npos ? text_.size() + 1 : nl + 1;
+      ++number;
+      raw_ = raw;
+      line_ = number;
+      std::string_view line = raw;
+      // '#' starts a comment, except inside a quoted "TEXT" of an expectation.
+      bool quoted = false;
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        if (line[i] == '"') quoted = !quoted;
+        if (line[i] == '#' && !quoted) {
+          line = line.substr(0, i);
+          break;
+        }
+      }
+      line = trim(line);
+      if (line.empty()) continue;
+      try {
+        statement(line);
+      } catch (const LineError& e) {
+        error(e.at, e.what());
+      } catch (const InputError& e) {
+        errors_.push_back(e.what());
+        if (errors_.size() == 1) first_ = e.loc();
+      }
+    }
+    if (!errors_.empty()) {
+      std::string msg = errors_.front().substr(first_.str().size() + std::string(": error: ").size());
+      for (std::size_t i = 1; i < errors_.size(); ++i) msg += "\n" + errors_[i];
+      throw InputError(first_, msg);
+    }
+    std::stable_sort(story_.cues.begin(), story_.cues.end(),
+                     [](const Cue& a, const Cue& b) { return a.t < b.t; });
+    return std::move(story_);
+  }
 
+ private:
+  SourceLoc loc(std::string_view at) const {
+    return {story_.file, line_, static_cast<int>(at.data() - raw_.data()) + 1};
+  }
+  void error(std::string_view at, const std::string& msg) {
+    SourceLoc l = loc(at);
+    if (errors_.empty()) first_ = l;
+    errors_.push_back(l.str() + ": error: " + msg);
+  }
+
+  void statement(std::string_view line) {
+    auto w = story_text::words(line);
+    std::string_view word = w.front();
+    std::string_view rest = story_text::after_word(line, word);
+    std::string_view rest_or_end = rest.empty() ? end_of(line) : rest;
     if (word == "scene") {
-      if (rest.empty()) error(number, rest_col, "expected a scene after 'scene': 'default' or a file path");
-      else story.scene = std::string(rest);
+      if (rest.empty()) throw LineError(rest_or_end, "expected a scene after 'scene': 'default' or a file path");
+      story_.scene = std::string(rest);
     } else if (word == "seed") {
-      auto v = parse_integer<std::uint64_t>(rest, 0, UINT64_MAX);
-      if (!v) error(number, rest_col, "expected a whole number after 'seed', got '" + std::string(rest) + "'");
-      else story.seed = *v;
+      std::uint64_t v = 0;
+      auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
+      if (rest.empty() || ec != std::errc() || p != rest.data() + rest.size())
+        throw LineError(rest_or_end, "expected a whole number after 'seed', got '" + std::string(rest) + "'");
+      story_.seed = v;
     } else if (word == "fps") {
-      auto v = parse_integer<int>(rest, 1, 1000);
-      if (!v) error(number, rest_col, "expected a frame rate from 1 to 1000 after 'fps', got '" + std::string(rest) + "'");
-      else story.fps = *v;
+      int v = 0;
+      auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
+      if (rest.empty() || ec != std::errc() || p != rest.data() + rest.size() || v < 1 || v > 1000)
+        throw LineError(rest_or_end, "expected a frame rate from 1 to 1000 after 'fps', got '" + std::string(rest) + "'");
+      story_.fps = v;
     } else if (word == "end") {
-      auto v = parse_seconds(rest);
-      if (!v) error(number, rest_col, "expected a time in seconds after 'end' (like 20 or 20s), got '" + std::string(rest) + "'");
-      else story.end = *v;
+      auto v = story_text::seconds(rest);
+      if (!v) throw LineError(rest_or_end, "expected a time in seconds after 'end' (like 20 or 20s), got '" +
+                                               std::string(rest) + "'");
+      story_.end = *v;
+    } else if (word == "camera") {
+      camera(line, w);
     } else if (word == "at") {
       std::size_t colon = rest.find(':');
-      if (colon == std::string_view::npos) {
-        error(number, rest_col, "expected 'at TIME: AGENT, INSTRUCTION' (missing ':')");
-        continue;
-      }
-      auto t = parse_seconds(rest.substr(0, colon));
-      if (!t) {
-        error(number, rest_col, "expected a time in seconds after 'at', got '" +
-                                    std::string(trim(rest.substr(0, colon))) + "'");
-        continue;
-      }
-      std::string_view body = trim(rest.substr(colon + 1));
-      int body_col = body.empty() ? column_of(raw, rest) + static_cast<int>(colon) + 1 : column_of(raw, body);
-      std::size_t comma = body.find(',');
-      if (body.empty() || comma == std::string_view::npos || trim(body.substr(0, comma)).empty() ||
-          trim(body.substr(comma + 1)).empty()) {
-        error(number, body_col, "expected 'AGENT, INSTRUCTION' after the time (like 'ava, walk to the table')");
-        continue;
-      }
-      Cue cue;
+      if (colon == std::string_view::npos)
+        throw LineError(rest_or_end, "expected 'at TIME: AGENT, INSTRUCTION' (missing ':')");
+      auto t = story_text::seconds(rest.substr(0, colon));
+      if (!t) throw LineError(rest, "expected a time in seconds after 'at', got '" +
+                                        std::string(trim(rest.substr(0, colon))) + "'");
+      Cue cue = body(line, rest.substr(colon + 1));
       cue.t = *t;
-      cue.agent = std::string(trim(body.substr(0, comma)));
-      cue.instruction = std::string(trim(body.substr(comma + 1)));
-      cue.loc = {filename, number, body_col};
-      story.cues.push_back(std::move(cue));
+      story_.cues.push_back(std::move(cue));
+    } else if (word == "after") {
+      reaction_after(line, rest, rest_or_end);
+    } else if (word == "when") {
+      reaction_when(line, rest, rest_or_end);
+    } else if (word == "expect") {
+      story_.expectations.push_back(parse_expectation(rest, loc(rest_or_end)));
+      story_.expectations.back().loc = loc(word);
+    } else if (w.size() >= 3 && (w[1] == "effort" || story_text::number(w[2]))) {
+      setting(w);
     } else {
-      std::string hint = "expected one of: scene, seed, fps, end, at";
-      error(number, column_of(raw, word), "unknown statement '" + std::string(word) + "'; " + hint);
+      std::string hint = story_text::did_you_mean(word, kStatements);
+      throw LineError(word, "unknown statement '" + std::string(word) + "'" + hint +
+                                "; expected one of: scene, seed, fps, end, camera, at, after, when, "
+                                "expect, or 'AGENT PARAMETER VALUE'");
     }
   }
 
-  if (!errors.empty()) {
-    std::string all = errors.front();
-    for (std::size_t i = 1; i < errors.size(); ++i) all += "\n" + errors[i];
-    // The first error's location leads; the rest follow in the message.
-    std::string msg = all.substr(first.str().size() + std::string(": error: ").size());
-    throw InputError(first, msg);
+  void camera(std::string_view line, const std::vector<std::string_view>& w) {
+    const char* form = "expected 'camera X Y Z looking at X Y Z' (metres)";
+    StoryCamera c;
+    c.position = parse_point(w, 1, end_of(line), "the camera position");
+    if (w.size() < 6 || w[4] != "looking" || w[5] != "at")
+      throw LineError(w.size() > 4 ? w[4] : end_of(line), form);
+    c.target = parse_point(w, 6, end_of(line), "the point the camera looks at");
+    if (w.size() > 9) throw LineError(w[9], "unexpected '" + std::string(w[9]) + "' after the camera target");
+    if (c.position == c.target) throw LineError(w[6], "the camera cannot look at its own position");
+    story_.camera = c;
   }
-  std::stable_sort(story.cues.begin(), story.cues.end(),
-                   [](const Cue& a, const Cue& b) { return a.t < b.t; });
-  return story;
+
+  AgentSetting& setting_for(std::string_view agent, std::string_view at) {
+    for (AgentSetting& s : story_.settings)
+      if (s.agent == agent) return s;
+    AgentSetting s;
+    s.agent = std::string(agent);
+    s.loc = loc(at);
+    story_.settings.push_back(std::move(s));
+    return story_.settings.back();
+  }
+
+  void setting(const std::vector<std::string_view>& w) {
+    AgentSetting& s = setting_for(w[0], w[0]);
+    if (w[1] == "effort") {
+      par::Effort e;
+      for (std::size_t i = 2; i < w.size(); ++i) {
+        std::string word = story_text::lower(w[i]);
+        const EffortWord* found = nullptr;
+        for (const auto& ew : kEffortWords)
+          if (word == ew.word) found = &ew;
+        if (!found)
+          throw LineError(w[i], "expected an Effort element (direct, indirect, strong, light, sudden, "
+                                "sustained, bound, free), got '" + std::string(w[i]) + "'" +
+                                    story_text::did_you_mean(word, effort_words()));
+        float amount = 1.0f;
+        if (i + 1 < w.size()) {
+          if (auto n = story_text::number(w[i + 1])) {
+            if (*n <= 0.0 || *n > 1.0)
+              throw LineError(w[i + 1], "expected an amount in (0, 1] after '" + word + "', got '" +
+                                            std::string(w[i + 1]) + "'");
+            amount = static_cast<float>(*n);
+            ++i;
+          }
+        }
+        e.*(found->factor) = found->sign * amount;
+      }
+      s.effort = e;
+      return;
+    }
+    if (w.size() != 3) throw LineError(w[3], "expected 'AGENT PARAMETER VALUE', with nothing after the value");
+    std::string name(w[1]);
+    s.params[name] = *story_text::number(w[2]);
+    s.param_locs[name] = loc(w[2]);
+    s.name_locs[name] = loc(w[1]);
+  }
+
+  void reaction_after(std::string_view line, std::string_view rest, std::string_view rest_or_end) {
+    std::size_t colon = rest.find(':');
+    if (colon == std::string_view::npos)
+      throw LineError(rest_or_end, "expected 'after AGENT finishes: AGENT, INSTRUCTION' (missing ':')");
+    auto w = story_text::words(rest.substr(0, colon));
+    if (w.size() != 2 || w[1] != "finishes")
+      throw LineError(w.size() >= 2 ? w[1] : rest_or_end,
+                      "expected 'after AGENT finishes:'" +
+                          (w.size() >= 2 ? story_text::did_you_mean(w[1], {"finishes"}) : std::string()));
+    Cue cue = body(line, rest.substr(colon + 1));
+    cue.when.kind = Trigger::Kind::AfterFinishes;
+    cue.when.agent = std::string(w[0]);
+    cue.when.agent_loc = loc(w[0]);
+    story_.reactions.push_back(std::move(cue));
+  }
+
+  void reaction_when(std::string_view line, std::string_view rest, std::string_view rest_or_end) {
+    const char* form = "expected 'when AGENT reaches X:' or 'when AGENT sees X:'";
+    std::size_t colon = rest.find(':');
+    if (colon == std::string_view::npos) throw LineError(rest_or_end, std::string(form) + " (missing ':')");
+    std::string_view head = trim(rest.substr(0, colon));
+    auto w = story_text::words(head);
+    if (w.size() < 2) throw LineError(rest_or_end, form);
+    Trigger t;
+    if (w[1] == "reaches") t.kind = Trigger::Kind::WhenReaches;
+    else if (w[1] == "sees") t.kind = Trigger::Kind::WhenSees;
+    else throw LineError(w[1], std::string(form) + ", got '" + std::string(w[1]) + "'" +
+                                   story_text::did_you_mean(w[1], {"reaches", "sees"}));
+    std::string_view target = story_text::after_word(head, w[1]);
+    if (target.empty()) throw LineError(rest.substr(colon), std::string("expected what ") + std::string(w[0]) +
+                                                                " " + std::string(w[1]) + " before ':'");
+    t.agent = std::string(w[0]);
+    t.agent_loc = loc(w[0]);
+    t.target = std::string(target);
+    t.target_loc = loc(target);
+    Cue cue = body(line, rest.substr(colon + 1));
+    cue.when = std::move(t);
+    story_.reactions.push_back(std::move(cue));
+  }
+
+  // "AGENT, INSTRUCTION" after a trigger's ':'.
+  Cue body(std::string_view line, std::string_view after_colon) {
+    std::string_view b = trim(after_colon);
+    std::string_view at = b.empty() ? end_of(line) : b;
+    std::size_t comma = b.find(',');
+    if (b.empty() || comma == std::string_view::npos || trim(b.substr(0, comma)).empty() ||
+        trim(b.substr(comma + 1)).empty())
+      throw LineError(at, "expected 'AGENT, INSTRUCTION' after the time (like 'ava, walk to the table')");
+    Cue cue;
+    std::string_view agent = trim(b.substr(0, comma));
+    std::string_view text = trim(b.substr(comma + 1));
+    cue.agent = std::string(agent);
+    cue.agent_loc = loc(agent);
+    cue.instruction = std::string(text);
+    cue.loc = loc(b);
+    if (cue.agent == "world") {
+      WorldEvent e = parse_world_event(text);
+      int base = static_cast<int>(text.data() - raw_.data()) + 1;
+      e.object_loc = {story_.file, line_, base + e.object_loc.column};
+      e.value_loc = {story_.file, line_, base + e.value_loc.column};
+      cue.world = std::move(e);
+    }
+    return cue;
+  }
+
+  std::string_view text_;
+  std::string_view raw_;
+  int line_ = 0;
+  Story story_;
+  std::vector<std::string> errors_;
+  SourceLoc first_;
+};
+
+}  // namespace
+
+std::vector<std::string> Story::newcomers() const {
+  std::vector<std::string> out;
+  for (const auto* list : {&cues, &reactions})
+    for (const Cue& c : *list)
+      if (c.world && c.world->kind == WorldEvent::Kind::BringIn) out.push_back(c.world->value);
+  return out;
+}
+
+Story parse_story(std::string_view text, const std::string& filename) {
+  return Parser(text, filename).run();
 }
 
 Story load_story_file(const std::string& path) {

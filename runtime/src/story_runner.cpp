@@ -2,88 +2,465 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <cstdio>
+#include <limits>
+#include <map>
+#include <tuple>
 
+#include <glm/geometric.hpp>
+
+#include "story_refs.h"
+#include "story_text.h"
+#include "vh/io/bvh.h"
 #include "vh/io/file_output.h"
 #include "vh/io/frame_renderer.h"
 
 namespace vh::runtime {
+namespace {
+
+// A newcomer stands this far outside the bounds of the place named (metres),
+// on the side facing the room's centre.
+constexpr float kEntryClearance = 0.45f;
+// Newcomers' height (metres) and colours (linear RGB), by order of entry.
+constexpr float kNewcomerHeight = 1.75f;
+const glm::vec3 kNewcomerColors[] = {{0.2f, 0.5f, 0.25f}, {0.6f, 0.45f, 0.1f}, {0.35f, 0.2f, 0.55f}};
+// Vertical field of view of a story's `camera`, radians (about 50°, as auto_camera).
+constexpr float kStoryVfov = 0.87f;
+
+// Collects every problem found before the story starts; reported in line order.
+struct Problems {
+  std::vector<std::pair<SourceLoc, std::string>> lines;  // location, full message
+  void add(const SourceLoc& l, const std::string& msg) { lines.push_back({l, l.str() + ": error: " + msg}); }
+  // An error of several lines ("file:line:column: error: …" each) adds each.
+  void add(const InputError& e) {
+    std::string_view all = e.what();
+    const std::string prefix = e.loc().file + ":";
+    while (!all.empty()) {
+      std::size_t nl = all.find('\n');
+      std::string_view one = all.substr(0, nl);
+      SourceLoc l = e.loc();
+      if (one.substr(0, prefix.size()) == prefix) {
+        int line = 0, column = 0;
+        if (std::sscanf(std::string(one.substr(prefix.size())).c_str(), "%d:%d", &line, &column) == 2) {
+          l.line = line;
+          l.column = column;
+        }
+      }
+      lines.push_back({l, std::string(one)});
+      all = nl == std::string_view::npos ? std::string_view() : all.substr(nl + 1);
+    }
+  }
+  void throw_if_any() {
+    if (lines.empty()) return;
+    std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.first.line, a.first.column) < std::tie(b.first.line, b.first.column);
+    });
+    const SourceLoc& first = lines.front().first;
+    std::string msg = lines.front().second.substr(first.str().size() + std::string(": error: ").size());
+    for (std::size_t i = 1; i < lines.size(); ++i) msg += "\n" + lines[i].second;
+    throw InputError(first, msg);
+  }
+};
+
+struct Move {
+  world::ObjectId id;
+  std::string name;
+  glm::vec3 from{0.0f}, to{0.0f};
+  float yaw = 0.0f;
+  double t0 = 0.0, duration = 0.0;
+};
+
+struct Reaction {
+  const Cue* cue;
+  Predicate condition;  // for reaches / sees
+  bool fired = false;
+  bool busy_seen = false;  // for finishes: the agent was busy since it was armed
+};
+
+struct Recording {
+  std::uint64_t first_tick = 0;
+  std::vector<motion::Pose> poses;
+};
+
+class StoryRun {
+ public:
+  StoryRun(const Story& story, const RunOptions& options) : story_(story), options_(options) {}
+
+  RunSummary run();
+
+ private:
+  world::SceneDesc prepare_scene(Problems& problems);
+  void check_names(Problems& problems);
+  void fire(const Cue& cue);
+  void world_event(const Cue& cue);
+  void bring_in(const WorldEvent& e, const std::string& text);
+  void apply_moves(double t, std::uint64_t tick);
+  void react();
+  void tell(const std::string& agent, const std::string& text);
+  world::Camera camera(float aspect) const;
+  void record();
+
+  const Story& story_;
+  const RunOptions& options_;
+  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<ExpectationChecker> checker_;
+  std::vector<Reaction> reactions_;
+  std::vector<Move> moves_;
+  std::map<std::string, Recording> recordings_;  // by agent name
+  std::vector<std::string> newcomers_;
+  int entered_ = 0;
+};
+
+world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
+  world::SceneDesc scene = load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
+  for (const AgentSetting& s : story_.settings) {
+    auto it = std::find_if(scene.agents.begin(), scene.agents.end(),
+                           [&](const world::AgentDesc& a) { return a.name == s.agent; });
+    if (it == scene.agents.end()) {
+      if (std::find(newcomers_.begin(), newcomers_.end(), s.agent) == newcomers_.end()) {
+        std::vector<std::string> names;
+        for (const auto& a : scene.agents) names.push_back(a.name);
+        problems.add(s.loc, "no agent named '" + s.agent + "' in the scene" +
+                                story_text::did_you_mean(s.agent, names));
+      }
+      continue;
+    }
+    for (const auto& [name, value] : s.params)
+      it->params[name] = world::AgentParam{value, s.param_locs.at(name), s.name_locs.at(name)};
+    if (s.effort) it->effort = *s.effort;
+  }
+  return scene;
+}
+
+void StoryRun::check_names(Problems& problems) {
+  std::vector<std::string> agents = sim_->agent_names();
+  agents.insert(agents.end(), newcomers_.begin(), newcomers_.end());
+  auto known_agent = [&](const std::string& name, const SourceLoc& loc) {
+    if (std::find(agents.begin(), agents.end(), name) != agents.end()) return;
+    std::string list;
+    for (const auto& a : agents) list += (list.empty() ? "" : ", ") + a;
+    problems.add(loc, "no agent named '" + name + "' in the scene" + story_text::did_you_mean(name, agents) +
+                          "; it has: " + list);
+  };
+  for (const auto* list : {&story_.cues, &story_.reactions}) {
+    for (const Cue& c : *list) {
+      if (c.when.kind != Trigger::Kind::At) known_agent(c.when.agent, c.when.agent_loc);
+      if (c.when.kind == Trigger::Kind::WhenReaches || c.when.kind == Trigger::Kind::WhenSees) {
+        Ref r = resolve(*sim_, c.when.target, newcomers_);
+        if (r.kind == Ref::Kind::None) problems.add(c.when.target_loc, r.error);
+      }
+      if (!c.world) {
+        known_agent(c.agent, c.agent_loc);
+        continue;
+      }
+      const WorldEvent& e = *c.world;
+      Ref r = resolve(*sim_, e.object, e.kind == WorldEvent::Kind::BringIn ? newcomers_ : std::vector<std::string>{});
+      if (r.kind == Ref::Kind::None) {
+        problems.add(e.object_loc, r.error);
+        continue;
+      }
+      if (e.kind == WorldEvent::Kind::BringIn) {
+        if (std::count(agents.begin(), agents.end(), e.value) > 1 || sim_->world().find_by_name(e.value))
+          problems.add(e.value_loc, "there is already something called '" + e.value + "' in the scene");
+        continue;
+      }
+      if (r.kind != Ref::Kind::Object) {
+        problems.add(e.object_loc, "expected an object, got the agent '" + r.name + "'");
+        continue;
+      }
+      const world::Object* o = sim_->world().get(r.object);
+      if (e.kind == WorldEvent::Kind::SetState) {
+        if (!o->desc.state) {
+          problems.add(e.object_loc, display(r) + " has no state to set");
+        } else if (std::find(o->desc.state->values.begin(), o->desc.state->values.end(), e.value) ==
+                   o->desc.state->values.end()) {
+          std::string vals;
+          for (const auto& v : o->desc.state->values) vals += (vals.empty() ? "" : ", ") + v;
+          problems.add(e.value_loc, "expected one of " + display(r) + "'s " + o->desc.state->name +
+                                        " values (" + vals + "), got '" + e.value + "'" +
+                                        story_text::did_you_mean(e.value, o->desc.state->values));
+        }
+      } else if (e.kind == WorldEvent::Kind::Move && !(o->desc.flags & world::kMovable)) {
+        problems.add(e.object_loc, display(r) + " is fixed in place (its scene entry is not \"movable\")");
+      }
+    }
+  }
+}
+
+void StoryRun::tell(const std::string& agent, const std::string& text) {
+  if (!sim_->agent(agent)) {
+    if (options_.on_narration)
+      options_.on_narration({sim_->time(), "", agent + " is not in the scene yet; not told: " + text});
+    return;
+  }
+  sim_->instruct(text, agent);
+}
+
+void StoryRun::fire(const Cue& cue) {
+  if (cue.world) world_event(cue);
+  else tell(cue.agent, cue.instruction);
+}
+
+void StoryRun::bring_in(const WorldEvent& e, const std::string& text) {
+  Ref place = resolve(*sim_, e.object, newcomers_);
+  glm::vec3 centre{0.0f};
+  world::Aabb b;
+  if (place.kind == Ref::Kind::Object && sim_->world().get(place.object)) {
+    b = sim_->world().bounds(place.object);
+    centre = b.center();
+  } else if (place.kind == Ref::Kind::Agent && place.agent) {
+    centre = place.agent->body.root;
+    b = {centre - glm::vec3(0.3f), centre + glm::vec3(0.3f)};
+  } else {
+    sim_->world_event(text + " (" + display(place) + " is not in the scene: nobody enters)");
+    return;
+  }
+  world::Aabb room = io::scene_bounds(sim_->world());
+  glm::vec3 to_room = room.center() - centre;
+  to_room.y = 0.0f;
+  glm::vec3 dir = glm::length(to_room) < 1e-3f ? glm::vec3(0, 0, 1) : glm::normalize(to_room);
+  // Leave the place's bounds along dir (the ray from its centre exits at the
+  // nearest face), then keep a clearance.
+  float out = 0.0f;
+  float limit = std::numeric_limits<float>::infinity();
+  for (int axis : {0, 2})
+    if (std::abs(dir[axis]) > 1e-4f) limit = std::min(limit, 0.5f * (b.max[axis] - b.min[axis]) / std::abs(dir[axis]));
+  if (std::isfinite(limit)) out = limit;
+  world::AgentDesc d;
+  d.name = e.value;
+  d.position = {centre.x + dir.x * (out + kEntryClearance), 0.0f, centre.z + dir.z * (out + kEntryClearance)};
+  d.heading = std::atan2(dir.x, dir.z);
+  d.height = kNewcomerHeight;
+  d.color = kNewcomerColors[entered_++ % 3];
+  for (const AgentSetting& s : story_.settings) {
+    if (s.agent != d.name) continue;
+    for (const auto& [name, value] : s.params)
+      d.params[name] = world::AgentParam{value, s.param_locs.at(name), s.name_locs.at(name)};
+    if (s.effort) d.effort = *s.effort;
+  }
+  sim_->add_agent(d);
+  sim_->world_event(text);
+}
+
+void StoryRun::world_event(const Cue& cue) {
+  const WorldEvent& e = *cue.world;
+  if (e.kind == WorldEvent::Kind::BringIn) {
+    bring_in(e, cue.instruction);
+    return;
+  }
+  Ref r = resolve(*sim_, e.object);
+  world::World& w = sim_->world();
+  const world::Object* o = r.kind == Ref::Kind::Object ? w.get(r.object) : nullptr;
+  if (!o) {
+    sim_->world_event(cue.instruction + " (" + display(r) + " is gone: nothing happens)");
+    return;
+  }
+  switch (e.kind) {
+    case WorldEvent::Kind::Move: {
+      if (o->held_by >= 0) {
+        sim_->world_event(cue.instruction + " (" + display(r) + " is held: not moved)");
+        return;
+      }
+      moves_.erase(std::remove_if(moves_.begin(), moves_.end(), [&](const Move& m) { return m.id == r.object; }),
+                   moves_.end());
+      Move m{r.object, r.name, o->desc.position, e.to, o->desc.yaw, sim_->time(), e.over_s};
+      sim_->world_event(cue.instruction);
+      if (m.duration <= 0.0) w.set_transform(m.id, m.to, m.yaw, sim_->tick());
+      else moves_.push_back(m);
+      return;
+    }
+    case WorldEvent::Kind::SetState:
+      w.set_state(r.object, e.value);
+      sim_->world_event(cue.instruction);
+      return;
+    case WorldEvent::Kind::Remove:
+      for (const auto& a : sim_->agents())
+        for (auto& h : a->body.held)
+          if (h == r.object) h = world::ObjectId{};
+      moves_.erase(std::remove_if(moves_.begin(), moves_.end(), [&](const Move& m) { return m.id == r.object; }),
+                   moves_.end());
+      w.remove(r.object);
+      sim_->world_event(cue.instruction);
+      return;
+    case WorldEvent::Kind::BringIn: return;
+  }
+}
+
+// Interpolates scripted moves to time t (the tick about to be simulated).
+void StoryRun::apply_moves(double t, std::uint64_t tick) {
+  world::World& w = sim_->world();
+  for (auto it = moves_.begin(); it != moves_.end();) {
+    const world::Object* o = w.get(it->id);
+    if (!o || o->held_by >= 0) {  // removed or picked up: the script lets go
+      it = moves_.erase(it);
+      continue;
+    }
+    float u = static_cast<float>(std::clamp((t - it->t0) / it->duration, 0.0, 1.0));
+    w.set_transform(it->id, it->from + (it->to - it->from) * u, it->yaw, tick);
+    it = u >= 1.0f ? moves_.erase(it) : it + 1;
+  }
+}
+
+void StoryRun::react() {
+  for (Reaction& r : reactions_) {
+    if (r.fired) continue;
+    const Trigger& t = r.cue->when;
+    bool go = false;
+    if (t.kind == Trigger::Kind::AfterFinishes) {
+      // Lines for the same agent wait their turn, in file order.
+      bool turn = true;
+      for (const Reaction& other : reactions_) {
+        if (&other == &r) break;
+        if (!other.fired && other.cue->when.kind == Trigger::Kind::AfterFinishes && other.cue->when.agent == t.agent)
+          turn = false;
+      }
+      Agent* a = sim_->agent(t.agent);
+      if (!turn || !a) continue;
+      bool idle = a->tasks.idle() && !a->body.locomotion.active();
+      if (!idle) r.busy_seen = true;
+      go = idle && r.busy_seen;
+    } else {
+      go = observe_predicate(r.condition, *sim_, 0.0).holds;
+    }
+    if (!go) continue;
+    r.fired = true;
+    fire(*r.cue);
+  }
+}
+
+world::Camera StoryRun::camera(float aspect) const {
+  if (story_.camera) {
+    world::Camera c;
+    c.position = story_.camera->position;
+    c.target = story_.camera->target;
+    c.vfov = kStoryVfov;
+    return c;
+  }
+  std::vector<glm::vec3> heads;
+  for (const auto& a : sim_->agents()) heads.push_back(a->body.eye());
+  return io::auto_camera(io::scene_bounds(sim_->world()), heads, aspect);
+}
+
+void StoryRun::record() {
+  for (const auto& a : sim_->agents()) {
+    auto [it, added] = recordings_.try_emplace(a->body.name);
+    if (added) it->second.first_tick = sim_->tick();
+    it->second.poses.push_back(a->body.pose);
+  }
+}
+
+RunSummary StoryRun::run() {
+  newcomers_ = story_.newcomers();
+  Problems problems;
+  world::SceneDesc scene = prepare_scene(problems);
+
+  SimOptions so;
+  so.fps = options_.fps.value_or(story_.fps.value_or(60));
+  so.seed = options_.seed.value_or(story_.seed.value_or(1));
+  so.trace_every = options_.trace_every;
+  try {
+    sim_ = std::make_unique<Simulation>(scene, so);
+  } catch (const InputError& e) {
+    // A bad agent parameter: the module that owns it names it (at the story's line).
+    problems.add(e);
+    problems.throw_if_any();
+  }
+  check_names(problems);
+  try {
+    checker_ = std::make_unique<ExpectationChecker>(story_.expectations, *sim_, newcomers_);
+  } catch (const InputError& e) {
+    problems.add(e);
+  }
+  problems.throw_if_any();
+  for (const Cue& c : story_.reactions) {
+    Reaction r{&c, {}};
+    r.condition.kind = c.when.kind == Trigger::Kind::WhenSees ? Predicate::Kind::Sees : Predicate::Kind::Near;
+    r.condition.subject = c.when.agent;
+    r.condition.object = c.when.target;
+    reactions_.push_back(r);
+  }
+
+  RunSummary summary;
+  const bool out = options_.write_outputs;
+  const std::string frames_dir = options_.out_dir + "/frames";
+  world::ViewBuffers view;
+  if (out && options_.frames_every > 0) io::ensure_directory(frames_dir);
+  auto render_frame = [&] {
+    float aspect = static_cast<float>(options_.frame_width) / static_cast<float>(options_.frame_height);
+    sim_->rays().render(camera(aspect), options_.frame_width, options_.frame_height, view);
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%05llu.png", static_cast<unsigned long long>(sim_->tick()));
+    io::write_png(frames_dir + name, view);
+    summary.files.push_back(frames_dir + name);
+  };
+  auto flush = [&] {
+    for (const Narration& n : sim_->take_narration())
+      if (options_.on_narration) options_.on_narration(n);
+  };
+
+  const double last_cue = story_.cues.empty() ? 0.0 : story_.cues.back().t;
+  const double last_needed = std::max(last_cue, checker_->last_time());
+  const double half_tick = 0.5 / so.fps;
+  std::size_t next = 0;
+  while (true) {
+    while (next < story_.cues.size() && story_.cues[next].t <= sim_->time() + half_tick) fire(story_.cues[next++]);
+    react();
+    checker_->observe(*sim_);
+    flush();
+    if (out) record();
+    if (out && options_.frames_every > 0 &&
+        sim_->tick() % static_cast<std::uint64_t>(options_.frames_every) == 0)
+      render_frame();
+    const double expected_end = story_.end ? *story_.end : last_needed;
+    if (options_.on_progress) options_.on_progress(sim_->time(), expected_end);
+    if (story_.end) {
+      if (sim_->time() + half_tick >= *story_.end) break;
+    } else if (next == story_.cues.size() && sim_->idle() && moves_.empty() &&
+               sim_->time() + half_tick >= last_needed) {
+      break;
+    } else if (next == story_.cues.size() && sim_->time() > last_needed + options_.idle_limit_s) {
+      break;
+    }
+    apply_moves(static_cast<double>(sim_->tick() + 1) / so.fps, sim_->tick() + 1);
+    sim_->step();
+  }
+  flush();
+  summary.expectations = checker_->finish(*sim_);
+  summary.duration = sim_->time();
+  summary.stats = sim_->stats();
+  if (!out) return summary;
+
+  io::ensure_directory(options_.out_dir);
+  std::string trace = options_.out_dir + "/trace.json";
+  sim_->write_trace(trace);
+  summary.files.push_back(trace);
+  for (const auto& a : sim_->agents()) {
+    const Recording& rec = recordings_.at(a->body.name);
+    std::string path = options_.out_dir + "/" + a->body.name + ".bvh";
+    io::write_bvh(path, a->body.skeleton, rec.poses, static_cast<float>(so.fps));
+    summary.files.push_back(path);
+  }
+  return summary;
+}
+
+}  // namespace
+
+int RunSummary::passed() const {
+  return static_cast<int>(std::count_if(expectations.begin(), expectations.end(),
+                                        [](const ExpectationResult& r) { return r.passed; }));
+}
+int RunSummary::failed() const { return static_cast<int>(expectations.size()) - passed(); }
 
 world::SceneDesc load_story_scene(const std::string& scene) {
   if (scene.empty() || scene == "default") return world::default_scene();
   return world::load_scene_file(scene);
 }
 
-RunSummary run_story(const Story& story, const RunOptions& options) {
-  world::SceneDesc scene = load_story_scene(options.scene.empty() ? story.scene : options.scene);
-  for (const Cue& c : story.cues) {
-    bool known = std::any_of(scene.agents.begin(), scene.agents.end(),
-                             [&](const world::AgentDesc& a) { return a.name == c.agent; });
-    if (!known) {
-      std::string names;
-      for (const auto& a : scene.agents) names += (names.empty() ? "" : ", ") + a.name;
-      throw InputError(c.loc, "no agent named '" + c.agent + "' in the scene; it has: " + names);
-    }
-  }
+RunSummary run_story(const Story& story, const RunOptions& options) { return StoryRun(story, options).run(); }
 
-  SimOptions so;
-  so.fps = options.fps.value_or(story.fps.value_or(60));
-  so.seed = options.seed.value_or(story.seed.value_or(1));
-  so.trace_every = options.trace_every;
-  Simulation sim(scene, so);
-
-  // Frames go to their own folder, created once the story has proved valid.
-  const std::string frames_dir = options.out_dir + "/frames";
-  world::Aabb room = io::scene_bounds(sim.world());
-  world::ViewBuffers view;
-  RunSummary summary;
-  auto render_frame = [&] {
-    std::vector<glm::vec3> heads;
-    for (const auto& a : sim.agents()) heads.push_back(a->body.eye());
-    float aspect = static_cast<float>(options.frame_width) / static_cast<float>(options.frame_height);
-    sim.rays().render(io::auto_camera(room, heads, aspect), options.frame_width,
-                      options.frame_height, view);
-    char name[32];
-    std::snprintf(name, sizeof name, "/frame_%05llu.png", static_cast<unsigned long long>(sim.tick()));
-    io::write_png(frames_dir + name, view);
-    summary.files.push_back(frames_dir + name);
-  };
-  if (options.frames_every > 0) io::ensure_directory(frames_dir);
-
-  auto flush = [&] {
-    for (const Narration& n : sim.take_narration())
-      if (options.on_narration) options.on_narration(n);
-  };
-  const double last_cue = story.cues.empty() ? 0.0 : story.cues.back().t;
-  const double half_tick = 0.5 / so.fps;
-  std::size_t next = 0;
-  while (true) {
-    while (next < story.cues.size() && story.cues[next].t <= sim.time() + half_tick) {
-      sim.instruct(story.cues[next].instruction, story.cues[next].agent);
-      ++next;
-    }
-    flush();
-    if (story.end) {
-      if (sim.time() + half_tick >= *story.end) break;
-    } else if (next == story.cues.size() && sim.idle() && sim.time() >= last_cue) {
-      break;
-    } else if (next == story.cues.size() && sim.time() > last_cue + options.idle_limit_s) {
-      break;
-    }
-    if (options.frames_every > 0 && sim.tick() % static_cast<std::uint64_t>(options.frames_every) == 0)
-      render_frame();
-    sim.step();
-  }
-  flush();
-
-  io::ensure_directory(options.out_dir);
-  summary.duration = sim.time();
-  summary.stats = sim.stats();
-  std::string trace = options.out_dir + "/trace.json";
-  sim.write_trace(trace);
-  summary.files.push_back(trace);
-  return summary;
+std::string format_failure(const ExpectationResult& r) {
+  const Expectation& e = *r.expectation;
+  return e.loc.str() + ": expect " + e.text + "\n  expected: " + r.expected + "\n  happened: " + r.happened;
 }
 
 }  // namespace vh::runtime

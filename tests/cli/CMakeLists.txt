@@ -36,3 +36,20 @@ set_tests_properties(cli.deterministic PROPERTIES TIMEOUT 300)
 add_test(NAME cli.no_partial_output
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_partial_output.sh ${vh} ${work}/partial ${data}/bad.story)
 set_tests_properties(cli.no_partial_output PROPERTIES TIMEOUT 60)
+
+# `vhuman test`: the closing line, the exit codes, and a failure report that
+# names the line, what was expected and what happened.
+vh_cli_test(test_passes 0 "^1 passed, 0 failed$" ${vh} test ${data}/passing.story)
+vh_cli_test(test_fails 1 "^1 passed, 1 failed$" ${vh} test ${data}/failing.story)
+vh_cli_test(test_failure_names_its_line 1 "failing.story:3:1: expect by 1: ava is near the lamp$" ${vh} test ${data}/failing.story)
+vh_cli_test(test_failure_says_what_happened 1 "^  happened: .* [0-9.]+ m from the lamp$" ${vh} test ${data}/failing.story)
+vh_cli_test(test_malformed 2 "bad.story:3:[0-9]+: error" ${vh} test ${data}/bad.story)
+vh_cli_test(test_needs_a_story 2 "stories" ${vh} test)
+
+# Every storyboard in scripts/ and scripts/tests/ is a test of its own.
+file(GLOB vh_stories CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.story ${PROJECT_SOURCE_DIR}/scripts/tests/*.story)
+foreach(story ${vh_stories})
+  get_filename_component(name ${story} NAME_WE)
+  add_test(NAME story.${name} COMMAND ${vh} test ${story})
+  set_tests_properties(story.${name} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "[0-9]+ passed, 0 failed")
+endforeach()

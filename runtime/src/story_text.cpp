@@ -1,0 +1,109 @@
+#include "story_text.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "vh/runtime/expectation.h"
+
+namespace vh::runtime {
+
+std::string suggest(std::string_view word, const std::vector<std::string>& options) {
+  std::string w = story_text::lower(word);
+  std::string best;
+  std::size_t best_d = SIZE_MAX;
+  for (const std::string& o : options) {
+    // Edit distance counting a swap of neighbours as one edit (optimal string
+    // alignment), the commonest typing slip.
+    std::vector<std::vector<std::size_t>> d(w.size() + 1, std::vector<std::size_t>(o.size() + 1));
+    for (std::size_t i = 0; i <= w.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= o.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= w.size(); ++i)
+      for (std::size_t j = 1; j <= o.size(); ++j) {
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (w[i - 1] == o[j - 1] ? 0 : 1)});
+        if (i > 1 && j > 1 && w[i - 1] == o[j - 2] && w[i - 2] == o[j - 1])
+          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    const std::vector<std::size_t>& row = d[w.size()];
+    if (row[o.size()] < best_d) {
+      best_d = row[o.size()];
+      best = o;
+    }
+  }
+  // About a third of the word's letters (at least one, at most three) may be wrong.
+  std::size_t allowed = std::clamp<std::size_t>((w.size() + 1) / 3, 1, 3);
+  if (best_d == 0 || best_d > allowed) return {};
+  return best;
+}
+
+namespace story_text {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+std::vector<std::string_view> words(std::string_view s) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && is_space(s[i])) ++i;
+    std::size_t j = i;
+    while (j < s.size() && !is_space(s[j])) ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+std::string_view after_word(std::string_view s, std::string_view word) {
+  std::size_t end = static_cast<std::size_t>(word.data() + word.size() - s.data());
+  return trim(s.substr(std::min(end, s.size())));
+}
+
+std::optional<double> number(std::string_view s) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty()) return std::nullopt;
+  double v = 0.0;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<double> seconds(std::string_view s) {
+  // Largest time a story may name, seconds (a day): beyond it is a typo.
+  constexpr double kMaxTime = 86400.0;
+  s = trim(s);
+  if (!s.empty() && s.back() == 's') s.remove_suffix(1);
+  auto v = number(s);
+  if (!v || *v < 0.0 || *v > kMaxTime) return std::nullopt;
+  return v;
+}
+
+bool starts_with_word(std::string_view s, std::string_view prefix) {
+  return s.substr(0, prefix.size()) == prefix && (s.size() == prefix.size() || is_space(s[prefix.size()]));
+}
+
+std::string_view strip_article(std::string_view s) {
+  s = trim(s);
+  for (std::string_view a : {"the", "a", "an"})
+    if (starts_with_word(s, a)) return trim(s.substr(a.size()));
+  return s;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& options) {
+  std::string s = suggest(word, options);
+  return s.empty() ? std::string() : " (did you mean '" + s + "'?)";
+}
+
+}  // namespace story_text
+}  // namespace vh::runtime
