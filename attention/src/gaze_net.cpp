@@ -149,13 +149,11 @@ struct GazeNet::Bid {
   std::string site;        // aim at this site of an object target ("grasp")
   double priority = 0.0;
   double posted = 0.0;     // for latency
-  bool pursue = true;
   bool is_target = false;  // the request's own target (fixating() reports it)
 };
 
 struct GazeNet::Tick {
   double now;
-  float dt;
   BodyFrame body;
   const Perception& p;
   std::mt19937_64& rng;
@@ -439,7 +437,6 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       b.target.point = e.sweep[e.sweep_next];
       b.priority = e.request.priority;
       b.posted = e.step_asked;
-      b.pursue = false;
       bids.push_back(b);
       return;
     }
@@ -487,10 +484,8 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
     if (e.sub == kTargetSub) {
       b.target = e.request.target;
       b.is_target = true;
-      b.pursue = true;
     } else {
       b.target.point = *e.step_point;
-      b.pursue = false;
     }
     bids.push_back(b);
   }
@@ -554,7 +549,6 @@ void GazeNet::step_track(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   b.target.point = *e.exit_point;
   b.target.name = e.request.target.name;
   b.posted = e.exit_asked;
-  b.pursue = false;
   bids.push_back(b);
 }
 
@@ -643,7 +637,6 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
         g.target.name = "ground";
         g.priority = home.priority + 1.0 + overdue_gain * std::max(0.0f, ug / thr - 1.0f);
         g.posted = e.ground_since;
-        g.pursue = false;
         bids.push_back(g);
         home.posted = e.ground_since;  // coming back is a new shift
       }
@@ -694,7 +687,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     ev.probability = probability;
     ev.noticed = probability > 0.0f && uniform(k.rng) < probability;
     captures_.push_back(ev);
-    if (ev.noticed) plist_.push_back({next_capture_++, t, k.now, false});
+    if (ev.noticed) plist_.push_back({next_capture_++, t, k.now});
   };
   auto visible_now = [&](const GazeTarget& t, Percept& pc) {
     if (k.now - pc.checked < params_.visibility_refresh_s) return pc.visible;
@@ -809,7 +802,6 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     b.target.point = k.body.eye + direction_of(k.body.heading, 0.0f, 0.0f) * 10.0f;
     b.priority = -1e9;
     b.posted = k.now;
-    b.pursue = false;
     bids.push_back(b);
   };
   if (!k.p.rays) {
@@ -826,9 +818,13 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     cam.position = k.body.eye;
     cam.target = k.body.eye + direction_of(k.body.heading, 0.0f, -10.0f * kDeg);
     cam.vfov = params_.idle_view_vfov_deg * kDeg;
-    k.p.rays->render(cam, params_.idle_view_width, params_.idle_view_height, view_, k.p.self_body);
-    auto pts = conspicuous_points(view_, k.body.eye, params_.idle_points, params_.idle_separation_px,
-                                  kMinConspicuity, scratch_);
+    // The view (≈ 7.6 MB at 1000 × 400) is scratch shared by every agent on
+    // the thread: each render overwrites all of it, and only the points are kept.
+    thread_local world::ViewBuffers view;
+    thread_local std::vector<float> scores;
+    k.p.rays->render(cam, params_.idle_view_width, params_.idle_view_height, view, k.p.self_body);
+    auto pts = conspicuous_points(view, k.body.eye, params_.idle_points, params_.idle_separation_px,
+                                  kMinConspicuity, scores);
     idle_points_.clear();
     for (const ConspicuousPoint& c : pts) idle_points_.push_back({c.point, c.score});
     view_time_ = k.now;
@@ -885,7 +881,6 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
   b.target.point = *idle_point_;
   b.priority = -1e9;
   b.posted = k.now;
-  b.pursue = false;
   bids.push_back(b);
 }
 
@@ -914,7 +909,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   glm::vec3 own_velocity(0.0f);
   if (have_last_eye_ && now > last_now_)
     own_velocity = (body.eye - last_eye_) / static_cast<float>(now - last_now_);
-  Tick k{now, dt, body, perception, perception.rng ? *perception.rng : own_rng_, own_velocity};
+  Tick k{now, body, perception, perception.rng ? *perception.rng : own_rng_, own_velocity};
 
   // Where the gaze should go for a point: body-frame yaw and pitch, clamped to
   // what eyes and head reach; `reachable` is false when the clamp bit.
@@ -995,7 +990,6 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
       current_ = win->key;
       current_target_ = win->target;
       current_is_target_ = win->is_target;
-      current_pursue_ = win->pursue;
       pending_level_ = win->key.level;
       pending_behavior_ = win->behavior;
       pending_target_ = win->target;

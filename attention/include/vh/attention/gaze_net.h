@@ -272,7 +272,6 @@ class GazeNet {
   std::optional<Key> current_;
   bool current_is_target_ = false;  // the current bid is its request's own target
   GazeTarget current_target_;
-  bool current_pursue_ = false;
   std::optional<Shift> shift_;  // the movement in progress or pending
   double landed_at_ = -1.0;     // when the last saccade ended
   double on_target_since_ = -1.0;
@@ -296,7 +295,6 @@ class GazeNet {
     int key;
     GazeTarget target;
     double since;
-    bool threat;
   };
   std::vector<Capture> plist_;
   int next_capture_ = 1;
@@ -308,8 +306,6 @@ class GazeNet {
   };
   std::vector<IdlePoint> idle_points_;
   std::vector<glm::vec3> ior_;  // recent idle fixations, newest last
-  world::ViewBuffers view_;
-  std::vector<float> scratch_;
   double view_time_ = -1e9;
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
