@@ -143,10 +143,12 @@ std::string Grammar::suggestion_for(const std::string& word) const {
 }
 
 void Grammar::remember(Referent r) {
-  if (r.name.empty()) return;
+  if (r.name.empty() && r.category.empty()) return;
   r.turn = state_.turn;
   auto& refs = state_.referents;
-  refs.erase(std::remove_if(refs.begin(), refs.end(), [&](const Referent& x) { return x.name == r.name; }), refs.end());
+  refs.erase(std::remove_if(refs.begin(), refs.end(),
+                            [&](const Referent& x) { return x.name == r.name && x.category == r.category; }),
+             refs.end());
   refs.push_back(r);
   if (refs.size() > kMaxReferents) refs.erase(refs.begin());
 }
@@ -802,12 +804,14 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
       // "it" prefers what was acted on, "there" a place something went to.
       const bool want_theme = pk == "thing";
       // Within this input first ("pick up the cup, walk to the shelf and put it
-      // there"), else the most recent of any kind ("walk to the door, open it").
-      for (int pass = 0; pass < 2; ++pass)
+      // there"; "walk to the door, open it"), then the latest of the wanted
+      // kind, then anything.
+      for (int pass = 0; pass < 4; ++pass)
         for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
           if (it->category == "agent") continue;
-          if (pass == 0 && (it->theme != want_theme || it->turn != state_.turn)) continue;
-          r.kind = Resolution::Kind::Resolved;
+          if (pass < 2 && it->turn != state_.turn) continue;
+          if ((pass == 0 || pass == 2) && it->theme != want_theme) continue;
+          r.kind = it->name.empty() ? Resolution::Kind::Unchecked : Resolution::Kind::Resolved;
           r.name = it->name;
           r.category = it->category;
           return r;
@@ -925,6 +929,9 @@ void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::s
       break;
     }
     case Resolution::Kind::Unchecked:
+      // Without a world, "it" can still carry the category along.
+      if (!ctx_.world && np.pronoun.empty() && !r.category.empty() && r.category != "place")
+        remember({"", r.category, role == par::Role::Theme});
       break;
   }
   c.par.objects.push_back({role, ref});
