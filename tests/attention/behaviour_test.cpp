@@ -58,6 +58,7 @@ struct Rig {
   std::vector<GazeShift> shifts;
   std::vector<CaptureEvent> captures;
   bool sense = true;
+  int self_body = -1;
 
   explicit Rig(world::World w, GazeParams p = {}) : world(std::move(w)), net(p) {}
   void build() { rays = std::make_unique<world::RayScene>(world); }
@@ -68,7 +69,7 @@ struct Rig {
     now += kDt;
     rays->update(world);
     net.update(now, static_cast<float>(kDt), body,
-               Perception{world, sense ? rays.get() : nullptr, -1, tick, &rng});
+               Perception{world, sense ? rays.get() : nullptr, self_body, tick, &rng});
     for (auto& s : net.take_shifts()) shifts.push_back(s);
     for (auto& c : net.take_captures()) captures.push_back(c);
   }
@@ -164,6 +165,23 @@ TEST(Search, OccludedTargetIsNotFoundButVisibleOneIs) {
     int id = rig.post("search", rig.object("cup"));
     rig.run(15.0);
     EXPECT_EQ(rig.net.status(id), screened ? RequestStatus::NotFound : RequestStatus::Found) << screened;
+  }
+}
+
+TEST(Search, TheAgentsOwnBodyDoesNotHideTheWorld) {
+  // The eyes sit inside the head capsule: only with the own body ignored is
+  // anything visible.
+  for (bool ignore : {true, false}) {
+    world::World w;
+    w.add(box("cup", {0.1f, 0.1f, 0.1f}, {0.3f, 1.0f, 2.0f}, {0.8f, 0.1f, 0.1f}));
+    int self = w.add_body("ava");
+    w.set_body(self, std::vector<world::Capsule>{{{0, 0.3f, 0}, {0, 1.45f, 0}, 0.2f}, {{0, 1.5f, 0}, {0, 1.7f, 0}, 0.12f}}, 0);
+    Rig rig{std::move(w)};
+    rig.self_body = ignore ? self : -1;
+    rig.build();
+    int id = rig.post("search", rig.object("cup"));
+    rig.run(15.0);
+    EXPECT_EQ(rig.net.status(id), ignore ? RequestStatus::Found : RequestStatus::NotFound) << ignore;
   }
 }
 
