@@ -449,6 +449,16 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
     }
     if (e.phase == Phase::Done && e.status == RequestStatus::NotFound) return;
     YawPitch want = yaw_pitch_of(*pos, k.body);
+    // Seen but beyond what eyes and head reach: localised in the periphery,
+    // found; the gaze goes as far as it can and the task may turn the body.
+    if (e.status != RequestStatus::Found && e.seen.visible &&
+        (std::abs(want.yaw) > kGazeYawReachDeg * kDeg || std::abs(want.pitch) > kGazePitchLimitDeg * kDeg)) {
+      e.status = RequestStatus::Found;
+      e.phase = Phase::Done;
+      e.known = *pos;
+      e.sub = kTargetSub;
+      e.step_asked = k.now;
+    }
     // The next intermediate point is chosen where the last one was fixated.
     bool need_step = !e.step_point || dwell_done(e.sub, params_.search_fixation_s);
     if (need_step && e.status != RequestStatus::Found) {

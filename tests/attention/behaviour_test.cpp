@@ -168,6 +168,24 @@ TEST(Search, OccludedTargetIsNotFoundButVisibleOneIs) {
   }
 }
 
+TEST(Search, TargetBehindIsFoundByTurningTheHeadDuringTheSweep) {
+  // 150° to the left: outside the field until the sweep turns the head, and
+  // beyond what eyes and head reach, so it is found where it was seen.
+  world::World w;
+  w.add(box("cup", {0.2f, 0.2f, 0.2f}, {3.0f * std::sin(150 * kDeg), 1.4f, 3.0f * std::cos(150 * kDeg)},
+            {0.8f, 0.1f, 0.1f}));
+  Rig rig{std::move(w)};
+  rig.build();
+  int id = rig.post("search", rig.object("cup"));
+  rig.run(0.5);
+  EXPECT_EQ(rig.net.status(id), RequestStatus::Searching);
+  rig.run(15.0);
+  ASSERT_EQ(rig.net.status(id), RequestStatus::Found);
+  EXPECT_LT(glm::length(*rig.net.known_position(id) - rig.world.bounds(*rig.world.find_by_name("cup")).center()),
+            0.01f);
+  EXPECT_GT(rig.net.state().head_yaw, 60 * kDeg);  // looking as far round as it can
+}
+
 TEST(Search, TheAgentsOwnBodyDoesNotHideTheWorld) {
   // The eyes sit inside the head capsule: only with the own body ignored is
   // anything visible.
