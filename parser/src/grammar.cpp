@@ -105,6 +105,7 @@ struct Grammar::Clause {
   std::optional<NounPhrase> last_np;  // for a modifier that comes after an argument
   std::optional<std::size_t> last_binding;
   std::string verb_lemma;
+  std::size_t bind_diag_begin = 0, bind_diag_end = 0;  // diagnostics of the last argument bound
 };
 
 Grammar::Grammar(const Lexicon& lex, const par::Actionary& actionary, const Context& ctx, DialogueState& state,
@@ -642,8 +643,10 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     }
     if (ids.empty()) {
       r.kind = Resolution::Kind::Missing;
-      r.message =
-          "I don't see " + std::string(np.plural ? "any " : "a ") + np.head + " here." + suggestion_for(np.head);
+      r.message = "I don't see " +
+                  std::string(np.plural ? "any "
+                                        : (std::string("aeiou").find(np.head[0]) != std::string::npos ? "an " : "a ")) +
+                  np.head + " here." + suggestion_for(np.head);
       return {};
     }
     r.category = w.get(ids.front())->desc.category;
@@ -795,10 +798,8 @@ std::string Grammar::which_question(const std::string& noun, const std::vector<w
 Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) const {
   Resolution r;
   if (!np.pronoun.empty()) {
-    const std::string kind =
-        *lex_.pronouns.match(std::vector<std::string>{np.pronoun.substr(0, np.pronoun.find(' '))}, 0)->first;
     const std::string& p = np.pronoun;
-    std::string pk = kind;
+    std::string pk = "thing";
     if (auto m = lex_.pronouns.match(words_, np.first)) pk = *m->first;
     if (pk == "thing" || pk == "place") {
       // "it" prefers what was acted on, "there" a place something went to.
@@ -902,6 +903,7 @@ std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& t
 
 void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation,
                    const std::string& agent) {
+  c.bind_diag_begin = out_.diagnostics.size();
   Resolution r = resolve(np, agent);
   par::ObjectRef ref;
   ref.text = span_text(np.first, np.last);
@@ -934,6 +936,7 @@ void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::s
         remember({"", r.category, role == par::Role::Theme});
       break;
   }
+  c.bind_diag_end = out_.diagnostics.size();
   c.par.objects.push_back({role, ref});
   c.last_np = np;
   c.last_binding = c.par.objects.size() - 1;
@@ -1109,10 +1112,10 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
                         c.ambiguities.end());
     for (Clause::Ambiguity& a : c.ambiguities)
       if (a.binding > at) --a.binding;
-    // The removed argument's error (if any) stands; a second one would repeat it.
-    const std::size_t before = out_.diagnostics.size();
+    // The unrefined argument's diagnostics are superseded by the refined one's.
+    if (c.bind_diag_end == out_.diagnostics.size() && c.bind_diag_begin <= c.bind_diag_end)
+      out_.diagnostics.resize(c.bind_diag_begin);
     bind(role, np, rel);
-    (void)before;
     return true;
   };
   auto first_open_role = [&]() -> std::optional<par::Role> {
@@ -1943,11 +1946,8 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
     out_.diagnostics.push_back({Severity::Warning, "Okay, never mind.", toks_[b].begin, toks_[e - 1].end});
     return true;
   }
-  if (starts_clause(b, e) || !find_agent(words_[b]).empty() || lex_.vocative_groups.match(words_, b)) {
-    std::size_t k = b;
-    if (!find_agent(words_[b]).empty() || starts_clause(b, e)) return false;
-    (void)k;
-  }
+  // A new instruction, not an answer.
+  if (starts_clause(b, e) || !find_agent(words_[b]).empty()) return false;
   std::size_t i = b;
   // "I mean the red one", "the red one, please", "it's the blue cup"
   if (i + 1 < e && words_[i] == "i" && (words_[i + 1] == "mean" || words_[i + 1] == "meant")) i += 2;
