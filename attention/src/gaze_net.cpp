@@ -670,7 +670,8 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
 }
 
 void GazeNet::sense_periphery(const Tick& k) {
-  threats_.clear();
+  std::vector<CollisionThreat> previous;
+  previous.swap(threats_);
   if (!k.p.rays) return;
   const world::World& w = k.p.world;
   int budget = params_.max_visibility_checks;
@@ -718,6 +719,24 @@ void GazeNet::sense_periphery(const Tick& k) {
     return t_closest > 0.0f && t_closest < params_.collision_horizon_s && closest < params_.collision_radius_m;
   };
 
+  // A new threat is reported once, as a capture that is always noticed.
+  auto add_threat = [&](const CollisionThreat& t) {
+    bool known = std::any_of(previous.begin(), previous.end(), [&](const CollisionThreat& p) {
+      return p.body == t.body && p.id == t.id;
+    });
+    if (!known) {
+      CaptureEvent ev;
+      ev.t = k.now;
+      ev.object = t.object;
+      ev.person = t.body >= 0;
+      ev.noticed = true;
+      ev.collision = true;
+      ev.probability = 1.0f;
+      captures_.push_back(ev);
+    }
+    threats_.push_back(t);
+  };
+
   // Objects that moved since the last update.
   w.for_each([&](const world::Object& o) {
     if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
@@ -742,7 +761,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     float tc = 0, closest = 0;
     bool threat = collision_course(c, pc.velocity, tc, closest);
     if (threat && visible_now(t, pc)) {
-      threats_.push_back({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
+      add_threat({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
       return;
     }
     if (already_attended(t)) return;
@@ -775,7 +794,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     bool moving = glm::length(pc.velocity) >= params_.motion_threshold_mps;
     float tc = 0, closest = 0;
     if (moving && collision_course(c, pc.velocity, tc, closest) && visible_now(t, pc)) {
-      threats_.push_back({bodies[i].agent, {}, static_cast<int>(i), c, pc.velocity, tc, closest});
+      add_threat({bodies[i].agent, {}, static_cast<int>(i), c, pc.velocity, tc, closest});
       pc.in_view = true;
       continue;
     }

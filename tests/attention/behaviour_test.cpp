@@ -537,6 +537,10 @@ TEST(Capture, ObjectOnACollisionCourseIsTrackedAndReported) {
     }
   }
   EXPECT_TRUE(reported);
+  // The trace hears of it once, as a noticed collision capture.
+  int collisions = 0;
+  for (const CaptureEvent& c : rig.captures) collisions += c.collision && c.noticed && c.object == "ball";
+  EXPECT_EQ(collisions, 1);
   bool tracked = false;
   for (const GazeShift& s : rig.shifts)
     if (s.behavior == "collision" && s.target == "ball") tracked = true;

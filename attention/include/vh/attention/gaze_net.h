@@ -104,7 +104,7 @@ struct CaptureEvent {
   std::string object;        // object or agent name
   bool person = false;       // another agent's body
   bool noticed = false;
-  bool collision = false;    // on a collision course with the agent
+  bool collision = false;    // a new collision threat (always noticed)
   float probability = 0.0f;  // of capture, as rolled
 };
 
