@@ -4,6 +4,7 @@
 //    through RayScene, while tracking a ball, monitoring a crossing light and
 //    walking to the door. Counters: agent_step (CPU time per agent per tick) and x_realtime (simulated
 //    seconds per CPU second).
+//  - BM_IdleCrowd: 200 idle agents looking spontaneously for 10 s.
 //  - BM_SpontaneousView: the idle view, a 1000 × 400 RayScene render plus the
 //    conspicuity pass; BM_Conspicuity the pass alone; BM_BareEmbreeView a bare
 //    rtcIntersect1 loop over the same pixel-centre rays on a flat Embree scene
@@ -134,6 +135,38 @@ void BM_Crowd(benchmark::State& state) {
   state.counters["captures_per_agent_s"] = static_cast<double>(captures) / (ticks * kDt * kAgents);
 }
 BENCHMARK(BM_Crowd)->Unit(benchmark::kMillisecond);
+
+// 200 agents with nothing to do: spontaneous looking. Each renders its view
+// when it starts idling; nothing moves, so 600 ticks (10 s) hold that one
+// render per agent and then idle looks from the points kept.
+void BM_IdleCrowd(benchmark::State& state) {
+  Room room;
+  world::RayScene rays(room.world);
+  std::vector<GazeNet> nets(kAgents);
+  std::vector<attention::BodyFrame> bodies(kAgents);
+  std::vector<std::mt19937_64> rngs;
+  for (int i = 0; i < kAgents; ++i) {
+    float x = -4.0f + 8.0f * static_cast<float>(i % 20) / 19.0f;
+    float z = -3.5f + 2.5f * static_cast<float>(i / 20) / 9.0f;
+    bodies[static_cast<std::size_t>(i)] = {{x, 1.6f, z}, 0.3f * std::sin(static_cast<float>(i))};
+    rngs.emplace_back(static_cast<std::uint64_t>(i) + 1);
+  }
+  std::uint64_t tick = 0, views = 0;
+  for (auto _ : state) {
+    ++tick;
+    double now = static_cast<double>(tick) * kDt;
+    for (std::size_t i = 0; i < nets.size(); ++i) {
+      nets[i].update(now, static_cast<float>(kDt), bodies[i],
+                     attention::Perception{room.world, &rays, -1, tick, &rngs[i]});
+      nets[i].take_shifts();
+    }
+  }
+  for (const GazeNet& n : nets) views += n.views_rendered();
+  double ticks = static_cast<double>(state.iterations());
+  state.counters["x_realtime"] = benchmark::Counter(ticks * kDt, benchmark::Counter::kIsRate);
+  state.counters["views_per_agent"] = static_cast<double>(views) / kAgents;
+}
+BENCHMARK(BM_IdleCrowd)->Iterations(600)->Unit(benchmark::kMillisecond);
 
 world::Camera view_camera() {
   world::Camera cam;

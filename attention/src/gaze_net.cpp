@@ -750,8 +750,10 @@ void GazeNet::sense_periphery(const Tick& k) {
     }
     glm::vec3 c = w.bounds(o.id).center();
     sample(k.now, c, 1.0f, pc);
-    if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
     if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
+    // Any move nearby may change the idle view (it may have left the field).
+    view_dirty_ = true;
+    if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
     YawPitch yp = yaw_pitch_of(c, k.body);
     if (!in_field(yp, state_, params_)) return;
     GazeTarget t;
@@ -792,6 +794,7 @@ void GazeNet::sense_periphery(const Tick& k) {
       continue;
     }
     bool moving = glm::length(pc.velocity) >= params_.motion_threshold_mps;
+    if (moving) view_dirty_ = true;
     float tc = 0, closest = 0;
     if (moving && collision_course(c, pc.velocity, tc, closest) && visible_now(t, pc)) {
       add_threat({bodies[i].agent, {}, static_cast<int>(i), c, pc.velocity, tc, closest});
@@ -838,7 +841,9 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     return;
   }
   // A fresh view when the old one no longer shows what the agent faces.
-  bool stale = views_rendered_ == 0 || k.now - view_time_ >= params_.idle_refresh_s ||
+  // Something moved in the field: the view is refreshed once it is
+  // idle_refresh_s old. A still scene seen from a still place is never re-rendered.
+  bool stale = views_rendered_ == 0 || (view_dirty_ && k.now - view_time_ >= params_.idle_refresh_s) ||
                glm::length(k.body.eye - view_eye_) > params_.idle_moved_m ||
                std::abs(wrap(k.body.heading - view_heading_)) > params_.idle_turned_deg * kDeg ||
                k.p.world.layout_version() != view_layout_;
@@ -861,6 +866,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     view_heading_ = k.body.heading;
     view_layout_ = k.p.world.layout_version();
     ++views_rendered_;
+    view_dirty_ = false;
   }
   bool serving = current_ && current_->level == Level::Idle && current_->entry == 1 && idle_point_;
   bool done = serving && on_target_since_ >= 0.0 && k.now - on_target_since_ >= idle_dwell_;

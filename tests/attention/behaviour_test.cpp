@@ -562,8 +562,8 @@ TEST(Idle, LooksLandOnConspicuousFeaturesNotBlankWallsAndDoNotRepeat) {
   rig.build();
   rig.run(20.0);
   ASSERT_GE(rig.shifts.size(), 10u);
-  // Standing still, the view is rendered again only every idle_refresh_s.
-  EXPECT_LE(rig.net.views_rendered(), 1u + static_cast<std::uint64_t>(20.0 / rig.net.params().idle_refresh_s));
+  // Standing still in a still scene, one view serves throughout.
+  EXPECT_EQ(rig.net.views_rendered(), 1u);
   const GazeShift* prev = nullptr;
   for (const GazeShift& s : rig.shifts) {
     EXPECT_EQ(s.level, Level::Idle);
@@ -581,6 +581,34 @@ TEST(Idle, LooksLandOnConspicuousFeaturesNotBlankWallsAndDoNotRepeat) {
     }
     prev = &s;
   }
+}
+
+TEST(Idle, ViewIsRenderedAgainAfterSomethingMovedInIt) {
+  GazeParams p;
+  p.distractibility = 0.0f;
+  world::World w;
+  w.add(box("wall", {40.0f, 20.0f, 0.1f}, {0.0f, -5.0f, 5.0f}, {0.7f, 0.7f, 0.7f}));
+  w.add(box("poster", {0.4f, 0.4f, 0.05f}, {-1.0f, 1.2f, 4.9f}, {0.1f, 0.3f, 0.9f}));
+  world::ObjectId ball = w.add(sphere("ball", 0.3f, {1.0f, 1.0f, 4.5f}));
+  Rig rig{std::move(w), p};
+  rig.build();
+  rig.run(1.0);
+  EXPECT_EQ(rig.net.views_rendered(), 1u);
+  rig.world.set_transform(ball, {1.8f, 0.4f, 4.5f}, 0.0f, rig.next_tick());
+  rig.step();
+  rig.run(p.idle_refresh_s - 1.2);
+  EXPECT_EQ(rig.net.views_rendered(), 1u);  // not before the view is idle_refresh_s old
+  rig.run(0.5);
+  EXPECT_EQ(rig.net.views_rendered(), 2u);
+  // Later looks go to where the ball is now, never where it was.
+  rig.shifts.clear();
+  rig.run(12.0);
+  bool at_new = false;
+  for (const GazeShift& s : rig.shifts) {
+    EXPECT_GT(glm::length(s.point - glm::vec3(1.0f, 1.15f, 4.65f)), 0.3f);
+    if (glm::length(s.point - glm::vec3(1.8f, 0.55f, 4.5f)) < 0.3f) at_new = true;
+  }
+  EXPECT_TRUE(at_new);
 }
 
 TEST(Idle, SameSeedSameLooks) {

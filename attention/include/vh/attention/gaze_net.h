@@ -311,6 +311,7 @@ class GazeNet {
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
   std::uint64_t views_rendered_ = 0;
+  bool view_dirty_ = false;  // something moved in the field since the last render
   int idle_sub_ = 0;
   double idle_dwell_ = 0.0;
   std::optional<glm::vec3> idle_point_;

@@ -90,7 +90,7 @@ struct GazeParams {
   int idle_separation_px = 40;          // between kept points, pixels [1, 1000]
   float idle_fixation_min_s = 0.4f;     // idle fixations last uniformly in [min, max], s
   float idle_fixation_max_s = 1.2f;
-  float idle_refresh_s = 5.0f;          // re-render a still view after this, s [0.1, 600]
+  float idle_refresh_s = 5.0f;          // re-render after this when something moved in view, s [0.1, 600]
   float idle_moved_m = 0.25f;           // re-render when the eyes moved this far, m
   float idle_turned_deg = 10.0f;        // or the body turned this much, °
   float ior_radius_deg = 6.0f;          // inhibition of return: no look within this of …, °
