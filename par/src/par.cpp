@@ -110,7 +110,8 @@ void to_json(nlohmann::json& j, const Par& p) {
                        {"relation", b.object.relation}});
   }
   nlohmann::json conditions = nlohmann::json::array();
-  for (const Condition& c : p.conditions) conditions.push_back({{"kind", to_string(c.kind)}, {"text", c.text}});
+  for (const Condition& c : p.conditions)
+    conditions.push_back({{"kind", to_string(c.kind)}, {"text", c.text}, {"subject", c.subject}, {"value", c.value}});
   nlohmann::json subactions = nlohmann::json::array();
   for (const Par& s : p.subactions) subactions.push_back(s);
   j = nlohmann::json{

@@ -887,6 +887,56 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
 
 // ---------------------------------------------------------------- clauses
 
+par::Condition Grammar::make_condition(par::ConditionKind kind, std::size_t b, std::size_t e) const {
+  par::Condition c{kind, span_text(b, e), {}, {}};
+  // The first noun phrase that names an agent or a scene object is the subject;
+  // a word among that object's state values is the value ("turns green").
+  // The words after a determiner are tried longest first, since a condition's
+  // verb follows its noun phrase directly ("the crossing light turns green").
+  for (std::size_t j = b; j < e && c.subject.empty(); ++j) {
+    if (toks_[j].kind != Token::Kind::Word) continue;
+    if (const std::string a = find_agent(words_[j]); !a.empty()) {
+      c.subject = a;
+      break;
+    }
+    if (!lex_.determiners.count(words_[j])) continue;
+    for (std::size_t len = std::min<std::size_t>(kMaxNpWords, e - j - 1); len >= 1 && c.subject.empty(); --len) {
+      NounPhrase np;
+      np.first = j;
+      np.last = j + 1 + len;
+      bool words_only = true;
+      for (std::size_t q = j + 1; q < j + 1 + len; ++q) words_only = words_only && toks_[q].kind == Token::Kind::Word;
+      if (!words_only) continue;
+      np.head = words_[j + len];
+      for (std::size_t q = j + 1; q < j + len; ++q) np.adjectives.push_back(words_[q]);
+      const int budget = wordnet_budget_;
+      wordnet_budget_ = 0;  // guesses, not worth a WordNet search each
+      const Resolution r = resolve(np, current_agent_);
+      wordnet_budget_ = budget;
+      if (r.kind == Resolution::Kind::Resolved) c.subject = r.name;
+      // "the light turns green": of the lights, the one that can be green.
+      if (r.kind == Resolution::Kind::Ambiguous) {
+        std::vector<std::string> fitting;
+        for (world::ObjectId id : r.candidates) {
+          const world::ObjectDesc& d = ctx_.world->get(id)->desc;
+          bool fits = false;
+          for (std::size_t q = b; q < e && d.state; ++q) fits = fits || contains(d.state->values, words_[q]);
+          if (fits) fitting.push_back(d.name);
+        }
+        if (fitting.size() == 1) c.subject = fitting.front();
+      }
+    }
+  }
+  if (!c.subject.empty() && ctx_.world) {
+    if (auto id = ctx_.world->find_by_name(c.subject)) {
+      const world::ObjectDesc& d = ctx_.world->get(*id)->desc;
+      for (std::size_t j = b; j < e && d.state && c.value.empty(); ++j)
+        if (contains(d.state->values, words_[j])) c.value = words_[j];
+    }
+  }
+  return c;
+}
+
 std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& text) const {
   std::size_t i = b;
   while (i < e) {
@@ -1720,20 +1770,18 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
           (kind == "after" && !starts_clause(i + cj->second, e)) || kind == "before") {
         std::string text;
         const std::size_t k = condition_text(i + cj->second, e, text);
-        par::ConditionKind ck = kind == "when"    ? par::ConditionKind::When
-                                : kind == "until" ? par::ConditionKind::Until
-                                : kind == "while" ? par::ConditionKind::While
-                                                  : par::ConditionKind::After;
+        // "before the light turns red" is a deadline: until it does.
+        par::ConditionKind ck = kind == "when"                        ? par::ConditionKind::When
+                                : kind == "until" || kind == "before" ? par::ConditionKind::Until
+                                : kind == "while"                     ? par::ConditionKind::While
+                                                                      : par::ConditionKind::After;
         if (text.empty()) {
           diag(Severity::Error, "Expected a condition after '" + span_text(i, i + cj->second) + "'.", i,
                i + cj->second);
-        } else if (clauses.empty() || comma(k) || k >= e) {
-          if (clauses.empty())
-            carried = par::Condition{ck, text};
-          else
-            clauses.back().par.conditions.push_back({ck, text});
+        } else if (clauses.empty()) {
+          carried = make_condition(ck, i + cj->second, k);
         } else {
-          clauses.back().par.conditions.push_back({ck, text});
+          clauses.back().par.conditions.push_back(make_condition(ck, i + cj->second, k));
         }
         i = comma(k) ? k + 1 : k;
         continue;
@@ -1805,13 +1853,13 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
           Clause during;
           ++clauses_;
           i = clause(j + cj->second, e, during);
-          c.par.conditions.push_back({par::ConditionKind::While, during.par.text});
+          c.par.conditions.push_back({par::ConditionKind::While, during.par.text, {}, {}});
           during.par.queued = c.par.queued;
           clauses.push_back(std::move(c));
           clauses.push_back(std::move(during));
           continue;
         }
-        if (kind == "before") {
+        if (kind == "before" && starts_clause(j + cj->second, e)) {
           next_queued = true;
           i = j + cj->second;
         }

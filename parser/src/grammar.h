@@ -95,6 +95,8 @@ class Grammar {
   void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
   std::size_t clause(std::size_t b, std::size_t e, Clause& c);
   std::size_t condition_text(std::size_t b, std::size_t e, std::string& text) const;
+  // The condition over tokens [b, e) with its subject and state value, if found.
+  par::Condition make_condition(par::ConditionKind kind, std::size_t b, std::size_t e) const;
   bool starts_clause(std::size_t i, std::size_t e) const;
   std::optional<VerbMatch> match_verb(std::size_t i, std::size_t e, bool report) const;
   std::optional<VerbMatch> verb_from_wordnet(const std::string& lemma) const;

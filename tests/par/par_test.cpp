@@ -65,7 +65,7 @@ TEST(Par, JsonHasSnakeCaseFields) {
   p.agent = "ava";
   p.objects.push_back({Role::Destination, {"the red table", "table", {"red"}, "table", ""}});
   p.distance_m = 3.0f;
-  p.conditions.push_back({ConditionKind::When, "the light turns green"});
+  p.conditions.push_back({ConditionKind::When, "the light turns green", "crossing_light", "green"});
   p.manner.words = {"slowly"};
   p.manner.effort = {0.0f, 0.0f, -0.2f, 0.4f};
   p.manner.speed = 0.6f;

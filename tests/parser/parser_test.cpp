@@ -274,5 +274,33 @@ TEST_F(ParserTest, SpansPointAtTheWordsAtFault) {
   EXPECT_EQ(text.substr(d.begin, d.end - d.begin), "the purple ball");
 }
 
+TEST_F(ParserTest, ConditionsNameTheirSubjectAndState) {
+  ParseResult r = parse("wait until the crossing light turns green and then cross the street");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.pars.size(), 2u);
+  ASSERT_EQ(r.pars[0].conditions.size(), 1u);
+  const par::Condition& c = r.pars[0].conditions[0];
+  EXPECT_EQ(c.kind, par::ConditionKind::Until);
+  EXPECT_EQ(c.text, "the crossing light turns green");
+  EXPECT_EQ(c.subject, "crossing_light");
+  EXPECT_EQ(c.value, "green");
+  // Of the two lights (the lamp is also "light"), only one can turn green.
+  ParseResult g = parse("cross the street when the light turns green");
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(g.pars[0].conditions[0].subject, "crossing_light");
+  EXPECT_EQ(g.pars[0].conditions[0].value, "green");
+  ParseResult w = parse("when ben sits down, wave");
+  ASSERT_TRUE(w.ok());
+  ASSERT_EQ(w.pars[0].conditions.size(), 1u);
+  EXPECT_EQ(w.pars[0].conditions[0].subject, "ben");
+  EXPECT_TRUE(w.pars[0].conditions[0].value.empty());
+  ParseResult u = parse("walk forward until you reach the door");
+  ASSERT_TRUE(u.ok());
+  EXPECT_EQ(u.pars[0].conditions[0].subject, "door");
+  const nlohmann::json j = r.pars[0];
+  EXPECT_EQ(j["conditions"][0]["subject"], "crossing_light");
+  EXPECT_EQ(j["conditions"][0]["value"], "green");
+}
+
 }  // namespace
 }  // namespace vh::parser

@@ -61,6 +61,11 @@ const char* to_string(ConditionKind k);
 struct Condition {
   ConditionKind kind = ConditionKind::After;
   std::string text;
+  // What the parser could pin down, for the planner to test directly: the scene
+  // object or agent the condition is about ("the light" → "crossing_light") and
+  // the state value it names ("green"); empty when not found.
+  std::string subject;
+  std::string value;
 };
 
 enum class Structure { Sequence, ParallelJoin, ParallelIndependent, Select, RepeatWhile };

@@ -40,9 +40,11 @@
 //    and nod") starts both at once.
 //  * Par::instead is true for "… instead": the instruction replaces the
 //    agent's current one.
-//  * Conditions ("when the light turns green", "until ben arrives") stay as
-//    text in Par::conditions; "A while B" with B an action starts both, with a
-//    While condition on A naming B's words.
+//  * Conditions ("when the light turns green", "until ben arrives") keep their
+//    words in Par::conditions, with `subject` (the scene object or agent named,
+//    "crossing_light", "ben") and `value` (a state value of that object named,
+//    "green") when the parser can tell; "before X" is Until X. "A while B" with
+//    B an action starts both, with a While condition on A naming B's words.
 //  * A group vocative ("Ava and Ben, …", "everyone, …", "both of you, …")
 //    produces one Par per agent.
 //  * Repetition ("wave twice", "nod three times", at most 10) becomes that many
