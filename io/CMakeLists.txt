@@ -1,1 +1,3 @@
-vh_module(io PUBLIC vh::world vh::motion PRIVATE PkgConfig::OIIO)
+# TinyGLTF: Debian ships it as a shared library (the implementation compiled in).
+find_package(TinyGLTF REQUIRED)
+vh_module(io PUBLIC vh::world vh::motion PRIVATE PkgConfig::OIIO TinyGLTF::TinyGLTF)

@@ -42,5 +42,26 @@ vh_build() {
   cmake --build "$VH_BUILD" -j"$(nproc)"
 }
 
+# The Khronos glTF validator, which a CTest test runs on scene.glb: an npm
+# package installed into the build folder, only when missing.
+VH_GLTF_VALIDATOR_VERSION="2.0.0-dev.3.10"
+vh_install_npm() {
+  local dir="$VH_BUILD/npm"
+  [ -f "$dir/node_modules/gltf-validator/package.json" ] && return 0
+  if ! command -v npm >/dev/null; then
+    # Debian's Node.js and npm, unless a Node.js with its own npm is there.
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    echo "vhuman: installing Debian packages: nodejs npm"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+  fi
+  mkdir -p "$dir"
+  echo "vhuman: installing npm gltf-validator into $dir"
+  npm install --prefix "$dir" --no-audit --no-fund --silent \
+    "gltf-validator@$VH_GLTF_VALIDATOR_VERSION" >/dev/null
+}
+
 vh_install_packages
+vh_install_npm
 vh_build

@@ -12,8 +12,10 @@
 #include "story_refs.h"
 #include "story_text.h"
 #include "vh/io/bvh.h"
+#include "vh/io/contact_sheet.h"
 #include "vh/io/file_output.h"
 #include "vh/io/frame_renderer.h"
+#include "vh/io/gltf_writer.h"
 
 namespace vh::runtime {
 namespace {
@@ -107,6 +109,8 @@ class StoryRun {
   std::vector<Reaction> reactions_;
   std::vector<Move> moves_;
   std::map<std::string, Recording> recordings_;  // by agent name
+  std::map<std::string, glm::vec3> colors_;      // by agent name, for glTF
+  std::unique_ptr<io::GltfRecorder> gltf_;
   std::vector<std::string> newcomers_;
   int entered_ = 0;
 };
@@ -232,6 +236,7 @@ void StoryRun::bring_in(const WorldEvent& e, const std::string& text) {
   d.heading = std::atan2(dir.x, dir.z);
   d.height = kNewcomerHeight;
   d.color = kNewcomerColors[entered_++ % 3];
+  colors_[d.name] = d.color;
   for (const AgentSetting& s : story_.settings) {
     if (s.agent != d.name) continue;
     for (const auto& [name, value] : s.params)
@@ -342,11 +347,16 @@ world::Camera StoryRun::camera(float aspect) const {
 }
 
 void StoryRun::record() {
+  std::vector<io::GltfAgentFrame> frames;
   for (const auto& a : sim_->agents()) {
     auto [it, added] = recordings_.try_emplace(a->body.name);
     if (added) it->second.first_tick = sim_->tick();
     it->second.poses.push_back(a->body.pose);
+    auto c = colors_.find(a->body.name);
+    frames.push_back({a->body.name, &a->body.skeleton, &a->body.pose,
+                      c == colors_.end() ? world::AgentDesc{}.color : c->second});
   }
+  gltf_->sample(sim_->world(), frames);
 }
 
 RunSummary StoryRun::run() {
@@ -380,8 +390,12 @@ RunSummary StoryRun::run() {
     reactions_.push_back(r);
   }
 
+  for (const auto& a : scene.agents) colors_[a.name] = a.color;
   RunSummary summary;
   const bool out = options_.write_outputs;
+  if (out) gltf_ = std::make_unique<io::GltfRecorder>(sim_->world(), static_cast<float>(so.fps));
+  io::ContactSheet sheet;
+  world::ViewBuffers sheet_view;
   const std::string frames_dir = options_.out_dir + "/frames";
   world::ViewBuffers view;
   if (out && options_.frames_every > 0) io::ensure_directory(frames_dir);
@@ -411,6 +425,12 @@ RunSummary StoryRun::run() {
     if (out && options_.frames_every > 0 &&
         sim_->tick() % static_cast<std::uint64_t>(options_.frames_every) == 0)
       render_frame();
+    if (out && options_.sheet_every > 0 &&
+        sim_->tick() % static_cast<std::uint64_t>(options_.sheet_every) == 0) {
+      float aspect = static_cast<float>(options_.sheet_tile_width) / static_cast<float>(options_.sheet_tile_height);
+      sim_->rays().render(camera(aspect), options_.sheet_tile_width, options_.sheet_tile_height, sheet_view);
+      sheet.add(sheet_view, sim_->time());
+    }
     const double expected_end = story_.end ? *story_.end : last_needed;
     if (options_.on_progress) options_.on_progress(sim_->time(), expected_end);
     if (story_.end) {
@@ -439,6 +459,14 @@ RunSummary StoryRun::run() {
     std::string path = options_.out_dir + "/" + a->body.name + ".bvh";
     io::write_bvh(path, a->body.skeleton, rec.poses, static_cast<float>(so.fps));
     summary.files.push_back(path);
+  }
+  std::string glb = options_.out_dir + "/scene.glb";
+  gltf_->write(glb);
+  summary.files.push_back(glb);
+  if (sheet.size() > 0) {
+    std::string png = options_.out_dir + "/sheet.png";
+    sheet.write(png);
+    summary.files.push_back(png);
   }
   return summary;
 }

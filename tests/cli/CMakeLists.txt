@@ -53,3 +53,17 @@ foreach(story ${vh_stories})
   add_test(NAME story.${name} COMMAND ${vh} test ${story})
   set_tests_properties(story.${name} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "[0-9]+ passed, 0 failed")
 endforeach()
+
+# scene.glb passes the Khronos glTF validator (npm gltf-validator, installed by
+# scripts/setup.sh into BUILD/npm) with zero errors.
+set(VH_NPM_DIR ${PROJECT_BINARY_DIR}/npm CACHE PATH "where scripts/setup.sh installs npm packages")
+add_test(NAME cli.gltf_valid
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_valid.sh ${vh} ${work}/gltf ${data}/gltf.story ${VH_NPM_DIR}/node_modules)
+set_tests_properties(cli.gltf_valid PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION ": 0 errors")
+
+# `vhuman run` writes every output it lists.
+vh_cli_test(run_writes_bvh_and_glb 0 "wrote .*/ava\\.bvh" ${vh} run ${data}/gltf.story --out ${work}/outputs --sheet 30)
+add_test(NAME cli.run_writes_sheet
+         COMMAND sh -c "\"$0\" run \"$1\" --out \"$2\" --sheet 30 >/dev/null && head -c 4 \"$2/sheet.png\" | tail -c 3 && echo && head -c 4 \"$2/scene.glb\" && echo && test -s \"$2/cleo.bvh\" && echo bvh"
+                 ${vh} ${data}/gltf.story ${work}/sheet)
+set_tests_properties(cli.run_writes_sheet PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "^PNG\nglTF\nbvh")
