@@ -1996,6 +1996,47 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
   }
   // A new instruction, not an answer.
   if (starts_clause(b, e) || !find_agent(words_[b]).empty()) return false;
+  {
+    // "both", "all of them": the instruction once per candidate, in turn;
+    // "either", "any", "whichever": the first candidate.
+    const std::string& w = words_[b];
+    const bool all = w == "both" || w == "all" || w == "each";
+    const bool any = w == "either" || w == "any" || w == "whichever";
+    std::size_t k = b + 1;
+    if (k + 1 < e && words_[k] == "of" && (words_[k + 1] == "them" || words_[k + 1] == "those"))
+      k += 2;
+    else if (k < e && words_[k] == "one")
+      ++k;
+    while (k < e && (toks_[k].kind == Token::Kind::Punct || words_[k] == "please")) ++k;
+    const PendingSlot first = pend.slots.front();
+    const bool single_question = std::all_of(pend.slots.begin(), pend.slots.end(), [&](const PendingSlot& sl) {
+      return sl.question == first.question && sl.candidates == first.candidates;
+    });
+    if ((all || any) && k == e && single_question && ctx_.world) {
+      std::vector<par::Par> pars;
+      for (std::size_t pi = 0; pi < pend.pars.size(); ++pi) {
+        const auto slot =
+            std::find_if(pend.slots.begin(), pend.slots.end(), [&](const PendingSlot& sl) { return sl.par == pi; });
+        if (slot == pend.slots.end()) {
+          pars.push_back(pend.pars[pi]);
+          continue;
+        }
+        const std::size_t n = all ? slot->candidates.size() : 1;
+        for (std::size_t ci = 0; ci < n; ++ci) {
+          par::Par p = pend.pars[pi];
+          par::ObjectRef& ref = p.objects[slot->binding].object;
+          ref.resolved = slot->candidates[ci];
+          if (auto id = ctx_.world->find_by_name(ref.resolved)) ref.category = ctx_.world->get(*id)->desc.category;
+          if (ci > 0) p.queued = true;
+          remember({ref.resolved, ref.category, p.objects[slot->binding].role == par::Role::Theme});
+          pars.push_back(std::move(p));
+        }
+      }
+      out_.pars = std::move(pars);
+      state_.pending.reset();
+      return true;
+    }
+  }
   std::size_t i = b;
   // "I mean the red one", "the red one, please", "it's the blue cup"
   if (i + 1 < e && words_[i] == "i" && (words_[i + 1] == "mean" || words_[i + 1] == "meant")) i += 2;
