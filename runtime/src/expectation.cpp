@@ -261,7 +261,7 @@ Observation observe_predicate(const Predicate& p, const Simulation& sim, double 
       float angle = angle_to_box(body.eye(), glm::normalize(g.direction), bounds(r));
       o.holds = angle <= kGazeToleranceDeg;
       o.measure = angle;
-      std::string on = g.target.empty() ? "nothing named" : display(resolve(sim, g.target));
+      std::string on = g.target.empty() ? "no named target" : display(resolve(sim, g.target));
       o.seen = p.subject + "'s gaze on " + on + ", " + fmt("%.1f deg from ", angle) + display(r);
       return o;
     }
