@@ -147,6 +147,36 @@ TEST(Story, ParsesTriggersWorldEventsSettingsAndCamera) {
   EXPECT_EQ(s.newcomers(), std::vector<std::string>{"cleo"});
 }
 
+TEST(Story, EveryTruncationAndCorruptionIsAnErrorOrAStory) {
+  // Cut a story that uses every statement at every byte, and flip bytes with a
+  // seeded stream: parsing must either succeed or throw InputError.
+  const std::string text =
+      "scene default\nseed 7\nfps 30\nend 9\ncamera 0 3 -6 looking at 0 1 1\n"
+      "ava distractibility 0.8\nava effort light 0.5 free\n"
+      "at 1: world, move the ball to (2, 0, 3) over 1.5s\nat 2: world, set the light to red\n"
+      "at 3: world, bring in cleo at the door\nat 4: world, remove the ball\n"
+      "after ava finishes: ava, wave\nwhen ava reaches the lamp: ben, wave\nwhen ben sees ava: ben, wave\n"
+      "expect between 1 and 2: ava never looks at the ball\nexpect by 3: the red cup is on the table\n"
+      "expect at 2: ben says \"hi\"\nexpect at 2: ben is always doing walk\n";
+  auto parses_or_reports = [](const std::string& t) {
+    try {
+      parse_story(t, "s.story");
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("s.story:", 0), 0u) << e.what();
+    }
+  };
+  for (std::size_t n = 0; n <= text.size(); ++n) parses_or_reports(text.substr(0, n));
+  std::uint64_t state = 12345;
+  for (int round = 0; round < 300; ++round) {
+    std::string t = text;
+    for (int k = 0; k < 3; ++k) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      t[(state >> 33) % t.size()] = static_cast<char>((state >> 17) & 0xff);
+    }
+    parses_or_reports(t);
+  }
+}
+
 // Runs a story headless and returns its summary.
 RunSummary run(const Story& s) {
   RunOptions o;
