@@ -249,6 +249,38 @@ TEST(Track, GazeWaitsAtThePredictedExitBeforeTheBallReappears) {
   EXPECT_GT(ahead->point.x, positions[static_cast<std::size_t>((arrived_at - 0.8) / kDt)].x + 0.3f);
 }
 
+TEST(Track, BallBehindAPersonIsAwaitedWhereItComesOut) {
+  // The occluder is another agent's body, 2.5 m ahead.
+  world::World w;
+  int ava = w.add_body("ava");
+  w.set_body(ava, std::vector<world::Capsule>{{{0.0f, 0.3f, 2.5f}, {0.0f, 1.4f, 2.5f}, 0.25f}}, 0);
+  world::ObjectId ball = w.add(sphere("ball", 0.2f, {-1.5f, 0.7f, 4.0f}));
+  Rig rig{std::move(w)};
+  rig.build();
+  int id = rig.post("track", rig.object("ball"));
+  rig.run(0.8);
+  double hidden_at = -1, back_at = -1;
+  bool hidden_status = false;
+  for (int i = 0; i < 60 * 6 && back_at < 0; ++i) {
+    glm::vec3 p = rig.world.get(ball)->desc.position + glm::vec3(0.4f * kDt, 0, 0);
+    rig.world.set_transform(ball, p, 0.0f, rig.next_tick());
+    rig.step();
+    float vis = rig.rays->visibility(rig.body.eye, ball);
+    if (hidden_at < 0 && vis < rig.net.params().min_visible_fraction) hidden_at = rig.now;
+    if (hidden_at >= 0 && rig.net.status(id) == RequestStatus::Hidden) hidden_status = true;
+    if (hidden_at >= 0 && back_at < 0 && vis >= rig.net.params().min_visible_fraction) back_at = rig.now;
+  }
+  ASSERT_GT(hidden_at, 0);
+  ASSERT_GT(back_at, hidden_at);
+  EXPECT_TRUE(hidden_status);
+  const GazeShift* ahead = nullptr;
+  for (const GazeShift& s : rig.shifts)
+    if (s.t > hidden_at && s.t < back_at) ahead = &s;
+  ASSERT_NE(ahead, nullptr);
+  EXPECT_LT(ahead->t + ahead->duration_s, back_at);
+  EXPECT_GT(ahead->point.x, 0.25f);  // on the far side of the figure
+}
+
 TEST(Track, SlowTargetIsPursuedWithoutSaccades) {
   world::World w;
   world::ObjectId ball = w.add(sphere("ball", 0.2f, {0.0f, 1.5f, 5.0f}));
