@@ -32,7 +32,8 @@ std::string suggest(std::string_view word, const std::vector<std::string>& optio
   }
   // About a third of the word's letters (at least one, at most three) may be wrong.
   std::size_t allowed = std::clamp<std::size_t>((w.size() + 1) / 3, 1, 3);
-  if (best_d == 0 || best_d > allowed) return {};
+  // Equal but for case is worth saying; equal is not.
+  if (best == word || best_d > allowed) return {};
   return best;
 }
 

@@ -50,6 +50,7 @@ TEST(Expectation, SuggestsOnlyPlausibleMisspellings) {
   EXPECT_EQ(suggest("tabel", {"table", "lamp"}), "table");
   EXPECT_EQ(suggest("xyzzy", {"table", "lamp"}), "");
   EXPECT_EQ(suggest("table", {"table"}), "");  // nothing to suggest for a correct word
+  EXPECT_EQ(suggest("Ava", {"ava", "ben"}), "ava");
 }
 
 TEST(Expectation, GazeWalkAndIdleAreMeasured) {
