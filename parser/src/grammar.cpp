@@ -139,6 +139,7 @@ std::string Grammar::span_text(std::size_t first_tok, std::size_t last_tok) cons
 }
 
 std::string Grammar::suggestion_for(const std::string& word) const {
+  if (speculative_) return {};
   std::string s = nearest_word(word, scene_words_);
   return s.empty() ? std::string() : " Did you mean '" + s + "'?";
 }
@@ -665,6 +666,7 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       for (world::ObjectId id : ids) seen.push_back(describe_candidate(id, ids));
       r.kind = Resolution::Kind::Missing;
       r.message = "There is no " + adj + " " + noun + " here; I see " + join(seen, ", ") + "." + [&] {
+        if (speculative_) return std::string();
         std::vector<std::string> adjs;
         for (world::ObjectId id : ids)
           for (const std::string& a : w.get(id)->desc.adjectives) adjs.push_back(a);
@@ -909,9 +911,12 @@ par::Condition Grammar::make_condition(par::ConditionKind kind, std::size_t b, s
       if (!words_only) continue;
       np.head = words_[j + len];
       for (std::size_t q = j + 1; q < j + len; ++q) np.adjectives.push_back(words_[q]);
+      // Guesses: not worth a WordNet search or a suggestion each.
       const int budget = wordnet_budget_;
-      wordnet_budget_ = 0;  // guesses, not worth a WordNet search each
+      wordnet_budget_ = 0;
+      speculative_ = true;
       const Resolution r = resolve(np, current_agent_);
+      speculative_ = false;
       wordnet_budget_ = budget;
       if (r.kind == Resolution::Kind::Resolved) c.subject = r.name;
       // "the light turns green": of the lights, the one that can be green.

@@ -140,6 +140,7 @@ class Grammar {
   // WordNet lookups left for this input: a line of unknown words costs at most
   // this many database searches (each up to a few milliseconds).
   mutable int wordnet_budget_ = 48;
+  mutable bool speculative_ = false;  // resolving a guess: skip suggestions
   std::string current_agent_;  // the addressed agent of the sentence being parsed
   bool is_known_word(std::size_t i) const;
   bool elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out);
