@@ -1,6 +1,8 @@
 // WordNet 3.0 fallbacks: unknown verbs reach Actionary actions through
 // synonyms, glosses and hypernyms (keeping the manner their gloss names);
 // unknown nouns reach scene categories.
+#include <chrono>
+
 #include <gtest/gtest.h>
 
 #include "test_scene.h"
@@ -100,6 +102,16 @@ TEST_F(WordNetTest, UnrelatedVerbsStayUnknown) {
     ParseResult r = parser_.parse(verb, ctx_);
     EXPECT_FALSE(r.ok()) << verb;
   }
+}
+
+TEST_F(WordNetTest, FirstUseIsQuick) {
+  // Opening the database and the first lookups a parse needs (under CTest each
+  // test runs in its own process, so this is a cold start). Target: < 300 ms.
+  const auto t0 = std::chrono::steady_clock::now();
+  ParseResult r = parser_.parse("saunter to the lamp", ctx_);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(ms, 300.0);
 }
 
 }  // namespace
