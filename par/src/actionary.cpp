@@ -161,7 +161,7 @@ const Actionary& Actionary::builtin() {
   static const Actionary instance = [] {
     auto text = data::file("actions.json");
     if (!text) throw InputError(SourceLoc{"actions.json"}, "the embedded Actionary is missing");
-    return from_json(*text, "actions.json");
+    return from_json(*text, data::origin("actions.json"));
   }();
   return instance;
 }

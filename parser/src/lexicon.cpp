@@ -96,7 +96,9 @@ Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
     const std::size_t at = text.find("\"" + key + "\"");
     throw InputError(locate(filename, text, at == std::string_view::npos ? 0 : at), "\"" + key + "\": " + msg);
   };
+  std::string current;  // the section being read, to place type errors
   auto section = [&](const char* key, json::value_t type) -> const json& {
+    current = key;
     if (!doc.is_object() || !doc.contains(key) || doc[key].type() != type)
       fail(key, type == json::value_t::array ? "expected an array" : "expected an object");
     return doc[key];
@@ -153,7 +155,7 @@ Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
       lex.manner.add(phrase, e);
     }
   } catch (const json::exception& e) {
-    throw InputError(SourceLoc{filename}, std::string("unexpected value type: ") + e.what());
+    fail(current, std::string("unexpected value type (") + e.what() + ")");
   }
   return lex;
 }
@@ -162,7 +164,7 @@ const Lexicon& Lexicon::builtin() {
   static const Lexicon instance = [] {
     auto text = data::file("lexicon.json");
     if (!text) throw InputError(SourceLoc{"lexicon.json"}, "the embedded lexicon is missing");
-    return from_json(*text, "lexicon.json");
+    return from_json(*text, data::origin("lexicon.json"));
   }();
   return instance;
 }
