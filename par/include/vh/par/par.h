@@ -38,7 +38,10 @@ struct ObjectRef {
   std::string category;                 // head noun mapped to a scene category: "cup"
   std::vector<std::string> adjectives;  // "red"
   std::string resolved;                 // scene object or agent name; empty if unresolved
-  std::string relation;  // spatial preposition that introduced it: "on", "in", "near", … or empty
+  // The spatial relation its preposition named, for destinations and sources:
+  // "on", "in", "near", "under", "behind", "in_front_of", "left_of",
+  // "right_of", "at", "toward", "from", or empty.
+  std::string relation;
 };
 
 struct RoleBinding {
@@ -50,7 +53,7 @@ struct RoleBinding {
 struct Manner {
   std::vector<std::string> words;
   Effort effort;        // absolute Effort after shifting the agent's default
-  float speed = 1.0f;   // multiplier on the action's neutral speed, > 0
+  float speed = 1.0f;   // multiplier on the action's neutral speed, in [0.2, 3] from the parser
 };
 
 enum class ConditionKind { After, While, When, Until };
