@@ -3,7 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
 namespace vh::planner {
+
+AgentBody::AgentBody(std::string name_, float height_)
+    : name(std::move(name_)),
+      height(height_),
+      skeleton(motion::Skeleton::humanoid(height_)),
+      gait(skeleton),
+      arms{motion::ArmController(skeleton, motion::Side::Left),
+           motion::ArmController(skeleton, motion::Side::Right)} {}
 
 glm::vec3 AgentBody::eye() const {
   using motion::Joint;
@@ -11,11 +22,75 @@ glm::vec3 AgentBody::eye() const {
           world_pose.position[motion::index(Joint::RightEye)]) * 0.5f;
 }
 
+glm::vec3 AgentBody::hand(Hand h) const {
+  return world_pose.position[motion::index(h == Hand::Left ? motion::Joint::LeftHand
+                                                           : motion::Joint::RightHand)];
+}
+
 float AgentBody::reach_distance(const world::World& world, world::ObjectId object) const {
   world::Aabb b = world.bounds(object);
   float dx = std::max({b.min.x - root.x, 0.0f, root.x - b.max.x});
   float dz = std::max({b.min.z - root.z, 0.0f, root.z - b.max.z});
   return std::hypot(dx, dz);
+}
+
+std::optional<Hand> AgentBody::free_hand(const world::World& world, const glm::vec3& toward) const {
+  // Left is +X in the body frame at heading 0; rotate the target into it.
+  glm::vec3 d = toward - root;
+  float local_x = d.x * std::cos(heading) - d.z * std::sin(heading);
+  Hand first = local_x >= 0.0f ? Hand::Left : Hand::Right;
+  Hand second = first == Hand::Left ? Hand::Right : Hand::Left;
+  for (Hand h : {first, second}) {
+    std::size_t i = static_cast<std::size_t>(h);
+    if (!world.get(held[i]) && !arms[i].active()) return h;
+  }
+  return std::nullopt;
+}
+
+std::optional<Hand> AgentBody::holding(world::ObjectId object) const {
+  for (Hand h : {Hand::Left, Hand::Right})
+    if (held[static_cast<std::size_t>(h)] == object && object.valid()) return h;
+  return std::nullopt;
+}
+
+void apply_lean(motion::Pose& pose, float lean) {
+  using motion::Joint;
+  using motion::index;
+  // People bend mostly at the hips: the pelvis tips forward over the legs,
+  // which keep their place, and the spine curves the rest of the way.
+  // Positive rotation about +X tips +Y (up) towards +Z (forward).
+  constexpr float kHipShare = 0.7f;
+  const glm::vec3 x{1.0f, 0.0f, 0.0f};
+  glm::quat hip = glm::angleAxis(kHipShare * lean, x);
+  pose.rotation[index(Joint::Hips)] = pose.rotation[index(Joint::Hips)] * hip;
+  for (Joint leg : {Joint::LeftUpLeg, Joint::RightUpLeg})
+    pose.rotation[index(leg)] = glm::inverse(hip) * pose.rotation[index(leg)];
+  glm::quat spine = glm::angleAxis((1.0f - kHipShare) * lean / 3.0f, x);
+  for (Joint j : {Joint::Spine, Joint::Spine1, Joint::Spine2})
+    pose.rotation[index(j)] = pose.rotation[index(j)] * spine;
+}
+
+std::optional<AgentBody::Posture> AgentBody::posture_to_reach(Hand h, const glm::vec3& target) const {
+  using motion::Joint;
+  Joint shoulder = h == Hand::Left ? Joint::LeftArm : Joint::RightArm;
+  Joint fore = h == Hand::Left ? Joint::LeftForeArm : Joint::RightForeArm;
+  Joint wrist = h == Hand::Left ? Joint::LeftHand : Joint::RightHand;
+  // Comfortable reach: nearly the straight arm, so the elbow keeps a bend.
+  float reach = 0.95f * (glm::length(skeleton.offset[motion::index(fore)]) +
+                         glm::length(skeleton.offset[motion::index(wrist)]));
+  constexpr float kLeanStep = 0.05f;    // radians between tried leans
+  constexpr float kCrouchStep = 0.05f;  // metres between tried crouches
+  motion::WorldPose wp;
+  for (float c = 0.0f; c <= kMaxCrouch + 1e-4f; c += kCrouchStep) {
+    for (float l = 0.0f; l <= kMaxLean + 1e-4f; l += kLeanStep) {
+      motion::Pose trial = pose;
+      trial.root.y += crouch - c;
+      apply_lean(trial, l - lean);
+      motion::forward_kinematics(skeleton, trial, wp);
+      if (glm::length(target - wp.position[motion::index(shoulder)]) <= reach) return Posture{l, c};
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace vh::planner

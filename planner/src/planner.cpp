@@ -1,9 +1,11 @@
 #include "vh/planner/planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "tasks.h"
+#include "vh/par/actionary.h"
 
 namespace vh::planner {
 namespace {
@@ -14,6 +16,26 @@ constexpr double kLookHold = 2.0;
 constexpr double kGlanceHold = 0.3;
 // Running speed relative to the preferred walking speed (≈ 3 m/s).
 constexpr float kRunFactor = 2.2f;
+// An object is within reach when its footprint is this close to the root,
+// metres: the arm (≈ 0.33 × height to the wrist) plus a forward lean.
+constexpr float kWithinReach = 0.6f;
+// Preparatory actions nest at most this deep (pick up → approach → …).
+constexpr int kMaxDepth = 4;
+
+// What the plan will have changed by the time a step runs: preparatory
+// conditions are checked against this, not against the world as it is now.
+struct PlanState {
+  glm::vec3 root{0.0f};
+  std::vector<world::ObjectId> holding;
+  int free_hands = 2;
+};
+
+struct Planning {
+  const AgentBody& agent;
+  const world::World& world;
+  PlanState state;
+  Plan plan;
+};
 
 std::optional<Place> place_of(const par::ObjectRef& ref, const world::World& world) {
   if (ref.resolved.empty()) return std::nullopt;
@@ -47,87 +69,273 @@ float direction_angle(const std::string& d) {
   return 0.0f;
 }
 
-// The object a PAR is about: its destination for motion verbs, else its theme.
-const par::ObjectRef* focus(const par::Par& par) {
-  if (const auto* d = par.object(par::Role::Destination)) return d;
-  return par.object(par::Role::Theme);
-}
-
-Plan fail(std::string why) {
-  Plan p;
-  p.error = std::move(why);
-  return p;
-}
-
 std::string what(const par::ObjectRef& ref) { return ref.text.empty() ? ref.category : ref.text; }
 
-}  // namespace
+// Horizontal distance from a floor point to a place's footprint, metres.
+float distance_to(const Planning& p, const glm::vec3& from, const Place& place) {
+  if (place.target.kind == attention::GazeTarget::Kind::Object) {
+    world::Aabb b = p.world.bounds(place.target.object);
+    float dx = std::max({b.min.x - from.x, 0.0f, from.x - b.max.x});
+    float dz = std::max({b.min.z - from.z, 0.0f, from.z - b.max.z});
+    return std::hypot(dx, dz);
+  }
+  auto pos = place.position(p.world);
+  return pos ? std::hypot(pos->x - from.x, pos->z - from.z) : std::numeric_limits<float>::max();
+}
 
-Plan expand(const par::Par& par, const AgentBody&, const world::World& world) {
-  Plan plan;
+// The place a role names, or an error said to the user.
+struct Resolved {
+  std::optional<Place> place;
+  std::string error;
+};
+
+Resolved resolve(const par::Par& par, par::Role role, const Planning& p, const std::string& missing) {
+  const par::ObjectRef* ref = par.object(role);
+  if (!ref) return {std::nullopt, missing};
+  auto place = place_of(*ref, p.world);
+  if (!place) return {std::nullopt, "I don't know where " + what(*ref) + " is."};
+  return {place, ""};
+}
+
+bool holds(const PlanState& s, world::ObjectId id) {
+  return std::find(s.holding.begin(), s.holding.end(), id) != s.holding.end();
+}
+
+bool add_steps(const par::Par& par, Planning& p, int depth);
+
+// A preparatory action, made into a PAR of its own with the roles it needs.
+bool prepare(const par::Par& par, const std::string& action, par::Role role, Planning& p, int depth) {
+  par::Par sub;
+  sub.action = action;
+  sub.agent = par.agent;
+  sub.manner = par.manner;
+  if (const par::ObjectRef* ref = par.object(role)) sub.objects.push_back({par::Role::Theme, *ref});
+  return add_steps(sub, p, depth + 1);
+}
+
+// Checks the uPAR's preparatory specifications in order; runs the action of
+// each that does not hold. False with p.plan.error set if one cannot be met.
+bool preparations(const par::Par& par, const par::UPar& u, Planning& p, int depth) {
+  for (const auto& [condition, action] : u.preparatory) {
+    if (condition == "theme_within_reach" || condition == "destination_within_reach" ||
+        condition == "recipient_within_reach") {
+      par::Role role = condition == "theme_within_reach"         ? par::Role::Theme
+                       : condition == "destination_within_reach" ? par::Role::Destination
+                                                                 : par::Role::Recipient;
+      const par::ObjectRef* ref = par.object(role);
+      if (!ref) continue;
+      auto place = place_of(*ref, p.world);
+      // What is in the agent's own hands is within reach.
+      if (place && place->target.kind == attention::GazeTarget::Kind::Object &&
+          holds(p.state, place->target.object))
+        continue;
+      if (place && distance_to(p, p.state.root, *place) <= kWithinReach) continue;
+      if (!prepare(par, action, role, p, depth)) return false;
+    } else if (condition == "holding_theme") {
+      const par::ObjectRef* ref = par.object(par::Role::Theme);
+      auto place = ref ? place_of(*ref, p.world) : std::nullopt;
+      if (place && place->target.kind == attention::GazeTarget::Kind::Object &&
+          holds(p.state, place->target.object))
+        continue;
+      if (!prepare(par, action, par::Role::Theme, p, depth)) return false;
+    } else if (condition == "hand_free") {
+      if (p.state.free_hands > 0) continue;
+      // Both hands full: put down what the right hand holds, at the feet.
+      world::ObjectId id = p.state.holding.back();
+      const world::Object* o = p.world.get(id);
+      if (!o) continue;
+      Place floor;
+      floor.target.point = p.state.root + glm::vec3(std::sin(p.agent.heading), 0.0f, std::cos(p.agent.heading)) * 0.3f;
+      floor.target.name = "floor";
+      p.plan.steps.push_back(std::make_unique<PutTask>(id, o->desc.name, floor, par.manner.effort));
+      p.state.holding.pop_back();
+      ++p.state.free_hands;
+    }
+    // "standing": agents do not sit yet, so they always stand.
+    // "crossing_safe": a crossing waits for the light through its conditions.
+  }
+  return true;
+}
+
+// The step that performs the action itself, after its preparations.
+bool core(const par::Par& par, Planning& p) {
   const std::string& a = par.action;
+  auto& steps = p.plan.steps;
+  const par::Effort& effort = par.manner.effort;
+  auto error = [&](std::string why) {
+    p.plan.error = std::move(why);
+    return false;
+  };
 
-  if (a == "walk" || a == "run" || a == "go" || a == "come" || a == "approach" || a == "cross") {
+  if (a == "walk" || a == "run" || a == "go" || a == "come" || a == "approach" || a == "cross" ||
+      a == "follow") {
     bool run = a == "run";
     float speed = walk_speed(par) * (run ? kRunFactor : 1.0f);
-    if (const auto* ref = focus(par)) {
-      auto place = place_of(*ref, world);
-      if (!place) return fail("I don't know where " + what(*ref) + " is.");
-      plan.steps.push_back(std::make_unique<WalkTask>(*place, speed, run));
-      return plan;
+    par::Role role = par.object(par::Role::Destination) ? par::Role::Destination : par::Role::Theme;
+    if (par.object(role)) {
+      Resolved r = resolve(par, role, p, "");
+      if (!r.place) return error(r.error);
+      steps.push_back(std::make_unique<WalkTask>(*r.place, speed, run, effort, a == "follow"));
+      if (auto pos = r.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
+      return true;
     }
     if (par.distance_m || !par.direction.empty()) {
-      float distance = par.distance_m.value_or(1.0f);
-      plan.steps.push_back(
-          std::make_unique<WalkTask>(direction_angle(par.direction), distance, speed));
-      return plan;
+      steps.push_back(std::make_unique<WalkTask>(direction_angle(par.direction),
+                                                 par.distance_m.value_or(1.0f), speed, effort));
+      return true;
     }
-    return fail("Where should I " + a + " to?");
+    return error("Where should I " + a + " to?");
   }
 
-  if (a == "look_at" || a == "glance_at" || a == "watch" || a == "track" || a == "monitor" ||
-      a == "look") {
-    const auto* ref = focus(par);
-    if (!ref) return fail("What should I look at?");
-    auto place = place_of(*ref, world);
-    if (!place) return fail("I don't know where " + what(*ref) + " is.");
+  if (a == "look_at" || a == "glance_at" || a == "watch" || a == "track" || a == "monitor" || a == "look") {
+    Resolved r = resolve(par, par::Role::Theme, p, "What should I look at?");
+    if (!r.place) return error(r.error);
     bool follow = a == "watch" || a == "track" || a == "monitor";
-    double hold = follow ? std::numeric_limits<double>::infinity()
-                 : a == "glance_at" ? kGlanceHold
-                                    : kLookHold;
+    double hold = follow ? std::numeric_limits<double>::infinity() : a == "glance_at" ? kGlanceHold : kLookHold;
     if (par.duration_s) hold = *par.duration_s;
     std::string behavior = follow ? (a == "monitor" ? "monitor" : "track") : "look";
-    plan.steps.push_back(std::make_unique<LookTask>(a, *place, hold, behavior, 5));
-    return plan;
+    steps.push_back(std::make_unique<LookTask>(a, *r.place, hold, behavior, 5));
+    return true;
+  }
+
+  if (a == "look_for") {
+    Resolved r = resolve(par, par::Role::Theme, p, "What should I look for?");
+    if (!r.place) return error(r.error);
+    steps.push_back(std::make_unique<SearchTask>(*r.place));
+    return true;
   }
 
   if (a == "turn" || a == "face") {
-    if (const auto* ref = focus(par)) {
-      auto place = place_of(*ref, world);
-      if (!place) return fail("I don't know where " + what(*ref) + " is.");
-      plan.steps.push_back(std::make_unique<TurnTask>(*place));
-      return plan;
+    par::Role role = par.object(par::Role::Theme) ? par::Role::Theme : par::Role::Destination;
+    if (par.object(role)) {
+      Resolved r = resolve(par, role, p, "");
+      if (!r.place) return error(r.error);
+      steps.push_back(std::make_unique<TurnTask>(*r.place));
+      return true;
     }
     float angle = par.angle_rad ? *par.angle_rad : direction_angle(par.direction);
     if (par.direction == "right" && par.angle_rad) angle = -std::abs(*par.angle_rad);
-    if (angle == 0.0f) return fail("Which way should I turn?");
-    plan.steps.push_back(std::make_unique<TurnTask>(angle));
-    return plan;
+    if (angle == 0.0f) return error("Which way should I turn?");
+    steps.push_back(std::make_unique<TurnTask>(angle));
+    return true;
+  }
+
+  if (a == "pick_up") {
+    Resolved r = resolve(par, par::Role::Theme, p, "What should I pick up?");
+    if (!r.place) return error(r.error);
+    if (r.place->target.kind != attention::GazeTarget::Kind::Object) return error("I can't pick up " + r.place->name() + ".");
+    steps.push_back(std::make_unique<PickUpTask>(*r.place, effort));
+    p.state.holding.push_back(r.place->target.object);
+    --p.state.free_hands;
+    return true;
+  }
+
+  if (a == "put" || a == "drop" || a == "give" || a == "carry") {
+    Resolved theme = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
+    if (!theme.place || theme.place->target.kind != attention::GazeTarget::Kind::Object)
+      return error(theme.place ? "I can't " + a + " " + theme.place->name() + "." : theme.error);
+    world::ObjectId id = theme.place->target.object;
+    std::string name = theme.place->name();
+    if (a == "give") {
+      Resolved to = resolve(par, par::Role::Recipient, p, "Who should I give it to?");
+      if (!to.place) return error(to.error);
+      if (to.place->target.kind != attention::GazeTarget::Kind::Body) return error("I can only give things to people.");
+      steps.push_back(std::make_unique<GiveTask>(id, name, *to.place, effort));
+    } else if (a == "drop" || !par.object(par::Role::Destination)) {
+      if (a == "put") return error("Where should I put it?");
+      if (a == "carry") return true;  // picked up: carried wherever the agent goes next
+      Place floor;
+      floor.target.point = p.state.root + glm::vec3(std::sin(p.agent.heading), 0.0f, std::cos(p.agent.heading)) * 0.3f;
+      floor.target.name = "floor";
+      steps.push_back(std::make_unique<PutTask>(id, name, floor, effort));
+    } else {
+      Resolved dest = resolve(par, par::Role::Destination, p, "");
+      if (!dest.place) return error(dest.error);
+      if (a == "carry") {
+        steps.push_back(std::make_unique<WalkTask>(*dest.place, walk_speed(par), false, effort));
+        if (auto pos = dest.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
+      }
+      const world::Object* support = dest.place->target.kind == attention::GazeTarget::Kind::Object
+                                         ? p.world.get(dest.place->target.object)
+                                         : nullptr;
+      if (!support || !(support->desc.flags & world::kSupport))
+        return error("I can't put things on " + dest.place->name() + ".");
+      steps.push_back(std::make_unique<PutTask>(id, name, *dest.place, effort));
+    }
+    std::erase(p.state.holding, id);
+    ++p.state.free_hands;
+    return true;
+  }
+
+  if (a == "turn_on" || a == "turn_off" || a == "open" || a == "close" || a == "reach_for" || a == "push") {
+    Resolved r = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
+    if (!r.place) return error(r.error);
+    if (a == "push") {
+      steps.push_back(std::make_unique<GestureTask>(a, "push", *r.place, effort));
+      return true;
+    }
+    std::string value = a == "turn_on" ? "on" : a == "turn_off" ? "off" : a == "open" ? "open" : a == "close" ? "closed" : "";
+    steps.push_back(std::make_unique<TouchTask>(a, *r.place, value, effort));
+    return true;
+  }
+
+  if (a == "point_at" || a == "wave" || a == "beckon" || a == "shrug") {
+    std::optional<Place> target;
+    par::Role role = a == "point_at" ? par::Role::Theme : par::Role::Recipient;
+    if (par.object(role)) {
+      Resolved r = resolve(par, role, p, "");
+      if (!r.place) return error(r.error);
+      target = r.place;
+    }
+    if (a == "point_at" && !target) return error("What should I point at?");
+    steps.push_back(std::make_unique<GestureTask>(a, a, target, effort));
+    return true;
+  }
+
+  if (a == "nod" || a == "shake_head") {
+    steps.push_back(std::make_unique<HeadGestureTask>(
+        a == "nod" ? motion::HeadGesture::Kind::Nod : motion::HeadGesture::Kind::Shake, effort));
+    return true;
   }
 
   if (a == "wait") {
-    plan.steps.push_back(std::make_unique<WaitTask>(par.duration_s.value_or(1.0f)));
-    return plan;
+    steps.push_back(std::make_unique<WaitTask>(par.duration_s.value_or(1.0f)));
+    return true;
   }
 
   if (a == "say" || a == "tell") {
     const auto* ref = par.object(par::Role::Theme);
-    if (!ref || ref->text.empty()) return fail("What should I say?");
-    plan.steps.push_back(std::make_unique<SayTask>(ref->text));
-    return plan;
+    if (!ref || ref->text.empty()) return error("What should I say?");
+    steps.push_back(std::make_unique<SayTask>(ref->text));
+    return true;
   }
 
-  return fail("I don't know how to " + (par.text.empty() ? a : par.text) + " yet.");
+  if (a == "sit_down" || a == "stand_up") return error("I can't sit down or stand up yet.");
+  return error("I don't know how to " + (par.text.empty() ? a : par.text) + " yet.");
+}
+
+bool add_steps(const par::Par& par, Planning& p, int depth) {
+  if (depth > kMaxDepth) {
+    p.plan.error = "That needs too many steps before it; tell me one thing at a time.";
+    return false;
+  }
+  if (const par::UPar* u = par::Actionary::builtin().find(par.action))
+    if (!preparations(par, *u, p, depth)) return false;
+  return core(par, p);
+}
+
+}  // namespace
+
+Plan expand(const par::Par& par, const AgentBody& agent, const world::World& world) {
+  Planning p{agent, world, {}, {}};
+  p.state.root = agent.root;
+  for (Hand h : {Hand::Left, Hand::Right}) {
+    world::ObjectId id = agent.held[static_cast<std::size_t>(h)];
+    if (world.get(id)) p.state.holding.push_back(id);
+  }
+  p.state.free_hands = 2 - static_cast<int>(p.state.holding.size());
+  if (!add_steps(par, p, 0)) p.plan.steps.clear();
+  return std::move(p.plan);
 }
 
 }  // namespace vh::planner

@@ -58,7 +58,8 @@ void TaskManager::finish_front(Chain& chain, TaskContext& ctx, TaskStatus how,
   Slot& s = chain.steps.front();
   if (chain.running) s.task->finish(ctx, how);
   std::string why = reason.empty() ? s.task->reason() : reason;
-  events_.push_back({s.id, s.task->name(), s.task->object(), how, why});
+  events_.push_back({s.id, s.task->name(), s.task->object(), how, why,
+                     how == TaskStatus::Done && s.task->announce()});
   chain.steps.erase(chain.steps.begin());
   chain.running = false;
 }

@@ -12,6 +12,10 @@ constexpr float kPi = 3.14159265358979f;
 // How far from an object's footprint an agent stops, metres: close enough to
 // reach it (arm length is about 0.35 × height), clear of touching it.
 constexpr float kStandOff = 0.35f;
+// Small things to pick up are approached closer: feet beside them.
+constexpr float kStandOffSmall = 0.2f;
+// How far from an object to look for floor to stand on, metres.
+constexpr float kFindFloor = 3.0f;
 // Radius of another agent's body, metres.
 constexpr float kBodyRadius = 0.25f;
 // A destination that moves further than this re-plans the walk, metres.
@@ -54,13 +58,21 @@ std::optional<glm::vec3> Place::position(const world::World& world) const {
   return std::nullopt;
 }
 
-WalkTask::WalkTask(Place place, float speed_factor, bool run)
-    : Task(run ? "run" : "walk", par::kLegs), place_(std::move(place)), speed_factor_(speed_factor) {
+WalkTask::WalkTask(Place place, float speed_factor, bool run, par::Effort effort, bool follow)
+    : Task(follow ? "follow" : run ? "run" : "walk", par::kLegs),
+      place_(std::move(place)),
+      speed_factor_(speed_factor),
+      effort_(effort),
+      follow_(follow) {
   object_ = place_->name();
 }
 
-WalkTask::WalkTask(float direction, float distance, float speed_factor)
-    : Task("walk", par::kLegs), direction_(direction), distance_(distance), speed_factor_(speed_factor) {}
+WalkTask::WalkTask(float direction, float distance, float speed_factor, par::Effort effort)
+    : Task("walk", par::kLegs),
+      direction_(direction),
+      distance_(distance),
+      speed_factor_(speed_factor),
+      effort_(effort) {}
 
 std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   const AgentBody& a = ctx.agent;
@@ -78,7 +90,8 @@ std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   if (place_->target.kind == attention::GazeTarget::Kind::Object) {
     world::Aabb b = ctx.world.bounds(place_->target.object);
     near = {std::clamp(from.x, b.min.x, b.max.x), 0.0f, std::clamp(from.z, b.min.z, b.max.z)};
-    stop = kStandOff;
+    const world::Object* o = ctx.world.get(place_->target.object);
+    stop = o && (o->desc.flags & world::kGraspable) ? kStandOffSmall : kStandOff;
   } else if (place_->target.kind == attention::GazeTarget::Kind::Body) {
     stop = kStandOff + kBodyRadius;
   }
@@ -86,7 +99,12 @@ std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   float len = glm::length(away);
   if (len <= stop) return from;
   if (len < 1e-4f) return from;
-  return near + away / len * stop;
+  glm::vec3 goal = near + away / len * stop;
+  // Something on a table or a shelf: stand where the floor comes closest to it.
+  if (ctx.nav && !ctx.nav->walkable(goal))
+    if (auto closest = ctx.nav->nearest_point(glm::vec3(centre->x, 0.0f, centre->z), kFindFloor))
+      return *closest;
+  return goal;
 }
 
 bool WalkTask::route(TaskContext& ctx, const glm::vec3& goal) {
@@ -110,6 +128,7 @@ bool WalkTask::route(TaskContext& ctx, const glm::vec3& goal) {
 }
 
 void WalkTask::start(TaskContext& ctx) {
+  ctx.agent.motion_effort = effort_;
   auto g = goal(ctx);
   if (!g) return;
   blocked_ = !route(ctx, *g);
@@ -130,7 +149,7 @@ TaskStatus WalkTask::step(TaskContext& ctx) {
   }
   if (blocked_) return TaskStatus::Failed;
   if (glm::length(*g - planned_) > kReplanDistance && !route(ctx, *g)) return TaskStatus::Failed;
-  if (ctx.agent.locomotion.arrived()) {
+  if (ctx.agent.locomotion.arrived() && !follow_) {
     reason_ = place_ ? "I'm at the " + place_->name() + "." : "";
     return TaskStatus::Done;
   }
@@ -138,6 +157,7 @@ TaskStatus WalkTask::step(TaskContext& ctx) {
 }
 
 void WalkTask::finish(TaskContext& ctx, TaskStatus how) {
+  ctx.agent.motion_effort = ctx.agent.effort;
   if (gaze_request_) ctx.agent.gaze.withdraw(gaze_request_);
   if (how != TaskStatus::Done) ctx.agent.locomotion.stop();
 }
@@ -217,5 +237,408 @@ void SayTask::start(TaskContext& ctx) {
 TaskStatus SayTask::step(TaskContext& ctx) {
   return ctx.now + 1e-9 >= until_ ? TaskStatus::Done : TaskStatus::Running;
 }
+
+}  // namespace vh::planner
+
+namespace vh::planner {
+namespace {
+
+// How long the hand waits for the eyes to land on its target, seconds: the
+// eye leads the hand by about 100–300 ms (human-data.md).
+constexpr double kEyeLeadMax = 0.4;
+// Lean and crouch count as reached within these, radians and metres.
+constexpr float kLeanTolerance = 0.03f;
+constexpr float kCrouchTolerance = 0.02f;
+// Where a thing put on the floor goes: ahead of the feet and out to the side
+// of the hand that holds it, metres.
+constexpr float kFloorSpotAhead = 0.35f;
+constexpr float kFloorSpotSide = 0.18f;
+// Wrist to the middle of the palm, metres (≈ 0.04 × height).
+constexpr float kPalm = 0.07f;
+// An arm task turns the body until its target is within this bearing, radians.
+constexpr float kFacedAngle = 0.15f;
+// How far a put-down spot is kept inside a support's edges, metres.
+constexpr float kEdgeInset = 0.12f;
+
+std::string plain(std::string s) {
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+
+std::size_t slot(Hand h) { return static_cast<std::size_t>(h); }
+
+AgentBody* agent_with_body(const TaskContext& ctx, int body) {
+  for (AgentBody* a : ctx.agents)
+    if (a->body == body) return a;
+  return nullptr;
+}
+
+}  // namespace
+
+glm::vec3 ArmTask::wrist_for(const AgentBody& a, const glm::vec3& contact) const {
+  if (!leans()) return contact;
+  // The palm, not the wrist, meets the object: the wrist stops short of it
+  // along the line from the body.
+  glm::vec3 d{contact.x - a.root.x, 0.0f, contact.z - a.root.z};
+  float len = glm::length(d);
+  return len > kPalm ? contact - d / len * kPalm : contact;
+}
+
+ArmTask::ArmTask(std::string name, par::Effort effort, std::optional<Place> look)
+    : Task(std::move(name), par::kEitherArm), effort_(effort), look_(std::move(look)) {
+  if (look_) object_ = look_->name();
+}
+
+std::string ArmTask::target_words() const {
+  if (!look_) return "there";
+  if (look_->target.kind == attention::GazeTarget::Kind::Body) return look_->name();
+  return "the " + plain(look_->name());
+}
+
+std::optional<Hand> ArmTask::choose_hand(const TaskContext& ctx, const glm::vec3& aim) {
+  auto h = ctx.agent.free_hand(ctx.world, aim);
+  if (!h) reason_ = "My hands are full.";
+  return h;
+}
+
+void ArmTask::start(TaskContext& ctx) {
+  started_ = ctx.now;
+  auto a = aim(ctx);
+  auto h = a ? choose_hand(ctx, *a) : std::nullopt;
+  if (!a || !h) {
+    failed_ = true;
+    return;
+  }
+  aim_ = wrist_for(ctx.agent, *a);
+  hand_ = *h;
+  if (look_) {
+    attention::AttentionRequest r;
+    r.behavior = "reach";
+    r.target = look_->target;
+    r.priority = 6;
+    gaze_request_ = ctx.agent.gaze.post(r, ctx.now);
+  }
+  if (!leans()) phase_ = Phase::Prepare;
+}
+
+TaskStatus ArmTask::step(TaskContext& ctx) {
+  if (failed_) return TaskStatus::Failed;
+  AgentBody& a = ctx.agent;
+  motion::ArmController& arm = a.arms[slot(hand_)];
+  switch (phase_) {
+    case Phase::Face: {
+      // Turn to face what the hands will work on, then find the lean it needs.
+      float bearing = wrap(std::atan2(aim_.x - a.root.x, aim_.z - a.root.z) - a.heading);
+      float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
+      if (std::abs(bearing) > kFacedAngle && !a.locomotion.active()) {
+        a.heading = wrap(a.heading + std::clamp(bearing, -rate, rate));
+        return TaskStatus::Running;
+      }
+      posture_ = a.posture_to_reach(hand_, aim_);
+      if (!posture_) {
+        reason_ = "I can't reach " + target_words() + " from here.";
+        return TaskStatus::Failed;
+      }
+      phase_ = Phase::Prepare;
+      started_ = ctx.now;
+      return TaskStatus::Running;
+    }
+    case Phase::Prepare: {
+      // The eyes land on the target first; then the body bends; then the hand goes.
+      bool eyes = !gaze_request_ || a.gaze.fixating(gaze_request_) || ctx.now - started_ >= kEyeLeadMax;
+      if (!eyes) return TaskStatus::Running;
+      if (posture_) {
+        a.lean_target = posture_->lean;
+        a.crouch_target = posture_->crouch;
+      }
+      if (std::abs(a.lean - a.lean_target) >= kLeanTolerance ||
+          std::abs(a.crouch - a.crouch_target) >= kCrouchTolerance)
+        return TaskStatus::Running;
+      if (auto fresh = aim(ctx)) aim_ = wrist_for(a, *fresh);
+      motion::ArmPlan plan = begin(ctx, arm, aim_);
+      if (!plan.started) {
+        reason_ = "I can't reach " + target_words() + " from here.";
+        a.lean_target = 0.0f;
+        a.crouch_target = 0.0f;
+        return TaskStatus::Failed;
+      }
+      phase_ = Phase::Move;
+      return TaskStatus::Running;
+    }
+    case Phase::Move:
+      if (arm.contact()) on_contact(ctx);
+      if (!arm.finished()) return TaskStatus::Running;
+      a.lean_target = 0.0f;
+      a.crouch_target = 0.0f;
+      phase_ = Phase::Recover;
+      return TaskStatus::Running;
+    case Phase::Recover:
+      return std::abs(a.lean) < kLeanTolerance && std::abs(a.crouch) < kCrouchTolerance
+                 ? TaskStatus::Done
+                 : TaskStatus::Running;
+  }
+  return TaskStatus::Running;
+}
+
+void ArmTask::finish(TaskContext& ctx, TaskStatus how) {
+  if (gaze_request_) ctx.agent.gaze.withdraw(gaze_request_);
+  ctx.agent.lean_target = 0.0f;
+  ctx.agent.crouch_target = 0.0f;
+  motion::ArmController& arm = ctx.agent.arms[slot(hand_)];
+  // Interrupted: the arm returns, unless it holds something.
+  if (how != TaskStatus::Done && arm.active() && !ctx.world.get(ctx.agent.held[slot(hand_)]))
+    arm.release();
+}
+
+PickUpTask::PickUpTask(Place object, par::Effort effort) : ArmTask("pick_up", effort, std::move(object)) {}
+
+std::optional<glm::vec3> PickUpTask::aim(const TaskContext& ctx) {
+  const world::Object* o = ctx.world.get(look_->target.object);
+  if (!o) {
+    reason_ = "The " + plain(look_->name()) + " is gone.";
+    return std::nullopt;
+  }
+  if (o->held_by == ctx.agent.body) {
+    reason_ = "I'm already holding " + target_words() + ".";
+    return std::nullopt;
+  }
+  if (o->held_by >= 0) {
+    AgentBody* other = agent_with_body(ctx, o->held_by);
+    reason_ = (other ? other->name : std::string("Someone")) + " has " + target_words() + ".";
+    return std::nullopt;
+  }
+  if (!(o->desc.flags & world::kGraspable)) {
+    reason_ = "I can't pick up " + target_words() + ".";
+    return std::nullopt;
+  }
+  auto site = ctx.world.site(o->id, "grasp");
+  return site ? *site : ctx.world.bounds(o->id).center();
+}
+
+motion::ArmPlan PickUpTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+  return arm.grasp(ctx.agent.world_pose, aim, effort_);
+}
+
+void PickUpTask::on_contact(TaskContext& ctx) {
+  ctx.agent.held[slot(hand_)] = look_->target.object;
+  ctx.world.set_held_by(look_->target.object, ctx.agent.body);
+}
+
+PutTask::PutTask(world::ObjectId object, std::string object_name, Place destination, par::Effort effort)
+    : ArmTask("put", effort, destination), object_id_(object), destination_(std::move(destination)) {
+  object_ = std::move(object_name);
+}
+
+std::optional<Hand> PutTask::choose_hand(const TaskContext& ctx, const glm::vec3&) {
+  auto h = ctx.agent.holding(object_id_);
+  if (!h) reason_ = "I'm not holding the " + plain(object_) + ".";
+  return h;
+}
+
+std::optional<glm::vec3> PutTask::aim(const TaskContext& ctx) {
+  const world::Object* held = ctx.world.get(object_id_);
+  if (!held) {
+    reason_ = "The " + plain(object_) + " is gone.";
+    return std::nullopt;
+  }
+  const AgentBody& a = ctx.agent;
+  if (destination_.target.kind == attention::GazeTarget::Kind::Object) {
+    const world::Object* support = ctx.world.get(destination_.target.object);
+    if (!support) {
+      reason_ = "The " + plain(destination_.name()) + " is gone.";
+      return std::nullopt;
+    }
+    if (!(support->desc.flags & world::kSupport)) {
+      reason_ = "I can't put things on " + target_words() + ".";
+      return std::nullopt;
+    }
+    // The spot on the top nearest the agent, kept in from the edges.
+    world::Aabb b = ctx.world.bounds(support->id);
+    auto inset = [](float v, float lo, float hi) {
+      return lo + kEdgeInset > hi - kEdgeInset ? (lo + hi) * 0.5f : std::clamp(v, lo + kEdgeInset, hi - kEdgeInset);
+    };
+    spot_ = {inset(a.root.x, b.min.x, b.max.x), b.max.y, inset(a.root.z, b.min.z, b.max.z)};
+  } else if (destination_.name() == "floor") {
+    // At the feet, in front of the hand that holds it.
+    glm::vec3 forward{std::sin(a.heading), 0.0f, std::cos(a.heading)};
+    glm::vec3 left{std::cos(a.heading), 0.0f, -std::sin(a.heading)};
+    auto h = a.holding(object_id_);
+    float side = h == Hand::Left ? kFloorSpotSide : -kFloorSpotSide;
+    spot_ = a.root + forward * kFloorSpotAhead + left * side;
+    spot_.y = 0.0f;
+  } else {
+    spot_ = {destination_.target.point.x, 0.0f, destination_.target.point.z};
+  }
+  // The hand holds the object at its centre.
+  return spot_ + glm::vec3(0.0f, 0.5f * held->desc.shape.size.y, 0.0f);
+}
+
+motion::ArmPlan PutTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+  return arm.place(ctx.agent.world_pose, aim, effort_);
+}
+
+void PutTask::on_contact(TaskContext& ctx) {
+  ctx.agent.held[slot(hand_)] = {};
+  ctx.world.set_held_by(object_id_, -1);
+  ctx.world.set_transform(object_id_, spot_, ctx.agent.heading, 0);
+  reason_ = "The " + plain(object_) + " is on " + target_words() + ".";
+}
+
+GiveTask::GiveTask(world::ObjectId object, std::string object_name, Place recipient, par::Effort effort)
+    : ArmTask("give", effort, recipient), object_id_(object), recipient_(std::move(recipient)) {
+  object_ = std::move(object_name);
+}
+
+std::optional<Hand> GiveTask::choose_hand(const TaskContext& ctx, const glm::vec3&) {
+  auto h = ctx.agent.holding(object_id_);
+  if (!h) reason_ = "I'm not holding the " + plain(object_) + ".";
+  return h;
+}
+
+std::optional<glm::vec3> GiveTask::aim(const TaskContext& ctx) {
+  AgentBody* other = agent_with_body(ctx, recipient_.target.body);
+  if (!other) {
+    reason_ = "There is nobody to give it to.";
+    return std::nullopt;
+  }
+  if (!other->free_hand(ctx.world, ctx.agent.root)) {
+    reason_ = other->name + "'s hands are full.";
+    return std::nullopt;
+  }
+  // Between the two bodies, at the recipient's waist height.
+  glm::vec3 mid = 0.5f * (other->root + ctx.agent.root);
+  return glm::vec3(mid.x, 0.55f * other->height, mid.z);
+}
+
+motion::ArmPlan GiveTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+  return arm.give(ctx.agent.world_pose, aim, effort_);
+}
+
+void GiveTask::on_contact(TaskContext& ctx) {
+  AgentBody* other = agent_with_body(ctx, recipient_.target.body);
+  if (!other) return;
+  auto h = other->free_hand(ctx.world, ctx.agent.root);
+  if (!h) return;
+  ctx.agent.held[slot(hand_)] = {};
+  other->held[slot(*h)] = object_id_;
+  ctx.world.set_held_by(object_id_, other->body);
+  reason_ = other->name + " has the " + plain(object_) + " now.";
+}
+
+GestureTask::GestureTask(std::string action, std::string gesture, std::optional<Place> target,
+                         par::Effort effort)
+    : ArmTask(std::move(action), effort, std::move(target)), gesture_(std::move(gesture)) {}
+
+std::optional<glm::vec3> GestureTask::aim(const TaskContext& ctx) {
+  if (look_) {
+    auto p = look_->position(ctx.world);
+    if (!p) reason_ = "The " + plain(look_->name()) + " is gone.";
+    return p;
+  }
+  const AgentBody& a = ctx.agent;
+  return a.root + glm::vec3(std::sin(a.heading), 1.2f, std::cos(a.heading));
+}
+
+motion::ArmPlan GestureTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+  const motion::Gesture* g = motion::GestureLibrary::builtin().find(gesture_);
+  if (!g) return {};
+  std::optional<glm::vec3> target;
+  if (g->needs_target) target = aim;
+  return arm.gesture(ctx.agent.world_pose, *g, effort_, target);
+}
+
+TouchTask::TouchTask(std::string action, Place object, std::string value, par::Effort effort)
+    : ArmTask(std::move(action), effort, std::move(object)), value_(std::move(value)) {}
+
+std::optional<glm::vec3> TouchTask::aim(const TaskContext& ctx) {
+  if (look_->target.kind != attention::GazeTarget::Kind::Object) return look_->position(ctx.world);
+  const world::Object* o = ctx.world.get(look_->target.object);
+  if (!o) {
+    reason_ = "The " + plain(look_->name()) + " is gone.";
+    return std::nullopt;
+  }
+  const auto& st = o->desc.state;
+  if (value_.empty()) {
+    auto site = ctx.world.site(o->id, "grasp");
+    return site ? *site : ctx.world.bounds(o->id).center();
+  }
+  if (!st || std::find(st->values.begin(), st->values.end(), value_) == st->values.end()) {
+    reason_ = "I can't make " + target_words() + " " + value_ + ".";
+    return std::nullopt;
+  }
+  for (const char* site : {"switch", "handle"})
+    if (auto p = ctx.world.site(o->id, site)) return *p;
+  return ctx.world.bounds(o->id).center();
+}
+
+motion::ArmPlan TouchTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+  return arm.reach(ctx.agent.world_pose, aim, effort_, motion::ReachEnd::Retract);
+}
+
+void TouchTask::on_contact(TaskContext& ctx) {
+  if (value_.empty()) return;
+  ctx.world.set_state(look_->target.object, value_);
+  std::string what = target_words();
+  what[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(what[0])));
+  reason_ = what + " is " + value_ + " now.";
+}
+
+HeadGestureTask::HeadGestureTask(motion::HeadGesture::Kind kind, par::Effort effort)
+    : Task(kind == motion::HeadGesture::Kind::Nod ? "nod" : "shake_head", par::kNoResource),
+      kind_(kind),
+      effort_(effort) {}
+
+void HeadGestureTask::start(TaskContext& ctx) { ctx.agent.head_gesture.emplace(kind_, effort_); }
+
+TaskStatus HeadGestureTask::step(TaskContext& ctx) {
+  return !ctx.agent.head_gesture || ctx.agent.head_gesture->done() ? TaskStatus::Done : TaskStatus::Running;
+}
+
+void HeadGestureTask::finish(TaskContext& ctx, TaskStatus) { ctx.agent.head_gesture.reset(); }
+
+SearchTask::SearchTask(Place place) : Task("search", par::kNoResource), place_(std::move(place)) {
+  object_ = place_.name();
+}
+
+void SearchTask::post(TaskContext& ctx) {
+  attention::AttentionRequest r;
+  r.behavior = "search";
+  r.target = place_.target;
+  r.priority = 5;
+  request_ = ctx.agent.gaze.post(r, ctx.now);
+}
+
+void SearchTask::start(TaskContext& ctx) { post(ctx); }
+
+TaskStatus SearchTask::step(TaskContext& ctx) {
+  AgentBody& a = ctx.agent;
+  if (turn_to_) {
+    float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
+    float err = wrap(*turn_to_ - a.heading);
+    a.heading = wrap(a.heading + std::clamp(err, -rate, rate));
+    if (std::abs(err) > rate) return TaskStatus::Running;
+    turn_to_.reset();
+    post(ctx);
+    return TaskStatus::Running;
+  }
+  switch (a.gaze.status(request_)) {
+    case attention::RequestStatus::Found:
+      reason_ = "There it is: the " + plain(place_.name()) + ".";
+      return TaskStatus::Done;
+    case attention::RequestStatus::NotFound:
+      if (!turned_ && !a.locomotion.active()) {
+        turned_ = true;
+        a.gaze.withdraw(request_);
+        turn_to_ = wrap(a.heading + kPi);
+        return TaskStatus::Running;
+      }
+      reason_ = "I can't find the " + plain(place_.name()) + ".";
+      return TaskStatus::Failed;
+    default:
+      return TaskStatus::Running;
+  }
+}
+
+void SearchTask::finish(TaskContext& ctx, TaskStatus) { ctx.agent.gaze.withdraw(request_); }
 
 }  // namespace vh::planner

@@ -21,9 +21,11 @@ struct Place {
 // stand-off, and looks towards it on the way.
 class WalkTask : public Task {
  public:
-  WalkTask(Place place, float speed_factor, bool run);
+  // effort: the walk's manner, which shapes the gait.
+  // follow: keep walking after the place as it moves, until interrupted.
+  WalkTask(Place place, float speed_factor, bool run, par::Effort effort, bool follow = false);
   // Walks `distance` metres along `direction` (radians, relative to heading).
-  WalkTask(float direction, float distance, float speed_factor);
+  WalkTask(float direction, float distance, float speed_factor, par::Effort effort);
   void start(TaskContext& ctx) override;
   TaskStatus step(TaskContext& ctx) override;
   void finish(TaskContext& ctx, TaskStatus how) override;
@@ -37,6 +39,8 @@ class WalkTask : public Task {
   float direction_ = 0.0f;
   float distance_ = 0.0f;
   float speed_factor_;
+  par::Effort effort_;
+  bool follow_ = false;
   glm::vec3 planned_{0.0f};
   int gaze_request_ = 0;
   bool blocked_ = false;  // no path: fails on the next step
@@ -100,6 +104,158 @@ class SayTask : public Task {
  private:
   std::string text_;
   double until_ = 0.0;
+};
+
+}  // namespace vh::planner
+
+namespace vh::planner {
+
+// The common shape of an arm task: the eyes go to the target first (eye leads
+// hand), the spine leans if the target is beyond the standing reach, then the
+// arm primitive runs; on its contact event the task acts on the world (takes,
+// releases, switches), and it ends once the arm has finished and the body is
+// upright again.
+class ArmTask : public Task {
+ public:
+  ArmTask(std::string name, par::Effort effort, std::optional<Place> look);
+  void start(TaskContext& ctx) override;
+  TaskStatus step(TaskContext& ctx) override;
+  void finish(TaskContext& ctx, TaskStatus how) override;
+
+ protected:
+  // Where the hand goes, world frame; nullopt (with reason_ set) if it cannot.
+  virtual std::optional<glm::vec3> aim(const TaskContext& ctx) = 0;
+  // The hand to use; nullopt (with reason_ set) if none can.
+  virtual std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim);
+  virtual motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) = 0;
+  virtual void on_contact(TaskContext&) {}
+  // Gestures keep upright: their keypoints are about the shoulder.
+  virtual bool leans() const { return true; }
+  std::string target_words() const;
+  // Where the wrist goes for the palm to meet `contact` (gestures: contact).
+  glm::vec3 wrist_for(const AgentBody& a, const glm::vec3& contact) const;
+
+  par::Effort effort_;
+  std::optional<Place> look_;
+  Hand hand_ = Hand::Right;
+
+ private:
+  enum class Phase : std::uint8_t { Face, Prepare, Move, Recover };
+  Phase phase_ = Phase::Face;
+  int gaze_request_ = 0;
+  double started_ = 0.0;
+  glm::vec3 aim_{0.0f};
+  std::optional<AgentBody::Posture> posture_;  // what reaching the target needs
+  bool failed_ = false;
+};
+
+// Takes an object in a free hand and holds it in front of the body.
+class PickUpTask : public ArmTask {
+ public:
+  PickUpTask(Place object, par::Effort effort);
+
+ protected:
+  std::optional<glm::vec3> aim(const TaskContext& ctx) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  void on_contact(TaskContext& ctx) override;
+};
+
+// Sets a held object down on a support's top surface (or the floor).
+class PutTask : public ArmTask {
+ public:
+  // destination: an object with kSupport, or a floor point.
+  PutTask(world::ObjectId object, std::string object_name, Place destination, par::Effort effort);
+
+ protected:
+  std::optional<glm::vec3> aim(const TaskContext& ctx) override;
+  std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  void on_contact(TaskContext& ctx) override;
+
+ private:
+  world::ObjectId object_id_;
+  Place destination_;
+  glm::vec3 spot_{0.0f};  // where the object's base goes
+};
+
+// Hands a held object to another agent, into their free hand.
+class GiveTask : public ArmTask {
+ public:
+  GiveTask(world::ObjectId object, std::string object_name, Place recipient, par::Effort effort);
+
+ protected:
+  std::optional<glm::vec3> aim(const TaskContext& ctx) override;
+  std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  void on_contact(TaskContext& ctx) override;
+
+ private:
+  world::ObjectId object_id_;
+  Place recipient_;
+};
+
+// A gesture from data/gestures.json (wave, point_at, beckon, shrug, …),
+// aimed at a place for those that need one.
+class GestureTask : public ArmTask {
+ public:
+  GestureTask(std::string action, std::string gesture, std::optional<Place> target, par::Effort effort);
+
+ protected:
+  std::optional<glm::vec3> aim(const TaskContext& ctx) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  bool leans() const override { return false; }
+
+ private:
+  std::string gesture_;
+};
+
+// Touches an object (its switch or handle, if it has one) and, when value is
+// not empty, sets its state: turn the lamp on, open the door, reach for the cup.
+class TouchTask : public ArmTask {
+ public:
+  TouchTask(std::string action, Place object, std::string value, par::Effort effort);
+  bool announce() const override { return !value_.empty(); }
+
+ protected:
+  std::optional<glm::vec3> aim(const TaskContext& ctx) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  void on_contact(TaskContext& ctx) override;
+
+ private:
+  std::string value_;
+};
+
+// Nods or shakes the head.
+class HeadGestureTask : public Task {
+ public:
+  HeadGestureTask(motion::HeadGesture::Kind kind, par::Effort effort);
+  void start(TaskContext& ctx) override;
+  TaskStatus step(TaskContext& ctx) override;
+  void finish(TaskContext& ctx, TaskStatus how) override;
+
+ private:
+  motion::HeadGesture::Kind kind_;
+  par::Effort effort_;
+};
+
+// Visual search: looks for a place until GazeNet finds it. When a sweep of the
+// field of view does not, the agent turns around (if it is not walking) and
+// sweeps once more before giving up.
+class SearchTask : public Task {
+ public:
+  explicit SearchTask(Place place);
+  bool announce() const override { return true; }
+  void start(TaskContext& ctx) override;
+  TaskStatus step(TaskContext& ctx) override;
+  void finish(TaskContext& ctx, TaskStatus how) override;
+
+ private:
+  void post(TaskContext& ctx);
+
+  Place place_;
+  int request_ = 0;
+  bool turned_ = false;
+  std::optional<float> turn_to_;  // heading being turned to, radians
 };
 
 }  // namespace vh::planner

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "answers.h"
+#include "vh/attention/gaze_params.h"
+#include "vh/motion/pose_layers.h"
 #include "vh/planner/planner.h"
 
 namespace vh::runtime {
@@ -22,6 +24,12 @@ constexpr float kRadToDeg = 180.0f / kPi;
 constexpr float kArmsDown = 1.3f;
 // The head's gaze share is spread over neck and head in this proportion.
 constexpr float kNeckShare = 0.3f;
+// A held object's centre sits this far in front of the wrist, metres (the palm).
+constexpr float kPalmOffset = 0.06f;
+// How fast the body leans and crouches towards a task's posture: radians and
+// metres per second.
+constexpr float kLeanRate = 1.2f;
+constexpr float kCrouchRate = 0.6f;
 
 // Trace numbers are rounded so that the file reads well and diffs stay small;
 // 0.1 mm and 1e-4 rad are below anything a viewer can see.
@@ -67,17 +75,19 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
 Agent& Simulation::add_agent(const world::AgentDesc& d) {
   if (agent(d.name) || world_.find_by_name(d.name))
     throw InputError(d.loc, "there is already something called '" + d.name + "' in the scene");
-  auto a = std::make_unique<Agent>();
-  a->body.name = d.name;
-  a->body.height = d.height;
+  auto a = std::make_unique<Agent>(d.name, d.height);
   a->body.root = {d.position.x, 0.0f, d.position.z};
   a->body.heading = d.heading;
   a->body.effort = d.effort;
-  a->body.skeleton = motion::Skeleton::humanoid(d.height);
   a->body.body = world_.add_body(d.name);
   // Each agent's stream depends on the seed and its name only, so adding an
   // agent does not change what the others do.
   a->rng.seed(options_.seed ^ fnv1a(d.name));
+  attention::GazeParams gp = a->body.gaze.params();
+  attention::apply_agent_params(gp, d.params);
+  a->body.gaze.set_params(gp);
+  a->body.gait.reset(a->body.root, a->body.heading, d.effort);
+  a->body.motion_effort = d.effort;
   compose_pose(*a);
   world_.set_body(a->body.body, motion::body_capsules(a->body.skeleton, a->body.world_pose), tick_);
   ordered_json params = ordered_json::object();
@@ -85,6 +95,7 @@ Agent& Simulation::add_agent(const world::AgentDesc& d) {
   trace_.add_agent({{"name", d.name}, {"height", round4(d.height)},
                     {"effort", effort_json(d.effort)}, {"parameters", params}});
   agents_.push_back(std::move(a));
+  bodies_.push_back(&agents_.back()->body);
   if (rays_) {
     rays_->update(world_);
     rays_->set_body_color(agents_.back()->body.body, d.color);
@@ -132,9 +143,26 @@ std::string Simulation::noun_phrase(const std::string& name) const {
 }
 
 std::string Simulation::task_phrase(const planner::TaskEvent& e) const {
-  std::string what = plain(e.task == "look_at" ? "look at" : e.task);
-  if (e.object.empty()) return what;
-  return what + (e.task == "walk" || e.task == "run" ? " to " : " ") + noun_phrase(e.object);
+  // The verb as a person says it, and the word that joins it to its object.
+  struct Phrase {
+    const char* task;
+    const char* verb;
+    const char* join;
+  };
+  static const Phrase kPhrases[] = {
+      {"look_at", "look at", " "},     {"glance_at", "glance at", " "}, {"point_at", "point at", " "},
+      {"wave", "wave", " at "},        {"search", "look for", " "},     {"pick_up", "pick up", " "},
+      {"turn_on", "turn on", " "},     {"turn_off", "turn off", " "},   {"reach_for", "reach for", " "},
+      {"shake_head", "shake my head", " "}, {"walk", "walk", " to "},  {"run", "run", " to "},
+      {"follow", "follow", " "},       {"turn", "turn", " to "},        {"put", "put down", " "}};
+  std::string verb = plain(e.task), join = " ";
+  for (const Phrase& p : kPhrases)
+    if (e.task == p.task) {
+      verb = p.verb;
+      join = p.join;
+    }
+  if (e.object.empty()) return verb;
+  return verb + join + noun_phrase(e.object);
 }
 
 void Simulation::narrate(const std::string& agent, std::string text) {
@@ -194,7 +222,7 @@ void Simulation::act(Agent& agent, const par::Par& par) {
     // "don't …" asks for nothing to start; there is nothing running to stop.
     if (par.purpose == "avoid") return;
     std::vector<std::string> says;
-    planner::TaskContext ctx{agent.body, world_, time(), 1.0f / options_.fps, says, nav_.get()};
+    planner::TaskContext ctx = task_context(agent, says);
     auto named = [&](const planner::Task& t) {
       if (par.subactions.empty()) return true;
       return std::any_of(par.subactions.begin(), par.subactions.end(),
@@ -211,21 +239,68 @@ void Simulation::act(Agent& agent, const par::Par& par) {
   agent.tasks.submit(std::move(plan.steps), par.queued);
 }
 
+planner::TaskContext Simulation::task_context(Agent& agent, std::vector<std::string>& says) {
+  return planner::TaskContext{agent.body, world_, time(), 1.0f / static_cast<float>(options_.fps),
+                              says, nav_.get(), bodies_};
+}
+
 void Simulation::compose_pose(Agent& agent) {
   planner::AgentBody& b = agent.body;
   motion::Pose& pose = b.pose;
+  // Base: standing with the arms relaxed, facing the heading; then the gait's
+  // legs, pelvis and arm swing; the arms' task layers; the lean; the head
+  // gesture; and last the gaze, which owns eyes and head.
   pose = motion::Pose{};
   pose.root = b.root + b.skeleton.offset[index(Joint::Hips)];
   pose.rotation[index(Joint::Hips)] = glm::angleAxis(b.heading, glm::vec3(0, 1, 0));
   pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-kArmsDown, glm::vec3(0, 0, 1));
   pose.rotation[index(Joint::RightArm)] = glm::angleAxis(kArmsDown, glm::vec3(0, 0, 1));
+  float arm_busy = std::max(b.arms[0].weight(), b.arms[1].weight());
+  b.gait.apply(pose, 1.0f - arm_busy);
+  for (planner::Hand h : {planner::Hand::Left, planner::Hand::Right}) {
+    const motion::ArmController& arm = b.arms[static_cast<std::size_t>(h)];
+    if (!arm.active()) continue;
+    motion::Pose layer = pose;
+    arm.write(layer);
+    motion::blend_pose(pose, layer, motion::JointMask::arm(planner::side_of(h)), arm.weight());
+  }
+  if (b.lean > 0.0f || b.crouch > 0.0f) {
+    // Bend: lower the pelvis and tip it forward, with the feet kept where the
+    // gait put them by leg IK.
+    motion::WorldPose feet;
+    motion::forward_kinematics(b.skeleton, pose, feet);
+    pose.root.y -= b.crouch;
+    planner::apply_lean(pose, b.lean);
+    motion::WorldPose bent;
+    motion::forward_kinematics(b.skeleton, pose, bent);
+    for (motion::Side side : {motion::Side::Left, motion::Side::Right}) {
+      Joint ankle = side == motion::Side::Left ? Joint::LeftFoot : Joint::RightFoot;
+      motion::solve_leg(b.skeleton, side, bent, feet.position[index(ankle)], 0.0f, pose,
+                        feet.orientation[index(ankle)]);
+    }
+  }
   const attention::GazeState& g = b.gaze.state();
   pose.rotation[index(Joint::Neck)] = yaw_pitch(kNeckShare * g.head_yaw, kNeckShare * g.head_pitch);
   pose.rotation[index(Joint::Head)] =
       yaw_pitch((1 - kNeckShare) * g.head_yaw, (1 - kNeckShare) * g.head_pitch);
+  if (b.head_gesture) motion::add_pose(pose, b.head_gesture->delta(), motion::JointMask::head(), 1.0f);
   pose.rotation[index(Joint::LeftEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
   pose.rotation[index(Joint::RightEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
   motion::forward_kinematics(b.skeleton, pose, b.world_pose);
+}
+
+void Simulation::move_held_objects(Agent& agent) {
+  planner::AgentBody& b = agent.body;
+  for (planner::Hand h : {planner::Hand::Left, planner::Hand::Right}) {
+    world::ObjectId id = b.held[static_cast<std::size_t>(h)];
+    const world::Object* o = world_.get(id);
+    if (!o) continue;
+    // The hand holds the object at its centre, a little in front of the wrist.
+    glm::vec3 forward{std::sin(b.heading), 0.0f, std::cos(b.heading)};
+    glm::vec3 centre = b.hand(h) + forward * kPalmOffset;
+    glm::vec3 base = centre - glm::vec3(0.0f, 0.5f * o->desc.shape.size.y, 0.0f);
+    world_.set_transform(id, base, b.heading, tick_);
+  }
 }
 
 void Simulation::step() {
@@ -236,7 +311,7 @@ void Simulation::step() {
   // Task managers: start, advance and finish tasks; tasks post attention requests.
   for (auto& a : agents_) {
     std::vector<std::string> says;
-    planner::TaskContext ctx{a->body, world_, now, dt, says, nav_.get()};
+    planner::TaskContext ctx = task_context(*a, says);
     a->tasks.step(ctx);
     for (const planner::TaskEvent& e : a->tasks.take_events()) {
       event(a->body.name, "task",
@@ -253,6 +328,7 @@ void Simulation::step() {
         narrate(a->body.name, "stops: " + task_phrase(e) + " (" + e.reason + ")");
       else if (e.status == planner::TaskStatus::Failed)
         says.push_back(e.reason.empty() ? "I couldn't " + task_phrase(e) + "." : e.reason);
+      if (e.announce && !e.reason.empty()) says.push_back(e.reason);
     }
     for (const std::string& s : says) say(*a, s);
   }
@@ -260,7 +336,13 @@ void Simulation::step() {
   // GazeNet: arbitration and eye/head dynamics.
   for (auto& a : agents_) {
     attention::BodyFrame frame{a->body.eye(), a->body.heading};
-    a->body.gaze.update(now, dt, frame, world_);
+    attention::Perception perception{world_, rays_.get(), a->body.body, tick_, &a->rng};
+    a->body.gaze.update(now, dt, frame, perception);
+    for (const attention::CaptureEvent& c : a->body.gaze.take_captures()) {
+      event(a->body.name, "capture",
+            {{"object", c.object}, {"noticed", c.noticed}, {"person", c.person},
+             {"collision", c.collision}, {"probability", round4(c.probability)}});
+    }
     for (const attention::GazeShift& s : a->body.gaze.take_shifts()) {
       ++stats_.gaze_shifts[static_cast<int>(s.level)];
       event(a->body.name, "gaze_shift",
@@ -272,7 +354,8 @@ void Simulation::step() {
              {"duration_s", round4(s.duration_s)},
              {"peak_velocity_dps", round4(s.peak_velocity_dps)},
              {"latency_s", round4(s.latency_s)},
-             {"head_amplitude_deg", round4(s.head_amplitude_deg)}});
+             {"head_amplitude_deg", round4(s.head_amplitude_deg)},
+             {"load", round4(s.load)}});
       // The terminal hears about new targets; every shift is in the trace.
       if (!s.target.empty() && s.target != a->narrated_gaze) {
         a->narrated_gaze = s.target;
@@ -287,8 +370,15 @@ void Simulation::step() {
 
   // Motion: locomotion moves the root; the pose is composed from every layer.
   for (auto& a : agents_) {
-    a->body.locomotion.update(dt, a->body.root, a->body.heading);
+    planner::AgentBody& b = a->body;
+    b.locomotion.update(dt, b.root, b.heading);
+    b.gait.update(dt, b.root, b.heading, b.motion_effort);
+    for (auto& arm : b.arms) arm.update(dt);
+    if (b.head_gesture) b.head_gesture->update(dt);
+    b.lean += std::clamp(b.lean_target - b.lean, -kLeanRate * dt, kLeanRate * dt);
+    b.crouch += std::clamp(b.crouch_target - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);
     compose_pose(*a);
+    move_held_objects(*a);
   }
 
   // World update: bodies follow the poses.

@@ -31,10 +31,10 @@ class TickTask : public Task {
 
 struct TaskManagerTest : ::testing::Test {
   world::World world;
-  AgentBody body;
+  AgentBody body{"ava", 1.7f};
   std::vector<std::string> says, log;
   TaskManager tm;
-  TaskContext ctx{body, world, 0.0, 1.0f / 60, says};
+  TaskContext ctx{body, world, 0.0, 1.0f / 60, says, nullptr, {}};
 
   std::vector<std::unique_ptr<Task>> chain(std::initializer_list<std::tuple<const char*, par::Resources, int>> steps) {
     std::vector<std::unique_ptr<Task>> out;

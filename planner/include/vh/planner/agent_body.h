@@ -1,12 +1,17 @@
 #pragma once
-// What an agent's tasks act on: its body, locomotion, gaze and hands. The runtime
-// owns one per agent; tasks change it only through the task manager's step.
+// What an agent's tasks act on: its body, locomotion, gait, arms, gaze and
+// hands. The runtime owns one per agent; tasks change it only through the task
+// manager's step, and the runtime's motion stage turns it into a pose.
 #include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "vh/attention/gaze_net.h"
+#include "vh/motion/arm_controller.h"
+#include "vh/motion/gait.h"
 #include "vh/motion/locomotion.h"
 #include "vh/motion/skeleton.h"
 #include "vh/par/effort.h"
@@ -15,8 +20,12 @@
 namespace vh::planner {
 
 enum class Hand : std::uint8_t { Left = 0, Right = 1 };
+inline motion::Side side_of(Hand h) { return h == Hand::Left ? motion::Side::Left : motion::Side::Right; }
 
 struct AgentBody {
+  // Builds the skeleton, arms and gait for a body of this height (metres).
+  AgentBody(std::string name, float height);
+
   std::string name;
   int body = -1;  // index into World::bodies()
   float height = 1.75f;
@@ -27,13 +36,50 @@ struct AgentBody {
   motion::Pose pose;
   motion::WorldPose world_pose;
   motion::Locomotion locomotion;
+  motion::Gait gait;
+  std::array<motion::ArmController, 2> arms;  // by Hand
+  std::optional<motion::HeadGesture> head_gesture;
+  // Forward bend of the spine, radians: tasks set the target (leaning over a
+  // table to reach), the motion stage moves `lean` towards it.
+  float lean = 0.0f;
+  float lean_target = 0.0f;
+  // How far the pelvis is lowered by bending the knees, metres (picking
+  // something up from the floor); the feet stay where they stand.
+  float crouch = 0.0f;
+  float crouch_target = 0.0f;
+  par::Effort motion_effort;  // Effort of the motion under way (gait, gestures)
   attention::GazeNet gaze;
   std::array<world::ObjectId, 2> held{};  // by Hand
 
   // Midpoint between the eyes, from the current world pose.
   glm::vec3 eye() const;
+  // World position of a hand's wrist.
+  glm::vec3 hand(Hand h) const;
   // Horizontal distance in metres from the root to the nearest point of an object's bounds.
   float reach_distance(const world::World& world, world::ObjectId object) const;
+  // A hand holding nothing and not busy with a motion, preferring the one on
+  // the side of `toward` (world point); nullopt when both are in use.
+  std::optional<Hand> free_hand(const world::World& world, const glm::vec3& toward) const;
+  // The hand holding this object, if any.
+  std::optional<Hand> holding(world::ObjectId object) const;
+  // The posture that brings a hand's shoulder within comfortable reach of a
+  // world point, from the pose as it is: the least crouch (metres, up to
+  // kMaxCrouch), then the least lean (radians, up to kMaxLean); nullopt if
+  // even the deepest posture does not.
+  struct Posture {
+    float lean = 0.0f;
+    float crouch = 0.0f;
+  };
+  std::optional<Posture> posture_to_reach(Hand h, const glm::vec3& target) const;
 };
+
+// Deepest forward lean a task asks for, radians (about 69°: bending low).
+inline constexpr float kMaxLean = 1.2f;
+// Deepest crouch, metres of pelvis drop (a squat to reach the floor).
+inline constexpr float kMaxCrouch = 0.65f;
+
+// Bends the upper body forward by `lean` radians, mostly at the hips (the legs
+// keep their place), the rest spread over the spine.
+void apply_lean(motion::Pose& pose, float lean);
 
 }  // namespace vh::planner

@@ -1,6 +1,7 @@
 #pragma once
 // A task: one primitive the task manager runs for an agent (walk somewhere, look
 // at something, wait, turn, speak). It claims body resources while it runs.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct TaskContext {
   float dt = 0.0f;   // seconds, > 0
   std::vector<std::string>& says;  // lines the agent speaks this tick
   const world::NavMesh* nav = nullptr;  // walkable area; null: walk straight lines
+  std::span<AgentBody* const> agents;   // everyone, this agent included (giving, following)
 };
 
 class Task {
@@ -34,6 +36,9 @@ class Task {
   par::Resources resources() const { return resources_; }
   // Why it failed or what it achieved, in words the agent can say.
   const std::string& reason() const { return reason_; }
+  // Whether the agent says reason() when the task is done (a search that
+  // found its target), not only when it fails.
+  virtual bool announce() const { return false; }
 
   virtual void start(TaskContext& ctx) = 0;
   // Running, Done or Failed.

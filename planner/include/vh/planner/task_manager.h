@@ -19,6 +19,7 @@ struct TaskEvent {
   std::string object;  // what the task acts on, or empty
   TaskStatus status = TaskStatus::Queued;
   std::string reason;
+  bool announce = false;  // the agent says the reason (see Task::announce)
 };
 
 class TaskManager {

@@ -42,6 +42,7 @@ struct SimStats {
 };
 
 struct Agent {
+  Agent(std::string name, float height) : body(std::move(name), height) {}
   planner::AgentBody body;
   planner::TaskManager tasks;
   std::mt19937_64 rng;
@@ -96,6 +97,8 @@ class Simulation {
  private:
   void act(Agent& agent, const par::Par& par);
   void compose_pose(Agent& agent);
+  void move_held_objects(Agent& agent);
+  planner::TaskContext task_context(Agent& agent, std::vector<std::string>& says);
   void record_frame();
   void narrate(const std::string& agent, std::string text);
   // "the red cup" for an object, "ben" for an agent.
@@ -108,6 +111,7 @@ class Simulation {
   std::unique_ptr<world::RayScene> rays_;
   std::unique_ptr<world::NavMesh> nav_;
   std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<planner::AgentBody*> bodies_;  // agents_' bodies, for tasks that involve others
   parser::Parser parser_;
   io::TraceWriter trace_;
   std::vector<Narration> narration_;
