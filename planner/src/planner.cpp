@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "conditions.h"
 #include "tasks.h"
 #include "vh/par/actionary.h"
 
@@ -299,7 +300,11 @@ bool core(const par::Par& par, Planning& p) {
   }
 
   if (a == "wait") {
-    steps.push_back(std::make_unique<WaitTask>(par.duration_s.value_or(1.0f)));
+    // "wait until …" waits for its condition alone.
+    bool until = std::any_of(par.conditions.begin(), par.conditions.end(),
+                             [](const par::Condition& c) { return c.kind == par::ConditionKind::Until; });
+    double forever = std::numeric_limits<double>::infinity();
+    steps.push_back(std::make_unique<WaitTask>(par.duration_s ? *par.duration_s : until ? forever : 1.0));
     return true;
   }
 
@@ -324,6 +329,33 @@ bool add_steps(const par::Par& par, Planning& p, int depth) {
   return core(par, p);
 }
 
+// Start conditions ("when …", "after …") put a wait before the steps; end
+// conditions ("until …") bound the action's own step.
+bool apply_conditions(const par::Par& par, Planning& p) {
+  if (par.conditions.empty() || p.plan.steps.empty()) return true;
+  std::optional<Place> theme;
+  if (const par::ObjectRef* ref = par.object(par::Role::Theme)) theme = place_of(*ref, p.world);
+  std::vector<std::unique_ptr<Task>> before;
+  for (const par::Condition& c : par.conditions) {
+    if (c.kind == par::ConditionKind::While) continue;  // the parser runs both at once
+    std::string error;
+    auto test = ConditionTest::from(c, p.world, theme, error);
+    if (!test) {
+      p.plan.error = error;
+      return false;
+    }
+    if (c.kind == par::ConditionKind::Until) {
+      auto& last = p.plan.steps.back();
+      last = std::make_unique<UntilTask>(std::move(last), std::move(*test));
+    } else {
+      before.push_back(std::make_unique<WaitForTask>(std::move(*test)));
+    }
+  }
+  for (auto& s : p.plan.steps) before.push_back(std::move(s));
+  p.plan.steps = std::move(before);
+  return true;
+}
+
 }  // namespace
 
 Plan expand(const par::Par& par, const AgentBody& agent, const world::World& world) {
@@ -334,7 +366,7 @@ Plan expand(const par::Par& par, const AgentBody& agent, const world::World& wor
     if (world.get(id)) p.state.holding.push_back(id);
   }
   p.state.free_hands = 2 - static_cast<int>(p.state.holding.size());
-  if (!add_steps(par, p, 0)) p.plan.steps.clear();
+  if (!add_steps(par, p, 0) || !apply_conditions(par, p)) p.plan.steps.clear();
   return std::move(p.plan);
 }
 

@@ -241,7 +241,7 @@ void Simulation::act(Agent& agent, const par::Par& par) {
 
 planner::TaskContext Simulation::task_context(Agent& agent, std::vector<std::string>& says) {
   return planner::TaskContext{agent.body, world_, time(), 1.0f / static_cast<float>(options_.fps),
-                              says, nav_.get(), bodies_};
+                              says, nav_.get(), bodies_, rays_.get(), tick_};
 }
 
 void Simulation::compose_pose(Agent& agent) {

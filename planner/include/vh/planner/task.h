@@ -9,6 +9,10 @@
 #include "vh/planner/agent_body.h"
 #include "vh/world/nav_mesh.h"
 
+namespace vh::world {
+class RayScene;
+}
+
 namespace vh::planner {
 
 enum class TaskStatus : std::uint8_t { Queued, Started, Running, Done, Failed, Interrupted };
@@ -23,6 +27,8 @@ struct TaskContext {
   std::vector<std::string>& says;  // lines the agent speaks this tick
   const world::NavMesh* nav = nullptr;  // walkable area; null: walk straight lines
   std::span<AgentBody* const> agents;   // everyone, this agent included (giving, following)
+  const world::RayScene* rays = nullptr;  // what can be seen; null: nothing is
+  std::uint64_t tick = 0;                 // the simulation tick (World's moved_tick clock)
 };
 
 class Task {
