@@ -1,12 +1,15 @@
-# The built-in demo: two agents in the default room follow instructions,
-# look at what they are told and answer questions.
+# The built-in demo: two agents in the default room follow instructions at
+# once, fetch and carry things, wait for a crossing light while watching it,
+# and answer questions.
 scene default
 seed 7
-at 0: ava, walk to the table
+at 0: ava, pick up the red cup
 at 0: ben, look at the ball
-at 2: ben, walk to the shelf slowly
-at 3: ava, look at the red cup
-at 6: ava, where is the ball?
-at 6.5: ben, look at ava and then walk to the door
-at 9: ava, what are you looking at?
-at 10: ava, walk to the chair
+at 1: world, set the light to red
+at 2: ben, when the light turns green, walk to the door
+at 7: world, set the light to green
+at 8: ava, put the red cup on the shelf
+at 9: ben, where is the red cup?
+at 12: ava, what are you holding?
+at 16: ava, turn on the lamp
+at 17: ben, look for the keys

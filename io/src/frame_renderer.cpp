@@ -39,14 +39,9 @@ world::Camera auto_camera(const world::Aabb& room, std::span<const glm::vec3> fo
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
+  // Centred on the room, so that frames of one run line up in a contact sheet;
+  // the focus points only widen the frame.
   glm::vec3 centre{(room.min.x + room.max.x) * 0.5f, 0.8f, (room.min.z + room.max.z) * 0.5f};
-  if (!focus.empty()) {
-    glm::vec3 f{0.0f};
-    for (const glm::vec3& p : focus) f += p;
-    f /= static_cast<float>(focus.size());
-    // Lean towards the agents, but keep the room's centre in the frame.
-    centre = glm::vec3(0.5f * (centre.x + f.x), 0.8f, 0.5f * (centre.z + f.z));
-  }
   float extent = std::max(hi.x - lo.x, (hi.z - lo.z) / std::max(aspect, 0.1f));
   world::Camera c;
   c.vfov = kVfov;

@@ -154,7 +154,8 @@ std::string Simulation::task_phrase(const planner::TaskEvent& e) const {
       {"wave", "wave", " at "},        {"search", "look for", " "},     {"pick_up", "pick up", " "},
       {"turn_on", "turn on", " "},     {"turn_off", "turn off", " "},   {"reach_for", "reach for", " "},
       {"shake_head", "shake my head", " "}, {"walk", "walk", " to "},  {"run", "run", " to "},
-      {"follow", "follow", " "},       {"turn", "turn", " to "},        {"put", "put down", " "}};
+      {"follow", "follow", " "},       {"turn", "turn", " to "},        {"put", "put down", " "},
+      {"wait", "wait for", " "}};
   std::string verb = plain(e.task), join = " ";
   for (const Phrase& p : kPhrases)
     if (e.task == p.task) {

@@ -10,8 +10,9 @@
 
 namespace vh::io {
 
-// A camera above and behind the room's south side that keeps every focus point
-// (agents' heads, metres, world frame) in view, looking at their centre.
+// A camera above and behind the room's south side, looking at the room's
+// centre, far enough back to keep every focus point (agents' heads, metres,
+// world frame) in view.
 // room: the bounds of the scene's static geometry.
 world::Camera auto_camera(const world::Aabb& room, std::span<const glm::vec3> focus, float aspect);
 
