@@ -15,3 +15,4 @@ foreach(m par world parser motion attention planner io runtime)
 endforeach()
 
 add_subdirectory(cli)
+add_subdirectory(fuzz)
