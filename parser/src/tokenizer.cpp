@@ -1,5 +1,6 @@
 #include "tokenizer.h"
 
+#include <cctype>
 #include <cstdlib>
 
 namespace vh::parser {
@@ -105,7 +106,10 @@ Tokenized tokenize(std::string_view text) {
       while (j < n) {
         const auto d = static_cast<unsigned char>(text[j]);
         const bool inner = (d == '\'' || d == '-') && j + 1 < n && is_alpha(static_cast<unsigned char>(text[j + 1]));
-        if (!is_alpha(d) && !inner) break;
+        // Scene names as `:objects` lists them ("red_cup", "post_3") stay one word.
+        const bool named = d == '_' && j + 1 < n && std::isalnum(static_cast<unsigned char>(text[j + 1]));
+        const bool name_digit = std::isdigit(d) && word.find('_') != std::string::npos;
+        if (!is_alpha(d) && !inner && !named && !name_digit) break;
         word += lower(d);
         ++j;
         if (word.size() > 64) break;  // no English word is longer
