@@ -88,6 +88,8 @@ void BM_Crowd(benchmark::State& state) {
         sim.instruct("walk to the post_" + std::to_string((next++ * 7) % 36), a->body.name);
   };
   give_walks();
+  // Warm up past the first ticks, where every agent renders its first view.
+  for (int i = 0; i < 120; ++i) sim.step();
   for (auto _ : state) {
     if (sim.tick() % 60 == 0) {
       state.PauseTiming();
