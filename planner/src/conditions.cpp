@@ -20,31 +20,13 @@ bool mentions(const std::string& text, std::initializer_list<const char*> words)
                      [&](const char* w) { return text.find(w) != std::string::npos; });
 }
 
-std::optional<Place> named(const std::string& name, const world::World& world) {
-  Place p;
-  p.target.name = name;
-  if (auto id = world.find_by_name(name)) {
-    p.target.kind = attention::GazeTarget::Kind::Object;
-    p.target.object = *id;
-    return p;
-  }
-  const auto& bodies = world.bodies();
-  for (std::size_t i = 0; i < bodies.size(); ++i)
-    if (bodies[i].agent == name) {
-      p.target.kind = attention::GazeTarget::Kind::Body;
-      p.target.body = static_cast<int>(i);
-      return p;
-    }
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::optional<ConditionTest> ConditionTest::from(const par::Condition& c, const world::World& world,
                                                  const std::optional<Place>& theme, std::string& error) {
   ConditionTest t;
   t.text_ = c.text;
-  std::optional<Place> subject = c.subject.empty() ? std::nullopt : named(c.subject, world);
+  std::optional<Place> subject = c.subject.empty() ? std::nullopt : place_named(c.subject, world);
   if (!subject && (c.text.rfind("it ", 0) == 0 || c.text.rfind("they ", 0) == 0)) subject = theme;
   if (!subject) {
     error = "I don't know what to watch for in '" + c.text + "'.";

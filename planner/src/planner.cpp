@@ -40,21 +40,7 @@ struct Planning {
 
 std::optional<Place> place_of(const par::ObjectRef& ref, const world::World& world) {
   if (ref.resolved.empty()) return std::nullopt;
-  Place p;
-  p.target.name = ref.resolved;
-  if (auto id = world.find_by_name(ref.resolved)) {
-    p.target.kind = attention::GazeTarget::Kind::Object;
-    p.target.object = *id;
-    return p;
-  }
-  const auto& bodies = world.bodies();
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (bodies[i].agent != ref.resolved) continue;
-    p.target.kind = attention::GazeTarget::Kind::Body;
-    p.target.body = static_cast<int>(i);
-    return p;
-  }
-  return std::nullopt;
+  return place_named(ref.resolved, world);
 }
 
 // Walking speed from manner: the PAR's speed factor, and Time Effort (Sudden

@@ -35,6 +35,24 @@ float wrap(float a) {
 
 }  // namespace
 
+std::optional<Place> place_named(const std::string& name, const world::World& world) {
+  Place p;
+  p.target.name = name;
+  if (auto id = world.find_by_name(name)) {
+    p.target.kind = attention::GazeTarget::Kind::Object;
+    p.target.object = *id;
+    return p;
+  }
+  const auto& bodies = world.bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (bodies[i].agent != name) continue;
+    p.target.kind = attention::GazeTarget::Kind::Body;
+    p.target.body = static_cast<int>(i);
+    return p;
+  }
+  return std::nullopt;
+}
+
 std::optional<glm::vec3> Place::position(const world::World& world) const {
   using Kind = attention::GazeTarget::Kind;
   switch (target.kind) {

@@ -17,6 +17,9 @@ struct Place {
   const std::string& name() const { return target.name; }
 };
 
+// The object or agent with this scene name, as a place; nullopt if none.
+std::optional<Place> place_named(const std::string& name, const world::World& world);
+
 // Walks to a place, stopping short of it by the object's footprint plus a
 // stand-off, and looks towards it on the way.
 class WalkTask : public Task {
