@@ -16,3 +16,4 @@ endforeach()
 
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+add_subdirectory(soak)
