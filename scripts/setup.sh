@@ -13,6 +13,7 @@ VH_PACKAGES=(
   libembree-dev libtbb-dev libopenimageio-dev librecast-dev
   wordnet-base wordnet-dev libtinygltf-dev libtinyobjloader-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  assimp-utils
 )
 
 vh_missing_packages() {

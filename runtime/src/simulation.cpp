@@ -30,6 +30,8 @@ constexpr float kPalmOffset = 0.06f;
 // metres per second.
 constexpr float kLeanRate = 1.2f;
 constexpr float kCrouchRate = 0.6f;
+// An arm task's layer fades in over this long, seconds.
+constexpr float kArmFadeIn = 0.15f;
 
 // Trace numbers are rounded so that the file reads well and diffs stay small;
 // 0.1 mm and 1e-4 rad are below anything a viewer can see.
@@ -256,14 +258,16 @@ void Simulation::compose_pose(Agent& agent) {
   pose.rotation[index(Joint::Hips)] = glm::angleAxis(b.heading, glm::vec3(0, 1, 0));
   pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-kArmsDown, glm::vec3(0, 0, 1));
   pose.rotation[index(Joint::RightArm)] = glm::angleAxis(kArmsDown, glm::vec3(0, 0, 1));
-  float arm_busy = std::max(b.arms[0].weight(), b.arms[1].weight());
+  auto arm_weight = [&](std::size_t i) { return b.arms[i].weight() * b.arm_blend[i]; };
+  float arm_busy = std::max(arm_weight(0), arm_weight(1));
   b.gait.apply(pose, 1.0f - arm_busy);
   for (planner::Hand h : {planner::Hand::Left, planner::Hand::Right}) {
     const motion::ArmController& arm = b.arms[static_cast<std::size_t>(h)];
     if (!arm.active()) continue;
     motion::Pose layer = pose;
     arm.write(layer);
-    motion::blend_pose(pose, layer, motion::JointMask::arm(planner::side_of(h)), arm.weight());
+    motion::blend_pose(pose, layer, motion::JointMask::arm(planner::side_of(h)),
+                       arm_weight(static_cast<std::size_t>(h)));
   }
   if (b.lean > 0.0f || b.crouch > 0.0f) {
     // Bend: lower the pelvis and tip it forward, with the feet kept where the
@@ -374,7 +378,10 @@ void Simulation::step() {
     planner::AgentBody& b = a->body;
     b.locomotion.update(dt, b.root, b.heading);
     b.gait.update(dt, b.root, b.heading, b.motion_effort);
-    for (auto& arm : b.arms) arm.update(dt);
+    for (std::size_t i = 0; i < b.arms.size(); ++i) {
+      b.arms[i].update(dt);
+      b.arm_blend[i] = b.arms[i].active() ? std::min(1.0f, b.arm_blend[i] + dt / kArmFadeIn) : 0.0f;
+    }
     if (b.head_gesture) b.head_gesture->update(dt);
     b.lean += std::clamp(b.lean_target - b.lean, -kLeanRate * dt, kLeanRate * dt);
     b.crouch += std::clamp(b.crouch_target - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);

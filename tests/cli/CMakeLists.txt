@@ -67,3 +67,11 @@ add_test(NAME cli.run_writes_sheet
          COMMAND sh -c "\"$0\" run \"$1\" --out \"$2\" --sheet 30 >/dev/null && head -c 4 \"$2/sheet.png\" | tail -c 3 && echo && head -c 4 \"$2/scene.glb\" && echo && test -s \"$2/cleo.bvh\" && echo bvh"
                  ${vh} ${data}/gltf.story ${work}/sheet)
 set_tests_properties(cli.run_writes_sheet PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "^PNG\nglTF\nbvh")
+
+# The BVH loads in assimp (Debian's assimp-utils, installed by scripts/setup.sh):
+# every joint a node (24 joints plus end sites), one animation channel per joint.
+add_test(NAME cli.bvh_loads_in_assimp
+         COMMAND sh -c "\"$0\" run --out \"$1\" >/dev/null && assimp info \"$1/ava.bvh\""
+                 ${vh} ${work}/assimp)
+set_tests_properties(cli.bvh_loads_in_assimp PROPERTIES TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "Animations: +1\n.*Animation Channels: +24")

@@ -38,6 +38,9 @@ struct AgentBody {
   motion::Locomotion locomotion;
   motion::Gait gait;
   std::array<motion::ArmController, 2> arms;  // by Hand
+  // How far each arm's task layer has faded in, [0, 1]: a new arm motion
+  // blends in over a moment instead of taking the arm at once.
+  std::array<float, 2> arm_blend{};
   std::optional<motion::HeadGesture> head_gesture;
   // Forward bend of the spine, radians: tasks set the target (leaning over a
   // table to reach), the motion stage moves `lean` towards it.
