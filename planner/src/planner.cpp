@@ -266,16 +266,18 @@ bool core(const par::Par& par, Planning& p) {
     return true;
   }
 
-  if (a == "point_at" || a == "wave" || a == "beckon" || a == "shrug") {
+  if (a == "point_at" || a == "wave" || a == "beckon" || a == "stir" || a == "punch" || a == "demonstrate") {
     std::optional<Place> target;
-    par::Role role = a == "point_at" ? par::Role::Theme : par::Role::Recipient;
+    par::Role role = a == "point_at" || a == "punch" ? par::Role::Theme : par::Role::Recipient;
     if (par.object(role)) {
       Resolved r = resolve(par, role, p, "");
       if (!r.place) return error(r.error);
       target = r.place;
     }
     if (a == "point_at" && !target) return error("What should I point at?");
-    steps.push_back(std::make_unique<GestureTask>(a, a, target, effort));
+    // "demonstrate" performs the five-keypoint EMOTE demonstration (the
+    // paper's Fig. 3); the others are the gestures of the same name.
+    steps.push_back(std::make_unique<GestureTask>(a, a == "demonstrate" ? "emote_demo" : a, target, effort));
     return true;
   }
 
