@@ -266,7 +266,7 @@ bool core(const par::Par& par, Planning& p) {
     return true;
   }
 
-  if (a == "point_at" || a == "wave" || a == "beckon" || a == "stir" || a == "punch" || a == "demonstrate") {
+  if (a == "point_at" || a == "wave" || a == "beckon" || a == "punch" || a == "demonstrate") {
     std::optional<Place> target;
     par::Role role = a == "point_at" || a == "punch" ? par::Role::Theme : par::Role::Recipient;
     if (par.object(role)) {
