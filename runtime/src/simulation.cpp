@@ -22,8 +22,10 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kRadToDeg = 180.0f / kPi;
 // Relaxed arms: the T-pose's upper arms lowered this far (radians) toward the sides.
 constexpr float kArmsDown = 1.3f;
-// The head's gaze share is spread over neck and head in this proportion.
-constexpr float kNeckShare = 0.3f;
+// The head's gaze share is spread over neck and head in this proportion: at
+// GazeNet's largest head turn (75°) the Head turns 45° and the Neck 30°, each
+// within its limits.
+constexpr float kNeckShare = 0.4f;
 // A held object's centre sits this far in front of the wrist, metres (the palm).
 constexpr float kPalmOffset = 0.06f;
 // How fast the body leans and crouches towards a task's posture: radians and

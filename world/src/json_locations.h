@@ -19,15 +19,24 @@ namespace vh::world {
 // SourceLoc with vh::locate.
 struct JsonLocation {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  // A named member; its own type, defined below, because a std::pair of this
+  // still-incomplete struct is rejected by clang with libstdc++ 12.
+  struct Member;
 
   std::size_t offset = 0;        // first byte of the value ('{', '[', '"', digit, …)
   std::size_t end = 0;           // one past its last byte
   std::size_t key_offset = npos; // opening quote of its key, for object members
-  std::vector<std::pair<std::string, JsonLocation>> members;  // objects, file order
+  std::vector<Member> members;         // objects, file order
   std::vector<JsonLocation> elements;                         // arrays
 
   // The member with this (decoded) key, or nullptr.
   const JsonLocation* member(std::string_view key) const;
+};
+
+struct JsonLocation::Member {
+  Member(std::string key, JsonLocation where) : first(std::move(key)), second(std::move(where)) {}
+  std::string first;    // the decoded key
+  JsonLocation second;  // where its value is
 };
 
 // Parses strict JSON (RFC 8259; a UTF-8 byte order mark is skipped). Throws
