@@ -293,6 +293,11 @@ void Simulation::compose_pose(Agent& agent) {
   if (b.head_gesture) motion::add_pose(pose, b.head_gesture->delta(), motion::JointMask::head(), 1.0f);
   pose.rotation[index(Joint::LeftEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
   pose.rotation[index(Joint::RightEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
+  // The layers together may ask for more than a joint allows (a running arm
+  // swing): every joint but the Hips, which carries the heading, is held to its
+  // limits.
+  for (std::size_t j = 1; j < motion::kJointCount; ++j)
+    pose.rotation[j] = motion::clamp_to_limits(pose.rotation[j], b.skeleton.limits[j]);
   motion::forward_kinematics(b.skeleton, pose, b.world_pose);
 }
 
