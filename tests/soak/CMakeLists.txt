@@ -3,9 +3,5 @@
 # version; the full one is a documented command.
 add_executable(vh_soak soak.cpp)
 target_link_libraries(vh_soak PRIVATE vh::runtime vh::warnings)
-# --tolerance 0.2: the gait's arm swing when running (LeftArm/RightArm) and the
-# runtime's fixed neck/head split of GazeNet's head yaw (Head) overrun their
-# joint limits by up to ~0.13 rad (docs/reliability.md, "Known overruns"); the
-# program's own default is 0.02 rad. Tighten once those are fixed.
-add_test(NAME soak.short COMMAND vh_soak --agents 10 --seconds 30 --seed 1 --tolerance 0.2)
+add_test(NAME soak.short COMMAND vh_soak --agents 10 --seconds 30 --seed 1)
 set_tests_properties(soak.short PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "soak: passed")
