@@ -994,7 +994,10 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
     bool serving = current_ && current_->level == Level::Exogenous && current_->entry == c.key;
     bool dwelt = serving && on_target_since_ >= 0.0 && now - on_target_since_ >= params_.capture_dwell_s;
     bool gone = !target_point(c.target, world);
-    bool stale = !serving && now - c.since > kCaptureTimeoutS;
+    // Not reached in time, even while being served (beyond what eyes and head
+    // reach): the capture lapses instead of holding the gaze for ever.
+    bool reached = serving && on_target_since_ >= 0.0;
+    bool stale = !reached && now - c.since > kCaptureTimeoutS;
     return dwelt || gone || stale;
   });
   for (const Capture& c : plist_) {
