@@ -21,10 +21,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -242,8 +242,11 @@ int main(int argc, char** argv) {
     std::uniform_real_distribution<double> gap(2.0, 8.0);
     std::vector<double> next_at;
     for (std::size_t i = 0; i < names.size(); ++i) next_at.push_back(gap(rng) * 0.5);
-    // Per agent, since when each running task has been running (seconds).
-    std::vector<std::map<std::string, double>> running_since(names.size());
+    // Per agent and task name, the start times (seconds) of the instances
+    // running, oldest first. Only names are visible, so when fewer run than
+    // before the oldest are taken to have ended: the oldest time kept is then
+    // never later than the real start of the oldest instance still running.
+    std::vector<std::map<std::string, std::deque<double>>> running_since(names.size());
     std::vector<std::string> last_instruction(names.size());  // for the failure report
     std::array<float, vh::motion::kJointCount> worst_excess{};  // radians, over all agents and ticks
     long instructions = 0;
@@ -278,14 +281,16 @@ int main(int argc, char** argv) {
         const auto& body = agents[i]->body;
         for (std::size_t j = 0; j < vh::motion::kJointCount; ++j)
           worst_excess[j] = std::max(worst_excess[j], excess(body.pose.rotation[j], body.skeleton.limits[j]));
-        std::set<std::string> now;
-        for (const std::string& t : agents[i]->tasks.running()) now.insert(t);
+        std::map<std::string, std::size_t> now;
+        for (const std::string& t : agents[i]->tasks.running()) ++now[t];
         auto& since = running_since[i];
         for (auto it = since.begin(); it != since.end();)
           it = now.count(it->first) ? std::next(it) : since.erase(it);
-        for (const std::string& t : now) {
-          auto [it, fresh] = since.emplace(t, sim.time());
-          if (!fresh && !open_ended(t) && sim.time() - it->second > opt.task_bound)
+        for (const auto& [t, count] : now) {
+          std::deque<double>& starts = since[t];
+          while (starts.size() > count) starts.pop_front();
+          while (starts.size() < count) starts.push_back(sim.time());
+          if (!open_ended(t) && sim.time() - starts.front() > opt.task_bound)
             fail(names[i], "task '" + t + "' has run for over " + std::to_string(opt.task_bound) + " s");
         }
       }
