@@ -20,6 +20,8 @@ constexpr float kFindFloor = 3.0f;
 constexpr float kBodyRadius = 0.25f;
 // A destination that moves further than this re-plans the walk, metres.
 constexpr float kReplanDistance = 0.3f;
+// A look that has not held its target this long past its hold gives up, s.
+constexpr double kLookPatience = 5.0;
 // A look turns the body when the target lies beyond this bearing (radians,
 // about 100°: eyes and head reach about 110°), until it is within kTurnedToLook.
 constexpr float kTurnToLook = 1.75f;
@@ -195,6 +197,7 @@ void LookTask::start(TaskContext& ctx) {
   r.target = place_.target;
   r.priority = priority_;
   request_ = ctx.agent.gaze.post(r, ctx.now);
+  started_ = ctx.now;
 }
 
 TaskStatus LookTask::step(TaskContext& ctx) {
@@ -214,6 +217,11 @@ TaskStatus LookTask::step(TaskContext& ctx) {
   }
   if (std::isfinite(hold_s_) && ctx.agent.gaze.fixated_for(request_, ctx.now) >= hold_s_)
     return TaskStatus::Done;
+  if (std::isfinite(hold_s_) && ctx.now - started_ > hold_s_ + kLookPatience) {
+    reason_ = "I couldn't keep my eyes on the " + place_.name() + ".";
+    std::replace(reason_.begin(), reason_.end(), '_', ' ');
+    return TaskStatus::Failed;
+  }
   return TaskStatus::Running;
 }
 
@@ -264,6 +272,9 @@ namespace {
 // How long the hand waits for the eyes to land on its target, seconds: the
 // eye leads the hand by about 100–300 ms (human-data.md).
 constexpr double kEyeLeadMax = 0.4;
+// A search that has found nothing in this long gives up, seconds (two sweeps
+// and a turn take about 20 s).
+constexpr double kSearchPatience = 45.0;
 // Lean and crouch count as reached within these, radians and metres.
 constexpr float kLeanTolerance = 0.03f;
 constexpr float kCrouchTolerance = 0.02f;
@@ -622,11 +633,15 @@ void SearchTask::post(TaskContext& ctx) {
   attention::AttentionRequest r;
   r.behavior = "search";
   r.target = place_.target;
-  r.priority = 5;
+  // Above looking and watching (5): a search must have the eyes to progress.
+  r.priority = 6;
   request_ = ctx.agent.gaze.post(r, ctx.now);
 }
 
-void SearchTask::start(TaskContext& ctx) { post(ctx); }
+void SearchTask::start(TaskContext& ctx) {
+  started_ = ctx.now;
+  post(ctx);
+}
 
 TaskStatus SearchTask::step(TaskContext& ctx) {
   AgentBody& a = ctx.agent;
@@ -638,6 +653,11 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
     turn_to_.reset();
     post(ctx);
     return TaskStatus::Running;
+  }
+  // Someone searching gives up after a while, whatever else holds the eyes.
+  if (ctx.now - started_ > kSearchPatience) {
+    reason_ = "I can't find the " + plain(place_.name()) + ".";
+    return TaskStatus::Failed;
   }
   switch (a.gaze.status(request_)) {
     case attention::RequestStatus::Found:

@@ -50,7 +50,9 @@ class WalkTask : public Task {
 };
 
 // Looks at a place until the gaze has rested on it for hold_s seconds
-// (forever for watching, until interrupted). When the place is behind the
+// (forever for watching, until interrupted); a look whose target cannot hold
+// the gaze that long (newer requests win it) gives up after kLookPatience
+// more seconds. When the place is behind the
 // agent, beyond what eyes and head reach, and the agent is not walking, the
 // body turns towards it.
 class LookTask : public Task {
@@ -66,6 +68,7 @@ class LookTask : public Task {
   std::string behavior_;
   int priority_;
   int request_ = 0;
+  double started_ = 0.0;
   bool turning_ = false;  // turning the body towards a target behind
 };
 
@@ -243,7 +246,8 @@ class HeadGestureTask : public Task {
 
 // Visual search: looks for a place until GazeNet finds it. When a sweep of the
 // field of view does not, the agent turns around (if it is not walking) and
-// sweeps once more before giving up.
+// sweeps once more before giving up; it gives up anyway after
+// kSearchPatience seconds.
 class SearchTask : public Task {
  public:
   explicit SearchTask(Place place);
@@ -257,6 +261,7 @@ class SearchTask : public Task {
 
   Place place_;
   int request_ = 0;
+  double started_ = 0.0;
   bool turned_ = false;
   std::optional<float> turn_to_;  // heading being turned to, radians
 };

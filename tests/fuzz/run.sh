@@ -14,6 +14,20 @@ build="${VH_FUZZ_BUILD:-$root/build-fuzz}"
 seconds="${VH_FUZZ_SECONDS:-60}"
 targets="${VH_FUZZ_TARGETS:-parser story scene bvh}"
 
+# clang and its libFuzzer runtime come from Debian's packages.
+missing=""
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "fuzz: installing Debian packages:$missing"
+  $sudo apt-get update -qq
+  # shellcheck disable=SC2086
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends $missing >/dev/null
+fi
+
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DASAN=ON -DVH_FUZZ=ON -DVH_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link >/dev/null
 fuzzers=()
