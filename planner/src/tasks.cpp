@@ -35,6 +35,40 @@ float wrap(float a) {
   return a;
 }
 
+
+// How long the hand waits for the eyes to land on its target, seconds: the
+// eye leads the hand by about 100–300 ms (human-data.md).
+constexpr double kEyeLeadMax = 0.4;
+// A search that has found nothing in this long gives up, seconds (two sweeps
+// and a turn take about 20 s).
+constexpr double kSearchPatience = 45.0;
+// Lean and crouch count as reached within these, radians and metres.
+constexpr float kLeanTolerance = 0.03f;
+constexpr float kCrouchTolerance = 0.02f;
+// Where a thing put on the floor goes: ahead of the feet and out to the side
+// of the hand that holds it, metres.
+constexpr float kFloorSpotAhead = 0.35f;
+constexpr float kFloorSpotSide = 0.18f;
+// Wrist to the middle of the palm, metres (≈ 0.04 × height).
+constexpr float kPalm = 0.07f;
+// An arm task turns the body until its target is within this bearing, radians.
+constexpr float kFacedAngle = 0.15f;
+// How far a put-down spot is kept inside a support's edges, metres.
+constexpr float kEdgeInset = 0.12f;
+
+std::string plain(std::string s) {
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+
+std::size_t slot(Hand h) { return static_cast<std::size_t>(h); }
+
+AgentBody* agent_with_body(const TaskContext& ctx, int body) {
+  for (AgentBody* a : ctx.agents)
+    if (a->body == body) return a;
+  return nullptr;
+}
+
 }  // namespace
 
 std::optional<Place> place_named(const std::string& name, const world::World& world) {
@@ -135,8 +169,7 @@ bool WalkTask::route(TaskContext& ctx, const glm::vec3& goal) {
   }
   world::NavPath path = ctx.nav->find_path(ctx.agent.root, goal);
   if (!path.found()) {
-    std::string where = place_ ? "the " + place_->name() : "there";
-    std::replace(where.begin(), where.end(), '_', ' ');
+    std::string where = place_ ? "the " + plain(place_->name()) : "there";
     reason_ = "I can't get to " + where + ": " + path.reason + ".";
     return false;
   }
@@ -164,7 +197,7 @@ void WalkTask::start(TaskContext& ctx) {
 TaskStatus WalkTask::step(TaskContext& ctx) {
   auto g = goal(ctx);
   if (!g) {
-    reason_ = "I can't see the " + place_->name() + " any more.";
+    reason_ = "I can't see the " + plain(place_->name()) + " any more.";
     return TaskStatus::Failed;
   }
   if (blocked_) return TaskStatus::Failed;
@@ -203,7 +236,7 @@ void LookTask::start(TaskContext& ctx) {
 TaskStatus LookTask::step(TaskContext& ctx) {
   auto p = place_.position(ctx.world);
   if (!p) {
-    reason_ = "The " + place_.name() + " is gone.";
+    reason_ = "The " + plain(place_.name()) + " is gone.";
     return TaskStatus::Failed;
   }
   AgentBody& a = ctx.agent;
@@ -218,8 +251,7 @@ TaskStatus LookTask::step(TaskContext& ctx) {
   if (std::isfinite(hold_s_) && ctx.agent.gaze.fixated_for(request_, ctx.now) >= hold_s_)
     return TaskStatus::Done;
   if (std::isfinite(hold_s_) && ctx.now - started_ > hold_s_ + kLookPatience) {
-    reason_ = "I couldn't keep my eyes on the " + place_.name() + ".";
-    std::replace(reason_.begin(), reason_.end(), '_', ' ');
+    reason_ = "I couldn't keep my eyes on the " + plain(place_.name()) + ".";
     return TaskStatus::Failed;
   }
   return TaskStatus::Running;
@@ -264,45 +296,6 @@ TaskStatus SayTask::step(TaskContext& ctx) {
   return ctx.now + 1e-9 >= until_ ? TaskStatus::Done : TaskStatus::Running;
 }
 
-}  // namespace vh::planner
-
-namespace vh::planner {
-namespace {
-
-// How long the hand waits for the eyes to land on its target, seconds: the
-// eye leads the hand by about 100–300 ms (human-data.md).
-constexpr double kEyeLeadMax = 0.4;
-// A search that has found nothing in this long gives up, seconds (two sweeps
-// and a turn take about 20 s).
-constexpr double kSearchPatience = 45.0;
-// Lean and crouch count as reached within these, radians and metres.
-constexpr float kLeanTolerance = 0.03f;
-constexpr float kCrouchTolerance = 0.02f;
-// Where a thing put on the floor goes: ahead of the feet and out to the side
-// of the hand that holds it, metres.
-constexpr float kFloorSpotAhead = 0.35f;
-constexpr float kFloorSpotSide = 0.18f;
-// Wrist to the middle of the palm, metres (≈ 0.04 × height).
-constexpr float kPalm = 0.07f;
-// An arm task turns the body until its target is within this bearing, radians.
-constexpr float kFacedAngle = 0.15f;
-// How far a put-down spot is kept inside a support's edges, metres.
-constexpr float kEdgeInset = 0.12f;
-
-std::string plain(std::string s) {
-  std::replace(s.begin(), s.end(), '_', ' ');
-  return s;
-}
-
-std::size_t slot(Hand h) { return static_cast<std::size_t>(h); }
-
-AgentBody* agent_with_body(const TaskContext& ctx, int body) {
-  for (AgentBody* a : ctx.agents)
-    if (a->body == body) return a;
-  return nullptr;
-}
-
-}  // namespace
 
 glm::vec3 ArmTask::wrist_for(const AgentBody& a, const glm::vec3& contact) const {
   if (!leans()) return contact;
