@@ -1,8 +1,8 @@
 #pragma once
 // Root motion along a path of floor points: accelerates to the walking speed,
 // turns towards the next waypoint (on the spot when it lies far to the side),
-// and decelerates to stop at the last one. The path comes from the caller (a
-// straight line today, a Detour path when navigation lands).
+// and decelerates to stop at the last one. The path comes from the caller:
+// the planner's walk asks world::NavMesh for it (a straight line without one).
 #include <vector>
 
 #include <glm/vec3.hpp>
