@@ -6,3 +6,11 @@ foreach(src IN LISTS benches)
   add_executable(bench_${module} ${src})
   target_link_libraries(bench_${module} PRIVATE vh::${module} benchmark::benchmark vh::warnings)
 endforeach()
+
+# vh_bench_report (bench/report/): the benchmarks' JSON output -> the generated
+# section of docs/performance.md and docs/perf/crowd_scaling.svg. It names the
+# compiler and build type of this tree, which built the benchmarks too.
+add_executable(vh_bench_report report/report.cpp)
+target_link_libraries(vh_bench_report PRIVATE vh::par nlohmann_json::nlohmann_json CLI11::CLI11 vh::warnings)
+target_compile_definitions(vh_bench_report PRIVATE
+  VH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}" VH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
