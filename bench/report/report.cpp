@@ -226,32 +226,36 @@ void load_file(const fs::path& path, Input& input) {
 
 // ---------------------------------------------------------------- formatting
 
-// Three significant figures; thousands separated by commas from 1000 up
-// (e.g. 201,000 / 33.6 / 0.243).
+std::string with_commas(long long n) {
+  const std::string digits = std::to_string(n < 0 ? -n : n);
+  std::string out = n < 0 ? "-" : "";
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+// Three significant figures, thousands separated by commas and millions as
+// "M" (e.g. 0.243 / 33.6 / 201,000 / 11.4 M).
 std::string fmt(double x) {
   if (!std::isfinite(x)) return "—";
   if (x == 0.0) return "0";
   const double step = std::pow(10.0, std::floor(std::log10(std::fabs(x))) - 2.0);
   const double r = std::round(std::fabs(x) / step) * step;  // |x| to three figures
   const std::string sign = x < 0 ? "-" : "";
-  if (r >= 1000.0) {
-    const std::string digits = std::to_string(std::llround(r));
-    std::string out;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-      if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-      out += digits[i];
-    }
-    return sign + out;
-  }
+  if (r >= 1e6) return sign + fmt(r / 1e6) + " M";
+  if (r >= 1000.0) return sign + with_commas(std::llround(r));
   const int decimals = std::max(0, 2 - static_cast<int>(std::floor(std::log10(r) + 1e-9)));
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
   return sign + buf;
 }
 
-// A target threshold as written: shortest form, thousands separated (50,000 / 1.5 / 300).
+// A number as written, not rounded: shortest form, thousands separated
+// (50,000 / 1.5 / 300 / 2,096).
 std::string fmt_threshold(double x) {
-  if (std::fabs(x) >= 1000.0 && x == std::round(x)) return fmt(x);
+  if (std::fabs(x) >= 1000.0 && x == std::round(x)) return with_commas(std::llround(x));
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
@@ -401,6 +405,58 @@ std::string target_text(const Target& t) {
 constexpr const char* kOptionSuffix =
     "(/(iterations|repeats|min_time|min_warmup_time|real_time|manual_time|threads)(:[^/]*)?)*";
 
+// A ratio of two benchmarks' figures: the ratio of their medians, with the
+// spread of the ratios of repetitions run in the same order (repetition i of each).
+Stats ratio_stats(const std::vector<double>& num, const std::vector<double>& den) {
+  std::vector<double> r;
+  for (std::size_t i = 0; i < std::min(num.size(), den.size()); ++i) r.push_back(num[i] / den[i]);
+  Stats s = stats_of(r);
+  s.median = stats_of(num).median / stats_of(den).median;
+  return s;
+}
+
+std::string median_in_own_unit(const Benchmark& b) {
+  return fmt(stats_of(b.cpu_s).median / unit_seconds(b.time_unit, b.file)) + " " + unit_symbol(b.time_unit);
+}
+
+// The row of target `t` for benchmark `b`, which matched its pattern.
+SummaryRow figure_row(const Target& t, const Benchmark& b, const Input& input) {
+  SummaryRow row;
+  row.figure = t.figure;
+  row.benchmark = b.binary + " " + b.name;
+  row.target_text = target_text(t);
+  row.unit = t.unit;
+  std::vector<double> v = values_of(b, t.source, t.counter, t.scale);
+  if (t.baseline != nullptr) {
+    row.benchmark += " / " + std::string(t.baseline);
+    const Benchmark* base = input.find(t.binary, t.baseline);
+    const std::vector<double> w = base ? values_of(*base, t.source, t.counter, t.scale) : std::vector<double>{};
+    if (!v.empty() && !w.empty()) {
+      row.stats = ratio_stats(v, w);
+      row.unit = "×";
+      row.median_text = fmt(row.stats->median) + "× (" + median_in_own_unit(b) + " / " + median_in_own_unit(*base) + ")";
+    }
+  } else if (!v.empty()) {
+    row.stats = stats_of(v);
+    row.median_text = fmt(row.stats->median) + t.unit;
+    if (t.judge == Judge::Max)
+      row.median_text = fmt(row.stats->max) + t.unit + " slowest (median " + row.median_text + ")";
+  }
+  if (!row.stats) {
+    row.median_text = b.error.empty() ? "not measured" : "failed: " + b.error;
+    row.met = "not measured";
+    return row;
+  }
+  const double judged = t.judge == Judge::Max ? row.stats->max : row.stats->median;
+  if (t.cmp == Cmp::None)
+    row.met = "—";
+  else if (t.cmp == Cmp::AtLeast ? judged >= t.threshold : judged <= t.threshold)
+    row.met = "yes";
+  else
+    row.met = "**no**";
+  return row;
+}
+
 std::vector<SummaryRow> summary_rows(const Input& input) {
   std::vector<SummaryRow> rows;
   for (const Target& t : kTargets) {
@@ -408,55 +464,8 @@ std::vector<SummaryRow> summary_rows(const Input& input) {
     bool any = false;
     for (const Benchmark& b : input.benchmarks) {
       if (b.binary != t.binary || !std::regex_match(b.name, re)) continue;
-      SummaryRow row;
-      row.figure = t.figure;
-      row.benchmark = b.binary + " " + b.name;
-      std::vector<double> v = values_of(b, t.source, t.counter, t.scale);
-      std::optional<Stats> ratio_of;
-      if (t.baseline != nullptr) {
-        const Benchmark* base = input.find(t.binary, t.baseline);
-        row.benchmark += " / " + std::string(t.baseline);
-        std::vector<double> w = base ? values_of(*base, t.source, t.counter, t.scale) : std::vector<double>{};
-        if (v.empty() || w.empty()) {
-          v.clear();
-        } else {
-          // Median: ratio of the medians. Spread: the ratios of repetitions
-          // run in the same order (repetition i of each).
-          const double med = stats_of(v).median / stats_of(w).median;
-          const std::size_t n = std::min(v.size(), w.size());
-          std::vector<double> r;
-          for (std::size_t i = 0; i < n; ++i) r.push_back(v[i] / w[i]);
-          Stats s = stats_of(r);
-          s.median = med;
-          ratio_of = s;
-          const char* u = unit_symbol(b.time_unit);
-          row.median_text = fmt(med) + "× (" + fmt(stats_of(v).median / unit_seconds(b.time_unit, b.file)) + " " + u +
-                            " / " + fmt(stats_of(w).median / unit_seconds(base->time_unit, base->file)) + " " +
-                            unit_symbol(base->time_unit) + ")";
-        }
-      }
+      rows.push_back(figure_row(t, b, input));
       any = true;
-      if (v.empty()) {
-        row.median_text = b.error.empty() ? "not measured" : "failed: " + b.error;
-        row.target_text = target_text(t);
-        row.met = "not measured";
-        rows.push_back(row);
-        continue;
-      }
-      row.stats = ratio_of ? *ratio_of : stats_of(v);
-      if (row.median_text.empty()) row.median_text = fmt(row.stats->median) + t.unit;
-      if (t.judge == Judge::Max)
-        row.median_text = fmt(row.stats->max) + t.unit + " slowest (median " + row.median_text + ")";
-      row.unit = ratio_of ? "×" : t.unit;
-      row.target_text = target_text(t);
-      const double judged = t.judge == Judge::Max ? row.stats->max : row.stats->median;
-      if (t.cmp == Cmp::None)
-        row.met = "—";
-      else if (t.cmp == Cmp::AtLeast ? judged >= t.threshold : judged <= t.threshold)
-        row.met = "yes";
-      else
-        row.met = "**no**";
-      rows.push_back(row);
     }
     if (!any) {
       SummaryRow row;
@@ -510,6 +519,8 @@ std::string machine_line(const Input& input, const Machine& m) {
   for (const std::string& d : seen) dates += (dates.empty() ? "" : ", ") + d;
   std::string out = "Machine: " + m.cpu;
   if (m.logical_cpus > 0) out += ", " + std::to_string(m.logical_cpus) + " logical CPUs";
+  if (!input.contexts.empty() && input.contexts.front().mhz > 0.0)
+    out += " at " + fmt_threshold(std::round(input.contexts.front().mhz)) + " MHz";
   out += "; compiler " + std::string(VH_COMPILER) + ", " + VH_BUILD_TYPE + " build";
   out += ". Measured " + (dates.empty() ? std::string("on an unknown date") : dates);
   if (load_hi >= 0.0) {
@@ -650,6 +661,8 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
   // Target line.
   s << "<line class=\"target\" x1=\"" << num(left) << "\" y1=\"" << num(yr(kRealTimeTarget)) << "\" x2=\""
     << num(right) << "\" y2=\"" << num(yr(kRealTimeTarget)) << "\" stroke=\"#d62728\" stroke-dasharray=\"5,3\"/>\n";
+  s << "<text x=\"" << num(left + 6) << "\" y=\"" << num(yr(kRealTimeTarget) - 5)
+    << "\" fill=\"#d62728\">2× real time</text>\n";
   if (pts.empty()) {
     s << "<text x=\"" << num((left + right) / 2) << "\" y=\"" << num((top + bottom) / 2)
       << "\" text-anchor=\"middle\" font-size=\"16\">not measured</text>\n";

@@ -169,6 +169,8 @@ TEST(BenchReport, MedianSpreadAndCvComeFromTheRepetitionsNotTheAggregates) {
   // The full table counts the 5 repetitions, not the aggregates.
   EXPECT_NE(doc.find("| bench_parser | `BM_Parse` | 5 | "), std::string::npos);
   EXPECT_NE(doc.find("items/s 61,000 (58,000–100,000, CV 26.2 %)"), std::string::npos);
+  // Render's pixel rates 13, 12 and 10 million a second: millions as "M".
+  EXPECT_NE(doc.find("items/s 12.0 M (10.0 M–13.0 M, CV 13.1 %)"), std::string::npos);
 }
 
 TEST(BenchReport, MetIsComputedAgainstEachTarget) {
@@ -222,7 +224,7 @@ TEST(BenchReport, MachineHeaderComesFromCpuinfoAndTheJsonContext) {
   fs::copy_file(kData / "doc.md", d / "doc.md");
   ASSERT_EQ(report(d, kAll).status, 0);
   const std::string doc = read(d / "doc.md");
-  EXPECT_NE(doc.find("Machine: Fixture CPU 9000 @ 2.10GHz, 2 logical CPUs; compiler "), std::string::npos);
+  EXPECT_NE(doc.find("Machine: Fixture CPU 9000 @ 2.10GHz, 2 logical CPUs at 2,100 MHz; compiler "), std::string::npos);
   EXPECT_NE(doc.find("Measured 2026-01-02; 1-minute load average 1.50–3.00 as each binary started."),
             std::string::npos);
 }
