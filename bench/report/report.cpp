@@ -95,8 +95,7 @@ struct Benchmark {
 
 struct RunContext {
   std::string date;  // "YYYY-MM-DD"
-  double load_1min = -1.0;
-  int num_cpus = 0;
+  double load_1min = -1.0;  // negative: not given
   double mhz = 0.0;
 };
 
@@ -149,6 +148,49 @@ double number_at(const json& run, const char* key, const std::string& where) {
   return it->get<double>();
 }
 
+// One run object of file `file` into `mine` (this file's benchmarks so far).
+void add_run(const json& run, const std::string& binary, const std::string& file, const std::string& where,
+             const Input& input, std::vector<Benchmark>& mine) {
+  if (!run.is_object()) throw vh::InputError({where, 0, 0}, "expected an object");
+  if (run.value("run_type", std::string("iteration")) != "iteration") return;
+  std::string name;
+  if (run.contains("run_name") && run["run_name"].is_string())
+    name = run["run_name"].get<std::string>();
+  else if (run.contains("name") && run["name"].is_string())
+    name = run["name"].get<std::string>();
+  else
+    throw vh::InputError({where, 0, 0}, "expected a \"name\" string");
+
+  auto it = std::find_if(mine.begin(), mine.end(), [&](const Benchmark& b) { return b.name == name; });
+  if (it == mine.end()) {
+    if (const Benchmark* other = input.find(binary, name))
+      throw vh::InputError({file, 0, 0}, name + " of " + binary + " is also in " + other->file +
+                                             "; expected each benchmark in one file");
+    mine.push_back(Benchmark{});
+    it = mine.end() - 1;
+    it->binary = binary;
+    it->name = name;
+    it->file = file;
+  }
+  Benchmark& b = *it;
+  if (run.value("error_occurred", false)) {
+    b.error = run.value("error_message", std::string("error"));
+    return;
+  }
+  b.time_unit = run.value("time_unit", std::string("ns"));
+  b.label = run.value("label", std::string());
+  b.cpu_s.push_back(number_at(run, "cpu_time", where) * unit_seconds(b.time_unit, where));
+  for (const auto& [key, value] : run.items()) {
+    if (is_builtin_key(key) || !value.is_number()) continue;
+    auto c = std::find_if(b.counters.begin(), b.counters.end(), [&](const auto& kv) { return kv.first == key; });
+    if (c == b.counters.end()) {
+      b.counters.emplace_back(key, std::vector<double>{});
+      c = b.counters.end() - 1;
+    }
+    c->second.push_back(value.get<double>());
+  }
+}
+
 void load_file(const fs::path& path, Input& input) {
   const std::string file = path.string();
   const std::string text = read_text(path);
@@ -172,7 +214,6 @@ void load_file(const fs::path& path, Input& input) {
     if (c.contains("load_avg") && c["load_avg"].is_array() && !c["load_avg"].empty() &&
         c["load_avg"][0].is_number())
       ctx.load_1min = c["load_avg"][0].get<double>();
-    if (c.contains("num_cpus") && c["num_cpus"].is_number_integer()) ctx.num_cpus = c["num_cpus"].get<int>();
     if (c.contains("mhz_per_cpu") && c["mhz_per_cpu"].is_number()) ctx.mhz = c["mhz_per_cpu"].get<double>();
   }
   input.contexts.push_back(ctx);
@@ -180,45 +221,12 @@ void load_file(const fs::path& path, Input& input) {
   std::vector<Benchmark> mine;
   const json& runs = doc["benchmarks"];
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const json& run = runs[i];
     const std::string where = file + ": benchmarks[" + std::to_string(i) + "]";
-    if (!run.is_object()) throw vh::InputError({where, 0, 0}, "expected an object");
-    if (run.value("run_type", std::string("iteration")) != "iteration") continue;
-    std::string name;
-    if (run.contains("run_name") && run["run_name"].is_string())
-      name = run["run_name"].get<std::string>();
-    else if (run.contains("name") && run["name"].is_string())
-      name = run["name"].get<std::string>();
-    else
-      throw vh::InputError({where, 0, 0}, "expected a \"name\" string");
-
-    auto it = std::find_if(mine.begin(), mine.end(), [&](const Benchmark& b) { return b.name == name; });
-    if (it == mine.end()) {
-      if (const Benchmark* other = input.find(binary, name))
-        throw vh::InputError({file, 0, 0}, name + " of " + binary + " is also in " + other->file +
-                                               "; expected each benchmark in one file");
-      mine.push_back(Benchmark{});
-      it = mine.end() - 1;
-      it->binary = binary;
-      it->name = name;
-      it->file = file;
-    }
-    Benchmark& b = *it;
-    if (run.value("error_occurred", false)) {
-      b.error = run.value("error_message", std::string("error"));
-      continue;
-    }
-    b.time_unit = run.value("time_unit", std::string("ns"));
-    b.label = run.value("label", std::string());
-    b.cpu_s.push_back(number_at(run, "cpu_time", where) * unit_seconds(b.time_unit, where));
-    for (const auto& [key, value] : run.items()) {
-      if (is_builtin_key(key) || !value.is_number()) continue;
-      auto c = std::find_if(b.counters.begin(), b.counters.end(), [&](const auto& kv) { return kv.first == key; });
-      if (c == b.counters.end()) {
-        b.counters.emplace_back(key, std::vector<double>{});
-        c = b.counters.end() - 1;
-      }
-      c->second.push_back(value.get<double>());
+    try {
+      add_run(runs[i], binary, file, where, input, mine);
+    } catch (const json::exception& e) {
+      // A field of the wrong type ("run_type": 3).
+      throw vh::InputError({where, 0, 0}, std::string(e.what()) + "; expected Google Benchmark's field types");
     }
   }
   for (Benchmark& b : mine) input.benchmarks.push_back(std::move(b));

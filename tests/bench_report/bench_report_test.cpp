@@ -44,12 +44,12 @@ struct ToolRun {
   std::string err;
 };
 
-// Runs the tool on `jsons` (fixture names) with doc and svg in `dir`.
+// Runs the tool on `jsons` (fixture names, or absolute paths) with doc and svg in `dir`.
 ToolRun report(const fs::path& dir, const std::vector<std::string>& jsons, const std::string& doc = "doc.md") {
   std::string cmd = std::string("\"") + VH_BENCH_REPORT + "\" --cpuinfo \"" + (kData / "cpuinfo").string() +
                     "\" --doc \"" + (dir / doc).string() + "\" --svg \"" + (dir / "perf" / "crowd.svg").string() +
                     "\"";
-  for (const std::string& j : jsons) cmd += " \"" + (kData / j).string() + "\"";
+  for (const std::string& j : jsons) cmd += " \"" + (fs::path(j).is_absolute() ? fs::path(j) : kData / j).string() + "\"";
   cmd += " >/dev/null 2>\"" + (dir / "stderr.txt").string() + "\"";
   ToolRun r;
   const int raw = std::system(cmd.c_str());
@@ -134,6 +134,17 @@ TEST(BenchReport, MalformedJsonIsAnErrorNamingLineAndColumnAndLeavesTheDocAlone)
   EXPECT_TRUE(std::regex_search(r.err, std::regex("bad\\.json:3:[0-9]+: error: "))) << r.err;
   EXPECT_EQ(read(d / "doc.md"), read(kData / "doc.md"));
   EXPECT_FALSE(fs::exists(d / "perf" / "crowd.svg"));
+}
+
+TEST(BenchReport, FieldOfTheWrongTypeIsAnErrorNamingTheRun) {
+  const fs::path d = work_dir();
+  fs::copy_file(kData / "doc.md", d / "doc.md");
+  write(d / "typed.json", R"({"benchmarks": [{"name": "BM_A", "run_type": "iteration", "cpu_time": 1,
+                              "time_unit": "ns"}, {"name": "BM_A", "run_type": 7}]})");
+  const ToolRun r = report(d, {(d / "typed.json").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("typed.json: benchmarks[1]: error: "), std::string::npos) << r.err;
+  EXPECT_EQ(read(d / "doc.md"), read(kData / "doc.md"));
 }
 
 TEST(BenchReport, EndMarkerBeforeBeginIsAnError) {
