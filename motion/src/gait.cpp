@@ -36,10 +36,15 @@ constexpr int kBallIterations = 3;
 // from the leg's full length, so the IK never has to clamp a planted foot.
 constexpr float kDorsiMargin = 0.05f;
 constexpr float kReachFraction = 0.99f;
-// The stance progress at which the scheduled heel rise starts.
+// The stance progress at which the scheduled heel rise starts, walking and running.
 constexpr float kHeelOffStart = 0.55f;
+constexpr float kRunHeelOffStart = 0.4f;
 // 1 / max of t^1.5 (1 - t)^2, reached at t = 3/7.
 constexpr float kLiftNorm = 10.911f;
+// A running foot's lift, t^1.5 (1 - t)^3.5, peaks sooner (at t = 0.3: the
+// knee folds as the foot leaves the ground) and comes down as the leg reaches
+// forward; 1 / its maximum.
+constexpr float kRunLiftNorm = 21.22f;
 // The pelvis never drops more than this fraction of height to reach the feet.
 constexpr float kMaxDrop = 0.15f;
 
@@ -119,14 +124,34 @@ Gait::Gait(const Skeleton& skeleton, GaitParams params) : skeleton_(skeleton), p
   started_ = false;
 }
 
+float Gait::run_weight() const { return smooth(0.0f, 1.0f, run_blend_); }
+
 float Gait::step_length() const {
-  const float w = params_.walk_ratio * (skeleton_.height / params_.reference_height) * style_.walk_ratio;
-  return std::min(std::sqrt(60.0f * w * std::max(speed_, 0.0f)), 0.6f * skeleton_.height);
+  const GaitParams& p = params_;
+  const float h = skeleton_.height;
+  const float v = std::max(speed_, 0.0f);
+  const float w = p.walk_ratio * (h / p.reference_height) * style_.walk_ratio;
+  const float walk = std::min(std::sqrt(60.0f * w * v), 0.6f * h);
+  const float r = run_weight();
+  if (r <= 0.0f) return walk;
+  // Running cadence rises slowly with speed (Cavanagh and Kram 1989), falls
+  // with leg length, and follows the walk ratio's Effort change as the walk
+  // does (steps × sqrt(style.walk_ratio) at one speed).
+  const float cadence = p.run_cadence * std::sqrt(p.reference_height / h / style_.walk_ratio) *
+                        std::max(0.5f, 1.0f + p.run_cadence_slope * (v - p.run_reference_speed));
+  const float run = std::min(60.0f * v / cadence, 0.75f * h);
+  return walk + (run - walk) * r;
 }
 
 float Gait::duty_factor() const {
-  const float rel = std::min(speed_ / params_.preferred_speed, 2.0f);
-  return std::clamp(params_.duty_factor + style_.duty_shift - 0.05f * (rel - 1.0f), 0.52f, 0.72f);
+  const GaitParams& p = params_;
+  const float rel = std::min(speed_ / p.preferred_speed, 2.0f);
+  const float walk = std::clamp(p.duty_factor + style_.duty_shift - 0.05f * (rel - 1.0f), 0.52f, 0.72f);
+  const float r = run_weight();
+  if (r <= 0.0f) return walk;
+  const float run = std::clamp(
+      p.run_duty_factor + style_.duty_shift - p.run_duty_slope * (speed_ - p.run_reference_speed), 0.25f, 0.45f);
+  return walk + (run - walk) * r;
 }
 
 bool Gait::standing() const {
@@ -150,10 +175,14 @@ glm::vec3 Gait::standing_ball(int side, const glm::vec3& root, float heading) co
 }
 
 glm::vec3 Gait::walking_ball(int side, float phase_of_foot) const {
+  const GaitParams& p = params_;
+  const float r = run_weight();
   const float step = std::max(step_length(), 0.05f);
-  const float ahead = (1.0f - phase_of_foot) * 2.0f * step + params_.landing_reach * step;
+  const float reach = p.landing_reach + (p.run_landing_reach - p.landing_reach) * r;
+  const float width = p.step_width + (p.run_step_width - p.step_width) * r;
+  const float ahead = (1.0f - phase_of_foot) * 2.0f * step + reach * step;
   glm::vec3 b = standing_ball(side, root_, heading_) + forward_of(heading_) * ahead;
-  b += left_of(heading_) * (side_sign(side) * (params_.step_width - params_.stance_width) * skeleton_.height);
+  b += left_of(heading_) * (side_sign(side) * (width - p.stance_width) * skeleton_.height);
   return b;
 }
 
@@ -166,6 +195,8 @@ void Gait::reset(const glm::vec3& root, float heading, const par::Effort& effort
   phase_ = 0.0f;
   cadence_ = 0.0f;
   moving_ = false;
+  running_ = false;
+  run_blend_ = 0.0f;
   for (int s = 0; s < 2; ++s) {
     Foot& f = feet_[static_cast<std::size_t>(s)];
     f = Foot{};
@@ -182,26 +213,39 @@ void Gait::lift_off(int side, const glm::vec3& target, float target_yaw) {
   Foot& f = feet_[static_cast<std::size_t>(side)];
   f.state.planted = false;
   f.state.swing = 0.0f;
+  f.still = false;
   f.from = f.state.ball;
   f.from_yaw = f.state.yaw;
   f.from_pitch = f.state.pitch;
+  f.toe = f.state.pitch;
+  const glm::vec3 under = f.from - standing_ball(side, root_, heading_);
+  f.from_ahead = glm::dot(under, forward_of(heading_));
+  f.from_side = glm::dot(under, left_of(heading_));
   f.target = target;
   f.target_yaw = target_yaw;
   f.lift_duty = duty_factor();
   // A full swing carries the foot a stride; shorter ones lift less.
+  // A running swing folds the knee: the ball rises higher and the toes point
+  // down (taken at lift-off, so a swing never changes shape midway).
+  const float r = run_weight();
   const float stride = 2.0f * preferred_step(params_, skeleton_.height);
   const float travel = horizontal(target, f.from) / stride;
-  f.lift = params_.foot_clearance * skeleton_.height * style_.clearance * std::clamp(travel, 0.35f, 1.0f);
+  const float clearance = params_.foot_clearance + (params_.run_clearance - params_.foot_clearance) * r;
+  f.lift = clearance * skeleton_.height * style_.clearance * std::clamp(travel, 0.35f, 1.0f);
+  f.tuck = params_.run_tuck * r * std::clamp(travel, 0.0f, 1.0f);
+  f.run = r;
   f.rate = 0.0f;
 }
 
-void Gait::land(int side) {
+void Gait::land(int side, bool still) {
   Foot& f = feet_[static_cast<std::size_t>(side)];
   f.state.planted = true;
+  f.still = still;
   f.state.swing = 0.0f;
   f.state.ball = f.target;
   f.state.yaw = f.target_yaw;
   f.state.pitch = 0.0f;
+  f.toe = 0.0f;
   ++steps_;
 }
 
@@ -210,10 +254,28 @@ void Gait::swing_pose(int side) {
   const float t = f.state.swing;
   const float s = min_jerk(t);
   f.state.ball = f.from + (f.target - f.from) * s;
-  // Lift peaks early (at 3/7 of the swing) and sets the foot down softly.
-  f.state.ball.y += f.lift * kLiftNorm * t * std::sqrt(t) * (1.0f - t) * (1.0f - t);
+  if (f.run > 0.0f) {
+    // Running, the body covers most of a stride while the foot swings: on
+    // the ground's path the foot would trail far behind and then reach far
+    // ahead of the hip. Mid-swing it travels with the body instead, from
+    // where it left (relative to the hip) to its landing spot ahead; the
+    // ends stay the ground's, so it leaves and lands at rest.
+    const glm::vec3 fwd = forward_of(heading_);
+    const glm::vec3 from = standing_ball(side, root_, heading_) + fwd * f.from_ahead + left_of(heading_) * f.from_side;
+    const glm::vec3 body = from + (walking_ball(side, 1.0f) - from) * s;
+    const float w = f.run * smooth(0.0f, 0.4f, t) * (1.0f - smooth(0.8f, 1.0f, t));
+    f.state.ball.x += (body.x - f.state.ball.x) * w;
+    f.state.ball.z += (body.z - f.state.ball.z) * w;
+  }
+  // Lift peaks early (at 3/7 of the swing) and sets the foot down softly;
+  // a running foot's toes point down with it.
+  const float walk_bump = kLiftNorm * t * std::sqrt(t) * (1.0f - t) * (1.0f - t);
+  const float run_bump = f.run > 0.0f ? kRunLiftNorm * t * std::sqrt(t) * std::pow(1.0f - t, 3.5f) : 0.0f;
+  const float bump = walk_bump + (run_bump - walk_bump) * f.run;
+  f.state.ball.y += f.lift * bump;
   f.state.yaw = f.from_yaw + wrap(f.target_yaw - f.from_yaw) * s;
-  f.state.pitch = f.from_pitch * (1.0f - smooth(0.0f, 0.7f, t));
+  f.toe = f.from_pitch * (1.0f - smooth(0.0f, 0.7f, t));
+  f.state.pitch = f.toe + f.tuck * bump;
 }
 
 void Gait::update(float dt, const glm::vec3& root, float heading, const par::Effort& effort) {
@@ -226,6 +288,13 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
   const float ds = horizontal(root, root_);
   const bool moving = ds > kStill;
   speed_ += (ds / dt - speed_) * (1.0f - std::exp(-dt / kSpeedSmoothing));
+  // Walk or run: the thresholds differ (hysteresis), so a speed between them
+  // keeps whichever gait it has.
+  if (!moving || speed_ < params_.walk_speed) {
+    running_ = false;
+  } else if (speed_ > params_.run_speed) {
+    running_ = true;
+  }
   root_ = root;
   heading_ = heading;
   const float target_k = 1.0f - std::exp(-dt / kTargetSmoothing);
@@ -253,6 +322,10 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
     }
     const float dphi = std::min(ds / (2.0f * std::max(step_length(), 0.05f)), 0.25f);
     cadence_ = 120.0f * dphi / dt;
+    // The blend follows the gait over run_blend_steps steps of travel (a step
+    // is half a stride of phase).
+    const float blend_step = 2.0f * dphi / std::max(params_.run_blend_steps, 0.1f);
+    run_blend_ = std::clamp(run_blend_ + (running_ ? blend_step : -blend_step), 0.0f, 1.0f);
     for (int s = 0; s < 2; ++s) {
       Foot& f = feet_[static_cast<std::size_t>(s)];
       const float psi_old = frac(phase_ + (s == 0 ? 0.0f : 0.5f));
@@ -260,9 +333,12 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
       if (f.state.planted) {
         if (psi < beta || psi >= 1.0f) continue;
         lift_off(s, walking_ball(s, psi), heading_);
+        // The duty factor falls as a run blends in: a foot passed by it
+        // starts its swing from here rather than part-way through.
+        f.lift_duty = std::max(f.lift_duty, psi_old);
       }
       if (psi >= 1.0f) {
-        land(s);
+        land(s, false);
         continue;
       }
       const float tau = std::clamp((psi - f.lift_duty) / (1.0f - f.lift_duty), 0.0f, 1.0f);
@@ -274,6 +350,7 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
     phase_ = frac(phase_ + dphi);
   } else {
     cadence_ = 0.0f;
+    run_blend_ = std::max(0.0f, run_blend_ - dt / params_.settle_step_time);
     const float settle_rate = 1.0f / (params_.settle_step_time * style_.step_time);
     bool swinging = false;
     for (int s = 0; s < 2; ++s) {
@@ -284,7 +361,7 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
       f.rate = std::max(f.rate, settle_rate);
       f.state.swing = std::min(1.0f, f.state.swing + f.rate * dt);
       if (f.state.swing >= 1.0f) {
-        land(s);
+        land(s, true);
       } else {
         swinging = true;
       }
@@ -321,6 +398,7 @@ void Gait::solve_pose() {
   const GaitParams& p = params_;
   const GaitStyle& st = style_;
   const float a = std::clamp(speed_ / p.preferred_speed, 0.0f, 1.3f);
+  const float r = run_weight();
   const float phi = phase_;
   const float beta = duty_factor();
   const float mid = beta * 0.5f;  // left mid-stance
@@ -333,14 +411,23 @@ void Gait::solve_pose() {
   const float ankle_height = sk.offset[index(Joint::Hips)].y + sk.offset[index(Joint::LeftLeg)].y +
                              sk.offset[index(Joint::LeftFoot)].y;
   const float dorsi_max = -sk.limits[index(Joint::LeftFoot)].min.x - kDorsiMargin;
-  const float extension_max = sk.limits[index(Joint::LeftUpLeg)].max.x - kDorsiMargin;
+  // A running pelvis tilts forward, which carries the thigh back by as much
+  // before the hip joint itself extends.
+  const float tilt = p.run_pelvis_tilt * r;
+  const float extension_max = sk.limits[index(Joint::LeftUpLeg)].max.x - kDorsiMargin + tilt;
   const float pitch_max = -sk.limits[index(Joint::LeftToeBase)].min.x - kDorsiMargin;
   const float step_scale = std::min(1.0f, step_length() / preferred_step(p, h));
+  // A running stance leg pushes off through the ankle rather than
+  // straightening: past the ball the heel rises to keep the knee bent.
+  const float bent = std::sqrt(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * std::cos(p.run_knee_push));
+  const float stance_reach = reach + (std::min(reach, bent) - reach) * r;
 
   const float pelvis_yaw = -p.pelvis_rotation * st.pelvis * a * std::cos(kTwoPi * phi);
   const float list = p.pelvis_list * st.list * a * std::cos(kTwoPi * (phi - mid));
-  const glm::quat qp = glm::angleAxis(heading_ + pelvis_yaw, kY) * glm::angleAxis(list, kZ);
-  const float sway = p.lateral_sway * h * a * std::cos(kTwoPi * (phi - mid));
+  const glm::quat qp =
+      glm::angleAxis(heading_ + pelvis_yaw, kY) * glm::angleAxis(list, kZ) * glm::angleAxis(tilt, kX);
+  const float sway =
+      (p.lateral_sway + (p.run_lateral_sway - p.lateral_sway) * r) * h * a * std::cos(kTwoPi * (phi - mid));
   // Height: highest between footfalls, lowest as each foot lands, where it
   // must be low enough for the landing leg to reach its ankle.
   const float high = sk.offset[index(Joint::Hips)].y - p.crouch * h * st.crouch * a;
@@ -349,7 +436,21 @@ void Gait::solve_pose() {
   const float land =
       ankle_height + std::sqrt(std::max(0.0f, reach * reach - land_ahead * land_ahead - land_side * land_side));
   const float range = std::min(a, 1.0f) * st.bob * std::max(high - land, 2.0f * p.vertical_bob * h);
-  const float height = high - 0.5f * range * (1.0f + std::cos(2.0f * kTwoPi * phi));
+  float height = high - 0.5f * range * (1.0f + std::cos(2.0f * kTwoPi * phi));
+  if (r > 0.0f) {
+    // Running: lowest at mid-stance (phase beta / 2 for the left foot) and
+    // highest in flight, the curve passing through the height from which the
+    // landing leg, knee bent by run_knee_landing, reaches its ankle.
+    const float knee = p.run_knee_landing * st.crouch;
+    const float leg = std::min(reach, std::sqrt(l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * std::cos(knee)));
+    const float ahead = p.run_landing_reach * step_length();
+    const float side = (p.stance_width - p.run_step_width) * h;
+    const float run_land = ankle_height + std::sqrt(std::max(0.0f, leg * leg - ahead * ahead - side * side));
+    const float run_range = p.run_bob * h * st.bob;
+    const float run_high = run_land + 0.5f * run_range * (1.0f + std::cos(kTwoPi * beta));
+    const float run_height = run_high - 0.5f * run_range * (1.0f + std::cos(2.0f * kTwoPi * (phi - mid)));
+    height += (run_height - height) * r;
+  }
   glm::vec3 pelvis = root_ + left_of(heading_) * sway + glm::vec3(0.0f, height, 0.0f);
 
   // The ankle of a foot with its ball where it is, turned by its yaw and
@@ -409,9 +510,13 @@ void Gait::solve_pose() {
         const float pelvis_heading = heading_ + pelvis_yaw;
         f.yaw = pelvis_heading + std::clamp(wrap(f.yaw - pelvis_heading), -kPivot, kPivot);
         const float psi = frac(phi + (s == 0 ? 0.0f : 0.5f));
-        const float progress = psi < beta ? psi / beta : 1.0f;
-        const float lo = std::min(
-            pitch_max, p.heel_rise * st.heel_rise * step_scale * smooth(kHeelOffStart, 1.0f, progress));
+        // A foot set down by a closing step lands flat wherever the phase
+        // stands and keeps no scheduled heel rise until it steps again.
+        const float progress = foot.still ? 0.0f : psi < beta ? psi / beta : 1.0f;
+        // A running heel rises from mid-stance on, steadily (push-off).
+        const float walk_lo = p.heel_rise * st.heel_rise * step_scale * smooth(kHeelOffStart, 1.0f, progress);
+        const float run_lo = p.run_heel_rise * st.heel_rise * smooth(kRunHeelOffStart, 1.0f, progress);
+        const float lo = std::min(pitch_max, walk_lo + (run_lo - walk_lo) * r);
         // The heel rises as far as the hip's extension and the ankle's
         // dorsiflexion need, and, once the hip has passed over the ball, the
         // leg's reach (blended in over kBallPass, so the pitch and the
@@ -419,7 +524,7 @@ void Gait::solve_pose() {
         const float passed = smooth(-kBallPass, kBallPass, past_ball);
         const auto broken = [&](float pitch) {
           const glm::vec3 ankle = ankle_of(f, pitch);
-          const float long_by = 10.0f * (glm::distance(hip, ankle) - reach) - (1.0f - passed);
+          const float long_by = 10.0f * (glm::distance(hip, ankle) - stance_reach) - (1.0f - passed);
           return std::max({extension(hip, ankle), dorsiflexion(hip, ankle, pitch), long_by});
         };
         f.pitch = least(lo, pitch_max, broken);
@@ -431,11 +536,14 @@ void Gait::solve_pose() {
       }
       f.ankle = ankle_of(f, f.pitch);
       // The highest pelvis from which this leg reaches its ankle; a swinging
-      // foot's say fades out after lift-off and back in for landing.
+      // foot's say fades out after lift-off and back in for landing. A
+      // running body rises off its rear foot rather than sinking to it: that
+      // foot toes off instead (and a running swing leaves with the body).
       const glm::vec3 d = hip - f.ankle;
       const float reachable = pelvis.y - d.y + std::sqrt(std::max(0.0f, reach * reach - d.x * d.x - d.z * d.z));
-      const float pull =
-          f.planted ? 1.0f : std::max(1.0f - smooth(0.0f, 0.2f, f.swing), smooth(0.8f, 1.0f, f.swing));
+      const float pull = f.planted ? 1.0f - r * smooth(-kBallPass, kBallPass, past_ball)
+                                   : std::max((1.0f - smooth(0.0f, 0.2f, f.swing)) * (1.0f - foot.run),
+                                              smooth(0.8f, 1.0f, f.swing));
       allowed = std::min(allowed, top - pull * (top - std::min(top, reachable)));
       if (!last || f.planted) continue;
       if (behind) {
@@ -491,7 +599,7 @@ void Gait::solve_pose() {
     legs_[base + 1] = pose.rotation[index(legs[s].knee)];
     legs_[base + 2] = pose.rotation[index(legs[s].ankle)];
     // Toes stay flat on the floor while the heel rises.
-    legs_[base + 3] = glm::angleAxis(-f.pitch, kX);
+    legs_[base + 3] = glm::angleAxis(-(f.planted ? f.pitch : feet_[static_cast<std::size_t>(s)].toe), kX);
   }
   hips_position_ = pelvis;
   hips_rotation_ = qp;
@@ -499,18 +607,27 @@ void Gait::solve_pose() {
   // Torso: counter-rotate the thorax, level the shoulders, lean with speed.
   const float yaw_total = -pelvis_yaw * (1.0f + p.thorax_counter * st.torso);
   const float roll_total = -0.9f * list;
-  const float lean = p.trunk_lean * st.torso * a;
+  // The spine takes back the running pelvis's tilt, less the trunk's lean.
+  const float walk_lean = p.trunk_lean * st.torso * a;
+  const float lean = walk_lean + (p.run_trunk_lean * st.torso - walk_lean) * r - tilt;
   spine_ = glm::angleAxis(yaw_total / 3.0f, kY) * glm::angleAxis(roll_total / 3.0f, kZ) *
            glm::angleAxis(lean / 3.0f, kX);
 
-  // Arms swing opposite the legs: the left arm is forward when the right foot lands.
+  // Arms swing opposite the legs: the left arm is forward when the right foot
+  // lands. Running, the elbows stay bent and bend further at the front.
   const float swing = p.arm_swing * st.arms * a;
-  arm_swing_[0] = swing * std::cos(kTwoPi * (phi - 0.5f));
-  arm_swing_[1] = swing * std::cos(kTwoPi * phi);
+  const float run_swing = p.run_arm_swing * st.arms * std::clamp(speed_ / p.run_reference_speed, 0.6f, 1.0f);
   for (int s = 0; s < 2; ++s) {
     const auto i = static_cast<std::size_t>(s);
-    const float front = swing > 0.0f ? 0.5f * (1.0f + arm_swing_[i] / swing) : 0.0f;
-    elbow_bend_[i] = p.elbow_flexion * std::min(a, 1.0f) + p.elbow_swing * st.arms * a * front;
+    const float c = std::cos(kTwoPi * (phi - (s == 0 ? 0.5f : 0.0f)));
+    const float front = 0.5f * (1.0f + c);
+    const float walk_arm = swing * c;
+    const float walk_elbow =
+        p.elbow_flexion * std::min(a, 1.0f) + (swing > 0.0f ? p.elbow_swing * st.arms * a * front : 0.0f);
+    const float run_arm = p.run_arm_bias + run_swing * c;
+    const float run_elbow = p.run_elbow_flexion + p.run_elbow_swing * st.arms * front;
+    arm_swing_[i] = walk_arm + (run_arm - walk_arm) * r;
+    elbow_bend_[i] = walk_elbow + (run_elbow - walk_elbow) * r;
   }
 }
 

@@ -24,6 +24,13 @@
 //   * When the root stops moving, the gait finishes the step in progress and
 //     takes closing steps until both feet stand square under the hips; spot
 //     turns are stepped through the same way.
+//   * Running: above run_speed (≈ 2 m/s, the human walk-to-run transition)
+//     the gait runs, and walks again below walk_speed (hysteresis), blending
+//     the two over 1.5 steps of travel. A run has a flight phase (stance
+//     ≈ 0.33 of the stride at 3 m/s), ≈ 170 steps/min (cadence, not the walk
+//     ratio, sets the step), the pelvis lowest at mid-stance and highest in
+//     flight, a bent stance knee, a folded swing knee, a tilted pelvis and
+//     more trunk lean, and elbows bent ≈ 90°.
 //   * Effort: Sudden → shorter, quicker steps; Sustained → longer, slower;
 //     Strong → longer stance, lower and more dropped pelvis, low foot
 //     clearance; Light → the reverse; Bound → less arm swing and a stiffer
@@ -66,6 +73,31 @@ struct GaitParams {
   float elbow_swing = 0.15f;      // rad, extra elbow bend at the front of the arm swing
   float settle_step_time = 0.45f; // s, duration of a closing or turning step
   float effort_smoothing = 0.3f;  // s, time constant for following Effort changes
+
+  // Running (docs/gait.md). Amplitudes are quoted at run_reference_speed.
+  float run_speed = 2.0f;            // m/s: the gait starts to run above this root speed
+  float walk_speed = 1.85f;          // m/s: and walks again below this (< run_speed)
+  float run_blend_steps = 1.5f;      // steps of travel over which walk and run blend, > 0
+  float run_reference_speed = 3.0f;  // m/s
+  float run_cadence = 175.0f;        // steps/min at the reference speed for a body of reference_height
+  float run_cadence_slope = 0.05f;   // fractional cadence rise per m/s above the reference speed
+  float run_duty_factor = 0.34f;     // stance fraction of a stride at the reference speed, [0.25, 0.45]
+  float run_duty_slope = 0.03f;      // stance fraction lost per m/s faster
+  float run_landing_reach = 0.18f;   // ankle lands this fraction of a step ahead of the root
+  float run_step_width = 0.02f;      // (× H) foot centreline to body midline
+  float run_knee_landing = 0.3f;     // rad, knee bend of the landing leg (sets the pelvis height)
+  float run_heel_rise = 1.0f;        // rad, least heel lift at a running toe-off
+  float run_knee_push = 0.35f;       // rad, least knee bend of a running stance leg past the ball
+  float run_bob = 0.037f;            // (× H) pelvis peak to peak, lowest at mid-stance
+  float run_clearance = 0.15f;       // (× H) peak lift of the ball in a running swing
+  float run_tuck = 1.2f;             // rad, toes pointed down at the height of the swing
+  float run_pelvis_tilt = 0.25f;     // rad, anterior pelvic tilt (the spine turns it back)
+  float run_trunk_lean = 0.14f;      // rad, forward lean of the trunk
+  float run_lateral_sway = 0.004f;   // (× H) pelvis sway toward the stance foot
+  float run_arm_swing = 0.36f;       // rad, shoulder flexion amplitude
+  float run_arm_bias = 0.1f;         // rad, forward offset of the swing's centre
+  float run_elbow_flexion = 1.45f;   // rad, elbow bend at the back of the swing
+  float run_elbow_swing = 0.25f;     // rad, extra bend at the front
 };
 
 // Effort mapped onto multipliers of GaitParams (1 = neutral). See docs/gait.md.
@@ -124,8 +156,15 @@ class Gait {
   float step_length() const;
   // Steps per minute this tick; 0 when the root is not moving.
   float cadence() const { return cadence_; }
-  // Stance fraction of the stride for the current speed and style.
+  // Stance fraction of the stride for the current speed and style (below
+  // 0.5 when running: a flight phase).
   float duty_factor() const;
+  // True from when the root's speed rises above params().run_speed until it
+  // falls below params().walk_speed.
+  bool running() const { return running_; }
+  // How far the gait has blended into running, [0, 1]: it follows running()
+  // over params().run_blend_steps steps of travel (eased at both ends).
+  float run_weight() const;
   // True when both feet are planted square under the hips and the root is still.
   bool standing() const;
   const FootState& foot(Side side) const { return feet_[side == Side::Left ? 0 : 1].state; }
@@ -141,6 +180,8 @@ class Gait {
     FootState state;
     // Swing bookkeeping.
     glm::vec3 from{0.0f};    // ball at lift-off
+    float from_ahead = 0.0f; // m, and relative to its standing spot (ahead, to the left)
+    float from_side = 0.0f;
     float from_yaw = 0.0f;
     float from_pitch = 0.0f;
     glm::vec3 target{0.0f};  // ball where it will land (filtered)
@@ -148,10 +189,14 @@ class Gait {
     float lift_duty = 0.6f;  // duty factor when it lifted
     float lift = 0.0f;       // m, peak lift of this swing
     float rate = 0.0f;       // swing progress per second, last tick
+    float tuck = 0.0f;       // rad, toes-down pitch at the height of this swing
+    float run = 0.0f;        // run_weight() at lift-off: the swing's shape
+    float toe = 0.0f;        // rad, toe bend of a swinging foot (its heel rise unwinding)
+    bool still = false;      // set down by a closing step (the root not moving)
   };
 
   void lift_off(int side, const glm::vec3& target, float target_yaw);
-  void land(int side);
+  void land(int side, bool still);
   glm::vec3 standing_ball(int side, const glm::vec3& root, float heading) const;
   glm::vec3 walking_ball(int side, float phase_of_foot) const;
   void swing_pose(int side);
@@ -167,6 +212,8 @@ class Gait {
   float phase_ = 0.0f;
   float cadence_ = 0.0f;
   bool moving_ = false;
+  bool running_ = false;
+  float run_blend_ = 0.0f;  // linear blend toward running, [0, 1]
   std::array<Foot, 2> feet_{};
   std::uint64_t steps_ = 0;
   float ik_error_ = 0.0f;
