@@ -669,8 +669,8 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
   // Target line.
   s << "<line class=\"target\" x1=\"" << num(left) << "\" y1=\"" << num(yr(kRealTimeTarget)) << "\" x2=\""
     << num(right) << "\" y2=\"" << num(yr(kRealTimeTarget)) << "\" stroke=\"#d62728\" stroke-dasharray=\"5,3\"/>\n";
-  s << "<text x=\"" << num(left + 6) << "\" y=\"" << num(yr(kRealTimeTarget) - 5)
-    << "\" fill=\"#d62728\">2× real time</text>\n";
+  s << "<text x=\"" << num((left + right) / 2) << "\" y=\"" << num(yr(kRealTimeTarget) + 14)
+    << "\" text-anchor=\"middle\" fill=\"#d62728\">2× real time</text>\n";
   if (pts.empty()) {
     s << "<text x=\"" << num((left + right) / 2) << "\" y=\"" << num((top + bottom) / 2)
       << "\" text-anchor=\"middle\" font-size=\"16\">not measured</text>\n";
@@ -702,8 +702,11 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
         s << "<rect class=\"point realtime\" data-agents=\"" << p.agents << "\" x=\"" << num(x - 4) << "\" y=\""
           << num(y - 4) << "\" width=\"8\" height=\"8\" fill=\"" << colour << "\"><title>" << p.agents
           << (p.agents == 1 ? " agent: " : " agents: ") << value << " real time</title></rect>\n";
-      s << "<text x=\"" << num(x + 7) << "\" y=\"" << num(series == 0 ? y - 7 : y + 15) << "\" fill=\"" << colour
-        << "\">" << xml_escape(value) << "</text>\n";
+      // Labels go right of a point, left of those near the right edge.
+      const bool near_edge = x > right - 60;
+      s << "<text x=\"" << num(near_edge ? x - 7 : x + 7) << "\" y=\"" << num(series == 0 ? y - 7 : y + 15)
+        << "\"" << (near_edge ? " text-anchor=\"end\"" : "") << " fill=\"" << colour << "\">" << xml_escape(value)
+        << "</text>\n";
     }
   }
   s << "</svg>\n";
