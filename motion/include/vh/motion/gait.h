@@ -81,9 +81,9 @@ struct GaitParams {
   float run_reference_speed = 3.0f;  // m/s
   float run_cadence = 175.0f;        // steps/min at the reference speed for a body of reference_height
   float run_cadence_slope = 0.05f;   // fractional cadence rise per m/s above the reference speed
-  float run_duty_factor = 0.34f;     // stance fraction of a stride at the reference speed, [0.25, 0.45]
+  float run_duty_factor = 0.35f;     // stance fraction of a stride at the reference speed, [0.25, 0.45]
   float run_duty_slope = 0.03f;      // stance fraction lost per m/s faster
-  float run_landing_reach = 0.18f;   // ankle lands this fraction of a step ahead of the root
+  float run_landing_reach = 0.19f;   // ankle lands this fraction of a step ahead of the root
   float run_step_width = 0.02f;      // (× H) foot centreline to body midline
   float run_knee_landing = 0.3f;     // rad, knee bend of the landing leg (sets the pelvis height)
   float run_heel_rise = 1.0f;        // rad, least heel lift at a running toe-off
