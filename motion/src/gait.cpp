@@ -497,6 +497,10 @@ void Gait::solve_pose() {
   // Place the feet and set the pelvis height in turn until they agree: the
   // pelvis as high as the desired height and every leg's reach allow.
   const float top = pelvis.y;
+  // Once a moving stance foot's heel is off, it only rises: were it to drop
+  // back as the pelvis comes up, the knee would snap straight.
+  const float heel_held[2] = {feet_[0].state.planted && moving_ ? feet_[0].state.pitch : 0.0f,
+                              feet_[1].state.planted && moving_ ? feet_[1].state.pitch : 0.0f};
   for (int pass = 0; pass < kPasses; ++pass) {
     const bool last = pass == kPasses - 1;
     float allowed = top;
@@ -516,7 +520,8 @@ void Gait::solve_pose() {
         // A running heel rises from mid-stance on, steadily (push-off).
         const float walk_lo = p.heel_rise * st.heel_rise * step_scale * smooth(kHeelOffStart, 1.0f, progress);
         const float run_lo = p.run_heel_rise * st.heel_rise * smooth(kRunHeelOffStart, 1.0f, progress);
-        const float lo = std::min(pitch_max, walk_lo + (run_lo - walk_lo) * r);
+        const float held = progress > kHeelOffStart ? heel_held[s] : 0.0f;
+        const float lo = std::min(pitch_max, std::max(held, walk_lo + (run_lo - walk_lo) * r));
         // The heel rises as far as the hip's extension and the ankle's
         // dorsiflexion need, and, once the hip has passed over the ball, the
         // leg's reach (blended in over kBallPass, so the pitch and the
