@@ -26,8 +26,12 @@ constexpr float kSquareYaw = 0.15f;
 // (the ankle's twist range is ±20°).
 constexpr float kPivot = 0.25f;
 // Distance (m) either side of the hip passing over a planted ball across
-// which the heel takes over the leg's reach from the pelvis.
+// which the heel takes over the leg's reach from the pelvis, and how much
+// reach (m) the pelvis may still owe as that starts: 1 / kReachSlack. A slack
+// well above the few centimetres the pelvis owes would crowd the whole trade
+// into the last of the passage (a turn's pivot then made the heel jump).
 constexpr float kBallPass = 0.05f;
+constexpr float kReachSlack = 50.0f;
 // Rounds of placing the feet and setting the pelvis height.
 constexpr int kPasses = 4;
 // Re-solves of a planted leg whose foot the ankle's limits turned.
@@ -529,7 +533,7 @@ void Gait::solve_pose() {
         const float passed = smooth(-kBallPass, kBallPass, past_ball);
         const auto broken = [&](float pitch) {
           const glm::vec3 ankle = ankle_of(f, pitch);
-          const float long_by = 10.0f * (glm::distance(hip, ankle) - stance_reach) - (1.0f - passed);
+          const float long_by = kReachSlack * (glm::distance(hip, ankle) - stance_reach) - (1.0f - passed);
           return std::max({extension(hip, ankle), dorsiflexion(hip, ankle, pitch), long_by});
         };
         f.pitch = least(lo, pitch_max, broken);
