@@ -557,12 +557,13 @@ void Gait::solve_pose() {
       if (!last || f.planted) continue;
       if (behind) {
         // A trailing swing foot is drawn forward as far as the hip needs
-        // (it has just toed off at the limit of the leg's reach).
+        // (it has just toed off at the limit of the leg's reach; running, of
+        // the bent knee's).
         const glm::vec3 a0 = f.ankle;
         const glm::vec3 fwd = leg_forward;
         const auto too_far = [&](float ahead) {
           const glm::vec3 ankle = a0 + fwd * ahead;
-          return std::max(10.0f * (glm::distance(hip, ankle) - reach), extension(hip, ankle));
+          return std::max(10.0f * (glm::distance(hip, ankle) - stance_reach), extension(hip, ankle));
         };
         const float ahead = least(0.0f, std::max(0.0f, glm::dot(hip - a0, fwd)), too_far);
         f.ankle += fwd * ahead;
