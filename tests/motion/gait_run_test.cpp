@@ -193,11 +193,13 @@ float max_stance_speed(const Runner& r) {
   return worst;
 }
 
-// Largest per-tick change of any joint's local rotation, radians.
-float max_joint_step(const Runner& r) {
+// Largest per-tick change of any joint's local rotation (or of any joint
+// above the legs), radians.
+float max_joint_step(const Runner& r, bool legs = true) {
+  const std::size_t end = legs ? kJointCount : index(Joint::LeftUpLeg);
   float worst = 0.0f;
   for (std::size_t i = 1; i < r.frames.size(); ++i)
-    for (std::size_t j = 0; j < kJointCount; ++j) {
+    for (std::size_t j = 0; j < end; ++j) {
       const float d = std::abs(glm::dot(r.frames[i].pose.rotation[j], r.frames[i - 1].pose.rotation[j]));
       worst = std::max(worst, 2.0f * std::acos(std::min(1.0f, d)));
     }
@@ -402,6 +404,13 @@ TEST(GaitRun, StartTurnAndStopAreContinuous) {
   // the tick roughly halves the largest step: a bounded speed, not a jump.
   EXPECT_LT(worst[1], 0.1f);
   EXPECT_LT(worst[1], 0.65f * worst[0]);
+  // At the runtime's 60 Hz the pelvis, spine and arms (the run's bent
+  // elbows blending in and out) move less than 0.08 rad (4.6°) a tick; the
+  // legs swing faster, like a runner's (about 19 rad/s at the knee).
+  Runner r;
+  start_turn_stop(r);
+  EXPECT_LT(max_joint_step(r, false), 0.08f);
+  EXPECT_LT(max_joint_step(r), 0.4f);
 }
 
 TEST(GaitRun, EffortShapesTheRun) {
