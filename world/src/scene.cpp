@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +28,8 @@ constexpr double kMaxAngle = 360.0;         // degrees, either sign
 constexpr double kMinHeight = 0.5;          // metres, exclusive
 constexpr double kMaxHeight = 2.5;          // metres, exclusive
 constexpr std::size_t kMaxShown = 40;       // bytes of a bad value quoted in a message
+constexpr std::size_t kMaxName = 256;       // bytes of a scene, object or agent name
+constexpr std::size_t kMaxSceneBytes = 16 * 1024 * 1024;  // a scene file, bytes
 
 // As JSON writes it, so a control character in a bad value stays visible.
 std::string in_quotes(std::string_view s) { return json(std::string(s)).dump(); }
@@ -190,7 +191,7 @@ class SceneReader {
     SceneDesc scene;
     scene.file = file_;
     scene.name = std::filesystem::path(file_).stem().string();
-    if (auto n = top.get("name")) scene.name = text(*n, "\"name\"");
+    if (auto n = top.get("name")) scene.name = name_text(*n, "\"name\"");
     if (auto objects = top.get("objects")) {
       expect_array(*objects, "\"objects\"");
       for (std::size_t i = 0; i < objects->where->elements.size(); ++i)
@@ -245,6 +246,14 @@ class SceneReader {
     return n.value->get<std::string>();
   }
 
+  // A name is printed and typed: short.
+  std::string name_text(Node n, std::string_view label) const {
+    std::string s = text(n, label);
+    if (s.size() > kMaxName)
+      expected(n, "a name of at most " + std::to_string(kMaxName) + " bytes", label);
+    return s;
+  }
+
   std::string word(Node n, std::string_view label) const {
     std::string s = text(n, label);
     if (s.empty()) expected(n, "a non-empty string", label);
@@ -253,7 +262,7 @@ class SceneReader {
 
   // Names are what instructions type ("ava, walk to the red_cup").
   std::string identifier(Node n, std::string_view label) const {
-    std::string s = text(n, label);
+    std::string s = name_text(n, label);
     bool ok = !s.empty() && std::isalpha(static_cast<unsigned char>(s[0])) &&
               std::all_of(s.begin(), s.end(), [](char c) {
                 return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
@@ -550,21 +559,29 @@ const char* to_string(ShapeKind k) {
 SceneDesc parse_scene(std::string_view json_text, const std::string& filename) {
   return SceneReader(json_text, filename).read();
 }
+  if (json_text.size() > kMaxSceneBytes)
+    throw InputError(SourceLoc{filename}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
 
 SceneDesc load_scene_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || std::filesystem::is_directory(path))
     throw InputError(SourceLoc{path}, "cannot open the scene file; expected a readable JSON file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return parse_scene(bytes.str(), path);
+  // One byte past the limit at most, so /dev/zero or a runaway file ends in an
+  // error rather than in all of memory.
+  std::string bytes(kMaxSceneBytes + 1, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError(SourceLoc{path}, "cannot read the scene file; expected a readable JSON file");
+  return parse_scene(bytes, path);
 }
 
 SceneDesc default_scene() {
   static const SceneDesc scene = [] {
     std::optional<std::string_view> text = data::file("default_scene.json");
     if (!text) throw std::logic_error("default_scene.json is not embedded in this build");
-    return parse_scene(*text, "<default>");
+    // A `--data` replacement is named by its path, so its errors point into it.
+    const std::string origin = data::origin("default_scene.json");
+    return parse_scene(*text, origin == "default_scene.json" ? "<default>" : origin);
   }();
   return scene;
 }

@@ -92,7 +92,8 @@ struct SceneDesc {
 
 // Parses and validates a scene. Throws InputError at the first problem, naming
 // file:line:column and what was expected. OBJ mesh paths are relative to the
-// scene file's folder.
+// scene file's folder. Limits: a scene file of at most 16 MiB (load_scene_file
+// reads no further), names of at most 256 bytes.
 SceneDesc parse_scene(std::string_view json_text, const std::string& filename);
 SceneDesc load_scene_file(const std::string& path);
 // The embedded data/default_scene.json.
