@@ -1,9 +1,14 @@
 #include "mesh.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
+#include <string_view>
 
 #include <glm/common.hpp>
 #include <tiny_obj_loader.h>
@@ -121,13 +126,128 @@ TriangleMesh capsule(const glm::vec3& s) {
   return lathe(p, rx, rz);
 }
 
+// tinyobjloader reads what it can and takes anything else for 0 ("v a b c",
+// "v nan 0 0", an index past 2^63), so the statements the mesh depends on are
+// checked first, each error at its file:line:column: 'v' has three finite
+// numbers (finite extras, a w or a colour, may follow), 'vt' and 'vn' finite
+// numbers, 'f' at least three vertices whose indices name data defined above
+// it (1..N, or -1..-N counting back from the last one).
+class ObjChecker {
+ public:
+  ObjChecker(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+  void run() {
+    std::size_t pos = 0;
+    while (pos < text_.size()) {
+      std::size_t nl = text_.find('\n', pos);
+      if (nl == std::string_view::npos) nl = text_.size();
+      line_start_ = pos;
+      ++line_;
+      statement(text_.substr(pos, nl - pos));
+      pos = nl + 1;
+    }
+  }
+
+ private:
+  static std::vector<std::string_view> words(std::string_view s) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < s.size()) {
+      while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+      std::size_t j = i;
+      while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\r') ++j;
+      if (j > i) out.push_back(s.substr(i, j - i));
+      i = j;
+    }
+    return out;
+  }
+
+  static std::string shown(std::string_view w) {
+    constexpr std::size_t kShown = 40;
+    return w.size() <= kShown ? std::string(w) : std::string(w.substr(0, kShown)) + "...";
+  }
+
+  [[noreturn]] void fail(std::string_view at, const std::string& message) const {
+    const auto column = static_cast<int>(at.data() - text_.data() - line_start_) + 1;
+    throw InputError(SourceLoc{file_, line_, column}, message);
+  }
+
+  void number(std::string_view w, const std::string& what) const {
+    std::string_view n = w;
+    if (!n.empty() && n.front() == '+') n.remove_prefix(1);
+    double v = 0.0;
+    auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), v);
+    if (n.empty() || ec != std::errc() || p != n.data() + n.size() || !std::isfinite(v))
+      fail(w, "expected a finite number for " + what + ", got '" + shown(w) + "'");
+  }
+
+  // One index of a face vertex "v/vt/vn" into `count` items defined so far.
+  void index(std::string_view w, std::string_view whole, std::size_t count, const char* what) const {
+    long long i = 0;
+    auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), i);
+    const auto n = static_cast<long long>(count);
+    if (w.empty() || ec != std::errc() || p != w.data() + w.size() || i == 0 || i > n || i < -n)
+      fail(w.empty() ? whole : w, "expected " + std::string(what) + " index from 1 to " + std::to_string(n) +
+                                      " (or -1 to -" + std::to_string(n) + " counting back), got '" +
+                                      shown(w.empty() ? whole : w) + "'");
+  }
+
+  void statement(std::string_view line) {
+    const auto w = words(line);
+    if (w.empty() || w[0].front() == '#') return;
+    const std::string_view end = line.substr(line.size());
+    if (w[0] == "v") {
+      static const char* const axes[] = {"x", "y", "z"};
+      if (w.size() < 4) fail(end, "expected 3 numbers (x y z) after 'v', got " + std::to_string(w.size() - 1));
+      for (std::size_t i = 1; i < w.size(); ++i)
+        number(w[i], i <= 3 ? axes[i - 1] : "the vertex's value " + std::to_string(i));
+      ++vertices_;
+    } else if (w[0] == "vt" || w[0] == "vn") {
+      for (std::size_t i = 1; i < w.size(); ++i) number(w[i], "'" + std::string(w[0]) + "' value " + std::to_string(i));
+      ++(w[0] == "vt" ? texcoords_ : normals_);
+    } else if (w[0] == "f") {
+      if (w.size() < 4) fail(end, "expected at least 3 vertices after 'f', got " + std::to_string(w.size() - 1));
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        std::string_view v = w[i];
+        std::size_t a = v.find('/');
+        index(v.substr(0, a), v, vertices_, "a vertex");
+        if (a == std::string_view::npos) continue;
+        std::string_view rest = v.substr(a + 1);
+        std::size_t b = rest.find('/');
+        if (b != 0) index(rest.substr(0, b), v, texcoords_, "a texture coordinate");
+        if (b != std::string_view::npos) index(rest.substr(b + 1), v, normals_, "a normal");
+      }
+    }
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  int line_ = 0;
+  std::size_t line_start_ = 0;
+  std::size_t vertices_ = 0, texcoords_ = 0, normals_ = 0;
+};
+
 TriangleMesh obj_mesh(const Shape& shape) {
   const SourceLoc loc{shape.mesh, 0, 0};
+  // Regular files only: a folder reads as empty, and a device such as
+  // /dev/zero would never end.
+  std::error_code ec;
+  if (!std::filesystem::exists(shape.mesh, ec)) throw InputError(loc, "cannot open " + shape.mesh);
+  if (!std::filesystem::is_regular_file(shape.mesh, ec))
+    throw InputError(loc, shape.mesh + " is not a regular file (a folder or a device)");
+  std::ifstream in(shape.mesh, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in && !in.eof()) throw InputError(loc, "cannot read " + shape.mesh);
+  const std::string text = bytes.str();
+  ObjChecker(text, shape.mesh).run();
+
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(shape.mesh, config)) {
+  // From the text already read and checked; materials are not used.
+  if (!reader.ParseFromString(text, std::string(), config)) {
     std::string why = reader.Error();
     while (!why.empty() && (why.back() == '\n' || why.back() == '\r')) why.pop_back();
     throw InputError(loc, "cannot read OBJ mesh" + (why.empty() ? std::string() : ": " + why));

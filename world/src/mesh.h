@@ -17,8 +17,10 @@ struct TriangleMesh {
 };
 
 // Tessellates a primitive, or loads and fits an OBJ mesh (tinyobjloader) into
-// shape.size. Throws InputError (naming the OBJ file) if a mesh cannot be read
-// or has no triangles.
+// shape.size. Throws InputError naming the OBJ file if a mesh is not a regular
+// file, cannot be read or has no triangles, and its file:line:column for a
+// malformed 'v', 'vt', 'vn' or 'f' line (a non-finite number, an index that
+// names no vertex).
 TriangleMesh tessellate(const Shape& shape);
 
 }  // namespace vh::world

@@ -364,7 +364,9 @@ class SceneReader {
       try {
         tessellate(s);
       } catch (const InputError& e) {
-        fail(m, "cannot use mesh " + in_quotes(given) + ": " + e.message() +
+        // Reported at the scene's "mesh" value; a bad line of the OBJ is named too.
+        const std::string inside = e.loc().line > 0 ? e.loc().str() + ": " : std::string();
+        fail(m, "cannot use mesh " + in_quotes(given) + ": " + inside + e.message() +
                     "; expected a readable OBJ file with triangles (relative to the scene file's folder)");
       }
     } else if (mesh) {
@@ -557,10 +559,10 @@ const char* to_string(ShapeKind k) {
 }
 
 SceneDesc parse_scene(std::string_view json_text, const std::string& filename) {
-  return SceneReader(json_text, filename).read();
-}
   if (json_text.size() > kMaxSceneBytes)
     throw InputError(SourceLoc{filename}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
+  return SceneReader(json_text, filename).read();
+}
 
 SceneDesc load_scene_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
