@@ -102,7 +102,7 @@ Predicate parse_predicate(std::string_view text) {
       p.kind = Predicate::Kind::Idle;
       if (i + 1 < w.size()) throw LineError(w[i + 1], "unexpected '" + std::string(w[i + 1]) + "' after 'idle'");
     } else {
-      throw LineError(verb, "expected 'near', 'doing' or 'idle' after 'is', got '" + std::string(verb) + "'" +
+      throw LineError(verb, "expected 'near', 'doing' or 'idle' after 'is', got '" + story_text::shown(verb) + "'" +
                                 story_text::did_you_mean(verb, {"near", "doing", "idle"}));
     }
     return p;
@@ -130,7 +130,7 @@ Predicate parse_predicate(std::string_view text) {
     p.text = std::string(q.substr(1, q.size() - 2));
   } else {
     throw LineError(verb, "expected a predicate after '" + std::string(w[0]) + "': " + kPredicates + ", got '" +
-                              std::string(verb) + "'" + story_text::did_you_mean(verb, kVerbs));
+                              story_text::shown(verb) + "'" + story_text::did_you_mean(verb, kVerbs));
   }
   return p;
 }
@@ -188,7 +188,7 @@ Expectation parse_expectation(std::string_view text, const SourceLoc& at) {
   if (colon == std::string_view::npos) throw fail(end, std::string(form) + " (missing ':')");
   auto time = [&](std::string_view s) {
     auto t = story_text::seconds(s);
-    if (!t) throw fail(s, "expected a time in seconds, got '" + std::string(s) + "'");
+    if (!t) throw fail(s, "expected a time in seconds, got '" + story_text::shown(s) + "'");
     return *t;
   };
   if (w[0] == "at" || w[0] == "by") {
@@ -205,7 +205,7 @@ Expectation parse_expectation(std::string_view text, const SourceLoc& at) {
     e.t2 = time(w[3]);
     if (e.t2 < e.t1) throw fail(w[3], "expected the second time to be after the first");
   } else {
-    throw fail(w[0], std::string(form) + ", got '" + std::string(w[0]) + "'" +
+    throw fail(w[0], std::string(form) + ", got '" + story_text::shown(w[0]) + "'" +
                          story_text::did_you_mean(w[0], {"at", "by", "between"}));
   }
   std::string_view pred = trim(text.substr(colon + 1));

@@ -4,10 +4,10 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "story_text.h"
 #include "vh/data/embedded.h"
+#include "vh/parser/parser.h"
 
 namespace vh::runtime {
 namespace {
@@ -17,6 +17,14 @@ using story_text::trim;
 
 const std::vector<std::string> kStatements = {"scene", "seed", "fps", "end", "camera",
                                               "at", "after", "when", "expect"};
+// Longest line a story may have, bytes: an instruction the parser accepts
+// (parser::kMaxInputBytes) and its "at T: AGENT," fit with room to spare.
+constexpr std::size_t kMaxLineBytes = 32 * 1024;
+// Errors listed in one message; the rest are counted.
+constexpr std::size_t kMaxListed = 20;
+// Largest story file, bytes: a storyboard is a script written by hand.
+constexpr std::size_t kMaxStoryBytes = 4 * 1024 * 1024;
+
 const std::vector<std::string> kWorldVerbs = {"move", "set", "bring", "remove"};
 const char* kWorldForms =
     "'move X to X Y Z [over T]', 'set X to VALUE', 'bring in NAME at PLACE' or 'remove X'";
@@ -57,7 +65,7 @@ glm::vec3 parse_point(const std::vector<std::string_view>& w, std::size_t i, std
     auto n = story_text::number(bare_number(w[i + k]));
     if (!n)
       throw LineError(w[i + k], std::string("expected a number (x y z, metres) for ") + what +
-                                    ", got '" + std::string(w[i + k]) + "'");
+                                    ", got '" + story_text::shown(w[i + k]) + "'");
     v[k] = static_cast<float>(*n);
   }
   return {v[0], v[1], v[2]};
@@ -69,6 +77,13 @@ std::string_view from_here(std::string_view line, std::string_view from) {
 }
 
 std::string_view end_of(std::string_view s) { return s.substr(s.size()); }
+
+// An agent's name as scenes allow it: letters, digits and '_', a letter first.
+bool is_name(std::string_view s) {
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  return !s.empty() && alpha(s.front()) &&
+         std::all_of(s.begin(), s.end(), [&](char c) { return alpha(c) || (c >= '0' && c <= '9') || c == '_'; });
+}
 
 // Finds " WORD " (a whole word) in s; npos if absent.
 std::size_t find_word(std::string_view s, std::string_view word) {
@@ -103,11 +118,11 @@ WorldEvent parse_world_event(std::string_view text) {
     e.to = parse_point(rest, 0, end_of(text), "where to move it");
     if (rest.size() > 3) {
       if (story_text::lower(rest[3]) != "over")
-        throw LineError(rest[3], "expected 'over T' after the destination, got '" + std::string(rest[3]) + "'");
+        throw LineError(rest[3], "expected 'over T' after the destination, got '" + story_text::shown(rest[3]) + "'");
       if (rest.size() < 5) throw LineError(end_of(text), "expected a duration in seconds after 'over'");
       auto d = story_text::seconds(rest[4]);
       if (!d) throw LineError(rest[4], "expected a duration in seconds after 'over' (like 1.5s), got '" +
-                                           std::string(rest[4]) + "'");
+                                           story_text::shown(rest[4]) + "'");
       if (rest.size() > 5) throw LineError(rest[5], "unexpected '" + std::string(rest[5]) + "' after the duration");
       e.over_s = *d;
     }
@@ -150,7 +165,7 @@ WorldEvent parse_world_event(std::string_view text) {
     return e;
   }
   throw LineError(w.front(), "expected a world event: " + std::string(kWorldForms) + ", got '" +
-                                 std::string(w.front()) + "'" + story_text::did_you_mean(verb, kWorldVerbs));
+                                 story_text::shown(w.front()) + "'" + story_text::did_you_mean(verb, kWorldVerbs));
 }
 
 class Parser {
@@ -177,20 +192,35 @@ class Parser {
           break;
         }
       }
+      // Checked on the whole line, comment included: the file is text.
+      if (raw.size() > kMaxLineBytes) {
+        error(raw.substr(kMaxLineBytes), "the line is " + std::to_string(raw.size()) + " bytes long; expected at most " +
+                                             std::to_string(kMaxLineBytes) + " bytes per line");
+        continue;
+      }
+      if (std::size_t bad = story_text::first_non_text(raw); bad != std::string_view::npos) {
+        error(raw.substr(bad), story_text::non_text_message(raw, bad));
+        continue;
+      }
       line = trim(line);
       if (line.empty()) continue;
+      ++story_.statements;
       try {
         statement(line);
       } catch (const LineError& e) {
         error(e.at, e.what());
       } catch (const InputError& e) {
-        errors_.push_back(e.what());
-        if (errors_.size() == 1) first_ = e.loc();
+        if (errors_.empty()) first_ = e.loc();
+        if (errors_.size() == kMaxListed) ++unlisted_;
+        else errors_.push_back(e.what());
       }
     }
     if (!errors_.empty()) {
       std::string msg = errors_.front().substr(first_.str().size() + std::string(": error: ").size());
       for (std::size_t i = 1; i < errors_.size(); ++i) msg += "\n" + errors_[i];
+      if (unlisted_ > 0)
+        msg += "\n" + story_.file + ": error: ... and " + std::to_string(unlisted_) +
+               " more errors (the first " + std::to_string(kMaxListed) + " are listed)";
       throw InputError(first_, msg);
     }
     std::stable_sort(story_.cues.begin(), story_.cues.end(),
@@ -205,6 +235,10 @@ class Parser {
   void error(std::string_view at, const std::string& msg) {
     SourceLoc l = loc(at);
     if (errors_.empty()) first_ = l;
+    if (errors_.size() == kMaxListed) {
+      ++unlisted_;
+      return;
+    }
     errors_.push_back(l.str() + ": error: " + msg);
   }
 
@@ -216,22 +250,23 @@ class Parser {
     if (word == "scene") {
       if (rest.empty()) throw LineError(rest_or_end, "expected a scene after 'scene': 'default' or a file path");
       story_.scene = std::string(rest);
+      story_.scene_loc = loc(rest);
     } else if (word == "seed") {
       std::uint64_t v = 0;
       auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
       if (rest.empty() || ec != std::errc() || p != rest.data() + rest.size())
-        throw LineError(rest_or_end, "expected a whole number after 'seed', got '" + std::string(rest) + "'");
+        throw LineError(rest_or_end, "expected a whole number after 'seed', got '" + story_text::shown(rest) + "'");
       story_.seed = v;
     } else if (word == "fps") {
       int v = 0;
       auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
       if (rest.empty() || ec != std::errc() || p != rest.data() + rest.size() || v < 1 || v > 1000)
-        throw LineError(rest_or_end, "expected a frame rate from 1 to 1000 after 'fps', got '" + std::string(rest) + "'");
+        throw LineError(rest_or_end, "expected a frame rate from 1 to 1000 after 'fps', got '" + story_text::shown(rest) + "'");
       story_.fps = v;
     } else if (word == "end") {
       auto v = story_text::seconds(rest);
       if (!v) throw LineError(rest_or_end, "expected a time in seconds after 'end' (like 20 or 20s), got '" +
-                                               std::string(rest) + "'");
+                                               story_text::shown(rest) + "'");
       story_.end = *v;
     } else if (word == "camera") {
       camera(line, w);
@@ -241,7 +276,7 @@ class Parser {
         throw LineError(rest_or_end, "expected 'at TIME: AGENT, INSTRUCTION' (missing ':')");
       auto t = story_text::seconds(rest.substr(0, colon));
       if (!t) throw LineError(rest, "expected a time in seconds after 'at', got '" +
-                                        std::string(trim(rest.substr(0, colon))) + "'");
+                                        story_text::shown(trim(rest.substr(0, colon))) + "'");
       Cue cue = body(line, rest.substr(colon + 1));
       cue.t = *t;
       story_.cues.push_back(std::move(cue));
@@ -252,11 +287,12 @@ class Parser {
     } else if (word == "expect") {
       story_.expectations.push_back(parse_expectation(rest, loc(rest_or_end)));
       story_.expectations.back().loc = loc(word);
-    } else if (w.size() >= 3 && (w[1] == "effort" || story_text::number(w[2]))) {
+    } else if (w.size() >= 3 && is_name(w[0]) &&
+               (w[1] == "effort" || story_text::number(w[2]) || story_text::non_finite_number(w[2]))) {
       setting(w);
     } else {
       std::string hint = story_text::did_you_mean(word, kStatements);
-      throw LineError(word, "unknown statement '" + std::string(word) + "'" + hint +
+      throw LineError(word, "unknown statement '" + story_text::shown(word) + "'" + hint +
                                 "; expected one of: scene, seed, fps, end, camera, at, after, when, "
                                 "expect, or 'AGENT PARAMETER VALUE'");
     }
@@ -295,14 +331,15 @@ class Parser {
           if (word == ew.word) found = &ew;
         if (!found)
           throw LineError(w[i], "expected an Effort element (direct, indirect, strong, light, sudden, "
-                                "sustained, bound, free), got '" + std::string(w[i]) + "'" +
+                                "sustained, bound, free), got '" + story_text::shown(w[i]) + "'" +
                                     story_text::did_you_mean(word, effort_words()));
         float amount = 1.0f;
         if (i + 1 < w.size()) {
-          if (auto n = story_text::number(w[i + 1])) {
-            if (*n <= 0.0 || *n > 1.0)
-              throw LineError(w[i + 1], "expected an amount in (0, 1] after '" + word + "', got '" +
-                                            std::string(w[i + 1]) + "'");
+          auto n = story_text::number(w[i + 1]);
+          if ((n && (*n <= 0.0 || *n > 1.0)) || story_text::non_finite_number(w[i + 1]))
+            throw LineError(w[i + 1], "expected an amount in (0, 1] after '" + word + "', got '" +
+                                          story_text::shown(w[i + 1]) + "'");
+          if (n) {
             amount = static_cast<float>(*n);
             ++i;
           }
@@ -314,7 +351,11 @@ class Parser {
     }
     if (w.size() != 3) throw LineError(w[3], "expected 'AGENT PARAMETER VALUE', with nothing after the value");
     std::string name(w[1]);
-    s.params[name] = *story_text::number(w[2]);
+    auto value = story_text::number(w[2]);
+    if (!value)
+      throw LineError(w[2], "expected a finite number for '" + story_text::shown(name) + "', got '" +
+                                story_text::shown(w[2]) + "'");
+    s.params[name] = *value;
     s.param_locs[name] = loc(w[2]);
     s.name_locs[name] = loc(w[1]);
   }
@@ -345,7 +386,7 @@ class Parser {
     Trigger t;
     if (w[1] == "reaches") t.kind = Trigger::Kind::WhenReaches;
     else if (w[1] == "sees") t.kind = Trigger::Kind::WhenSees;
-    else throw LineError(w[1], std::string(form) + ", got '" + std::string(w[1]) + "'" +
+    else throw LineError(w[1], std::string(form) + ", got '" + story_text::shown(w[1]) + "'" +
                                    story_text::did_you_mean(w[1], {"reaches", "sees"}));
     std::string_view target = story_text::after_word(head, w[1]);
     if (target.empty()) throw LineError(rest.substr(colon), std::string("expected what ") + std::string(w[0]) +
@@ -370,6 +411,9 @@ class Parser {
     Cue cue;
     std::string_view agent = trim(b.substr(0, comma));
     std::string_view text = trim(b.substr(comma + 1));
+    if (text.size() > parser::kMaxInputBytes)
+      throw LineError(text, "expected an instruction of at most " + std::to_string(parser::kMaxInputBytes) +
+                                " bytes, got " + std::to_string(text.size()));
     cue.agent = std::string(agent);
     cue.agent_loc = loc(agent);
     cue.instruction = std::string(text);
@@ -388,7 +432,8 @@ class Parser {
   std::string_view raw_;
   int line_ = 0;
   Story story_;
-  std::vector<std::string> errors_;
+  std::vector<std::string> errors_;  // at most kMaxListed
+  std::size_t unlisted_ = 0;         // errors past the first kMaxListed
   SourceLoc first_;
 };
 
@@ -409,9 +454,19 @@ Story parse_story(std::string_view text, const std::string& filename) {
 Story load_story_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot read the story file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  Story s = parse_story(ss.str(), path);
+  // Read at most one byte past the limit, so /dev/zero or a runaway file ends
+  // in an error, not in all of memory.
+  std::string text(kMaxStoryBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the story file");
+  if (text.size() > kMaxStoryBytes)
+    throw InputError({path, 0, 0}, "the file is larger than 4 MiB; expected a story of at most 4 MiB "
+                                   "(a storyboard is a script, one statement a line)");
+  Story s = parse_story(text, path);
+  if (s.statements == 0)
+    throw InputError({path, 0, 0}, "the story file has no statements; expected lines such as "
+                                   "'at 0: ava, walk to the table' (docs/storyboard.md)");
   if (s.scene != "default") {
     std::filesystem::path p(s.scene);
     if (p.is_relative()) s.scene = (std::filesystem::path(path).parent_path() / p).string();
@@ -421,7 +476,9 @@ Story load_story_file(const std::string& path) {
 
 Story demo_story() {
   auto text = data::file("demo.story");
-  return parse_story(text ? *text : std::string_view(), "<demo>");
+  // A --data replacement is named by its path, so its errors point into it.
+  std::string origin = data::origin("demo.story");
+  return parse_story(text ? *text : std::string_view(), origin == "demo.story" ? "<demo>" : origin);
 }
 
 }  // namespace vh::runtime

@@ -30,6 +30,20 @@ std::optional<double> number(std::string_view s);
 bool starts_with_word(std::string_view s, std::string_view prefix);
 // "the red cup" → "red cup"; "the" / "a" / "an" dropped from the front.
 std::string_view strip_article(std::string_view s);
+// Offset of the first byte that is not text: not UTF-8 (RFC 3629: no overlong
+// forms, no surrogates, at most U+10FFFF), or a control character other than
+// tab and carriage return; npos when every byte is text.
+std::size_t first_non_text(std::string_view s);
+// What that byte is, as a message: "expected UTF-8 text, got byte 0xE9" or
+// "expected text, got control character 0x00".
+std::string non_text_message(std::string_view s, std::size_t at);
+// s quoted as written when short, else its first bytes and "..." (never cut
+// inside a UTF-8 character): a message names the word, it does not repeat a
+// megabyte of it.
+std::string shown(std::string_view s);
+// Whether s reads as a number that is not finite: nan, inf, infinity (any case,
+// with a sign) or one too large for a double (1e999).
+bool non_finite_number(std::string_view s);
 // " (did you mean 'x'?)" or "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& options);
 

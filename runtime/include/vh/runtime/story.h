@@ -77,6 +77,7 @@ struct StoryCamera {
 struct Story {
   std::string file;
   std::string scene = "default";  // "default" or a path relative to the story's folder
+  SourceLoc scene_loc;            // where the scene line names it (line 0: no such line)
   std::optional<std::uint64_t> seed;
   std::optional<int> fps;
   std::optional<double> end;  // seconds; nullopt: when every agent is idle
@@ -85,13 +86,18 @@ struct Story {
   std::vector<Cue> reactions;  // event-triggered, in file order
   std::vector<AgentSetting> settings;  // one per agent, merged
   std::vector<Expectation> expectations;  // in file order
+  std::size_t statements = 0;  // lines that are neither blank nor a comment
 
   // Names of agents that world events bring in.
   std::vector<std::string> newcomers() const;
 };
 
-// Throws InputError listing every bad line (one per line of the message).
+// Throws InputError listing every bad line (one per line of the message; past
+// 20, the rest are counted). A line is at most 32 KiB of UTF-8 text without
+// control characters other than tab; an instruction at most
+// parser::kMaxInputBytes.
 Story parse_story(std::string_view text, const std::string& filename);
+// Also refuses a file over 4 MiB (read no further) and one with no statements.
 Story load_story_file(const std::string& path);
 // The embedded demo storyboard (data/demo.story).
 Story demo_story();
