@@ -57,9 +57,14 @@ struct Problems {
     std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) {
       return std::tie(a.first.line, a.first.column) < std::tie(b.first.line, b.first.column);
     });
+    // As parse_story: the first ones listed, the rest counted.
+    constexpr std::size_t kMaxListed = 20;
     const SourceLoc& first = lines.front().first;
     std::string msg = lines.front().second.substr(first.str().size() + std::string(": error: ").size());
-    for (std::size_t i = 1; i < lines.size(); ++i) msg += "\n" + lines[i].second;
+    for (std::size_t i = 1; i < std::min(lines.size(), kMaxListed); ++i) msg += "\n" + lines[i].second;
+    if (lines.size() > kMaxListed)
+      msg += "\n" + first.file + ": error: ... and " + std::to_string(lines.size() - kMaxListed) +
+             " more errors (the first " + std::to_string(kMaxListed) + " are listed)";
     throw InputError(first, msg);
   }
 };
@@ -116,7 +121,15 @@ class StoryRun {
 };
 
 world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
-  world::SceneDesc scene = load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
+  world::SceneDesc scene;
+  try {
+    scene = load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
+  } catch (const InputError& e) {
+    // A file that cannot be read has no line of its own to point at: point at
+    // the story's line that names it.
+    if (!options_.scene.empty() || e.loc().line > 0 || story_.scene_loc.line == 0) throw;
+    throw InputError(story_.scene_loc, "'" + story_.scene + "': " + e.message());
+  }
   for (const AgentSetting& s : story_.settings) {
     auto it = std::find_if(scene.agents.begin(), scene.agents.end(),
                            [&](const world::AgentDesc& a) { return a.name == s.agent; });
@@ -136,7 +149,17 @@ world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
   return scene;
 }
 
+// "2.5" for a time in seconds.
+std::string seconds_text(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
+}
+
 void StoryRun::check_names(Problems& problems) {
+  // Objects removed by timed world events so far, in firing order (cues are
+  // sorted by time, file order kept), with the cue that removes each.
+  std::vector<std::pair<world::ObjectId, const Cue*>> removed;
   std::vector<std::string> agents = sim_->agent_names();
   agents.insert(agents.end(), newcomers_.begin(), newcomers_.end());
   auto known_agent = [&](const std::string& name, const SourceLoc& loc) {
@@ -171,6 +194,16 @@ void StoryRun::check_names(Problems& problems) {
       if (r.kind != Ref::Kind::Object) {
         problems.add(e.object_loc, "expected an object, got the agent '" + r.name + "'");
         continue;
+      }
+      if (list == &story_.cues) {
+        auto gone = std::find_if(removed.begin(), removed.end(), [&](const auto& g) { return g.first == r.object; });
+        if (gone != removed.end()) {
+          problems.add(e.object_loc, display(r) + " is removed at " + seconds_text(gone->second->t) + " s (" +
+                                         gone->second->world->object_loc.str() +
+                                         "); expected an object still in the scene at " + seconds_text(c.t) + " s");
+          continue;
+        }
+        if (e.kind == WorldEvent::Kind::Remove) removed.emplace_back(r.object, &c);
       }
       const world::Object* o = sim_->world().get(r.object);
       if (e.kind == WorldEvent::Kind::SetState) {
@@ -257,7 +290,7 @@ void StoryRun::world_event(const Cue& cue) {
   world::World& w = sim_->world();
   const world::Object* o = r.kind == Ref::Kind::Object ? w.get(r.object) : nullptr;
   if (!o) {
-    sim_->world_event(cue.instruction + " (" + display(r) + " is gone: nothing happens)");
+    sim_->world_event(cue.instruction + " (" + e.object + " is gone: nothing happens)");
     return;
   }
   switch (e.kind) {
