@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <set>
 
+#include "story_text.h"
 #include "vh/par/actionary.h"
+#include "vh/parser/parser.h"
 
 namespace vh::runtime {
 namespace {
@@ -74,6 +76,13 @@ std::string Session::scene_summary() const {
 }
 
 std::string Session::handle(std::string_view raw) {
+  // Refused before it reaches the simulation, whose trace would keep it: a line
+  // the parser would not read anyway, or bytes a JSON trace cannot hold.
+  if (raw.size() > parser::kMaxInputBytes)
+    return "error: the line is " + std::to_string(raw.size()) + " bytes long; expected at most " +
+           std::to_string(parser::kMaxInputBytes) + " (split it into shorter instructions)\n";
+  if (std::size_t bad = story_text::first_non_text(raw); bad != std::string_view::npos)
+    return "error: column " + std::to_string(bad + 1) + ": " + story_text::non_text_message(raw, bad) + "\n";
   std::string_view line = trim(raw);
   if (line.empty()) return "";
   if (line.front() != ':') {
