@@ -5,6 +5,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <string_view>
 
 #include <readline/history.h>
 #include <readline/readline.h>
@@ -60,8 +61,17 @@ int run_interactive(runtime::Session& session) {
 }
 
 int run_piped(runtime::Session& session) {
-  std::string line;
-  while (!session.quit() && std::getline(std::cin, line)) std::cout << session.handle(line) << std::flush;
+  // POSIX getline on the C stream: std::getline on std::cin reads a character
+  // at a time, seconds for a 50 MB line the session refuses at once.
+  char* buf = nullptr;
+  std::size_t cap = 0;
+  ssize_t n = 0;
+  while (!session.quit() && (n = ::getline(&buf, &cap, stdin)) >= 0) {
+    std::string_view line(buf, static_cast<std::size_t>(n));
+    if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+    std::cout << session.handle(line) << std::flush;
+  }
+  std::free(buf);
   return 0;
 }
 
