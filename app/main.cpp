@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -14,6 +16,8 @@
 
 #include "repl.h"
 #include "vh/data/embedded.h"
+#include "vh/motion/gesture.h"
+#include "vh/par/actionary.h"
 #include "vh/parser/parser.h"
 #include "vh/runtime/session.h"
 #include "vh/runtime/story_runner.h"
@@ -26,6 +30,44 @@ constexpr int kUsageError = 2;
 constexpr int kRunError = 1;
 // `vhuman test`: an expectation failed.
 constexpr int kTestFailed = 1;
+
+// A --seed value: CLI11 would wrap "-1" and saturate a number past 2^64 into
+// a different seed without a word, so the text is read here, whole or refused.
+std::uint64_t seed_value(const std::string& text) {
+  std::uint64_t v = 0;
+  auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || p != text.data() + text.size())
+    throw vh::InputError({"--seed"}, "expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+  return v;
+}
+
+// --out is checked before the run, not when the outputs are written at its
+// end: an empty path, or a file where a folder must be, is a usage error.
+void check_out_dir(const std::string& out) {
+  namespace fs = std::filesystem;
+  if (out.empty()) throw vh::InputError({"--out"}, "expected a folder to write the outputs into, got ''");
+  std::error_code ec;
+  for (fs::path p = fs::path(out).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+      throw vh::InputError({"--out"}, "'" + p.string() + "' is a file; expected a folder (created if missing)" +
+                                          (p == fs::path(out).lexically_normal() ? "" : " for '" + out + "'"));
+    if (p == p.parent_path()) break;
+  }
+}
+
+// Each file `--data DIR` replaces is loaded by its owner now, so a bad one is
+// refused before anything runs (and before a REPL session is under way; the
+// gestures, say, would otherwise be read at the first gesture).
+void check_data_overrides() {
+  for (std::string_view name : vh::data::names()) {
+    if (vh::data::origin(name) == name) continue;  // not replaced
+    if (name == "default_scene.json") vh::world::default_scene();
+    else if (name == "demo.story") vh::runtime::demo_story();
+    else if (name == "lexicon.json") vh::parser::load_lexicon();
+    else if (name == "actions.json") vh::par::Actionary::builtin();
+    else if (name == "gestures.json") vh::motion::GestureLibrary::builtin();
+  }
+}
 
 vh::world::SceneDesc scene_from(const std::string& path) {
   return path.empty() ? vh::world::default_scene() : vh::world::load_scene_file(path);
@@ -84,6 +126,7 @@ vh::runtime::Story story_from(const std::string& path) {
 }
 
 int cmd_run(const std::string& story_path, const RunFlags& f) {
+  check_out_dir(f.out);
   vh::runtime::Story story = story_from(story_path);
   vh::runtime::RunOptions o;
   o.scene = f.scene;
@@ -144,8 +187,11 @@ int cmd_test(const std::vector<std::string>& stories, const RunFlags& f) {
       passed += s.passed();
       failed += s.failed();
     } catch (const vh::InputError& e) {
+      // On standard error, as every command reports bad input; the closing
+      // line stays on standard output.
       progress.clear();
-      std::printf("%s\n", e.what());
+      std::fflush(stdout);
+      std::fprintf(stderr, "%s\n", e.what());
       malformed = true;
     }
   }
@@ -187,6 +233,9 @@ int cmd_parse(const std::vector<std::string>& words, bool json, bool no_world,
 
 int cmd_scene(const std::string& path) {
   vh::world::SceneDesc scene = scene_from(path);
+  // What only a running scene checks (agent parameters, owned by the modules
+  // that use them) is checked too: a scene this accepts, `run` accepts.
+  vh::runtime::Simulation check(scene, vh::runtime::SimOptions{});
   std::printf("scene '%s' (%s): %zu objects, %zu agents\n", scene.name.c_str(), scene.file.c_str(),
               scene.objects.size(), scene.agents.size());
   for (const auto& o : scene.objects)
@@ -207,7 +256,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("vhuman ") + VH_VERSION);
   std::string scene;
   int fps = 60;
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   app.add_option("--scene", scene, "scene JSON file (default: the built-in room)")->check(CLI::ExistingFile);
   app.add_option("--fps", fps, "simulation rate, ticks per second")->check(CLI::Range(1, 1000));
   app.add_option("--seed", seed, "random seed");
@@ -225,7 +274,8 @@ int main(int argc, char** argv) {
   run->add_option("--scene", run_scene, "scene JSON file, overriding the story's")->check(CLI::ExistingFile);
   run->add_option("--out", rf.out, "output folder (created if missing)");
   run->add_option("--fps", rf.fps, "simulation rate, overriding the story's")->check(CLI::Range(1, 1000));
-  run->add_option("--seed", rf.seed, "random seed, overriding the story's");
+  std::optional<std::string> run_seed, test_seed;
+  run->add_option("--seed", run_seed, "random seed, overriding the story's");
   run->add_option("--frames", rf.frames_every, "also write a PNG frame every N ticks into OUT/frames")
       ->check(CLI::Range(1, 1000000));
   run->add_option("--sheet", rf.sheet_every, "also write OUT/sheet.png: a frame every N ticks, tiled")
@@ -238,7 +288,7 @@ int main(int argc, char** argv) {
   test->add_option("stories", test_stories, "storyboard files (.story)")->required()->check(CLI::ExistingFile);
   test->add_option("--scene", test_scene, "scene JSON file, overriding the stories'")->check(CLI::ExistingFile);
   test->add_option("--fps", tf.fps, "simulation rate, overriding the stories'")->check(CLI::Range(1, 1000));
-  test->add_option("--seed", tf.seed, "random seed, overriding the stories'");
+  test->add_option("--seed", test_seed, "random seed, overriding the stories'");
 
   auto* parse = app.add_subcommand("parse", "print the PARs for an instruction (or each stdin line)");
   std::vector<std::string> words;
@@ -261,7 +311,13 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!data_dir.empty()) vh::data::set_override_dir(data_dir);
+    if (run_seed) rf.seed = seed_value(*run_seed);
+    if (test_seed) tf.seed = seed_value(*test_seed);
+    const std::uint64_t repl_seed = seed_value(seed);
+    if (!data_dir.empty()) {
+      vh::data::set_override_dir(data_dir);
+      check_data_overrides();
+    }
     if (*run) {
       rf.scene = run_scene.empty() ? scene : run_scene;
       return cmd_run(story, rf);
@@ -272,7 +328,7 @@ int main(int argc, char** argv) {
     }
     if (*parse) return cmd_parse(words, json, no_world, parse_scene.empty() ? scene : parse_scene);
     if (*scene_cmd) return cmd_scene(scene_file.empty() ? scene : scene_file);
-    return cmd_repl(scene, fps, seed);
+    return cmd_repl(scene, fps, repl_seed);
   } catch (const vh::InputError& e) {
     std::cerr << e.what() << "\n";
     return kUsageError;

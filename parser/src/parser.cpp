@@ -92,6 +92,8 @@ std::vector<std::string> Parser::completions(std::string_view prefix, const Cont
   return {out.begin(), out.end()};
 }
 
+void load_lexicon() { Lexicon::builtin(); }
+
 par::Manner parse_manner(std::string_view phrase, const par::Effort& base) {
   const Lexicon& lex = Lexicon::builtin();
   std::vector<std::string> words;

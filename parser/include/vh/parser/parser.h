@@ -117,6 +117,11 @@ class Parser {
   std::unique_ptr<State> state_;
 };
 
+// Loads the lexicon (the embedded one, or its `vhuman --data` replacement) now
+// instead of at the first parse; throws InputError naming file:line:column if it
+// is malformed, so a bad replacement is refused before anything runs.
+void load_lexicon();
+
 // The manner of a phrase ("very slowly and carefully"): its Effort shift added
 // to `base`, and the speed factor; unknown words are ignored.
 par::Manner parse_manner(std::string_view phrase, const par::Effort& base = {});
