@@ -61,6 +61,27 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
                                       " character(s) I cannot read, the first at byte " + std::to_string(at) + ".",
                                   at, at + 1});
   }
+  // "1e999" arrives as the number 1, the word "e" and the number 999, which the
+  // grammar would take for an object called "e": say what it is instead.
+  for (std::size_t i = 0; i + 2 < tok.tokens.size(); ++i) {
+    const Token& a = tok.tokens[i];
+    const Token& e = tok.tokens[i + 1];
+    std::size_t k = i + 2;
+    if (k + 1 < tok.tokens.size() && tok.tokens[k].kind == Token::Kind::Punct &&
+        (tok.tokens[k].text == "+" || tok.tokens[k].text == "-") && tok.tokens[k].begin == e.end)
+      ++k;
+    const Token& b = tok.tokens[k];
+    if (a.kind == Token::Kind::Number && e.kind == Token::Kind::Word && e.text == "e" && e.begin == a.end &&
+        b.kind == Token::Kind::Number && b.begin == tok.tokens[k - 1].end) {
+      state_->pending.reset();
+      const std::string written(text.substr(a.begin, b.end - a.begin));
+      result.diagnostics.push_back({Diagnostic::Severity::Error,
+                                    "'" + written + "' is not a number I can use; expected a plain number "
+                                    "(like 2 or 2.5).",
+                                    a.begin, b.end});
+      return result;
+    }
+  }
   Grammar grammar(Lexicon::builtin(), par::Actionary::builtin(), ctx, *state_, text, result);
   grammar.run(tok.tokens);
   if (result.diagnostics.size() > kMaxDiagnostics) {
