@@ -20,6 +20,13 @@ constexpr float kFindFloor = 3.0f;
 constexpr float kBodyRadius = 0.25f;
 // A destination that moves further than this re-plans the walk, metres.
 constexpr float kReplanDistance = 0.3f;
+// A path ending this far (m) or more short of the goal is said to be partial.
+constexpr float kSayGap = 0.3f;
+// A walk that comes no kHeadway metres nearer its goal in kStuckTime seconds
+// is held up by others: done when within kNearEnough, else failed.
+constexpr float kHeadway = 0.1f;
+constexpr double kStuckTime = 4.0;
+constexpr float kNearEnough = 1.5f;
 // A look that has not held its target this long past its hold gives up, s.
 constexpr double kLookPatience = 5.0;
 // A look turns the body when the target lies beyond this bearing (radians,
@@ -163,21 +170,36 @@ std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
 
 bool WalkTask::route(TaskContext& ctx, const glm::vec3& goal) {
   planned_ = goal;
-  if (!ctx.nav) {
-    ctx.agent.locomotion.follow({goal}, speed_factor_);
-    return true;
+  std::vector<glm::vec3> points{goal};
+  if (ctx.nav) {
+    world::NavPath path = ctx.nav->find_path(ctx.agent.root, goal);
+    const std::string where = place_ ? "the " + plain(place_->name()) : "there";
+    if (!path.found()) {
+      reason_ = "I can't get to " + where + ": " + path.reason + ".";
+      return false;
+    }
+    partial_ = path.status == world::PathStatus::Partial && path.goal_gap >= kSayGap;
+    if (partial_) {
+      char gap[32];
+      std::snprintf(gap, sizeof gap, "%.1f", static_cast<double>(path.goal_gap));
+      near_ = std::string("I can only get within ") + gap + " m of " + (place_ ? where : "where I was going") + ".";
+    }
+    // The first point is where the agent stands.
+    points.assign(path.points.begin() + (path.points.size() > 1 ? 1 : 0), path.points.end());
   }
-  world::NavPath path = ctx.nav->find_path(ctx.agent.root, goal);
-  if (!path.found()) {
-    std::string where = place_ ? "the " + plain(place_->name()) : "there";
-    reason_ = "I can't get to " + where + ": " + path.reason + ".";
-    return false;
-  }
-  // The first point is where the agent stands.
-  std::vector<glm::vec3> points(path.points.begin() + (path.points.size() > 1 ? 1 : 0),
-                                path.points.end());
-  ctx.agent.locomotion.follow(std::move(points), speed_factor_);
+  ctx.agent.locomotion.follow(std::move(points), speed_factor_, effort_.space);
+  closest_ = ctx.agent.locomotion.remaining(ctx.agent.root);
+  progress_at_ = ctx.now;
   return true;
+}
+
+bool WalkTask::stuck(const TaskContext& ctx) {
+  const float left = ctx.agent.locomotion.remaining(ctx.agent.root);
+  if (left < closest_ - kHeadway) {
+    closest_ = left;
+    progress_at_ = ctx.now;
+  }
+  return ctx.now - progress_at_ > kStuckTime;
 }
 
 void WalkTask::start(TaskContext& ctx) {
@@ -203,8 +225,21 @@ TaskStatus WalkTask::step(TaskContext& ctx) {
   if (blocked_) return TaskStatus::Failed;
   if (glm::length(*g - planned_) > kReplanDistance && !route(ctx, *g)) return TaskStatus::Failed;
   if (ctx.agent.locomotion.arrived() && !follow_) {
-    reason_ = place_ ? "I'm at the " + place_->name() + "." : "";
+    reason_ = partial_ ? near_ : place_ ? "I'm at the " + place_->name() + "." : "";
     return TaskStatus::Done;
+  }
+  if (!follow_ && stuck(ctx)) {
+    if (closest_ <= kNearEnough) {
+      partial_ = true;
+      near_ = "I can't get any nearer to " + std::string(place_ ? "the " + plain(place_->name()) : "where I was going") +
+              ": people are in the way.";
+      reason_ = near_;
+      ctx.agent.locomotion.stop();
+      return TaskStatus::Done;
+    }
+    reason_ = "I can't get to " + std::string(place_ ? "the " + plain(place_->name()) : "there") +
+              ": people are in the way.";
+    return TaskStatus::Failed;
   }
   return TaskStatus::Running;
 }

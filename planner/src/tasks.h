@@ -32,11 +32,15 @@ class WalkTask : public Task {
   void start(TaskContext& ctx) override;
   TaskStatus step(TaskContext& ctx) override;
   void finish(TaskContext& ctx, TaskStatus how) override;
+  // A walk that could only get near says how near when it is done.
+  bool announce() const override { return partial_; }
 
  private:
   std::optional<glm::vec3> goal(const TaskContext& ctx) const;
   // Sends the legs along a path to goal; false (with reason_ set) if there is none.
   bool route(TaskContext& ctx, const glm::vec3& goal);
+  // The walk has made no headway for kStuckTime: others stand in the way.
+  bool stuck(const TaskContext& ctx);
 
   std::optional<Place> place_;
   float direction_ = 0.0f;
@@ -47,6 +51,10 @@ class WalkTask : public Task {
   glm::vec3 planned_{0.0f};
   int gaze_request_ = 0;
   bool blocked_ = false;  // no path: fails on the next step
+  bool partial_ = false;  // the path ends short of the goal (said when done)
+  std::string near_;      // "I can only get within 0.62 m of the table."
+  float closest_ = 0.0f;  // m of path left at the nearest it has come
+  double progress_at_ = 0.0;  // s, when it last came kHeadway nearer
 };
 
 // Looks at a place until the gaze has rested on it for hold_s seconds

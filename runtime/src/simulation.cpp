@@ -1,6 +1,7 @@
 #include "vh/runtime/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/gtc/quaternion.hpp>
@@ -34,6 +35,19 @@ constexpr float kLeanRate = 1.2f;
 constexpr float kCrouchRate = 0.6f;
 // An arm task's layer fades in over this long, seconds.
 constexpr float kArmFadeIn = 0.15f;
+// Avoidance may choose velocities up to this much above the walk's pace and
+// change velocity this quickly (m/s²): locomotion sets the pace; these only
+// bound the crowd's steering.
+constexpr float kCrowdSpeedMargin = 1.1f;
+constexpr float kCrowdMaxAcceleration = 3.0f;
+// A root this far (m, horizontally) from where the crowd holds it has been
+// moved by something else (or pushed while standing) and is put back.
+constexpr float kCrowdSlack = 1e-3f;
+// The last this many metres of a walk go straight when there is room.
+constexpr float kFinalApproach = 0.75f;
+// A root that starts off the walkable area closes the gap by this fraction
+// of the distance it walks.
+constexpr float kOffsetClosing = 0.5f;
 
 // Trace numbers are rounded so that the file reads well and diffs stay small;
 // 0.1 mm and 1e-4 rad are below anything a viewer can see.
@@ -72,8 +86,75 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
   for (const world::AgentDesc& d : scene.agents) add_agent(d);
   rays_ = std::make_unique<world::RayScene>(world_);
   nav_ = std::make_unique<world::NavMesh>(world_, world::nav_mesh_params(scene));
+  crowd_ = std::make_unique<world::NavCrowd>(
+      *nav_, std::clamp(2 * static_cast<int>(agents_.size()), 16, world::NavCrowd::kMaxAgents));
+  for (auto& a : agents_) join_crowd(*a);
   for (std::size_t i = 0; i < scene.agents.size(); ++i)
     rays_->set_body_color(agents_[i]->body.body, scene.agents[i].color);
+}
+
+void Simulation::join_crowd(Agent& a) {
+  if (crowd_->agent_count() >= crowd_->capacity()) {
+    if (crowd_->capacity() >= world::NavCrowd::kMaxAgents) return;
+    crowd_->reserve(std::min(2 * crowd_->capacity(), world::NavCrowd::kMaxAgents));
+  }
+  world::CrowdAgentParams p;
+  p.radius = nav_->params().agent_radius;
+  p.height = a.body.skeleton.height;
+  p.max_speed = kCrowdSpeedMargin * a.body.locomotion.params().speed;
+  p.max_acceleration = kCrowdMaxAcceleration;
+  a.crowd = crowd_->add(a.body.root, p);
+  if (a.crowd >= 0) {
+    const glm::vec3 at = crowd_->position(a.crowd);
+    a.crowd_offset = {a.body.root.x - at.x, 0.0f, a.body.root.z - at.z};
+  }
+}
+
+void Simulation::move_roots(float dt) {
+  std::vector<glm::vec3> wanted(agents_.size());
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = *agents_[i];
+    planner::AgentBody& b = a.body;
+    wanted[i] = b.locomotion.steer(dt, b.root, b.heading);
+    if (a.crowd < 0) continue;
+    const glm::vec3 held = crowd_->position(a.crowd) + a.crowd_offset;
+    if (std::hypot(held.x - b.root.x, held.z - b.root.z) > kCrowdSlack && crowd_->place(a.crowd, b.root)) {
+      const glm::vec3 at = crowd_->position(a.crowd);
+      a.crowd_offset = {b.root.x - at.x, 0.0f, b.root.z - at.z};
+    }
+    crowd_->set_max_speed(a.crowd, kCrowdSpeedMargin * std::max(b.locomotion.target_speed(), b.locomotion.params().speed));
+    crowd_->request_velocity(a.crowd, wanted[i]);
+  }
+  crowd_->update(dt);
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = *agents_[i];
+    planner::AgentBody& b = a.body;
+    glm::vec3 v = wanted[i];
+    const bool walking = v.x != 0.0f || v.z != 0.0f;
+    const glm::vec3 straight{b.root.x + v.x * dt, b.root.y, b.root.z + v.z * dt};
+    // The last stretch to the goal goes straight unless someone is in the
+    // way: the crowd's avoidance keeps a body's radius from the edge of the
+    // walkable area, where goals next to furniture lie.
+    const bool approach = b.locomotion.path().size() <= 1 && b.locomotion.remaining(b.root) < kFinalApproach;
+    if (a.crowd >= 0 && walking && !(approach && crowd_->clearance(a.crowd, straight) >= 0.0f)) {
+      // Where the crowd let it go; a start off the mesh closes up as it walks.
+      const glm::vec3 at = crowd_->position(a.crowd);
+      const float gap = glm::length(a.crowd_offset);
+      if (gap > 0.0f) {
+        const float moved = std::hypot(at.x + a.crowd_offset.x - b.root.x, at.z + a.crowd_offset.z - b.root.z);
+        a.crowd_offset *= std::max(0.0f, gap - kOffsetClosing * moved) / gap;
+      }
+      const glm::vec3 next{at.x + a.crowd_offset.x, b.root.y, at.z + a.crowd_offset.z};
+      v = (next - b.root) / dt;
+      v.y = 0.0f;
+      b.root = next;
+    } else {
+      // No crowd, standing (whatever the others push, it stays) or the last
+      // stretch with room to take it.
+      b.root = straight;
+    }
+    b.locomotion.moved(dt, v, b.heading);
+  }
 }
 
 Agent& Simulation::add_agent(const world::AgentDesc& d) {
@@ -100,6 +181,7 @@ Agent& Simulation::add_agent(const world::AgentDesc& d) {
                     {"effort", effort_json(d.effort)}, {"parameters", params}});
   agents_.push_back(std::move(a));
   bodies_.push_back(&agents_.back()->body);
+  if (crowd_) join_crowd(*agents_.back());
   if (rays_) {
     rays_->update(world_);
     rays_->set_body_color(agents_.back()->body.body, d.color);
@@ -318,7 +400,15 @@ void Simulation::move_held_objects(Agent& agent) {
 void Simulation::step() {
   const float dt = 1.0f / static_cast<float>(options_.fps);
   ++tick_;
+  ++profile_.ticks;
   const double now = time();
+  auto lap = std::chrono::steady_clock::now();
+  // Adds the time since the last lap to one phase's total.
+  auto split = [&lap](double& total) {
+    const auto t = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(t - lap).count();
+    lap = t;
+  };
 
   // Task managers: start, advance and finish tasks; tasks post attention requests.
   for (auto& a : agents_) {
@@ -344,6 +434,7 @@ void Simulation::step() {
     }
     for (const std::string& s : says) say(*a, s);
   }
+  split(profile_.tasks);
 
   // GazeNet: arbitration and eye/head dynamics.
   for (auto& a : agents_) {
@@ -380,10 +471,13 @@ void Simulation::step() {
     }
   }
 
-  // Motion: locomotion moves the root; the pose is composed from every layer.
+  split(profile_.gaze);
+
+  // Motion: locomotion moves the roots; each pose is composed from every layer.
+  move_roots(dt);
+  split(profile_.crowd);
   for (auto& a : agents_) {
     planner::AgentBody& b = a->body;
-    b.locomotion.update(dt, b.root, b.heading);
     b.gait.update(dt, b.root, b.heading, b.motion_effort);
     for (std::size_t i = 0; i < b.arms.size(); ++i) {
       b.arms[i].update(dt);
@@ -395,6 +489,7 @@ void Simulation::step() {
     compose_pose(*a);
     move_held_objects(*a);
   }
+  split(profile_.pose);
 
   // World update: bodies follow the poses.
   for (auto& a : agents_) {
@@ -403,8 +498,10 @@ void Simulation::step() {
   }
   rays_->update(world_);
   nav_->update(world_);
+  split(profile_.world);
 
   if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();
+  split(profile_.trace);
 }
 
 void Simulation::record_frame() {

@@ -8,8 +8,10 @@
 #include <tuple>
 
 #include <glm/common.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vector_relational.hpp>
 
+#include <DetourCommon.h>
 #include <DetourCrowd.h>
 #include <DetourNavMesh.h>
 #include <DetourNavMeshBuilder.h>
@@ -54,7 +56,14 @@ struct CrowdFree {
 };
 
 // Crowd agents may be this wide at most (m); CrowdAgentParams checks it.
-constexpr float kMaxCrowdRadius = 2.0f;
+// Detour sizes its neighbour grid from it (cells of 3 radii), so it is kept
+// near real body radii: a larger one makes every neighbour query in a dense
+// crowd scan more agents.
+constexpr float kMaxCrowdRadius = 1.0f;
+// nav_mesh_params: a scene's walkable area is voxelised at most this many
+// cells across, with cells at most kMaxAutoCell (m) wide.
+constexpr float kMaxCellsAcross = 1000.0f;
+constexpr float kMaxAutoCell = 0.15f;
 // How far from the walkable area a new crowd agent may stand, m.
 constexpr float kCrowdPlacement = 2.0f;
 
@@ -96,6 +105,19 @@ float horizontal(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x
 
 NavMeshParams nav_mesh_params(const SceneDesc& scene) {
   NavMeshParams p;
+  // Cells small enough for a room's gaps, but at most kMaxCellsAcross across
+  // the static geometry's extent, so a large floor builds in seconds.
+  glm::vec2 lo(INFINITY), hi(-INFINITY);
+  for (const ObjectDesc& o : scene.objects) {
+    if (o.flags & kMovable) continue;
+    const float r = 0.5f * std::hypot(o.shape.size.x, o.shape.size.z);
+    lo = glm::min(lo, glm::vec2(o.position.x - r, o.position.z - r));
+    hi = glm::max(hi, glm::vec2(o.position.x + r, o.position.z + r));
+  }
+  if (lo.x <= hi.x) {
+    const float extent = std::max(hi.x - lo.x, hi.y - lo.y);
+    p.cell_size = std::clamp(extent / kMaxCellsAcross, p.cell_size, kMaxAutoCell);
+  }
   if (!scene.agents.empty()) {
     p.agent_height = 0.0f;
     for (const AgentDesc& a : scene.agents) p.agent_height = std::max(p.agent_height, a.height);
@@ -453,12 +475,43 @@ struct NavCrowd::Impl {
     // straightened over 30 radii (Detour's sample values).
     ap.collisionQueryRange = 12.0f * m.params.radius;
     ap.pathOptimizationRange = 30.0f * m.params.radius;
-    ap.separationWeight = 2.0f;
-    ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_SEPARATION |
-                     DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO;
+    // No separation force: it pushes apart everyone within the query range
+    // (3 m), which turns a walker away from a person it would pass at arm's
+    // length; the velocity-obstacle avoidance alone steers round people.
+    ap.separationWeight = 0.0f;
+    ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_OPTIMIZE_VIS |
+                     DT_CROWD_OPTIMIZE_TOPO;
     ap.obstacleAvoidanceType = 0;
     ap.queryFilterType = 0;
     return crowd->addAgent(&m.position.x, &ap);
+  }
+
+  // Moves the Detour agent to the walkable point nearest to p, at rest.
+  bool pin(Member& m, const glm::vec3& p) {
+    if (!crowd || m.index < 0) return false;
+    glm::vec3 at;
+    const dtPolyRef ref = mesh->nearest(p, kCrowdPlacement, at);
+    if (!ref) return false;
+    dtCrowdAgent* a = crowd->getEditableAgent(m.index);
+    a->corridor.reset(ref, &at.x);
+    a->boundary.reset();
+    a->partial = false;
+    a->topologyOptTime = 0.0f;
+    a->targetReplanTime = 0.0f;
+    a->nneis = 0;
+    dtVset(a->dvel, 0.0f, 0.0f, 0.0f);
+    dtVset(a->nvel, 0.0f, 0.0f, 0.0f);
+    dtVset(a->vel, 0.0f, 0.0f, 0.0f);
+    dtVset(a->disp, 0.0f, 0.0f, 0.0f);
+    dtVcopy(a->npos, &at.x);
+    a->desiredSpeed = 0.0f;
+    a->state = DT_CROWDAGENT_STATE_WALKING;
+    const float rest[3] = {0.0f, 0.0f, 0.0f};
+    crowd->requestMoveVelocity(m.index, rest);
+    m.position = at;
+    m.velocity = glm::vec3(0.0f);
+    m.goal.reset();
+    return true;
   }
 
   bool head_for(Member& m, const glm::vec3& goal) {
@@ -473,7 +526,8 @@ struct NavCrowd::Impl {
 };
 
 NavCrowd::NavCrowd(const NavMesh& mesh, int max_agents) : impl_(std::make_unique<Impl>()) {
-  if (max_agents < 1 || max_agents > 256) throw std::invalid_argument("NavCrowd: max_agents must be in [1, 256]");
+  if (max_agents < 1 || max_agents > kMaxAgents)
+    throw std::invalid_argument("NavCrowd: max_agents must be in [1, " + std::to_string(kMaxAgents) + "]");
   impl_->mesh = mesh.impl_.get();
   impl_->max_agents = max_agents;
   impl_->init();
@@ -505,6 +559,37 @@ void NavCrowd::remove(int agent) {
 
 bool NavCrowd::set_goal(int agent, const glm::vec3& goal) { return impl_->head_for(impl_->member(agent), goal); }
 
+void NavCrowd::request_velocity(int agent, const glm::vec3& velocity) {
+  Impl::Member& m = impl_->member(agent);
+  m.goal.reset();
+  if (!impl_->crowd || m.index < 0) return;
+  const float v[3] = {velocity.x, 0.0f, velocity.z};
+  impl_->crowd->requestMoveVelocity(m.index, v);
+}
+
+void NavCrowd::set_max_speed(int agent, float speed) {
+  Impl::Member& m = impl_->member(agent);
+  if (!(speed > 0.0f)) throw std::invalid_argument("NavCrowd: max speed must be > 0");
+  if (m.params.max_speed == speed) return;
+  m.params.max_speed = speed;
+  if (!impl_->crowd || m.index < 0) return;
+  dtCrowdAgentParams p = impl_->crowd->getAgent(m.index)->params;
+  p.maxSpeed = speed;
+  impl_->crowd->updateAgentParameters(m.index, &p);
+}
+
+bool NavCrowd::place(int agent, const glm::vec3& position) { return impl_->pin(impl_->member(agent), position); }
+
+void NavCrowd::reserve(int max_agents) {
+  if (max_agents < 1 || max_agents > kMaxAgents)
+    throw std::invalid_argument("NavCrowd: max_agents must be in [1, " + std::to_string(kMaxAgents) + "]");
+  if (max_agents <= impl_->max_agents) return;
+  impl_->max_agents = max_agents;
+  impl_->init();
+}
+
+int NavCrowd::capacity() const { return impl_->max_agents; }
+
 void NavCrowd::stop(int agent) {
   Impl::Member& m = impl_->member(agent);
   if (impl_->crowd && m.index >= 0) impl_->crowd->resetMoveTarget(m.index);
@@ -524,6 +609,18 @@ void NavCrowd::update(float dt) {
 }
 
 glm::vec3 NavCrowd::position(int agent) const { return impl_->member(agent).position; }
+float NavCrowd::clearance(int agent, const glm::vec3& p) const {
+  const Impl::Member& m = impl_->member(agent);
+  float room = std::numeric_limits<float>::infinity();
+  if (!impl_->crowd || m.index < 0) return room;
+  const dtCrowdAgent* a = impl_->crowd->getAgent(m.index);
+  for (int i = 0; i < a->nneis; ++i) {
+    const dtCrowdAgent* n = impl_->crowd->getAgent(a->neis[i].idx);
+    room = std::min(room, std::hypot(n->npos[0] - p.x, n->npos[2] - p.z) - n->params.radius - m.params.radius);
+  }
+  return room;
+}
+
 glm::vec3 NavCrowd::velocity(int agent) const { return impl_->member(agent).velocity; }
 std::optional<glm::vec3> NavCrowd::goal(int agent) const { return impl_->member(agent).goal; }
 

@@ -3,6 +3,11 @@
 // the same order (DESIGN.md): world events → task managers → GazeNet → motion →
 // world update (bodies, held objects) → trace sample. Same scene, instructions
 // and seed ⇒ byte-identical trace.
+//
+// Every agent on the walkable area is a member of one world::NavCrowd: each
+// walk steers along its own path (motion::Locomotion) and the crowd only
+// avoids — a walker slows or steps aside for the others and stays on the
+// navigation mesh; someone standing is an obstacle that pushes do not move.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -41,12 +46,29 @@ struct SimStats {
   int gaze_shifts[3] = {0, 0, 0};  // by attention::Level
 };
 
+// Where the ticks' time went: wall-clock seconds per phase, summed over every
+// step() so far. For profiling only; nothing the simulation does depends on it.
+struct SimProfile {
+  double tasks = 0.0;   // task managers (planning, walking decisions, conditions)
+  double gaze = 0.0;    // GazeNet: perception, arbitration, eye/head dynamics
+  double crowd = 0.0;   // locomotion and crowd avoidance
+  double pose = 0.0;    // gait, arms, layers, limits, forward kinematics
+  double world = 0.0;   // bodies to the world, ray scene and nav mesh updates
+  double trace = 0.0;   // trace frames
+  std::uint64_t ticks = 0;
+};
+
 struct Agent {
   Agent(std::string name, float height) : body(std::move(name), height) {}
   planner::AgentBody body;
   planner::TaskManager tasks;
   std::mt19937_64 rng;
   std::string narrated_gaze;  // last gaze target told on the terminal
+  // Its member of the crowd (-1: none, nothing walkable near), and how far
+  // the root stands off the crowd's walkable point (a start off the mesh;
+  // closed while walking).
+  int crowd = -1;
+  glm::vec3 crowd_offset{0.0f};
 };
 
 class Simulation {
@@ -80,6 +102,7 @@ class Simulation {
 
   std::vector<Narration> take_narration();
   const SimStats& stats() const { return stats_; }
+  const SimProfile& profile() const { return profile_; }
   const io::TraceWriter& trace() const { return trace_; }
   void write_trace(const std::string& path) const;
 
@@ -96,6 +119,9 @@ class Simulation {
 
  private:
   void act(Agent& agent, const par::Par& par);
+  void join_crowd(Agent& agent);
+  // Locomotion for everyone: each walk steers, the crowd keeps them apart.
+  void move_roots(float dt);
   void compose_pose(Agent& agent);
   void move_held_objects(Agent& agent);
   planner::TaskContext task_context(Agent& agent, std::vector<std::string>& says);
@@ -110,6 +136,7 @@ class Simulation {
   world::World world_;
   std::unique_ptr<world::RayScene> rays_;
   std::unique_ptr<world::NavMesh> nav_;
+  std::unique_ptr<world::NavCrowd> crowd_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<planner::AgentBody*> bodies_;  // agents_' bodies, for tasks that involve others
   parser::Parser parser_;
@@ -118,6 +145,7 @@ class Simulation {
   std::vector<Narration> said_;
   std::uint64_t tick_ = 0;
   SimStats stats_;
+  SimProfile profile_;
 };
 
 }  // namespace vh::runtime

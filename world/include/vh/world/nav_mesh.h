@@ -42,7 +42,8 @@ struct NavMeshParams {
 };
 
 // Parameters for the agents of a scene: the default radius and the tallest
-// agent's height (1.8 m when there are none).
+// agent's height (1.8 m when there are none); cells of 5 cm, coarser for a
+// scene over 50 m across (at most 1000 cells across, up to 15 cm).
 NavMeshParams nav_mesh_params(const SceneDesc& scene);
 
 enum class PathStatus : std::uint8_t {
@@ -115,7 +116,7 @@ class NavMesh {
 
 // One member of a crowd.
 struct CrowdAgentParams {
-  float radius = 0.25f;           // m, (0, 2]: how much room it keeps from other agents
+  float radius = 0.25f;           // m, (0, 1]: how much room it keeps from other agents
   float height = 1.8f;            // m, > 0
   float max_speed = 1.35f;        // m/s, > 0
   float max_acceleration = 1.2f;  // m/s², > 0
@@ -123,13 +124,17 @@ struct CrowdAgentParams {
 
 // Several agents walking on one NavMesh and steering round each other
 // (DetourCrowd: corridor following, velocity-obstacle avoidance, separation).
-// Agents are identified by small integers from add(). The mesh must outlive
-// the crowd (moving the NavMesh object is fine, assigning over it is not);
-// when it rebuilds, the next update() moves every agent onto the new mesh and
+// An agent either walks to a goal the crowd plans for (set_goal) or asks for
+// a velocity each tick (request_velocity: the caller follows its own path and
+// the crowd only avoids, slowing it or steering it aside). Agents are
+// identified by small integers from add(). The mesh must outlive the crowd
+// (moving the NavMesh object is fine, assigning over it is not); when it
+// rebuilds, the next update() moves every agent onto the new mesh and
 // re-plans its goal. Deterministic for the same calls.
 class NavCrowd {
  public:
-  // max_agents in [1, 256]; out of range throws std::invalid_argument.
+  static constexpr int kMaxAgents = 4096;
+  // max_agents in [1, kMaxAgents]; out of range throws std::invalid_argument.
   explicit NavCrowd(const NavMesh& mesh, int max_agents = 16);
   ~NavCrowd();
   NavCrowd(NavCrowd&&) noexcept;
@@ -144,12 +149,32 @@ class NavCrowd {
   void remove(int agent);
   // Walks toward the walkable point nearest to goal; false if there is none.
   bool set_goal(int agent, const glm::vec3& goal);
+  // Asks to move at velocity (m/s, horizontal) this tick; the crowd changes
+  // it only as much as avoiding the others needs, and keeps the agent on the
+  // walkable area. Clears the goal.
+  void request_velocity(int agent, const glm::vec3& velocity);
+  // The speed avoidance may choose up to, m/s (> 0). Detour scales its
+  // velocity samples by it, so it should be near the speed the agent walks
+  // at: a much larger one makes avoidance prefer crawling to steering round.
+  void set_max_speed(int agent, float speed);
+  // Puts the agent at the walkable point nearest to position (within 2 m),
+  // at rest: for someone standing, whom the others' pushes must not move.
+  // False (and the agent stays) when nothing walkable is near.
+  bool place(int agent, const glm::vec3& position);
+  // Room for this many agents in all; growing keeps every agent and its goal
+  // (velocities restart from rest). Out of range throws std::invalid_argument.
+  void reserve(int max_agents);
+  int capacity() const;
   // Stops where it is (decelerating).
   void stop(int agent);
   // Advances every agent by dt seconds (> 0).
   void update(float dt);
 
   glm::vec3 position(int agent) const;  // floor point
+  // Room between the agent's disc, were it centred at p, and its nearest
+  // neighbour's (m; negative: they would overlap; +inf with none near). The
+  // neighbours are those of the last update().
+  float clearance(int agent, const glm::vec3& p) const;
   glm::vec3 velocity(int agent) const;  // m/s
   // The walkable goal it walks to, if any.
   std::optional<glm::vec3> goal(int agent) const;
