@@ -15,8 +15,15 @@ constexpr float kPi = 3.14159265358979f;
 // Gaze holds, seconds: how long "look at" and "glance at" rest on the target.
 constexpr double kLookHold = 2.0;
 constexpr double kGlanceHold = 0.3;
-// Running speed relative to the preferred walking speed (≈ 3 m/s).
+// Speeds relative to the preferred walking speed (1.35 m/s). A walk stays
+// below the walk-to-run transition (≈ 2 m/s, when the gait starts running);
+// "run" is ≈ 3 m/s, its manner scaling it within [0.8, 1.5]; an urgent
+// manner ("hurriedly", "as fast as you can") makes any walk a run, at least a
+// jog of ≈ 2.5 m/s.
+constexpr float kMaxWalkFactor = 1.4f;
 constexpr float kRunFactor = 2.2f;
+constexpr float kUrgent = 1.9f;
+constexpr float kJogFactor = 1.85f;
 // An object is within reach when its footprint is this close to the root,
 // metres: the arm (≈ 0.33 × height to the wrist) plus a forward lean.
 constexpr float kWithinReach = 0.6f;
@@ -45,8 +52,15 @@ std::optional<Place> place_of(const par::ObjectRef& ref, const world::World& wor
 
 // Walking speed from manner: the PAR's speed factor, and Time Effort (Sudden
 // hurries, Sustained lingers) by up to ±25%.
-float walk_speed(const par::Par& par) {
-  return par.manner.speed * (1.0f + 0.25f * par.manner.effort.time);
+// The manner's pace before any cap: speed × a Time boost.
+float manner_pace(const par::Par& par) { return par.manner.speed * (1.0f + 0.25f * par.manner.effort.time); }
+
+float walk_speed(const par::Par& par) { return std::min(manner_pace(par), kMaxWalkFactor); }
+
+bool urgent(const par::Par& par) { return manner_pace(par) >= kUrgent; }
+
+float run_speed(const par::Par& par) {
+  return std::max(kRunFactor * std::clamp(manner_pace(par), 0.8f, 1.5f), kJogFactor);
 }
 
 float direction_angle(const std::string& d) {
@@ -156,8 +170,8 @@ bool core(const par::Par& par, Planning& p) {
 
   if (a == "walk" || a == "run" || a == "go" || a == "come" || a == "approach" || a == "cross" ||
       a == "follow") {
-    bool run = a == "run";
-    float speed = walk_speed(par) * (run ? kRunFactor : 1.0f);
+    const bool run = a == "run" || (a != "follow" && urgent(par));
+    const float speed = run ? (a == "run" ? run_speed(par) : kJogFactor) : walk_speed(par);
     par::Role role = par.object(par::Role::Destination) ? par::Role::Destination : par::Role::Theme;
     if (par.object(role)) {
       Resolved r = resolve(par, role, p, "");
