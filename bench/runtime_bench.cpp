@@ -45,9 +45,12 @@ void BM_InstructionToFirstMotion(benchmark::State& state) {
 }
 BENCHMARK(BM_InstructionToFirstMotion)->Unit(benchmark::kMicrosecond);
 
-// A larger generated scene: a 40 m × 40 m floor with a grid of posts to walk
-// between, and N agents, each walking from post to post. Trace frames are
+// A larger generated scene: a 60 m × 60 m floor with an 8 × 8 grid of posts
+// 7.5 m apart, and N agents standing 1.8 m apart in rows, each walking from
+// post to post (every third walk waving as it goes), steering round the
+// others (crowd avoidance) and looking about (GazeNet). Trace frames are
 // sampled once a second (trace_every = 60) so the cost is the simulation's.
+constexpr int kPostsPerSide = 8;
 vh::world::SceneDesc crowd_scene(int agents) {
   vh::world::SceneDesc s;
   s.name = "crowd";
@@ -55,22 +58,24 @@ vh::world::SceneDesc crowd_scene(int agents) {
   vh::world::ObjectDesc floor;
   floor.name = "floor";
   floor.category = "floor";
-  floor.shape.size = {40.0f, 0.1f, 40.0f};
+  floor.shape.size = {60.0f, 0.1f, 60.0f};
   floor.position = {0.0f, -0.1f, 0.0f};
   s.objects.push_back(floor);
-  for (int i = 0; i < 36; ++i) {
+  for (int i = 0; i < kPostsPerSide * kPostsPerSide; ++i) {
     vh::world::ObjectDesc post;
     post.name = "post_" + std::to_string(i);
     post.category = "post";
     post.shape.size = {0.4f, 1.2f, 0.4f};
-    post.position = {-17.5f + 7.0f * static_cast<float>(i % 6), 0.0f, -17.5f + 7.0f * static_cast<float>(i / 6)};
+    post.position = {-26.25f + 7.5f * static_cast<float>(i % kPostsPerSide), 0.0f,
+                     -26.25f + 7.5f * static_cast<float>(i / kPostsPerSide)};
     s.objects.push_back(post);
   }
+  constexpr int kPerRow = 32;
   for (int i = 0; i < agents; ++i) {
     vh::world::AgentDesc a;
     a.name = "agent_" + std::to_string(i);
-    a.position = {-19.0f + 38.0f * static_cast<float>(i % 25) / 24.0f, 0.0f,
-                  -19.0f + 1.5f * static_cast<float>(i / 25)};
+    a.position = {-28.0f + 1.8f * static_cast<float>(i % kPerRow) + 0.9f * static_cast<float>((i / kPerRow) % 2),
+                  0.0f, -29.0f + 1.8f * static_cast<float>(i / kPerRow)};
     s.agents.push_back(a);
   }
   return s;
@@ -83,13 +88,23 @@ void BM_Crowd(benchmark::State& state) {
   Simulation sim(crowd_scene(n), o);
   int next = 0;
   auto give_walks = [&] {
-    for (const auto& a : sim.agents())
-      if (a->tasks.idle())
-        sim.instruct("walk to the post_" + std::to_string((next++ * 7) % 36), a->body.name);
+    for (const auto& a : sim.agents()) {
+      if (!a->tasks.idle()) continue;
+      const int post = (next * 11 + 5) % (kPostsPerSide * kPostsPerSide);
+      sim.instruct("walk to the post_" + std::to_string(post) + (next % 3 == 0 ? " and wave" : ""), a->body.name);
+      ++next;
+    }
   };
   give_walks();
   // Warm up past the first ticks, where every agent renders its first view.
   for (int i = 0; i < 120; ++i) sim.step();
+  const vh::runtime::SimProfile before = sim.profile();
+  auto views = [&] {
+    double v = 0.0;
+    for (const auto& a : sim.agents()) v += static_cast<double>(a->body.gaze.views_rendered());
+    return v;
+  };
+  const double views_before = views();
   for (auto _ : state) {
     if (sim.tick() % 60 == 0) {
       state.PauseTiming();
@@ -104,8 +119,19 @@ void BM_Crowd(benchmark::State& state) {
   // Simulated seconds per CPU second: 1/60 s per tick.
   state.counters["x_real_time"] = benchmark::Counter(static_cast<double>(state.iterations()) / 60.0,
                                                      benchmark::Counter::kIsRate);
+  // Idle-view renders per agent per simulated second.
+  state.counters["views_per_agent_s"] =
+      (views() - views_before) / (static_cast<double>(n) * static_cast<double>(state.iterations()) / 60.0);
+  // Where the timed ticks' time went, as fractions.
+  const vh::runtime::SimProfile& p = sim.profile();
+  const double phases[] = {p.tasks - before.tasks, p.gaze - before.gaze, p.crowd - before.crowd,
+                           p.pose - before.pose,   p.world - before.world, p.trace - before.trace};
+  double total = 0.0;
+  for (double t : phases) total += t;
+  const char* names[] = {"f_tasks", "f_gaze", "f_crowd", "f_pose", "f_world", "f_trace"};
+  for (int i = 0; i < 6; ++i) state.counters[names[i]] = total > 0.0 ? phases[i] / total : 0.0;
 }
-BENCHMARK(BM_Crowd)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Crowd)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -341,14 +341,16 @@ bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
          std::abs(d.pitch - s.head_pitch) <= p.field_half_height_deg * kDeg;
 }
 
-float target_visibility(const GazeTarget& t, const Perception& p, const glm::vec3& eye) {
-  if (!p.rays) return 1.0f;
+// Whether at least `enough` of the target's sample points can be seen (the
+// ray count stops once that is known).
+bool target_visible(const GazeTarget& t, const Perception& p, const glm::vec3& eye, float enough) {
+  if (!p.rays) return true;
   switch (t.kind) {
-    case GazeTarget::Kind::Object: return p.rays->visibility(eye, t.object, p.self_body);
-    case GazeTarget::Kind::Body: return p.rays->body_visibility(eye, t.body, p.self_body);
-    case GazeTarget::Kind::Point: return 1.0f;
+    case GazeTarget::Kind::Object: return p.rays->visibility(eye, t.object, p.self_body, enough) >= enough;
+    case GazeTarget::Kind::Body: return p.rays->body_visibility(eye, t.body, p.self_body, enough) >= enough;
+    case GazeTarget::Kind::Point: return true;
   }
-  return 0.0f;
+  return false;
 }
 
 // Updates a percept's sampled position and smoothed velocity.
@@ -375,7 +377,7 @@ void GazeNet::perceive(Entry& e, const Tick& k) {
   }
   if (k.now - pc.checked >= params_.visibility_refresh_s - 1e-9) {
     bool field = in_field(yaw_pitch_of(*pos, k.body), state_, params_);
-    pc.visible = field && target_visibility(e.request.target, k.p, k.body.eye) >= params_.min_visible_fraction;
+    pc.visible = field && target_visible(e.request.target, k.p, k.body.eye, params_.min_visible_fraction);
     pc.checked = k.now;
   }
   // Position and velocity are what the agent saw, not what is.
@@ -704,7 +706,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     if (k.now - pc.checked < params_.visibility_refresh_s) return pc.visible;
     if (budget <= 0) return false;
     --budget;
-    pc.visible = target_visibility(t, k.p, k.body.eye) >= params_.min_visible_fraction;
+    pc.visible = target_visible(t, k.p, k.body.eye, params_.min_visible_fraction);
     pc.checked = k.now;
     return pc.visible;
   };
@@ -776,23 +778,28 @@ void GazeNet::sense_periphery(const Tick& k) {
   // Other agents' bodies: moving in the periphery, or entering the field.
   const auto& bodies = w.bodies();
   if (body_percepts_.size() < bodies.size()) body_percepts_.resize(bodies.size());
+  const float range2 = params_.sense_range_m * params_.sense_range_m;
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
     Percept& pc = body_percepts_[i];
-    glm::vec3 c(0.0f);
-    for (const world::Capsule& cap : bodies[i].capsules) c += cap.a + cap.b;
-    c /= static_cast<float>(2 * bodies[i].capsules.size());
+    const glm::vec3 c = bodies[i].centre;
+    const glm::vec3 r = c - k.body.eye;
+    // Out of range (the cheap test first: a crowd has many far away): not
+    // sensed, and its motion is sampled afresh when it comes near.
+    if (glm::dot(r, r) > range2) {
+      pc.in_view = false;
+      pc.valid = false;
+      continue;
+    }
     sample(k.now, c, 1.0f, pc);
+    if (!in_field(yaw_pitch_of(c, k.body), state_, params_)) {
+      pc.in_view = false;
+      continue;
+    }
     GazeTarget t;
     t.kind = GazeTarget::Kind::Body;
     t.body = static_cast<int>(i);
     t.name = bodies[i].agent;
-    bool field = glm::length(c - k.body.eye) <= params_.sense_range_m &&
-                 in_field(yaw_pitch_of(c, k.body), state_, params_);
-    if (!field) {
-      pc.in_view = false;
-      continue;
-    }
     bool moving = glm::length(pc.velocity) >= params_.motion_threshold_mps;
     if (moving) view_dirty_ = true;
     float tc = 0, closest = 0;

@@ -69,8 +69,8 @@ bool ConditionTest::holds(const TaskContext& ctx) const {
       if (!ctx.rays) return false;
       glm::vec3 eye = ctx.agent.eye();
       if (subject_.target.kind == attention::GazeTarget::Kind::Object)
-        return ctx.rays->visibility(eye, subject_.target.object, ctx.agent.body) >= kSeen;
-      return ctx.rays->body_visibility(eye, subject_.target.body, ctx.agent.body) >= kSeen;
+        return ctx.rays->visibility(eye, subject_.target.object, ctx.agent.body, kSeen) >= kSeen;
+      return ctx.rays->body_visibility(eye, subject_.target.body, ctx.agent.body, kSeen) >= kSeen;
     }
     case Kind::Stops: {
       std::uint64_t moved = 0;

@@ -215,6 +215,20 @@ TEST(RayScene, PartialOcclusionGivesAFraction) {
   EXPECT_NEAR(v, 18.0f / 27.0f, 1e-6f);  // the 9 samples on the -x side are hidden
 }
 
+TEST(RayScene, VisibilityStopsCountingOnceEnoughIsSeen) {
+  World w;
+  w.add(shape_at("half", ShapeKind::Box, {0.48f, 1, 0.2f}, {-0.26f, 0, 2}));
+  const ObjectId ball = w.add(shape_at("ball", ShapeKind::Sphere, glm::vec3(0.4f), {0, 0.3f, 4}));
+  RayScene scene(w);
+  const glm::vec3 eye{0, 0.5f, 0};
+  // 18 of 27 visible: asking whether a tenth is seen stops early with at least a tenth.
+  const float early = scene.visibility(eye, ball, -1, 0.1f);
+  EXPECT_GE(early, 0.1f);
+  EXPECT_LE(early, 18.0f / 27.0f);
+  // Asking for more than is visible still counts every sample: the exact fraction.
+  EXPECT_NEAR(scene.visibility(eye, ball, -1, 0.9f), 18.0f / 27.0f, 1e-6f);
+}
+
 TEST(RayScene, BodyCapsuleHidesBall) {
   World w;
   const ObjectId ball = w.add(shape_at("ball", ShapeKind::Sphere, glm::vec3(0.2f), {0, 0.4f, 4}));

@@ -142,8 +142,10 @@ struct CapsuleGeometry {
   RTCGeometry sides = nullptr;
   RTCGeometry ends = nullptr;
 
+  // deforming: the vertices change every tick (a body), so its BVH is
+  // refitted to them rather than rebuilt.
   CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, std::uint32_t user,
-                  RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter) {
+                  RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter, bool deforming = false) {
     sides = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     ends = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     rtcSetSharedGeometryBuffer(sides, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
@@ -156,6 +158,7 @@ struct CapsuleGeometry {
         sides, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsules));
     for (std::size_t k = 0; k < capsules; ++k) idx[k] = static_cast<unsigned>(2 * k);
     for (RTCGeometry g : {sides, ends}) {
+      if (deforming) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
       rtcSetGeometryUserData(g, encode(user));
       if (intersect_filter) rtcSetGeometryIntersectFilterFunction(g, intersect_filter);
       if (occluded_filter) rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
@@ -415,8 +418,8 @@ struct RayScene::Impl {
         b.vertices.assign(8 * b.capsules.size(), 0.0f);
         write_body_vertices(b);
         const auto index = static_cast<std::uint32_t>(i);
-        b.geometry.emplace(device, b.vertices.data(), b.capsules.size(), index, &body_filter,
-                           &body_filter);
+        b.geometry.emplace(device, b.vertices.data(), b.capsules.size(), index, &body_filter, &body_filter,
+                           true);
         attach_top(b.geometry->sides, {TopEntry::Kind::Body, index, false});
         attach_top(b.geometry->ends, {TopEntry::Kind::Body, index, true});
       }
@@ -533,11 +536,13 @@ struct RayScene::Impl {
 
   // Fraction of points whose segment from eye is unblocked, in packets of 8
   // (rays from one eye to one object's points are coherent).
-  float fraction_visible(const glm::vec3& eye, const std::vector<glm::vec3>& points,
-                         QueryContext& ctx) const {
+  float fraction_visible(const glm::vec3& eye, const std::vector<glm::vec3>& points, QueryContext& ctx,
+                         float enough) const {
     if (points.empty()) return 0.0f;
+    // Packets are traced until `enough` of the points are known to be visible.
+    const float needed = std::max(1.0f, std::ceil(enough * static_cast<float>(points.size())));
     int visible = 0;
-    for (std::size_t first = 0; first < points.size(); first += 8) {
+    for (std::size_t first = 0; first < points.size() && static_cast<float>(visible) < needed; first += 8) {
       alignas(32) int valid[8];
       alignas(32) RTCRay8 ray;
       for (std::size_t k = 0; k < 8; ++k) {
@@ -619,7 +624,7 @@ RayHit RayScene::intersect(const glm::vec3& origin, const glm::vec3& dir, float 
   return out;
 }
 
-float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_body) const {
+float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_body, float enough) const {
   const auto& slots = impl_->slots;
   if (!object.valid() || object.index >= slots.size()) return 0.0f;
   const Impl::SlotRecord& r = slots[object.index];
@@ -628,17 +633,17 @@ float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_bod
   points.reserve(r.samples.size());
   for (const auto& s : r.samples) points.push_back(r.pose.apply(s));
   QueryContext ctx = make_context(ignore_body, -1, object.index);
-  return impl_->fraction_visible(eye, points, ctx);
+  return impl_->fraction_visible(eye, points, ctx, enough);
 }
 
-float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body) const {
+float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body, float enough) const {
   if (body < 0 || static_cast<std::size_t>(body) >= impl_->bodies.size()) return 0.0f;
   std::vector<glm::vec3> points;
   for (const auto& c : impl_->bodies[static_cast<std::size_t>(body)].capsules) {
     points.insert(points.end(), {c.a, (c.a + c.b) * 0.5f, c.b});
   }
   QueryContext ctx = make_context(body, ignore_body);
-  return impl_->fraction_visible(eye, points, ctx);
+  return impl_->fraction_visible(eye, points, ctx, enough);
 }
 
 void RayScene::render(const Camera& camera, int width, int height, ViewBuffers& out,

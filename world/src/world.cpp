@@ -161,7 +161,7 @@ float World::distance(ObjectId a, ObjectId b) const {
 }
 
 int World::add_body(std::string agent) {
-  bodies_.push_back(Body{std::move(agent), {}, 0});
+  bodies_.push_back(Body{std::move(agent), {}, glm::vec3(0.0f), 0});
   ++layout_version_;
   return static_cast<int>(bodies_.size()) - 1;
 }
@@ -170,6 +170,9 @@ void World::set_body(int body, std::span<const Capsule> capsules, std::uint64_t 
   if (body < 0 || body >= static_cast<int>(bodies_.size())) return;
   Body& b = bodies_[static_cast<std::size_t>(body)];
   b.capsules.assign(capsules.begin(), capsules.end());
+  b.centre = glm::vec3(0.0f);
+  for (const Capsule& c : capsules) b.centre += c.a + c.b;
+  if (!capsules.empty()) b.centre /= static_cast<float>(2 * capsules.size());
   b.moved_tick = tick;
 }
 

@@ -84,11 +84,13 @@ class RayScene {
   // and 26 points just inside its surface, towards the faces, edges and
   // corners of its bounds) whose line of sight from eye is not blocked by other
   // objects or bodies; the object never hides itself. 0 for a stale or
-  // invalid id.
-  float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1) const;
+  // invalid id. With enough < 1 the count may stop early, once that fraction
+  // is known to be visible: the result is then at least enough (not exact),
+  // and a result below enough is still exact.
+  float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1, float enough = 1.0f) const;
   // The same for a body: the ends and midpoint of each of its capsules'
   // axes, blocked by objects and other bodies. 0 for an unknown body.
-  float body_visibility(const glm::vec3& eye, int body, int ignore_body = -1) const;
+  float body_visibility(const glm::vec3& eye, int body, int ignore_body = -1, float enough = 1.0f) const;
 
   // Renders width × height pixels (each in [1, 8192]) with Lambert shading
   // from a fixed key light plus ambient; pixel centres, no randomness, so the

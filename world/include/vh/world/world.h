@@ -47,6 +47,7 @@ struct Capsule {
 struct Body {
   std::string agent;
   std::vector<Capsule> capsules;
+  glm::vec3 centre{0.0f};  // mean of the capsules' end points (m): where the body is, for perception
   std::uint64_t moved_tick = 0;
 };
 
