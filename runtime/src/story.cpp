@@ -20,7 +20,7 @@ const std::vector<std::string> kStatements = {"scene", "seed", "fps", "end", "ca
 // Longest line a story may have, bytes: an instruction the parser accepts
 // (parser::kMaxInputBytes) and its "at T: AGENT," fit with room to spare.
 constexpr std::size_t kMaxLineBytes = 32 * 1024;
-// Errors listed in one message; the rest are counted.
+// Errors listed in one message; reading stops at the last.
 constexpr std::size_t kMaxListed = 20;
 // Largest story file, bytes: a storyboard is a script written by hand.
 constexpr std::size_t kMaxStoryBytes = 4 * 1024 * 1024;
@@ -175,7 +175,9 @@ class Parser {
   Story run() {
     int number = 0;
     std::size_t pos = 0;
-    while (pos <= text_.size()) {
+    // Past kMaxListed errors the rest is not read: a message stays readable and
+    // a file of garbage costs no more than its first lines.
+    while (pos <= text_.size() && errors_.size() < kMaxListed) {
       std::size_t nl = text_.find('\n', pos);
       std::string_view raw = text_.substr(pos, nl == std::string_view::npos ? std::string_view::npos : nl - pos);
       pos = nl == std::string_view::npos ? text_.size() + 1 : nl + 1;
@@ -211,16 +213,16 @@ class Parser {
         error(e.at, e.what());
       } catch (const InputError& e) {
         if (errors_.empty()) first_ = e.loc();
-        if (errors_.size() == kMaxListed) ++unlisted_;
-        else errors_.push_back(e.what());
+        errors_.push_back(e.what());
       }
     }
     if (!errors_.empty()) {
       std::string msg = errors_.front().substr(first_.str().size() + std::string(": error: ").size());
       for (std::size_t i = 1; i < errors_.size(); ++i) msg += "\n" + errors_[i];
-      if (unlisted_ > 0)
-        msg += "\n" + story_.file + ": error: ... and " + std::to_string(unlisted_) +
-               " more errors (the first " + std::to_string(kMaxListed) + " are listed)";
+      if (pos <= text_.size())
+        msg += "\n" + story_.file + ":" + std::to_string(number + 1) + ": error: stopped after " +
+               std::to_string(kMaxListed) + " errors; the rest, from line " + std::to_string(number + 1) +
+               ", is not checked";
       throw InputError(first_, msg);
     }
     std::stable_sort(story_.cues.begin(), story_.cues.end(),
@@ -235,10 +237,6 @@ class Parser {
   void error(std::string_view at, const std::string& msg) {
     SourceLoc l = loc(at);
     if (errors_.empty()) first_ = l;
-    if (errors_.size() == kMaxListed) {
-      ++unlisted_;
-      return;
-    }
     errors_.push_back(l.str() + ": error: " + msg);
   }
 
@@ -433,7 +431,6 @@ class Parser {
   int line_ = 0;
   Story story_;
   std::vector<std::string> errors_;  // at most kMaxListed
-  std::size_t unlisted_ = 0;         // errors past the first kMaxListed
   SourceLoc first_;
 };
 

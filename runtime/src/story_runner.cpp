@@ -57,7 +57,7 @@ struct Problems {
     std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) {
       return std::tie(a.first.line, a.first.column) < std::tie(b.first.line, b.first.column);
     });
-    // As parse_story: the first ones listed, the rest counted.
+    // The first ones listed, the rest counted (all are known by now).
     constexpr std::size_t kMaxListed = 20;
     const SourceLoc& first = lines.front().first;
     std::string msg = lines.front().second.substr(first.str().size() + std::string(": error: ").size());

@@ -92,8 +92,8 @@ struct Story {
   std::vector<std::string> newcomers() const;
 };
 
-// Throws InputError listing every bad line (one per line of the message; past
-// 20, the rest are counted). A line is at most 32 KiB of UTF-8 text without
+// Throws InputError listing every bad line (one per line of the message; after
+// 20, reading stops and the message says so). A line is at most 32 KiB of UTF-8 text without
 // control characters other than tab; an instruction at most
 // parser::kMaxInputBytes.
 Story parse_story(std::string_view text, const std::string& filename);
