@@ -136,7 +136,8 @@ class ObjChecker {
  public:
   ObjChecker(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
-  void run() {
+  // Returns the number of faces ('f' lines).
+  std::size_t run() {
     std::size_t pos = 0;
     while (pos < text_.size()) {
       std::size_t nl = text_.find('\n', pos);
@@ -146,11 +147,14 @@ class ObjChecker {
       statement(text_.substr(pos, nl - pos));
       pos = nl + 1;
     }
+    return faces_;
   }
 
  private:
-  static std::vector<std::string_view> words(std::string_view s) {
-    std::vector<std::string_view> out;
+  // Splits into words_, reused from line to line (no allocation per line).
+  const std::vector<std::string_view>& words(std::string_view s) {
+    std::vector<std::string_view>& out = words_;
+    out.clear();
     std::size_t i = 0;
     while (i < s.size()) {
       while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
@@ -193,7 +197,7 @@ class ObjChecker {
   }
 
   void statement(std::string_view line) {
-    const auto w = words(line);
+    const auto& w = words(line);
     if (w.empty() || w[0].front() == '#') return;
     const std::string_view end = line.substr(line.size());
     if (w[0] == "v") {
@@ -207,6 +211,7 @@ class ObjChecker {
       ++(w[0] == "vt" ? texcoords_ : normals_);
     } else if (w[0] == "f") {
       if (w.size() < 4) fail(end, "expected at least 3 vertices after 'f', got " + std::to_string(w.size() - 1));
+      ++faces_;
       for (std::size_t i = 1; i < w.size(); ++i) {
         std::string_view v = w[i];
         std::size_t a = v.find('/');
@@ -224,8 +229,11 @@ class ObjChecker {
   const std::string& file_;
   int line_ = 0;
   std::size_t line_start_ = 0;
-  std::size_t vertices_ = 0, texcoords_ = 0, normals_ = 0;
+  std::size_t vertices_ = 0, texcoords_ = 0, normals_ = 0, faces_ = 0;
+  std::vector<std::string_view> words_;
 };
+
+constexpr const char* kNoTriangles = "OBJ mesh has no triangles (expected 'f' lines with 3 or more vertices)";
 
 TriangleMesh obj_mesh(const Shape& shape) {
   const SourceLoc loc{shape.mesh, 0, 0};
@@ -240,7 +248,9 @@ TriangleMesh obj_mesh(const Shape& shape) {
   bytes << in.rdbuf();
   if (!in && !in.eof()) throw InputError(loc, "cannot read " + shape.mesh);
   const std::string text = bytes.str();
-  ObjChecker(text, shape.mesh).run();
+  // No face: nothing for tinyobjloader to triangulate (and no need to parse a
+  // large file twice to find that out).
+  if (ObjChecker(text, shape.mesh).run() == 0) throw InputError(loc, kNoTriangles);
 
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
@@ -273,9 +283,7 @@ TriangleMesh obj_mesh(const Shape& shape) {
       offset += fv;
     }
   }
-  if (m.indices.empty()) {
-    throw InputError(loc, "OBJ mesh has no triangles (expected 'f' lines with 3 or more vertices)");
-  }
+  if (m.indices.empty()) throw InputError(loc, kNoTriangles);
 
   // Only the vertices faces use count towards the bounds, and only those are kept.
   std::vector<std::uint32_t> remap(static_cast<std::size_t>(vertex_count),
