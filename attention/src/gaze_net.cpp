@@ -343,11 +343,14 @@ bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
 
 // Whether at least `enough` of the target's sample points can be seen (the
 // ray count stops once that is known).
-bool target_visible(const GazeTarget& t, const Perception& p, const glm::vec3& eye, float enough) {
+// glance: a coarse look (the periphery's), fewer rays at a body.
+bool target_visible(const GazeTarget& t, const Perception& p, const glm::vec3& eye, float enough,
+                    bool glance = false) {
   if (!p.rays) return true;
   switch (t.kind) {
     case GazeTarget::Kind::Object: return p.rays->visibility(eye, t.object, p.self_body, enough) >= enough;
-    case GazeTarget::Kind::Body: return p.rays->body_visibility(eye, t.body, p.self_body, enough) >= enough;
+    case GazeTarget::Kind::Body:
+      return p.rays->body_visibility(eye, t.body, p.self_body, enough, glance) >= enough;
     case GazeTarget::Kind::Point: return true;
   }
   return false;
@@ -706,7 +709,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     if (k.now - pc.checked < params_.visibility_refresh_s) return pc.visible;
     if (budget <= 0) return false;
     --budget;
-    pc.visible = target_visible(t, k.p, k.body.eye, params_.min_visible_fraction);
+    pc.visible = target_visible(t, k.p, k.body.eye, params_.min_visible_fraction, true);
     pc.checked = k.now;
     return pc.visible;
   };
@@ -778,19 +781,35 @@ void GazeNet::sense_periphery(const Tick& k) {
   // Other agents' bodies: moving in the periphery, or entering the field.
   const auto& bodies = w.bodies();
   if (body_percepts_.size() < bodies.size()) body_percepts_.resize(bodies.size());
+  // Who is sensed: the nearest max_sensed_people within range (squared
+  // distances and body index, so ties resolve the same way every run). The
+  // rest are not sensed, and their motion is sampled afresh when they are.
   const float range2 = params_.sense_range_m * params_.sense_range_m;
+  near_.clear();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
+    const glm::vec3 r = bodies[i].centre - k.body.eye;
+    const float d2 = glm::dot(r, r);
+    if (d2 <= range2) {
+      near_.emplace_back(d2, i);
+    } else {
+      body_percepts_[i].in_view = false;
+      body_percepts_[i].valid = false;
+    }
+  }
+  const auto most = static_cast<std::size_t>(std::max(1, params_.max_sensed_people));
+  if (near_.size() > most) {
+    std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(most), near_.end());
+    for (std::size_t j = most; j < near_.size(); ++j) {
+      body_percepts_[near_[j].second].in_view = false;
+      body_percepts_[near_[j].second].valid = false;
+    }
+    near_.resize(most);
+  }
+  std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  for (const auto& [d2, i] : near_) {
     Percept& pc = body_percepts_[i];
     const glm::vec3 c = bodies[i].centre;
-    const glm::vec3 r = c - k.body.eye;
-    // Out of range (the cheap test first: a crowd has many far away): not
-    // sensed, and its motion is sampled afresh when it comes near.
-    if (glm::dot(r, r) > range2) {
-      pc.in_view = false;
-      pc.valid = false;
-      continue;
-    }
     sample(k.now, c, 1.0f, pc);
     if (!in_field(yaw_pitch_of(c, k.body), state_, params_)) {
       pc.in_view = false;

@@ -2,6 +2,7 @@
 // through RayScene: search, tracking behind an occluder, monitoring and limit
 // monitoring, locomotion glances, reach, peripheral capture, spontaneous
 // looking and cognitive load.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -546,6 +547,41 @@ TEST(Capture, PersonEnteringIsNoticed) {
   for (const GazeShift& s : rig.shifts)
     if (s.level == Level::Exogenous && s.target == "ben") looked = true;
   EXPECT_TRUE(looked);
+}
+
+// In a crowd only the nearest max_sensed_people are sensed: a person coming
+// in far off, behind a ring of nearer people (standing aside, not in the
+// way), is noticed only when the limit admits them.
+bool far_entrance_noticed(int max_sensed) {
+  GazeParams p;
+  p.distractibility = 0.0f;
+  p.max_sensed_people = max_sensed;
+  world::World w;
+  w.add(box("cup", {0.1f, 0.1f, 0.1f}, {0.0f, 1.0f, 2.0f}, {0.8f, 0.1f, 0.1f}));
+  for (int i = 0; i < 4; ++i) {
+    const int b = w.add_body("near_" + std::to_string(i));
+    w.set_body(b, standing({-3.0f + 2.0f * static_cast<float>(i), 0.0f, -2.5f}), 0);  // behind
+  }
+  int ben = w.add_body("ben");
+  w.set_body(ben, standing({-9.0f, 0.0f, -6.0f}), 0);
+  Rig rig{std::move(w), p};
+  rig.build();
+  rig.post("look", rig.object("cup"));
+  rig.run(1.0);
+  glm::vec3 from{-9.0f, 0.0f, -6.0f}, to{-6.0f, 0.0f, 6.0f};
+  for (int i = 0; i <= 480; ++i) {
+    float f = static_cast<float>(i) / 480.0f;
+    rig.world.set_body(ben, standing(from + (to - from) * f), rig.next_tick());
+    rig.step();
+  }
+  rig.run(1.0);
+  return std::any_of(rig.captures.begin(), rig.captures.end(),
+                     [](const CaptureEvent& c) { return c.object == "ben" && c.noticed; });
+}
+
+TEST(Capture, InACrowdOnlyTheNearestPeopleAreSensed) {
+  EXPECT_TRUE(far_entrance_noticed(16));
+  EXPECT_FALSE(far_entrance_noticed(4)) << "four nearer people take the whole limit";
 }
 
 TEST(Capture, ObjectOnACollisionCourseIsTrackedAndReported) {

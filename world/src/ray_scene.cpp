@@ -21,6 +21,8 @@ namespace vh::world {
 namespace {
 
 constexpr unsigned kInvalid = RTC_INVALID_GEOMETRY_ID;
+// The bodies' BVH is refitted as they move, and built afresh this often (updates).
+constexpr int kRefitsPerBuild = 30;
 constexpr std::uint32_t kNoSlot = UINT32_MAX;
 
 // Sample points sit this fraction of the way from the bounds' centre to the
@@ -62,10 +64,23 @@ void reject_all(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
 }
 
+// Every body's capsules are one pair of geometries (sides, ends); a hit's
+// primitive tells whose capsule it is.
+struct BodyMap {
+  std::vector<std::uint32_t> capsule_body;  // capsule index -> body index
+  bool ends = false;                        // this geometry's primitives: two per capsule
+};
+
 void body_filter(const RTCFilterFunctionNArguments* args) {
   const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
-  const int body = static_cast<int>(decode(args->geometryUserPtr));
-  if (body == ctx->ignore_body || body == ctx->ignore_body2) reject_all(args);
+  if (ctx->ignore_body < 0 && ctx->ignore_body2 < 0) return;
+  const auto* map = static_cast<const BodyMap*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (!args->valid[i]) continue;
+    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+    const int body = static_cast<int>(map->capsule_body[map->ends ? prim / 2 : prim]);
+    if (body == ctx->ignore_body || body == ctx->ignore_body2) args->valid[i] = 0;
+  }
 }
 
 void object_occlusion_filter(const RTCFilterFunctionNArguments* args) {
@@ -128,8 +143,8 @@ std::uint8_t to_srgb(float linear, const std::array<std::uint8_t, kSrgbSteps + 1
 struct TopEntry {
   enum class Kind : std::uint8_t { Statics, Object, Body };
   Kind kind = Kind::Statics;
-  std::uint32_t index = 0;  // slot for Object, body index for Body
-  bool ends = false;        // a body's end spheres: two primitives per capsule
+  std::uint32_t index = 0;  // slot for Object (Body: every body is in one geometry pair)
+  bool ends = false;        // the bodies' end spheres: two primitives per capsule
 };
 
 // Capsules as Embree geometry: a round linear curve segment per capsule for
@@ -142,10 +157,12 @@ struct CapsuleGeometry {
   RTCGeometry sides = nullptr;
   RTCGeometry ends = nullptr;
 
-  // deforming: the vertices change every tick (a body), so its BVH is
+  // user: the geometries' user data (the same for both, or per geometry).
+  // deforming: the vertices change every tick (the bodies), so the BVH is
   // refitted to them rather than rebuilt.
-  CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, std::uint32_t user,
-                  RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter, bool deforming = false) {
+  CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, void* sides_user,
+                  void* ends_user, RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter,
+                  bool deforming = false) {
     sides = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     ends = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     rtcSetSharedGeometryBuffer(sides, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
@@ -157,18 +174,21 @@ struct CapsuleGeometry {
     auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
         sides, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsules));
     for (std::size_t k = 0; k < capsules; ++k) idx[k] = static_cast<unsigned>(2 * k);
+    rtcSetGeometryUserData(sides, sides_user);
+    rtcSetGeometryUserData(ends, ends_user);
     for (RTCGeometry g : {sides, ends}) {
       if (deforming) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
-      rtcSetGeometryUserData(g, encode(user));
       if (intersect_filter) rtcSetGeometryIntersectFilterFunction(g, intersect_filter);
       if (occluded_filter) rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
       rtcCommitGeometry(g);
     }
   }
-  // After the shared vertices changed.
-  void update() const {
+  // After the shared vertices changed; rebuild: a fresh BVH instead of
+  // refitting the old one (which loosens as the capsules wander).
+  void update(bool rebuild) const {
     for (RTCGeometry g : {sides, ends}) {
       rtcUpdateGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0);
+      rtcSetGeometryBuildQuality(g, rebuild ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_REFIT);
       rtcCommitGeometry(g);
     }
   }
@@ -200,9 +220,8 @@ struct RayScene::Impl {
     RTCGeometry instance = nullptr;  // movable objects only
   };
   struct BodyRecord {
-    std::vector<Capsule> capsules;
-    std::vector<float> vertices;  // shared with the geometry
-    std::optional<CapsuleGeometry> geometry;
+    std::size_t first = 0;  // its capsules in body_capsules
+    std::size_t count = 0;
   };
 
   RTCDevice device = nullptr;
@@ -214,6 +233,13 @@ struct RayScene::Impl {
   std::vector<std::uint32_t> static_slots;  // static child geometry id -> slot
   std::vector<TopEntry> top_entries;        // top-level geometry id -> what it is
   std::vector<BodyRecord> bodies;
+  // Every body's capsules in one geometry pair: vertices (shared with it),
+  // which body each capsule is, and the capsules themselves.
+  std::vector<float> body_vertices;
+  std::vector<Capsule> body_capsules;
+  BodyMap sides_map, ends_map;
+  std::optional<CapsuleGeometry> body_geometry;
+  int refits = 0;  // since the bodies' BVH was last built
   std::vector<glm::vec3> body_colors;
   // Tessellations and sample points by shape, so rebuilding after an object
   // is added does not re-read every OBJ file.
@@ -263,13 +289,16 @@ struct RayScene::Impl {
       if (s.instance) rtcReleaseGeometry(s.instance);
       if (s.child) rtcReleaseScene(s.child);
     }
-    for (auto& b : bodies) {
-      if (b.geometry) b.geometry->release();
-    }
+    if (body_geometry) body_geometry->release();
+    body_geometry.reset();
     if (statics) rtcReleaseScene(statics);
     if (top) rtcReleaseScene(top);
     slots.clear();
     bodies.clear();
+    body_vertices.clear();
+    body_capsules.clear();
+    sides_map.capsule_body.clear();
+    ends_map.capsule_body.clear();
     static_slots.clear();
     top_entries.clear();
     statics = nullptr;
@@ -336,7 +365,7 @@ struct RayScene::Impl {
       record.capsule_vertices.assign(8, 0.0f);
       write_capsule_vertices({pose.apply({0.0f, r, 0.0f}), pose.apply({0.0f, s.y - r, 0.0f}), r},
                              record.capsule_vertices.data());
-      const CapsuleGeometry c(device, record.capsule_vertices.data(), 1, slot, nullptr,
+      const CapsuleGeometry c(device, record.capsule_vertices.data(), 1, encode(slot), encode(slot), nullptr,
                               &object_occlusion_filter);
       rtcAttachGeometry(scene, c.sides);
       rtcAttachGeometry(scene, c.ends);
@@ -412,19 +441,22 @@ struct RayScene::Impl {
 
     const auto& bs = world.bodies();
     for (std::size_t i = 0; i < bs.size(); ++i) {
-      BodyRecord b;
-      b.capsules = bs[i].capsules;
-      if (!b.capsules.empty()) {
-        b.vertices.assign(8 * b.capsules.size(), 0.0f);
-        write_body_vertices(b);
-        const auto index = static_cast<std::uint32_t>(i);
-        b.geometry.emplace(device, b.vertices.data(), b.capsules.size(), index, &body_filter, &body_filter,
-                           true);
-        attach_top(b.geometry->sides, {TopEntry::Kind::Body, index, false});
-        attach_top(b.geometry->ends, {TopEntry::Kind::Body, index, true});
-      }
-      bodies.push_back(std::move(b));
+      const auto& caps = bs[i].capsules;
+      bodies.push_back({body_capsules.size(), caps.size()});
+      body_capsules.insert(body_capsules.end(), caps.begin(), caps.end());
+      sides_map.capsule_body.insert(sides_map.capsule_body.end(), caps.size(), static_cast<std::uint32_t>(i));
     }
+    ends_map.capsule_body = sides_map.capsule_body;
+    ends_map.ends = true;
+    if (!body_capsules.empty()) {
+      body_vertices.assign(8 * body_capsules.size(), 0.0f);
+      for (std::size_t k = 0; k < body_capsules.size(); ++k) write_capsule_vertices(body_capsules[k], &body_vertices[8 * k]);
+      body_geometry.emplace(device, body_vertices.data(), body_capsules.size(), &sides_map, &ends_map, &body_filter,
+                            &body_filter, true);
+      attach_top(body_geometry->sides, {TopEntry::Kind::Body, 0, false});
+      attach_top(body_geometry->ends, {TopEntry::Kind::Body, 0, true});
+    }
+    refits = 0;
     rtcCommitScene(top);
     ++builds;
     check();
@@ -434,12 +466,6 @@ struct RayScene::Impl {
     const unsigned id = rtcAttachGeometry(top, g);
     if (id >= top_entries.size()) top_entries.resize(id + 1);
     top_entries[id] = e;
-  }
-
-  static void write_body_vertices(BodyRecord& b) {
-    for (std::size_t k = 0; k < b.capsules.size(); ++k) {
-      write_capsule_vertices(b.capsules[k], &b.vertices[8 * k]);
-    }
   }
 
   // Moves instances and bodies in place; false when the change needs a rebuild.
@@ -476,19 +502,25 @@ struct RayScene::Impl {
 
     const auto& bs = world.bodies();
     if (bs.size() != bodies.size()) return false;
+    bool bodies_moved = false;
     for (std::size_t i = 0; i < bs.size(); ++i) {
-      BodyRecord& b = bodies[i];
+      const BodyRecord& b = bodies[i];
       const auto& caps = bs[i].capsules;
-      if (caps.size() != b.capsules.size()) return false;
-      bool same = true;
-      for (std::size_t k = 0; k < caps.size() && same; ++k) {
-        same = caps[k].a == b.capsules[k].a && caps[k].b == b.capsules[k].b &&
-               caps[k].radius == b.capsules[k].radius;
+      if (caps.size() != b.count) return false;
+      for (std::size_t k = 0; k < caps.size(); ++k) {
+        Capsule& mine = body_capsules[b.first + k];
+        if (caps[k].a == mine.a && caps[k].b == mine.b && caps[k].radius == mine.radius) continue;
+        mine = caps[k];
+        write_capsule_vertices(mine, &body_vertices[8 * (b.first + k)]);
+        bodies_moved = true;
       }
-      if (same) continue;
-      b.capsules.assign(caps.begin(), caps.end());
-      write_body_vertices(b);
-      b.geometry->update();
+    }
+    if (bodies_moved) {
+      // Refitting is cheap but loosens the BVH as people walk about; a fresh
+      // one every kRefitsPerBuild updates keeps rays through a crowd fast.
+      const bool rebuild = ++refits >= kRefitsPerBuild;
+      if (rebuild) refits = 0;
+      body_geometry->update(rebuild);
       dirty = true;
     }
     if (dirty) rtcCommitScene(top);
@@ -521,8 +553,9 @@ struct RayScene::Impl {
         break;
       case TopEntry::Kind::Body: {
         d.kind = RayHit::Kind::Body;
-        d.index = e.index;
-        const Capsule& c = bodies[e.index].capsules[e.ends ? h.primID / 2 : h.primID];
+        const std::size_t capsule = e.ends ? h.primID / 2 : h.primID;
+        d.index = sides_map.capsule_body[capsule];
+        const Capsule& c = body_capsules[capsule];
         const glm::vec3 radial = point - closest_on_segment(c.a, c.b, point);
         if (glm::dot(radial, radial) > 0.0f) n = radial;
         break;
@@ -636,11 +669,18 @@ float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_bod
   return impl_->fraction_visible(eye, points, ctx, enough);
 }
 
-float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body, float enough) const {
+float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body, float enough,
+                                bool coarse) const {
   if (body < 0 || static_cast<std::size_t>(body) >= impl_->bodies.size()) return 0.0f;
+  const Impl::BodyRecord& b = impl_->bodies[static_cast<std::size_t>(body)];
   std::vector<glm::vec3> points;
-  for (const auto& c : impl_->bodies[static_cast<std::size_t>(body)].capsules) {
-    points.insert(points.end(), {c.a, (c.a + c.b) * 0.5f, c.b});
+  points.reserve(3 * b.count);
+  for (std::size_t k = b.first; k < b.first + b.count; ++k) {
+    const Capsule& c = impl_->body_capsules[k];
+    if (coarse)
+      points.push_back((c.a + c.b) * 0.5f);
+    else
+      points.insert(points.end(), {c.a, (c.a + c.b) * 0.5f, c.b});
   }
   QueryContext ctx = make_context(body, ignore_body);
   return impl_->fraction_visible(eye, points, ctx, enough);

@@ -28,6 +28,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -310,6 +311,8 @@ class GazeNet {
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
+  // Scratch for sense_periphery: (squared distance, body) of the people in range.
+  std::vector<std::pair<float, std::size_t>> near_;
   std::uint64_t views_rendered_ = 0;
   bool view_dirty_ = false;  // something moved in the field since the last render
   int idle_sub_ = 0;

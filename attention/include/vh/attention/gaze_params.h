@@ -40,8 +40,9 @@ struct GazeParams {
   float parafovea_deg = 10.0f;          // periphery begins beyond this angle from the gaze, ° [1, 60]
   float min_visible_fraction = 0.1f;    // of RayScene::visibility's samples, to count as seen [0.01, 1]
   float visibility_refresh_s = 0.05f;   // how often a target's visibility is re-checked, s [0, 1]
-  int max_visibility_checks = 6;        // ray visibility queries per tick for peripheral sensing [0, 1000]
+  int max_visibility_checks = 2;        // ray visibility queries per tick for peripheral sensing [0, 1000]
   float sense_range_m = 15.0f;          // farther things are not sensed, m [0.5, 1000]
+  int max_sensed_people = 16;           // only the nearest this many other people are sensed (a crowd) [1, 10000]
   // --- visual search
   float search_step_deg = 12.0f;        // largest intermediate saccade toward a seen target, ° [1, 90]
   float search_fixation_s = 0.25f;      // dwell at each search fixation, s [0.05, 2]
