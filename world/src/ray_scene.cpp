@@ -253,7 +253,10 @@ struct RayScene::Impl {
   std::string error;
 
   Impl() {
-    device = rtcNewDevice(nullptr);
+    // One thread: the simulation's step is single-threaded by design, and
+    // the per-tick BVH updates are small enough that a thread pool's
+    // hand-offs (and, on a busy machine, its spinning) cost more than they save.
+    device = rtcNewDevice("threads=1");
     if (!device) {
       throw std::runtime_error("Embree: cannot create a device (error " +
                                std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
