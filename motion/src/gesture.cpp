@@ -216,7 +216,7 @@ const GestureLibrary& GestureLibrary::builtin() {
   static const GestureLibrary lib = [] {
     const auto text = data::file("gestures.json");
     if (!text) throw std::logic_error("gestures.json is not embedded");
-    return parse(*text, "gestures.json");
+    return parse(*text, data::origin("gestures.json"));
   }();
   return lib;
 }
