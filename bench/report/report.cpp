@@ -191,15 +191,62 @@ void add_run(const json& run, const std::string& binary, const std::string& file
   }
 }
 
+// Google Benchmark writes a NaN or infinite counter (e.g. the CV of a counter
+// that is 0 in every repetition) as a bare NaN / Infinity, which is not JSON.
+// Those become null, a value the report treats as absent. `shifts` records
+// (offset in the result, bytes added so far) to map error offsets back.
+std::string nulls_for_non_finite(const std::string& text, std::vector<std::pair<std::size_t, long>>& shifts) {
+  static const char* kTokens[] = {"-Infinity", "Infinity", "-NaN", "NaN"};
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  long added = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size())
+        out += text[++i];
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    bool replaced = false;
+    for (const char* t : kTokens) {
+      const std::size_t n = std::char_traits<char>::length(t);
+      if (text.compare(i, n, t) == 0) {
+        out += "null";
+        added += 4 - static_cast<long>(n);
+        shifts.emplace_back(out.size(), added);
+        i += n - 1;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += c;
+  }
+  return out;
+}
+
 void load_file(const fs::path& path, Input& input) {
   const std::string file = path.string();
   const std::string text = read_text(path);
   json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw vh::InputError(vh::locate(file, text, e.byte > 0 ? e.byte - 1 : 0),
-                         "not JSON (" + std::string(e.what()) + "); expected Google Benchmark JSON output");
+  {
+    std::vector<std::pair<std::size_t, long>> shifts;
+    const std::string clean = nulls_for_non_finite(text, shifts);
+    try {
+      doc = json::parse(clean);
+    } catch (const json::parse_error& e) {
+      std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+      long added = 0;
+      for (const auto& [offset, total] : shifts)
+        if (offset <= at) added = total;
+      at = static_cast<std::size_t>(std::max(0L, static_cast<long>(at) - added));
+      throw vh::InputError(vh::locate(file, text, at),
+                           "not JSON (" + std::string(e.what()) + "); expected Google Benchmark JSON output");
+    }
   }
   if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array())
     throw vh::InputError({file, 0, 0}, "expected a Google Benchmark JSON object with a \"benchmarks\" array");
@@ -244,8 +291,8 @@ std::string with_commas(long long n) {
   return out;
 }
 
-// Three significant figures, thousands separated by commas and millions as
-// "M" (e.g. 0.243 / 33.6 / 201,000 / 11.4 M).
+// Three significant figures, thousands separated by commas, millions as "M"
+// and below 0.001 in powers of ten (e.g. 2.25e-6 / 0.243 / 33.6 / 201,000 / 11.4 M).
 std::string fmt(double x) {
   if (!std::isfinite(x)) return "—";
   if (x == 0.0) return "0";
@@ -253,6 +300,10 @@ std::string fmt(double x) {
   const double r = std::round(std::fabs(x) / step) * step;  // |x| to three figures
   const std::string sign = x < 0 ? "-" : "";
   if (r >= 1e6) return sign + fmt(r / 1e6) + " M";
+  if (r < 1e-3) {
+    const int e = static_cast<int>(std::floor(std::log10(r) + 1e-9));
+    return sign + fmt(r / std::pow(10.0, e)) + "e" + std::to_string(e);
+  }
   if (r >= 1000.0) return sign + with_commas(std::llround(r));
   const int decimals = std::max(0, 2 - static_cast<int>(std::floor(std::log10(r) + 1e-9)));
   char buf[64];
@@ -702,9 +753,11 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
         s << "<rect class=\"point realtime\" data-agents=\"" << p.agents << "\" x=\"" << num(x - 4) << "\" y=\""
           << num(y - 4) << "\" width=\"8\" height=\"8\" fill=\"" << colour << "\"><title>" << p.agents
           << (p.agents == 1 ? " agent: " : " agents: ") << value << " real time</title></rect>\n";
-      // Labels go right of a point, left of those near the right edge.
+      // Labels go right of a point (left near the right edge); of the two
+      // points at one crowd size, the upper one's label above it, the lower one's below.
       const bool near_edge = x > right - 60;
-      s << "<text x=\"" << num(near_edge ? x - 7 : x + 7) << "\" y=\"" << num(series == 0 ? y - 7 : y + 15)
+      const bool upper = series == 0 ? y <= yr(p.realtime.median) : y < yc(p.cost.median);
+      s << "<text x=\"" << num(near_edge ? x - 7 : x + 7) << "\" y=\"" << num(upper ? y - 7 : y + 15)
         << "\"" << (near_edge ? " text-anchor=\"end\"" : "") << " fill=\"" << colour << "\">" << xml_escape(value)
         << "</text>\n";
     }

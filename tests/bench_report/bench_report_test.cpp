@@ -147,6 +147,36 @@ TEST(BenchReport, FieldOfTheWrongTypeIsAnErrorNamingTheRun) {
   EXPECT_EQ(read(d / "doc.md"), read(kData / "doc.md"));
 }
 
+TEST(BenchReport, ErrorColumnAfterANaNIsTheOriginalFilesColumn) {
+  const fs::path d = work_dir();
+  fs::copy_file(kData / "doc.md", d / "doc.md");
+  write(d / "nan.json", "{\"a\": NaN, \"b\": }");
+  const ToolRun r = report(d, {(d / "nan.json").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nan.json:1:17: error: "), std::string::npos) << r.err;
+}
+
+// Google Benchmark writes the CV of a counter that is 0 in every repetition as
+// a bare NaN: not JSON, but its output all the same.
+TEST(BenchReport, NonFiniteCountersAreAbsentValuesNotErrors) {
+  const fs::path d = work_dir();
+  fs::copy_file(kData / "doc.md", d / "doc.md");
+  write(d / "bench_nan.json", R"({"context": {"executable": "bench_nan"}, "benchmarks": [
+    {"name": "BM_A", "run_name": "BM_A", "run_type": "iteration", "cpu_time": 2, "time_unit": "us", "c": 4, "d": NaN,
+     "e": 2.25e-6},
+    {"name": "BM_A", "run_name": "BM_A", "run_type": "iteration", "cpu_time": 4, "time_unit": "us", "c": -Infinity,
+     "d": 0, "e": 2.25e-6},
+    {"name": "BM_A_cv", "run_name": "BM_A", "run_type": "aggregate", "cpu_time": 0.5, "time_unit": "us",
+     "c": NaN, "d": Infinity, "note": "NaN in a string stays"}]})");
+  ASSERT_EQ(report(d, {(d / "bench_nan.json").string()}).status, 0);
+  // Counters in the order first seen with a value: d's first value is a NaN.
+  const std::string doc = read(d / "doc.md");
+  EXPECT_NE(doc.find("| bench_nan | `BM_A` | 2 | 3.00 µs | 2.00–4.00 µs | 47.1 % | c 4.00 (4.00–4.00, CV 0.0 %); "
+                     "e 2.25e-6 (2.25e-6–2.25e-6, CV 0.0 %); d 0 (0–0, CV 0.0 %) |"),
+            std::string::npos)
+      << doc;
+}
+
 TEST(BenchReport, EndMarkerBeforeBeginIsAnError) {
   const fs::path d = work_dir();
   const std::string doc = "intro\n<!-- bench:table:end -->\nmiddle\n<!-- bench:table:begin -->\n";
