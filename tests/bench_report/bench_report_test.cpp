@@ -49,6 +49,7 @@ ToolRun report(const fs::path& dir, const std::vector<std::string>& jsons, const
   std::string cmd = std::string("\"") + VH_BENCH_REPORT + "\" --cpuinfo \"" + (kData / "cpuinfo").string() +
                     "\" --doc \"" + (dir / doc).string() + "\" --svg \"" + (dir / "perf" / "crowd.svg").string() +
                     "\"";
+  cmd += " --revision abc1234";
   for (const std::string& j : jsons) cmd += " \"" + (fs::path(j).is_absolute() ? fs::path(j) : kData / j).string() + "\"";
   cmd += " >/dev/null 2>\"" + (dir / "stderr.txt").string() + "\"";
   ToolRun r;
@@ -266,7 +267,7 @@ TEST(BenchReport, MachineHeaderComesFromCpuinfoAndTheJsonContext) {
   ASSERT_EQ(report(d, kAll).status, 0);
   const std::string doc = read(d / "doc.md");
   EXPECT_NE(doc.find("Machine: Fixture CPU 9000 @ 2.10GHz, 2 logical CPUs at 2,100 MHz; compiler "), std::string::npos);
-  EXPECT_NE(doc.find("Measured 2026-01-02; 1-minute load average 1.50–3.00 as each binary started."),
+  EXPECT_NE(doc.find("Measured 2026-01-02; 1-minute load average 1.50–3.00 as each binary started. Source: abc1234."),
             std::string::npos);
 }
 
