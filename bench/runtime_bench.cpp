@@ -124,12 +124,13 @@ void BM_Crowd(benchmark::State& state) {
       (views() - views_before) / (static_cast<double>(n) * static_cast<double>(state.iterations()) / 60.0);
   // Where the timed ticks' time went, as fractions.
   const vh::runtime::SimProfile& p = sim.profile();
-  const double phases[] = {p.tasks - before.tasks, p.gaze - before.gaze, p.crowd - before.crowd,
-                           p.pose - before.pose,   p.world - before.world, p.trace - before.trace};
+  const double phases[] = {p.tasks - before.tasks, p.gaze - before.gaze,   p.crowd - before.crowd,
+                           p.pose - before.pose,   p.world - before.world, p.rays - before.rays,
+                           p.trace - before.trace};
   double total = 0.0;
   for (double t : phases) total += t;
-  const char* names[] = {"f_tasks", "f_gaze", "f_crowd", "f_pose", "f_world", "f_trace"};
-  for (int i = 0; i < 6; ++i) state.counters[names[i]] = total > 0.0 ? phases[i] / total : 0.0;
+  const char* names[] = {"f_tasks", "f_gaze", "f_crowd", "f_pose", "f_world", "f_rays", "f_trace"};
+  for (int i = 0; i < 7; ++i) state.counters[names[i]] = total > 0.0 ? phases[i] / total : 0.0;
 }
 BENCHMARK(BM_Crowd)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
 

@@ -196,6 +196,14 @@ void Simulation::world_event(const std::string& text) {
 
 Simulation::~Simulation() = default;
 
+const world::RayScene& Simulation::rays() const {
+  if (rays_stale_) {
+    rays_->update(world_);
+    rays_stale_ = false;
+  }
+  return *rays_;
+}
+
 Agent* Simulation::agent(std::string_view name) {
   for (auto& a : agents_)
     if (a->body.name == name) return a.get();
@@ -496,9 +504,11 @@ void Simulation::step() {
     auto caps = motion::body_capsules(a->body.skeleton, a->body.world_pose);
     world_.set_body(a->body.body, caps, tick_);
   }
-  rays_->update(world_);
   nav_->update(world_);
   split(profile_.world);
+  rays_stale_ = true;
+  if (agents_.size() <= kCrowdSize || tick_ % kCrowdRaysEvery == 0) rays();
+  split(profile_.rays);
 
   if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();
   split(profile_.trace);

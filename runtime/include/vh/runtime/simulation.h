@@ -8,6 +8,13 @@
 // walk steers along its own path (motion::Locomotion) and the crowd only
 // avoids — a walker slows or steps aside for the others and stays on the
 // navigation mesh; someone standing is an obstacle that pushes do not move.
+//
+// In a crowd (over kCrowdSize agents) the ray scene, which GazeNet's
+// perception traces, follows the bodies every kCrowdRaysEvery ticks (15 Hz at
+// 60 Hz): what people see of each other is then up to 50 ms old, within
+// human visual latency (≈ 100 ms), and the per-tick BVH update, the largest
+// cost of a big crowd after perception, is paid a quarter as often. rays()
+// (frames, expectations, answers) always sees the world as it is.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -53,7 +60,8 @@ struct SimProfile {
   double gaze = 0.0;    // GazeNet: perception, arbitration, eye/head dynamics
   double crowd = 0.0;   // locomotion and crowd avoidance
   double pose = 0.0;    // gait, arms, layers, limits, forward kinematics
-  double world = 0.0;   // bodies to the world, ray scene and nav mesh updates
+  double world = 0.0;   // bodies to the world, nav mesh update
+  double rays = 0.0;    // ray scene update (the bodies' BVH)
   double trace = 0.0;   // trace frames
   std::uint64_t ticks = 0;
 };
@@ -73,6 +81,9 @@ struct Agent {
 
 class Simulation {
  public:
+  static constexpr std::size_t kCrowdSize = 64;
+  static constexpr std::uint64_t kCrowdRaysEvery = 4;
+
   // Throws InputError if the scene's agent parameters are invalid.
   Simulation(const world::SceneDesc& scene, SimOptions options);
   ~Simulation();
@@ -94,7 +105,8 @@ class Simulation {
 
   const world::World& world() const { return world_; }
   world::World& world() { return world_; }
-  const world::RayScene& rays() const { return *rays_; }
+  // The ray scene, brought up to date with the world first.
+  const world::RayScene& rays() const;
   const world::NavMesh& nav() const { return *nav_; }
   const std::vector<std::unique_ptr<Agent>>& agents() const { return agents_; }
   Agent* agent(std::string_view name);
@@ -135,6 +147,7 @@ class Simulation {
   SimOptions options_;
   world::World world_;
   std::unique_ptr<world::RayScene> rays_;
+  mutable bool rays_stale_ = false;  // the world moved since rays_ was updated
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
   std::vector<std::unique_ptr<Agent>> agents_;
