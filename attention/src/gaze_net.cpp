@@ -784,31 +784,30 @@ void GazeNet::sense_periphery(const Tick& k) {
   // Who is sensed: the nearest max_sensed_people within range (squared
   // distances and body index, so ties resolve the same way every run). The
   // rest are not sensed, and their motion is sampled afresh when they are.
+  // Only the bodies' centres are read for everyone (the world's, shared by
+  // every observer); the percepts of those not sensed are left alone, and one
+  // not sensed on the last update starts afresh when it is: no motion from an
+  // old sample, and not in view until seen again.
   const float range2 = params_.sense_range_m * params_.sense_range_m;
   near_.clear();
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
     const glm::vec3 r = bodies[i].centre - k.body.eye;
     const float d2 = glm::dot(r, r);
-    if (d2 <= range2) {
-      near_.emplace_back(d2, i);
-    } else {
-      body_percepts_[i].in_view = false;
-      body_percepts_[i].valid = false;
-    }
+    if (d2 <= range2) near_.emplace_back(d2, i);
   }
   const auto most = static_cast<std::size_t>(std::max(1, params_.max_sensed_people));
   if (near_.size() > most) {
     std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(most), near_.end());
-    for (std::size_t j = most; j < near_.size(); ++j) {
-      body_percepts_[near_[j].second].in_view = false;
-      body_percepts_[near_[j].second].valid = false;
-    }
     near_.resize(most);
   }
   std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   for (const auto& [d2, i] : near_) {
     Percept& pc = body_percepts_[i];
+    if (pc.sampled != last_now_) {
+      pc.valid = false;
+      pc.in_view = false;
+    }
     const glm::vec3 c = bodies[i].centre;
     sample(k.now, c, 1.0f, pc);
     if (!in_field(yaw_pitch_of(c, k.body), state_, params_)) {
