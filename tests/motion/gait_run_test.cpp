@@ -15,9 +15,13 @@
 #include <glm/geometric.hpp>
 
 #include "vh/motion/gait.h"
+#include "gait_probe.h"
 
 namespace vh::motion {
 namespace {
+
+using test::max_stance_speed;
+using test::toe_of;
 
 constexpr float kHeight = 1.75f;
 constexpr float kArmsDown = 1.3f;  // rad, arms lowered from the T-pose, as the runtime does
@@ -31,7 +35,6 @@ par::Effort effort(float time, float weight, float flow) {
   return e;
 }
 
-Joint toe_of(int side) { return side == 0 ? Joint::LeftToeBase : Joint::RightToeBase; }
 
 struct Frame {
   float t = 0.0f;
@@ -178,19 +181,6 @@ Signature signature(const Runner& r, float from) {
     s.landing_ahead = static_cast<float>(ahead / static_cast<double>(falls.size())) / s.step;
   }
   return s;
-}
-
-// Largest speed (m/s) of a planted foot's ball between consecutive ticks.
-float max_stance_speed(const Runner& r) {
-  float worst = 0.0f;
-  for (std::size_t i = 1; i < r.frames.size(); ++i)
-    for (int s = 0; s < 2; ++s)
-      if (r.frames[i].planted[s] && r.frames[i - 1].planted[s]) {
-        const Joint j = toe_of(s);
-        const float v = glm::distance(r.frames[i].world.position[index(j)], r.frames[i - 1].world.position[index(j)]);
-        worst = std::max(worst, v / r.dt);
-      }
-  return worst;
 }
 
 // Largest per-tick change of any joint's local rotation (or of any joint

@@ -10,10 +10,14 @@
 #include <glm/geometric.hpp>
 
 #include "vh/motion/gait.h"
+#include "gait_probe.h"
 #include "vh/motion/locomotion.h"
 
 namespace vh::motion {
 namespace {
+
+using test::max_stance_speed;
+using test::toe_of;
 
 constexpr float kHeight = 1.75f;
 constexpr float kArmsDown = 1.3f;  // rad, arms lowered from the T-pose, as the runtime does
@@ -73,7 +77,6 @@ struct Walk {
   }
 };
 
-Joint toe_of(int side) { return side == 0 ? Joint::LeftToeBase : Joint::RightToeBase; }
 
 // Footfalls: (time, ball position) when a foot becomes planted.
 struct Footfall {
@@ -126,19 +129,6 @@ Cadence cadence_of(const Walk& w) {
   }
   c.step_length = sum / static_cast<float>(ff.size() - 1);
   return c;
-}
-
-// Largest speed (m/s) of a planted foot's ball between consecutive ticks.
-float max_stance_speed(const Walk& w) {
-  float worst = 0.0f;
-  for (std::size_t i = 1; i < w.frames.size(); ++i)
-    for (int s = 0; s < 2; ++s)
-      if (w.frames[i].planted[s] && w.frames[i - 1].planted[s]) {
-        const Joint j = toe_of(s);
-        const float v = glm::distance(w.frames[i].world.position[index(j)], w.frames[i - 1].world.position[index(j)]);
-        worst = std::max(worst, v / w.dt);
-      }
-  return worst;
 }
 
 // Largest per-tick change of any joint's local rotation, radians.
