@@ -14,8 +14,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "vh/motion/gait.h"
 #include "gait_probe.h"
+#include "vh/motion/gait.h"
 
 namespace vh::motion {
 namespace {

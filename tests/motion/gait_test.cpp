@@ -9,8 +9,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "vh/motion/gait.h"
 #include "gait_probe.h"
+#include "vh/motion/gait.h"
 #include "vh/motion/locomotion.h"
 
 namespace vh::motion {
