@@ -8,8 +8,21 @@
 #include <glm/geometric.hpp>
 
 #include "vh/motion/skeleton.h"
+#include "vh/par/effort.h"
 
 namespace vh::motion::test {
+
+constexpr float kHeight = 1.75f;   // m, the body the gait tests measure
+constexpr float kArmsDown = 1.3f;  // rad, arms lowered from the T-pose, as the runtime does
+
+// An Effort with Time, Weight and Flow set (Space is not used by the gait).
+inline par::Effort effort(float time, float weight, float flow) {
+  par::Effort e;
+  e.time = time;
+  e.weight = weight;
+  e.flow = flow;
+  return e;
+}
 
 // The ToeBase joint of side 0 (left) or 1 (right): where a planted foot pivots.
 inline Joint toe_of(int side) { return side == 0 ? Joint::LeftToeBase : Joint::RightToeBase; }

@@ -21,20 +21,12 @@ namespace vh::motion {
 namespace {
 
 using test::max_stance_speed;
+using test::effort;
+using test::kArmsDown;
+using test::kHeight;
 using test::toe_of;
 
-constexpr float kHeight = 1.75f;
-constexpr float kArmsDown = 1.3f;  // rad, arms lowered from the T-pose, as the runtime does
 constexpr float kDeg = 3.14159265f / 180.0f;
-
-par::Effort effort(float time, float weight, float flow) {
-  par::Effort e;
-  e.time = time;
-  e.weight = weight;
-  e.flow = flow;
-  return e;
-}
-
 
 struct Frame {
   float t = 0.0f;

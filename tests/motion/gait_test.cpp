@@ -17,18 +17,10 @@ namespace vh::motion {
 namespace {
 
 using test::max_stance_speed;
+using test::effort;
+using test::kArmsDown;
+using test::kHeight;
 using test::toe_of;
-
-constexpr float kHeight = 1.75f;
-constexpr float kArmsDown = 1.3f;  // rad, arms lowered from the T-pose, as the runtime does
-
-par::Effort effort(float time, float weight, float flow) {
-  par::Effort e;
-  e.time = time;
-  e.weight = weight;
-  e.flow = flow;
-  return e;
-}
 
 // One tick's measurements.
 struct Frame {
@@ -76,7 +68,6 @@ struct Walk {
     for (int i = 0; i < static_cast<int>(linger / dt); ++i) tick();
   }
 };
-
 
 // Footfalls: (time, ball position) when a foot becomes planted.
 struct Footfall {
