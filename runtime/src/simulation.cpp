@@ -111,7 +111,8 @@ void Simulation::join_crowd(Agent& a) {
 }
 
 void Simulation::move_roots(float dt) {
-  std::vector<glm::vec3> wanted(agents_.size());
+  std::vector<glm::vec3>& wanted = wanted_;
+  wanted.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     Agent& a = *agents_[i];
     planner::AgentBody& b = a.body;

@@ -150,6 +150,7 @@ class Simulation {
   mutable bool rays_stale_ = false;  // the world moved since rays_ was updated
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
+  std::vector<glm::vec3> wanted_;  // move_roots' scratch: each walk's velocity this tick
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<planner::AgentBody*> bodies_;  // agents_' bodies, for tasks that involve others
   parser::Parser parser_;
