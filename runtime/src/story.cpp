@@ -416,6 +416,7 @@ class Parser {
     cue.agent_loc = loc(agent);
     cue.instruction = std::string(text);
     cue.loc = loc(b);
+    cue.text_loc = loc(text);
     if (cue.agent == "world") {
       WorldEvent e = parse_world_event(text);
       int base = static_cast<int>(text.data() - raw_.data()) + 1;

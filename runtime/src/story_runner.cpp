@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -16,6 +17,7 @@
 #include "vh/io/file_output.h"
 #include "vh/io/frame_renderer.h"
 #include "vh/io/gltf_writer.h"
+#include "vh/parser/parser.h"
 
 namespace vh::runtime {
 namespace {
@@ -28,10 +30,18 @@ constexpr float kNewcomerHeight = 1.75f;
 const glm::vec3 kNewcomerColors[] = {{0.2f, 0.5f, 0.25f}, {0.6f, 0.45f, 0.1f}, {0.35f, 0.2f, 0.55f}};
 // Vertical field of view of a story's `camera`, radians (about 50°, as auto_camera).
 constexpr float kStoryVfov = 0.87f;
+// Instruction lines found unreadable before the check stops reading more: each
+// costs a parse (WordNet look-ups included), and a file of 4 MiB of nonsense
+// should be refused in a moment, not after a minute.
+constexpr int kMaxUnreadable = 20;
+// Lines that ask a question a line may be answering, tried per such line: the
+// reading of an answer hardly depends on the question, so a few are enough.
+constexpr int kMaxQuestionsTried = 8;
 
 // Collects every problem found before the story starts; reported in line order.
 struct Problems {
   std::vector<std::pair<SourceLoc, std::string>> lines;  // location, full message
+  std::string stopped;  // a last line saying what was not checked, or empty
   void add(const SourceLoc& l, const std::string& msg) { lines.push_back({l, l.str() + ": error: " + msg}); }
   // An error of several lines ("file:line:column: error: …" each) adds each.
   void add(const InputError& e) {
@@ -65,6 +75,7 @@ struct Problems {
     if (lines.size() > kMaxListed)
       msg += "\n" + first.file + ": error: ... and " + std::to_string(lines.size() - kMaxListed) +
              " more errors (the first " + std::to_string(kMaxListed) + " are listed)";
+    if (!stopped.empty()) msg += "\n" + stopped;
     throw InputError(first, msg);
   }
 };
@@ -98,6 +109,9 @@ class StoryRun {
  private:
   world::SceneDesc prepare_scene(Problems& problems);
   void check_names(Problems& problems);
+  void check_instructions(Problems& problems);
+  std::vector<const Cue*> asking_lines(const std::vector<const Cue*>& lines, parser::Context ctx) const;
+  bool answers_a_question(const Cue& line, const std::vector<const Cue*>& asking, parser::Context ctx) const;
   void fire(const Cue& cue);
   void world_event(const Cue& cue);
   void bring_in(const WorldEvent& e, const std::string& text);
@@ -222,6 +236,108 @@ void StoryRun::check_names(Problems& problems) {
       }
     }
   }
+}
+
+// Whether `a` may be heard before `b` during the run: timed lines in their
+// order (story_.cues is sorted, file order kept for equal times), and a
+// triggered line at any time.
+bool heard_before(const Cue& a, const Cue& b) {
+  if (&a == &b) return false;
+  if (a.when.kind == Trigger::Kind::At && b.when.kind == Trigger::Kind::At) return &a < &b;
+  return true;
+}
+
+// Every instruction line is read once, as the agents will hear it but with no
+// world (parser::Context::world null): objects stay unresolved, so no error
+// can come from what the world holds when the line runs (an object removed by
+// then, an agent not yet brought in, two cups to choose from). What such a
+// reading still refuses (an unknown verb, "or", an empty clause, a number out
+// of range, a name nobody in the story has) fails whenever the line runs: it is
+// a mistake in the file, reported at its line and column before anything runs.
+void StoryRun::check_instructions(Problems& problems) {
+  parser::Context ctx;
+  ctx.agents = sim_->agent_names();
+  ctx.agents.insert(ctx.agents.end(), newcomers_.begin(), newcomers_.end());
+  for (const auto& a : sim_->agents()) ctx.agent_effort[a->body.name] = a->body.effort;
+  std::vector<const Cue*> lines;
+  for (const auto* list : {&story_.cues, &story_.reactions})
+    for (const Cue& c : *list)
+      if (!c.world) lines.push_back(&c);
+  // In file order, so that the lines past the last one checked are the ones
+  // the message says are not.
+  std::stable_sort(lines.begin(), lines.end(), [](const Cue* a, const Cue* b) {
+    return std::tie(a->text_loc.line, a->text_loc.column) < std::tie(b->text_loc.line, b->text_loc.column);
+  });
+  std::optional<std::vector<const Cue*>> asking;  // found when first needed
+  int unreadable = 0;
+  for (const Cue* c : lines) {
+    if (unreadable == kMaxUnreadable) {
+      problems.stopped = c->text_loc.file + ":" + std::to_string(c->text_loc.line) + ": error: stopped after " +
+                         std::to_string(kMaxUnreadable) + " instructions that cannot be read; the rest, from line " +
+                         std::to_string(c->text_loc.line) + ", is not checked";
+      return;
+    }
+    ctx.addressee = c->agent;
+    // A parser of its own: the line is read as if nothing came before it.
+    parser::Parser parser;
+    parser::ParseResult r = parser.parse(c->instruction, ctx);
+    std::vector<const parser::Diagnostic*> errors;
+    for (const parser::Diagnostic& d : r.diagnostics)
+      if (d.severity == parser::Diagnostic::Severity::Error) errors.push_back(&d);
+    if (errors.empty()) continue;
+    if (!asking) asking = asking_lines(lines, ctx);
+    if (answers_a_question(*c, *asking, ctx)) continue;
+    ++unreadable;
+    for (const parser::Diagnostic* d : errors) {
+      SourceLoc at = c->text_loc;
+      at.column += static_cast<int>(d->begin);
+      problems.add(at, "cannot read the instruction to " + c->agent + ": " + d->message);
+    }
+  }
+}
+
+// The lines that ask a question back (parser::Parser::pending) when read, on
+// their own, against the scene as it starts: "pick up the cup" with two cups.
+// No world event adds an object, so a noun that fits one object at the start
+// fits at most one later; a phrase that becomes ambiguous only after a move
+// ("the cup on the table" once a second cup is put there) is not found, and
+// an answer to it is reported as unreadable.
+std::vector<const Cue*> StoryRun::asking_lines(const std::vector<const Cue*>& lines, parser::Context ctx) const {
+  ctx.world = &sim_->world();
+  std::vector<const Cue*> out;
+  for (const Cue* c : lines) {
+    parser::Parser parser;
+    ctx.addressee = c->agent;
+    parser.parse(c->instruction, ctx);
+    if (parser.pending()) out.push_back(c);
+  }
+  return out;
+}
+
+// "the red one" reads as nothing on its own, but answers "Which cup: the red
+// cup or the blue cup?" when another line asked it just before. The parser
+// keeps one dialogue for the whole scene (Simulation::instruct), so any line
+// heard earlier may have asked. Such a line is replayed with `line` after it;
+// read as an answer (a question back, "That is none of them. Which cup…?", is
+// still an answer), `line` is left to the run.
+bool StoryRun::answers_a_question(const Cue& line, const std::vector<const Cue*>& asking,
+                                  parser::Context ctx) const {
+  ctx.world = &sim_->world();
+  int tried = 0;
+  for (const Cue* a : asking) {
+    if (!heard_before(*a, line)) continue;
+    if (tried++ == kMaxQuestionsTried) return false;
+    parser::Parser parser;
+    ctx.addressee = a->agent;
+    parser.parse(a->instruction, ctx);
+    ctx.addressee = line.agent;
+    parser::ParseResult r = parser.parse(line.instruction, ctx);
+    if (std::none_of(r.diagnostics.begin(), r.diagnostics.end(), [](const parser::Diagnostic& d) {
+          return d.severity == parser::Diagnostic::Severity::Error;
+        }))
+      return true;
+  }
+  return false;
 }
 
 void StoryRun::tell(const std::string& agent, const std::string& text) {
@@ -409,6 +525,7 @@ RunSummary StoryRun::run() {
     problems.throw_if_any();
   }
   check_names(problems);
+  check_instructions(problems);
   try {
     checker_ = std::make_unique<ExpectationChecker>(story_.expectations, *sim_, newcomers_);
   } catch (const InputError& e) {

@@ -14,6 +14,8 @@
 //   # comment
 // Every malformed line is reported with file:line:column, what was expected and
 // a suggestion for a misspelt word; the story does not start if any line is wrong.
+// An instruction's English is read by run_story (story_runner.h), which knows
+// the scene's agents.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -56,8 +58,11 @@ struct Cue {
   std::string agent;        // who is told, or "world"
   std::string instruction;  // the text after "AGENT," (for world events too)
   std::optional<WorldEvent> world;  // set when agent == "world"
-  SourceLoc loc;            // where the instruction starts
+  SourceLoc loc;            // where "AGENT, INSTRUCTION" starts (the agent's name)
   SourceLoc agent_loc;
+  // Where the instruction text itself starts: a parser diagnostic's byte span
+  // is counted from here (column + begin).
+  SourceLoc text_loc;
 };
 
 struct AgentSetting {
