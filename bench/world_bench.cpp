@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -140,6 +141,29 @@ void BM_Update(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Update)->Unit(benchmark::kMicrosecond);
+
+// A crowd's bodies all moving a little, then update(): the cost of following
+// N people in the ray scene (a refit, or every kRefitsPerBuild-th time a
+// rebuild), per update.
+void BM_UpdateCrowd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  World world;
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<float>(n))));
+  for (int b = 0; b < n; ++b) world.add_body("p" + std::to_string(b));
+  const auto place = [&](float dx, std::uint64_t tick) {
+    for (int b = 0; b < n; ++b)
+      world.set_body(b, body_at(1.8f * static_cast<float>(b % side) + dx, 1.8f * static_cast<float>(b / side)), tick);
+  };
+  place(0.0f, 1);
+  RayScene scene(world);
+  std::uint64_t tick = 1;
+  for (auto _ : state) {
+    ++tick;
+    place(0.01f * static_cast<float>(tick % 50), tick);
+    scene.update(world);
+  }
+}
+BENCHMARK(BM_UpdateCrowd)->Arg(100)->Arg(500)->Unit(benchmark::kMicrosecond);
 
 // The baseline: the room's primitives in one flat Embree scene (world-space
 // triangles, sphere points, capsule curves and end spheres), and

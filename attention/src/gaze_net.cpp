@@ -742,7 +742,11 @@ void GazeNet::sense_periphery(const Tick& k) {
     threats_.push_back(t);
   };
 
-  // Objects that moved since the last update.
+  // Objects that moved since the last update. When none did and no percept
+  // still holds a motion sample, the scan would only clear what is clear.
+  const bool any_moved = !first && k.p.tick > last_tick_ && w.last_moved_tick() > last_tick_;
+  if (any_moved || object_motion_) {
+  object_motion_ = false;
   w.for_each([&](const world::Object& o) {
     if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
     Percept& pc = object_percepts_[o.id.index];
@@ -755,6 +759,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     }
     glm::vec3 c = w.bounds(o.id).center();
     sample(k.now, c, 1.0f, pc);
+    object_motion_ = true;
     if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
     // Any move nearby may change the idle view (it may have left the field).
     view_dirty_ = true;
@@ -777,6 +782,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     if (!visible_now(t, pc)) return;
     roll(t, pc, params_.distractibility * diffuse, false, false);
   });
+  }
 
   // Other agents' bodies: moving in the periphery, or entering the field.
   const auto& bodies = w.bodies();
@@ -789,26 +795,42 @@ void GazeNet::sense_periphery(const Tick& k) {
   // not sensed on the last update starts afresh when it is: no motion from an
   // old sample, and not in view until seen again.
   const float range2 = params_.sense_range_m * params_.sense_range_m;
-  near_.clear();
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
-    const glm::vec3 r = bodies[i].centre - k.body.eye;
-    const float d2 = glm::dot(r, r);
-    if (d2 <= range2) near_.emplace_back(d2, i);
-  }
   const auto most = static_cast<std::size_t>(std::max(1, params_.max_sensed_people));
-  if (near_.size() > most) {
-    std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(most), near_.end());
-    near_.resize(most);
+  // With few people everyone in range is sensed on every update. In a crowd
+  // the ranking is an O(people) scan, so it is redone only every
+  // sensed_people_refresh_s; in between, who is sensed stays the same (a
+  // walker covers well under a metre), and the range is still checked.
+  // Observers' rankings are spread over the period by body index, so a crowd
+  // does not re-rank all on one tick.
+  const bool crowd = bodies.size() > most + 1;
+  if (!crowd || near_bodies_ != bodies.size() ||
+      k.now - near_at_ >= params_.sensed_people_refresh_s - 1e-9) {
+    const double phase = std::fmod(0.6180339887 * std::max(0, k.p.self_body), 1.0);
+    near_at_ = near_bodies_ == bodies.size() ? k.now : k.now - params_.sensed_people_refresh_s * phase;
+    near_bodies_ = bodies.size();
+    near_.clear();
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
+      const glm::vec3 r = bodies[i].centre - k.body.eye;
+      const float d2 = glm::dot(r, r);
+      if (d2 <= range2) near_.emplace_back(d2, i);
+    }
+    if (near_.size() > most) {
+      std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(most), near_.end());
+      near_.resize(most);
+    }
+    std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
   }
-  std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-  for (const auto& [d2, i] : near_) {
+  for (const auto& sensed : near_) {
+    const std::size_t i = sensed.second;
+    if (bodies[i].capsules.empty()) continue;
+    const glm::vec3 c = bodies[i].centre;
+    if (glm::dot(c - k.body.eye, c - k.body.eye) > range2) continue;
     Percept& pc = body_percepts_[i];
     if (pc.sampled != last_now_) {
       pc.valid = false;
       pc.in_view = false;
     }
-    const glm::vec3 c = bodies[i].centre;
     sample(k.now, c, 1.0f, pc);
     if (!in_field(yaw_pitch_of(c, k.body), state_, params_)) {
       pc.in_view = false;

@@ -49,6 +49,7 @@ const ParamSpec kSpecs[] = {
     {"max_visibility_checks", &GazeParams::max_visibility_checks, 0, 1000},
     {"sense_range_m", &GazeParams::sense_range_m, 0.5, 1000},
     {"max_sensed_people", &GazeParams::max_sensed_people, 1, 10000},
+    {"sensed_people_refresh_s", &GazeParams::sensed_people_refresh_s, 0, 5},
     {"search_step_deg", &GazeParams::search_step_deg, 1, 90},
     {"search_fixation_s", &GazeParams::search_fixation_s, 0.05, 2},
     {"search_sweep_yaw_deg", &GazeParams::search_sweep_yaw_deg, 0, 120},

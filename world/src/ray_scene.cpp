@@ -678,12 +678,19 @@ float RayScene::body_visibility(const glm::vec3& eye, int body, int ignore_body,
   const Impl::BodyRecord& b = impl_->bodies[static_cast<std::size_t>(body)];
   std::vector<glm::vec3> points;
   points.reserve(3 * b.count);
-  for (std::size_t k = b.first; k < b.first + b.count; ++k) {
-    const Capsule& c = impl_->body_capsules[k];
-    if (coarse)
+  if (coarse) {
+    // Bodies list trunk and head before the limbs, so an even spread over the
+    // list samples all of them.
+    const std::size_t n = std::min(b.count, kCoarseBodyPoints);
+    for (std::size_t j = 0; j < n; ++j) {
+      const Capsule& c = impl_->body_capsules[b.first + j * b.count / n];
       points.push_back((c.a + c.b) * 0.5f);
-    else
+    }
+  } else {
+    for (std::size_t k = b.first; k < b.first + b.count; ++k) {
+      const Capsule& c = impl_->body_capsules[k];
       points.insert(points.end(), {c.a, (c.a + c.b) * 0.5f, c.b});
+    }
   }
   QueryContext ctx = make_context(body, ignore_body);
   return impl_->fraction_visible(eye, points, ctx, enough);

@@ -93,7 +93,10 @@ void World::for_each(const std::function<void(const Object&)>& fn) const {
 bool World::set_transform(ObjectId id, const glm::vec3& position, float yaw, std::uint64_t tick) {
   Object* o = get_mut(id);
   if (!o) return false;
-  if (o->desc.position != position || o->desc.yaw != yaw) o->moved_tick = tick;
+  if (o->desc.position != position || o->desc.yaw != yaw) {
+    o->moved_tick = tick;
+    last_moved_tick_ = std::max(last_moved_tick_, tick);
+  }
   o->desc.position = position;
   o->desc.yaw = yaw;
   return true;

@@ -311,8 +311,13 @@ class GazeNet {
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
-  // Scratch for sense_periphery: (squared distance, body) of the people in range.
+  // The people sensed: (squared distance when ranked, body), in body order,
+  // ranked at near_at_ (s) among near_bodies_ bodies.
   std::vector<std::pair<float, std::size_t>> near_;
+  double near_at_ = -1e9;
+  std::size_t near_bodies_ = 0;
+  // Some object percept holds a motion sample (an object moved lately).
+  bool object_motion_ = false;
   std::uint64_t views_rendered_ = 0;
   bool view_dirty_ = false;  // something moved in the field since the last render
   int idle_sub_ = 0;

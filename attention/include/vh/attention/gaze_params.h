@@ -43,6 +43,9 @@ struct GazeParams {
   int max_visibility_checks = 2;        // ray visibility queries per tick for peripheral sensing [0, 1000]
   float sense_range_m = 15.0f;          // farther things are not sensed, m [0.5, 1000]
   int max_sensed_people = 16;           // only the nearest this many other people are sensed (a crowd) [1, 10000]
+  // In a crowd (more people than max_sensed_people), who the nearest are is
+  // re-ranked this often; between re-rankings the same people are followed. s [0, 5]
+  float sensed_people_refresh_s = 0.25f;
   // --- visual search
   float search_step_deg = 12.0f;        // largest intermediate saccade toward a seen target, ° [1, 90]
   float search_fixation_s = 0.25f;      // dwell at each search fixation, s [0.05, 2]

@@ -89,10 +89,12 @@ class RayScene {
   // and a result below enough is still exact.
   float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1, float enough = 1.0f) const;
   // The same for a body: the ends and midpoint of each of its capsules'
-  // axes (coarse: the midpoints only, a third of the rays, for a glance at
-  // the periphery), blocked by objects and other bodies. 0 for an unknown body.
+  // axes (coarse: the midpoints of at most kCoarseBodyPoints capsules spread
+  // evenly over the body's list, one ray packet, for a glance at the
+  // periphery), blocked by objects and other bodies. 0 for an unknown body.
   float body_visibility(const glm::vec3& eye, int body, int ignore_body = -1, float enough = 1.0f,
                         bool coarse = false) const;
+  static constexpr std::size_t kCoarseBodyPoints = 8;
 
   // Renders width × height pixels (each in [1, 8192]) with Lambert shading
   // from a fixed key light plus ambient; pixel centres, no randomness, so the

@@ -72,6 +72,9 @@ class World {
   std::vector<ObjectId> find(const ObjectQuery& q) const;
   void for_each(const std::function<void(const Object&)>& fn) const;
   std::size_t object_count() const { return live_; }
+  // The latest tick any object moved on (0 if none has): lets observers skip
+  // scanning every object when nothing moved.
+  std::uint64_t last_moved_tick() const { return last_moved_tick_; }
 
   // Moves an object; tick is the simulation tick (for motion sensing).
   bool set_transform(ObjectId id, const glm::vec3& position, float yaw, std::uint64_t tick);
@@ -107,6 +110,7 @@ class World {
   std::vector<std::uint32_t> free_;
   std::vector<Body> bodies_;
   std::size_t live_ = 0;
+  std::uint64_t last_moved_tick_ = 0;
   std::uint64_t layout_version_ = 0;
 };
 
