@@ -48,10 +48,13 @@ struct RunSummary {
 // The scene a story names: the embedded default or a file (throws InputError).
 world::SceneDesc load_story_scene(const std::string& scene);
 
-// Throws InputError for a bad scene or a name the story uses that the scene
-// lacks (agents, objects, state values; every one, each at its line, before
-// anything is written); std::runtime_error if outputs cannot be written
-// (nothing partial is left).
+// Throws InputError for a bad scene, a name the story uses that the scene
+// lacks (agents, objects, state values) or an instruction the parser cannot
+// read whatever the world holds when it runs (an unknown verb, "or", an empty
+// clause; at the column of the word at fault): every one, each at its line,
+// before anything is written. What depends on the world then (an object
+// removed, an agent not yet in, which of two cups) is answered during the run.
+// std::runtime_error if outputs cannot be written (nothing partial is left).
 RunSummary run_story(const Story& story, const RunOptions& options);
 
 // "walk.story:12:1: expect by 4: ava is near the table" and the two indented
