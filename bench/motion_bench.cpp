@@ -1,10 +1,15 @@
 // Motion costs per frame: one EMOTE arm evaluation (timing curve, TCB path,
-// IK, flourishes) for each interpolation space, and one agent's frame (two
-// arms composed onto a base pose, FK, body capsules). Targets: < 2 µs per arm,
-// < 10 µs per agent.
+// IK, flourishes) for each interpolation space, one agent's frame (two
+// arms composed onto a base pose, FK, body capsules), and one walking or
+// running agent's tick as a crowd pays it (gait update, full-body pose,
+// limits, FK, capsules). Targets: < 2 µs per arm, < 10 µs per agent.
+#include <cmath>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "vh/motion/emote.h"
+#include "vh/motion/gait.h"
 #include "vh/motion/gesture.h"
 #include "vh/motion/ik.h"
 #include "vh/motion/pose_layers.h"
@@ -92,6 +97,109 @@ void BM_AgentFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_AgentFrame);
+
+// A root walking (or running) round a 20 m circle at speed_cm_s / 100 m/s,
+// 60 Hz, with the head glancing side to side.
+struct CircleWalk {
+  float speed;
+  float t = 0.0f;
+  explicit CircleWalk(float speed_m_s) : speed(speed_m_s) {}
+  static constexpr float kRadius = 20.0f;
+  glm::vec3 root() const {
+    const float a = speed * t / kRadius;
+    return {kRadius * (1.0f - std::cos(a)), 0.0f, kRadius * std::sin(a)};
+  }
+  float heading() const { return speed * t / kRadius; }
+};
+
+glm::quat yaw_pitch(float yaw, float pitch) {
+  return glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(-pitch, glm::vec3(1, 0, 0));
+}
+
+// One agent's pose phase of a crowd tick, as Simulation::step pays it: the
+// gait's update, a base pose with the gait applied, neck, head and eyes set
+// from the gaze, every joint held to its limits, FK and the body's capsules.
+// Arg: root speed, cm/s (135: walking, 300: running).
+void BM_WalkingAgentTick(benchmark::State& state) {
+  const float dt = 1.0f / 60.0f;
+  CircleWalk walk(static_cast<float>(state.range(0)) / 100.0f);
+  Gait gait(skel());
+  gait.reset(walk.root(), walk.heading());
+  // Warm up into a steady gait (and, at a run's speed, into running).
+  for (int k = 0; k < 300; ++k) {
+    walk.t += dt;
+    gait.update(dt, walk.root(), walk.heading(), {});
+  }
+  Pose pose;
+  WorldPose world;
+  std::vector<vh::world::Capsule> caps;
+  for (auto _ : state) {
+    walk.t += dt;
+    gait.update(dt, walk.root(), walk.heading(), {});
+    pose = Pose{};
+    pose.root = walk.root() + skel().offset[index(Joint::Hips)];
+    pose.rotation[index(Joint::Hips)] = glm::angleAxis(walk.heading(), glm::vec3(0, 1, 0));
+    pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-1.35f, glm::vec3(0, 0, 1));
+    pose.rotation[index(Joint::RightArm)] = glm::angleAxis(1.35f, glm::vec3(0, 0, 1));
+    gait.apply(pose, 1.0f);
+    const float glance = 0.6f * std::sin(0.7f * walk.t);
+    pose.rotation[index(Joint::Neck)] = yaw_pitch(0.4f * glance, -0.04f);
+    pose.rotation[index(Joint::Head)] = yaw_pitch(0.6f * glance, -0.06f);
+    pose.rotation[index(Joint::LeftEye)] = yaw_pitch(0.2f * glance, -0.05f);
+    pose.rotation[index(Joint::RightEye)] = yaw_pitch(0.2f * glance, -0.05f);
+    for (std::size_t j = 1; j < kJointCount; ++j) pose.rotation[j] = clamp_to_limits(pose.rotation[j], skel().limits[j]);
+    forward_kinematics(skel(), pose, world);
+    caps = body_capsules(skel(), world);
+    benchmark::DoNotOptimize(caps.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(gait.running() ? "running" : "walking");
+}
+BENCHMARK(BM_WalkingAgentTick)->Arg(135)->Arg(300);
+
+// The parts of that tick on their own: the gait's update, the limits of a
+// full walking pose, and the capsules.
+void BM_GaitUpdate(benchmark::State& state) {
+  const float dt = 1.0f / 60.0f;
+  CircleWalk walk(static_cast<float>(state.range(0)) / 100.0f);
+  Gait gait(skel());
+  gait.reset(walk.root(), walk.heading());
+  for (auto _ : state) {
+    walk.t += dt;
+    gait.update(dt, walk.root(), walk.heading(), {});
+    benchmark::DoNotOptimize(gait.phase());
+  }
+}
+BENCHMARK(BM_GaitUpdate)->Arg(135)->Arg(300);
+
+void BM_ClampToLimits(benchmark::State& state) {
+  Gait gait(skel());
+  CircleWalk walk(1.35f);
+  for (int k = 0; k < 100; ++k) {
+    walk.t += 1.0f / 60.0f;
+    gait.update(1.0f / 60.0f, walk.root(), walk.heading(), {});
+  }
+  Pose pose;
+  gait.apply(pose, 1.0f);
+  for (auto _ : state) {
+    for (std::size_t j = 1; j < kJointCount; ++j) {
+      glm::quat q = clamp_to_limits(pose.rotation[j], skel().limits[j]);
+      benchmark::DoNotOptimize(q);
+    }
+  }
+}
+BENCHMARK(BM_ClampToLimits);
+
+void BM_BodyCapsules(benchmark::State& state) {
+  const Pose p = rest_pose(skel());
+  WorldPose w;
+  forward_kinematics(skel(), p, w);
+  for (auto _ : state) {
+    auto caps = body_capsules(skel(), w);
+    benchmark::DoNotOptimize(caps.data());
+  }
+}
+BENCHMARK(BM_BodyCapsules);
 
 }  // namespace
 
