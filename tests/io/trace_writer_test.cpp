@@ -1,4 +1,5 @@
 // trace.json layout and atomic writing.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -70,6 +71,79 @@ TEST(TraceWriter, EmptyTraceIsValidJson) {
   TraceWriter w(60, 1);
   nlohmann::json j = nlohmann::json::parse(w.str(0.0));
   EXPECT_TRUE(j["events"].empty());
+  EXPECT_TRUE(j["frames"].empty());
+}
+
+// A trace with both lists, odd text and numbers, for comparing writers.
+void fill(TraceWriter& w, int n) {
+  w.add_agent({{"name", "ava"}, {"height", 1.68}});
+  for (int i = 0; i < n; ++i) {
+    w.add_event({{"t", i * 0.0167}, {"agent", i % 2 ? "ava" : "bo"}, {"type", "say"},
+                 {"text", "caf\u00e9 \"quoted\" line " + std::to_string(i)}});
+    if (i % 7 == 0) w.add_frame({{"t", i * 0.0167}, {"agents", {{"ava", {{"root", {i, 0.5, -i}}}}}}});
+  }
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(TraceWriter, SpilledTraceIsByteIdenticalToInMemory) {
+  TraceWriter kept(60, 3, std::size_t{1} << 30), spilled(60, 3, 0);
+  fill(kept, 500);
+  fill(spilled, 500);
+  EXPECT_EQ(kept.spilled_bytes(), 0u);
+  EXPECT_GT(kept.buffered_bytes(), 0u);
+  EXPECT_EQ(spilled.buffered_bytes(), 0u);  // a bound of 0 moves every line to the file
+  EXPECT_EQ(spilled.spilled_bytes(), kept.buffered_bytes());
+  EXPECT_EQ(spilled.event_count(), 500u);
+  EXPECT_EQ(spilled.frame_count(), 72u);
+  std::string text = kept.str(8.35);
+  EXPECT_EQ(spilled.str(8.35), text);
+  nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["events"].size(), 500u);
+  EXPECT_EQ(j["events"][499]["text"], "caf\u00e9 \"quoted\" line 499");
+  EXPECT_EQ(j["frames"].size(), 72u);
+
+  auto dir = temp_dir("spilled");
+  std::string path = (dir / "trace.json").string();
+  spilled.write(path, 8.35);
+  EXPECT_EQ(read_all(path), text);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+TEST(TraceWriter, MemoryStaysWithinTheBound) {
+  const std::size_t bound = 2000;
+  TraceWriter w(60, 1, bound);
+  std::size_t most = 0;
+  for (int i = 0; i < 20000; ++i) {
+    w.add_event({{"t", i}, {"agent", "ava"}, {"type", "gaze_shift"}, {"n", i * 3}});
+    most = std::max(most, w.buffered_bytes());
+  }
+  EXPECT_LE(most, bound);  // each add that passes the bound moves the text out
+  EXPECT_GT(w.spilled_bytes(), 100 * bound);
+  std::string text = w.str(1.0);
+  // Every byte comes back: the empty trace's frame, the list's text, and "\n]" for "]".
+  EXPECT_EQ(text.size(), TraceWriter(60, 1).str(1.0).size() + w.spilled_bytes() + w.buffered_bytes() + 1);
+  EXPECT_EQ(nlohmann::json::parse(text)["events"].size(), 20000u);
+}
+
+TEST(TraceWriter, ReadingBackMidRunThenAddingMoreKeepsOrder) {
+  TraceWriter kept(30, 9, std::size_t{1} << 30), spilled(30, 9, 64);
+  for (TraceWriter* w : {&kept, &spilled}) {
+    for (int i = 0; i < 50; ++i) w->add_event({{"t", i}, {"agent", "a"}, {"type", "x"}});
+    (void)w->str(1.0);  // reads the file back: later lines must still follow the earlier ones
+    for (int i = 50; i < 100; ++i) w->add_event({{"t", i}, {"agent", "a"}, {"type", "x"}});
+  }
+  EXPECT_GT(spilled.spilled_bytes(), 0u);
+  std::string text = kept.str(2.0);
+  EXPECT_EQ(spilled.str(2.0), text);
+  nlohmann::json j = nlohmann::json::parse(text);
+  ASSERT_EQ(j["events"].size(), 100u);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(j["events"][i]["t"], i);
   EXPECT_TRUE(j["frames"].empty());
 }
 
