@@ -8,8 +8,11 @@
 //  * no task other than the open-ended ones (watch/track/monitor/follow) stays
 //    running for more than --task-bound simulated seconds;
 //  * after a final "stop" every agent is idle within 5 s;
-//  * resident memory grows by at most --rss-bound MB between the half-way and
-//    the final checkpoint (after warm-up), read from /proc/self/statm.
+//  * resident memory (/proc/self/statm) grows by at most --rss-bound MB over
+//    the second half of the run: the first half is the warm-up (every agent's
+//    view buffers, the trace's in-memory text filling up to its bound), after
+//    which nothing is meant to grow. It is also read at a quarter and three
+//    quarters of the run, for the report.
 // Exit code 0 and "soak: passed" when all hold; 1 with the first violation.
 //   vh_soak [--agents N] [--seconds S] [--seed K] [--fps F] [--tolerance R]
 //           [--head-tolerance R] [--task-bound S] [--rss-bound MB]
@@ -48,7 +51,7 @@ struct Options {
   float tolerance = 0.02f;   // radians beyond a joint limit that still pass
   float head_tolerance = -1.0f;  // the same for the Head joint; < 0: `tolerance`
   double task_bound = 90.0;  // seconds a bounded task may run
-  double rss_bound_mb = 64.0;
+  double rss_bound_mb = 8.0;  // MB over the second half: docs/reliability.md says why
 };
 
 [[noreturn]] void usage(const char* why) {
@@ -250,7 +253,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> last_instruction(names.size());  // for the failure report
     std::array<float, vh::motion::kJointCount> worst_excess{};  // radians, over all agents and ticks
     long instructions = 0;
-    double rss_half = 0.0;
+    // RSS (MB) at a quarter, half and three quarters of the ticks, then at the end.
+    std::array<double, 4> rss{};
+    std::array<bool, 3> rss_taken{};
     auto fail = [&](const std::string& agent, const std::string& what) {
       std::fprintf(stderr, "soak: FAILED at t=%.3f s (tick %llu), %s: %s\n", sim.time(),
                    static_cast<unsigned long long>(sim.tick()), agent.c_str(), what.c_str());
@@ -294,9 +299,14 @@ int main(int argc, char** argv) {
             fail(names[i], "task '" + t + "' has run for over " + std::to_string(opt.task_bound) + " s");
         }
       }
-      if (k + 1 == ticks / 2) rss_half = rss_mb();
+      for (std::size_t q = 0; q < rss_taken.size(); ++q)
+        if (!rss_taken[q] && (k + 1) * 4 >= ticks * (q + 1)) {
+          rss[q] = rss_mb();
+          rss_taken[q] = true;
+        }
     }
-    double rss_end = rss_mb();
+    rss[3] = rss_mb();
+    const double rss_growth = rss[3] - rss[1];
 
     for (const std::string& n : names) sim.instruct(n + ", stop", n);
     for (int k = 0; k < 5 * opt.fps && !sim.idle(); ++k) sim.step();
@@ -307,13 +317,19 @@ int main(int argc, char** argv) {
     const auto& st = sim.stats();
     std::printf("soak: %zu agents, %.1f s simulated at %d fps, %ld instructions, tasks %d done %d failed\n",
                 names.size(), opt.seconds, opt.fps, instructions, st.tasks_done, st.tasks_failed);
-    std::printf("soak: RSS %.1f MB at half-way, %.1f MB at the end (bound +%.0f MB); %.1f s wall\n", rss_half,
-                rss_end, opt.rss_bound_mb, wall);
+    std::printf("soak: RSS %.1f / %.1f / %.1f / %.1f MB at 1/4, 1/2, 3/4 and the end; %+.1f MB over the second half "
+                "(bound +%.1f MB); %.1f s wall\n",
+                rss[0], rss[1], rss[2], rss[3], rss_growth, opt.rss_bound_mb, wall);
     for (std::size_t j = 0; j < vh::motion::kJointCount; ++j)
       if (worst_excess[j] > 1e-3f)
         std::printf("soak: %s went up to %.3f rad beyond its limits\n",
                     vh::motion::joint_name(static_cast<vh::motion::Joint>(j)), worst_excess[j]);
-    if (rss_end - rss_half > opt.rss_bound_mb) fail("", "resident memory grew by more than the bound");
+    if (rss_growth > opt.rss_bound_mb) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf, "resident memory grew by %.1f MB over the second half (%.1f -> %.1f MB), over the bound of %.1f MB",
+                    rss_growth, rss[1], rss[3], opt.rss_bound_mb);
+      fail("", buf);
+    }
     if (st.tasks_done == 0) fail("", "no task ever finished");
   } catch (const vh::InputError& e) {
     std::fprintf(stderr, "soak: FAILED: InputError escaped: %s\n", e.what());
