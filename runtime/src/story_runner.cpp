@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <optional>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -34,8 +33,8 @@ constexpr float kStoryVfov = 0.87f;
 // costs a parse (WordNet look-ups included), and a file of 4 MiB of nonsense
 // should be refused in a moment, not after a minute.
 constexpr int kMaxUnreadable = 20;
-// Lines that ask a question a line may be answering, tried per such line: the
-// reading of an answer hardly depends on the question, so a few are enough.
+// Lines that ask a question a line may be answering, tried per such line: how
+// an answer reads hardly depends on the question, so a few are enough.
 constexpr int kMaxQuestionsTried = 8;
 
 // Collects every problem found before the story starts; reported in line order.
@@ -110,8 +109,8 @@ class StoryRun {
   world::SceneDesc prepare_scene(Problems& problems);
   void check_names(Problems& problems);
   void check_instructions(Problems& problems);
-  std::vector<const Cue*> asking_lines(const std::vector<const Cue*>& lines, parser::Context ctx) const;
-  bool answers_a_question(const Cue& line, const std::vector<const Cue*>& asking, parser::Context ctx) const;
+  bool asks_a_question(const Cue& line, parser::Context ctx);
+  bool answers_a_question(const Cue& line, parser::Context ctx);
   void fire(const Cue& cue);
   void world_event(const Cue& cue);
   void bring_in(const WorldEvent& e, const std::string& text);
@@ -132,6 +131,7 @@ class StoryRun {
   std::unique_ptr<io::GltfRecorder> gltf_;
   std::vector<std::string> newcomers_;
   int entered_ = 0;
+  std::map<const Cue*, bool> asks_;  // asks_a_question, by line, once each
 };
 
 world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
@@ -238,15 +238,6 @@ void StoryRun::check_names(Problems& problems) {
   }
 }
 
-// Whether `a` may be heard before `b` during the run: timed lines in their
-// order (story_.cues is sorted, file order kept for equal times), and a
-// triggered line at any time.
-bool heard_before(const Cue& a, const Cue& b) {
-  if (&a == &b) return false;
-  if (a.when.kind == Trigger::Kind::At && b.when.kind == Trigger::Kind::At) return &a < &b;
-  return true;
-}
-
 // Every instruction line is read once, as the agents will hear it but with no
 // world (parser::Context::world null): objects stay unresolved, so no error
 // can come from what the world holds when the line runs (an object removed by
@@ -268,7 +259,6 @@ void StoryRun::check_instructions(Problems& problems) {
   std::stable_sort(lines.begin(), lines.end(), [](const Cue* a, const Cue* b) {
     return std::tie(a->text_loc.line, a->text_loc.column) < std::tie(b->text_loc.line, b->text_loc.column);
   });
-  std::optional<std::vector<const Cue*>> asking;  // found when first needed
   int unreadable = 0;
   for (const Cue* c : lines) {
     if (unreadable == kMaxUnreadable) {
@@ -284,9 +274,7 @@ void StoryRun::check_instructions(Problems& problems) {
     std::vector<const parser::Diagnostic*> errors;
     for (const parser::Diagnostic& d : r.diagnostics)
       if (d.severity == parser::Diagnostic::Severity::Error) errors.push_back(&d);
-    if (errors.empty()) continue;
-    if (!asking) asking = asking_lines(lines, ctx);
-    if (answers_a_question(*c, *asking, ctx)) continue;
+    if (errors.empty() || answers_a_question(*c, ctx)) continue;
     ++unreadable;
     for (const parser::Diagnostic* d : errors) {
       SourceLoc at = c->text_loc;
@@ -296,42 +284,59 @@ void StoryRun::check_instructions(Problems& problems) {
   }
 }
 
-// The lines that ask a question back (parser::Parser::pending) when read, on
-// their own, against the scene as it starts: "pick up the cup" with two cups.
+// Whether `line`, read on its own against the scene as it starts, asks a
+// question back (parser::Parser::pending): "pick up the cup" with two cups.
 // No world event adds an object, so a noun that fits one object at the start
 // fits at most one later; a phrase that becomes ambiguous only after a move
 // ("the cup on the table" once a second cup is put there) is not found, and
 // an answer to it is reported as unreadable.
-std::vector<const Cue*> StoryRun::asking_lines(const std::vector<const Cue*>& lines, parser::Context ctx) const {
+bool StoryRun::asks_a_question(const Cue& line, parser::Context ctx) {
+  auto [it, added] = asks_.try_emplace(&line, false);
+  if (!added) return it->second;
   ctx.world = &sim_->world();
-  std::vector<const Cue*> out;
-  for (const Cue* c : lines) {
-    parser::Parser parser;
-    ctx.addressee = c->agent;
-    parser.parse(c->instruction, ctx);
-    if (parser.pending()) out.push_back(c);
-  }
-  return out;
+  ctx.addressee = line.agent;
+  parser::Parser parser;
+  parser.parse(line.instruction, ctx);
+  return it->second = parser.pending();
 }
 
 // "the red one" reads as nothing on its own, but answers "Which cup: the red
-// cup or the blue cup?" when another line asked it just before. The parser
-// keeps one dialogue for the whole scene (Simulation::instruct), so any line
-// heard earlier may have asked. Such a line is replayed with `line` after it;
-// read as an answer (a question back, "That is none of them. Which cup…?", is
-// still an answer), `line` is left to the run.
-bool StoryRun::answers_a_question(const Cue& line, const std::vector<const Cue*>& asking,
-                                  parser::Context ctx) const {
-  ctx.world = &sim_->world();
+// cup or the blue cup?" when the instruction heard just before asked it: the
+// parser keeps one dialogue for the whole scene (Simulation::instruct), and
+// any other instruction drops the question. Heard just before a timed line may
+// be the timed instruction before it (or, when that one's agent has not come
+// in yet and is not told, the one before that) or any triggered line; before a
+// triggered line, any line. Each of those that asks is replayed with `line`
+// after it: read as an answer (a question back, "That is none of them. Which
+// cup…?", is still one), `line` is left to the run.
+bool StoryRun::answers_a_question(const Cue& line, parser::Context ctx) {
+  std::vector<const Cue*> before;
+  if (line.when.kind == Trigger::Kind::At) {
+    // story_.cues is sorted by time, file order kept: the order they are told.
+    for (auto k = static_cast<std::size_t>(&line - story_.cues.data()); k-- > 0;) {
+      const Cue& c = story_.cues[k];
+      if (c.world) continue;
+      before.push_back(&c);
+      if (sim_->agent(c.agent)) break;
+    }
+    for (const Cue& c : story_.reactions)
+      if (!c.world) before.push_back(&c);
+  } else {
+    for (const auto* list : {&story_.cues, &story_.reactions})
+      for (const Cue& c : *list)
+        if (!c.world && &c != &line) before.push_back(&c);
+  }
   int tried = 0;
-  for (const Cue* a : asking) {
-    if (!heard_before(*a, line)) continue;
+  for (const Cue* a : before) {
+    if (!asks_a_question(*a, ctx)) continue;
     if (tried++ == kMaxQuestionsTried) return false;
+    parser::Context with_world = ctx;
+    with_world.world = &sim_->world();
     parser::Parser parser;
-    ctx.addressee = a->agent;
-    parser.parse(a->instruction, ctx);
-    ctx.addressee = line.agent;
-    parser::ParseResult r = parser.parse(line.instruction, ctx);
+    with_world.addressee = a->agent;
+    parser.parse(a->instruction, with_world);
+    with_world.addressee = line.agent;
+    parser::ParseResult r = parser.parse(line.instruction, with_world);
     if (std::none_of(r.diagnostics.begin(), r.diagnostics.end(), [](const parser::Diagnostic& d) {
           return d.severity == parser::Diagnostic::Severity::Error;
         }))

@@ -94,11 +94,21 @@ TEST(StoryCheck, ReadingStopsAfterTwentyUnreadableLines) {
   EXPECT_TRUE(contains(m, "stopped after 20 instructions that cannot be read; the rest, from line 21")) << m;
 }
 
-TEST(StoryCheck, AnAnswerWithNoQuestionBeforeItIsUnreadable) {
+TEST(StoryCheck, AnAnswerLoadsOnlyWhenTheLineToldJustBeforeAsks) {
   // "pick up the cup" asks which cup, but only at 2 s: nothing asks before 1 s.
   InputError e = error_of("at 1: ava, the red one\nat 2: ava, pick up the cup\n");
   EXPECT_EQ(e.loc().line, 1);
   EXPECT_EQ(e.loc().column, 12) << e.what();
+  // The agents share one dialogue: ben's line, told in between, drops the
+  // question, so the answer has nothing to answer.
+  e = error_of("at 1: ava, pick up the cup\nat 1.5: ben, wave\nat 2: ava, the red one\n");
+  EXPECT_EQ(e.loc().line, 3);
+  EXPECT_EQ(e.loc().column, 12) << e.what();
+  // Told at the same time, in file order: the question is the line just before.
+  EXPECT_NO_THROW(run("end 0.5\nat 0: ava, pick up the cup\nat 0: ava, the blue one\n"));
+  // A triggered line may be heard at any time, just before the answer too.
+  EXPECT_NO_THROW(
+      run("end 0.5\nat 0: ava, wave\nwhen ava sees the door: ben, pick up the cup\nat 0.2: ben, the red one\n"));
 }
 
 TEST(StoryCheck, WhatDependsOnTheWorldLoadsAndIsAnsweredDuringTheRun) {
