@@ -458,33 +458,43 @@ void Gait::solve_pose() {
   glm::vec3 pelvis = root_ + left_of(heading_) * sway + glm::vec3(0.0f, height, 0.0f);
 
   // The ankle of a foot with its ball where it is, turned by its yaw and
-  // heel-raised by pitch.
-  const auto ankle_of = [&](const FootState& f, float pitch) {
-    return f.ball - foot_rotation(f.yaw, pitch) * toe;
+  // heel-raised by pitch: ball - Ry(yaw) Rx(pitch) toe, written out so a
+  // search over the pitch pays one sincos per try (the yaw's is the caller's).
+  const auto ankle_of = [&](const glm::vec3& ball, float cos_yaw, float sin_yaw, float pitch) {
+    const float cp = std::cos(pitch), sp = std::sin(pitch);
+    const float y = toe.y * cp - toe.z * sp;
+    const float z = toe.y * sp + toe.z * cp;
+    return ball - glm::vec3(cos_yaw * toe.x + sin_yaw * z, y, cos_yaw * z - sin_yaw * toe.x);
   };
   // Sagittal-plane estimates of the leg the IK will pose (knee ahead) for a
   // hip joint and an ankle, in radians past a limit (positive: broken).
   // The hip's extension: the thigh's angle behind the vertical.
   // A leg longer than its reach is judged as it will be once the pelvis has
   // come down to reach it.
+  // Both read the hip-to-ankle line once: its length (m) and its forward
+  // tilt from the vertical in the knees' plane (rad).
   const glm::vec3 leg_forward = forward_of(heading_ + pelvis_yaw);  // the knees' plane
-  const auto extension = [&](const glm::vec3& hip, const glm::vec3& ankle) {
+  struct LegLine {
+    float length;
+    float tilt;
+  };
+  const auto leg_line = [&](const glm::vec3& hip, const glm::vec3& ankle) {
     const glm::vec3 d = hip - ankle;
-    const float len = std::min(glm::length(d), reach);
-    const float line = std::atan2(glm::dot(d, leg_forward), d.y);
+    return LegLine{glm::length(d), std::atan2(glm::dot(d, leg_forward), d.y)};
+  };
+  const auto extension = [&](const LegLine& g) {
+    const float len = std::min(g.length, reach);
     const float at_hip = std::acos(std::clamp((l1 * l1 + len * len - l2 * l2) / (2.0f * l1 * len), -1.0f, 1.0f));
-    return line - at_hip - extension_max;
+    return g.tilt - at_hip - extension_max;
   };
   // The ankle's dorsiflexion for a foot pitched by `pitch` (in the foot's
   // own heading; the planted foot is within kPivot of the knees' plane): the
   // shank's forward tilt less the heel rise.
-  const auto dorsiflexion = [&](const glm::vec3& hip, const glm::vec3& ankle, float pitch) {
-    const glm::vec3 d = hip - ankle;
-    const float len = std::min(glm::length(d), reach);
-    const float line = std::atan2(glm::dot(d, leg_forward), d.y);
+  const auto dorsiflexion = [&](const LegLine& g, float pitch) {
+    const float len = std::min(g.length, reach);
     const float at_ankle =
         std::acos(std::clamp((l2 * l2 + len * len - l1 * l1) / (2.0f * l2 * len), -1.0f, 1.0f));
-    return line + at_ankle - pitch - dorsi_max;
+    return g.tilt + at_ankle - pitch - dorsi_max;
   };
   // The smallest value in [lo, hi] where fn is not positive (fn falls as its
   // argument grows); hi when even that breaks it.
@@ -517,6 +527,9 @@ void Gait::solve_pose() {
       if (f.planted) {
         const float pelvis_heading = heading_ + pelvis_yaw;
         f.yaw = pelvis_heading + std::clamp(wrap(f.yaw - pelvis_heading), -kPivot, kPivot);
+      }
+      const float cos_yaw = std::cos(f.yaw), sin_yaw = std::sin(f.yaw);
+      if (f.planted) {
         const float psi = frac(phi + (s == 0 ? 0.0f : 0.5f));
         // A foot set down by a closing step lands flat wherever the phase
         // stands and keeps no scheduled heel rise until it steps again.
@@ -532,9 +545,9 @@ void Gait::solve_pose() {
         // pelvis height trade smoothly); before that the pelvis drops.
         const float passed = smooth(-kBallPass, kBallPass, past_ball);
         const auto broken = [&](float pitch) {
-          const glm::vec3 ankle = ankle_of(f, pitch);
-          const float long_by = kReachSlack * (glm::distance(hip, ankle) - stance_reach) - (1.0f - passed);
-          return std::max({extension(hip, ankle), dorsiflexion(hip, ankle, pitch), long_by});
+          const LegLine g = leg_line(hip, ankle_of(f.ball, cos_yaw, sin_yaw, pitch));
+          const float long_by = kReachSlack * (g.length - stance_reach) - (1.0f - passed);
+          return std::max({extension(g), dorsiflexion(g, pitch), long_by});
         };
         f.pitch = least(lo, pitch_max, broken);
         if (last && behind && moving_ && broken(f.pitch) > 0.0f) {
@@ -543,7 +556,7 @@ void Gait::solve_pose() {
           foot.lift_duty = psi;
         }
       }
-      f.ankle = ankle_of(f, f.pitch);
+      f.ankle = ankle_of(f.ball, cos_yaw, sin_yaw, f.pitch);
       // The highest pelvis from which this leg reaches its ankle; a swinging
       // foot's say fades out after lift-off and back in for landing. A
       // running body rises off its rear foot rather than sinking to it: that
@@ -562,8 +575,8 @@ void Gait::solve_pose() {
         const glm::vec3 a0 = f.ankle;
         const glm::vec3 fwd = leg_forward;
         const auto too_far = [&](float ahead) {
-          const glm::vec3 ankle = a0 + fwd * ahead;
-          return std::max(10.0f * (glm::distance(hip, ankle) - stance_reach), extension(hip, ankle));
+          const LegLine g = leg_line(hip, a0 + fwd * ahead);
+          return std::max(10.0f * (g.length - stance_reach), extension(g));
         };
         const float ahead = least(0.0f, std::max(0.0f, glm::dot(hip - a0, fwd)), too_far);
         f.ankle += fwd * ahead;
@@ -579,7 +592,12 @@ void Gait::solve_pose() {
         }
       }
     }
-    if (!last) pelvis.y = std::max(top - kMaxDrop * h, allowed);
+    if (!last) {
+      const float y = std::max(top - kMaxDrop * h, allowed);
+      // A pass from the same height would only repeat this one: go on to the last.
+      if (y == pelvis.y) pass = kPasses - 2;
+      pelvis.y = y;
+    }
   }
 
   // Legs by IK from the pelvis.
