@@ -197,13 +197,7 @@ void Simulation::world_event(const std::string& text) {
 
 Simulation::~Simulation() = default;
 
-const world::RayScene& Simulation::rays() const {
-  if (rays_stale_) {
-    rays_->update(world_);
-    rays_stale_ = false;
-  }
-  return *rays_;
-}
+const world::RayScene& Simulation::rays() const { return *rays_; }
 
 Agent* Simulation::agent(std::string_view name) {
   for (auto& a : agents_)
@@ -507,8 +501,7 @@ void Simulation::step() {
   }
   nav_->update(world_);
   split(profile_.world);
-  rays_stale_ = true;
-  if (agents_.size() <= kCrowdSize || tick_ % kCrowdRaysEvery == 0) rays();
+  rays_->update(world_);
   split(profile_.rays);
 
   if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();

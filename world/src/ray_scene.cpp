@@ -13,6 +13,7 @@
 
 #include <embree3/rtcore.h>
 #include <glm/common.hpp>
+#include <glm/ext/vector_double3.hpp>
 #include <glm/geometric.hpp>
 
 #include "mesh.h"
@@ -64,25 +65,6 @@ void reject_all(const RTCFilterFunctionNArguments* args) {
   for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
 }
 
-// Every body's capsules are one pair of geometries (sides, ends); a hit's
-// primitive tells whose capsule it is.
-struct BodyMap {
-  std::vector<std::uint32_t> capsule_body;  // capsule index -> body index
-  bool ends = false;                        // this geometry's primitives: two per capsule
-};
-
-void body_filter(const RTCFilterFunctionNArguments* args) {
-  const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
-  if (ctx->ignore_body < 0 && ctx->ignore_body2 < 0) return;
-  const auto* map = static_cast<const BodyMap*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (!args->valid[i]) continue;
-    const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-    const int body = static_cast<int>(map->capsule_body[map->ends ? prim / 2 : prim]);
-    if (body == ctx->ignore_body || body == ctx->ignore_body2) args->valid[i] = 0;
-  }
-}
-
 void object_occlusion_filter(const RTCFilterFunctionNArguments* args) {
   const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
   if (decode(args->geometryUserPtr) == ctx->ignore_slot) reject_all(args);
@@ -118,6 +100,106 @@ glm::vec3 closest_on_segment(const glm::vec3& a, const glm::vec3& b, const glm::
   return a + ab * std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
 }
 
+// Every body's capsules as one Embree user geometry, one primitive per
+// capsule. Embree 3.13 rebuilds round curves and sphere points on every
+// commit whatever their build quality (following 500 people of 15 capsules
+// cost 5 ms an update either way, bench_world BM_UpdateCrowd), but refits a
+// user geometry's BVH from the primitives' bounds, and user callbacks can
+// drop the ignored bodies themselves (Embree calls no filter for them).
+struct BodyGeometry {
+  const std::vector<Capsule>* capsules = nullptr;
+  const std::vector<std::uint32_t>* owner = nullptr;  // capsule -> body
+};
+
+// The first t >= tnear where o + t d crosses the surface of capsule c (the
+// union of its lateral surface and end spheres: from outside, the earliest
+// entry into any of the three), or infinity. Double precision: at tens of
+// metres the lateral test's terms cancel to within a float's rounding.
+double capsule_hit(const glm::dvec3& o, const glm::dvec3& d, double tnear, const Capsule& c) {
+  constexpr double kNone = INFINITY;
+  const double r2 = static_cast<double>(c.radius) * c.radius;
+  const double dd = glm::dot(d, d);
+  // Roots of a t^2 + 2 b t + k = 0, the first not before tnear.
+  const auto first = [&](double a, double b, double k, auto&& on_surface) {
+    const double h = b * b - a * k;
+    if (h < 0.0) return kNone;
+    const double q = std::sqrt(h);
+    for (const double t : {(-b - q) / a, (-b + q) / a})
+      if (t >= tnear && on_surface(t)) return t;
+    return kNone;
+  };
+  const auto sphere = [&](const glm::vec3& centre) {
+    const glm::dvec3 oc = o - glm::dvec3(centre);
+    return first(dd, glm::dot(d, oc), glm::dot(oc, oc) - r2, [](double) { return true; });
+  };
+  double best = std::min(sphere(c.a), sphere(c.b));
+  const glm::dvec3 ba = glm::dvec3(c.b) - glm::dvec3(c.a), oa = o - glm::dvec3(c.a);
+  const double baba = glm::dot(ba, ba), bd = glm::dot(ba, d), baoa = glm::dot(ba, oa);
+  const double a = baba * dd - bd * bd;
+  if (baba > 0.0 && a > 1e-12 * baba * dd) {
+    const double b = baba * glm::dot(d, oa) - baoa * bd;
+    const double k = baba * glm::dot(oa, oa) - baoa * baoa - r2 * baba;
+    best = std::min(best, first(a, b, k, [&](double t) {
+                      const double y = baoa + t * bd;
+                      return y >= 0.0 && y <= baba;
+                    }));
+  }
+  return best;
+}
+
+void body_bounds(const RTCBoundsFunctionArguments* args) {
+  const auto* g = static_cast<const BodyGeometry*>(args->geometryUserPtr);
+  const Capsule& c = (*g->capsules)[args->primID];
+  const glm::vec3 lo = glm::min(c.a, c.b) - c.radius, hi = glm::max(c.a, c.b) + c.radius;
+  RTCBounds* b = args->bounds_o;
+  b->lower_x = lo.x, b->lower_y = lo.y, b->lower_z = lo.z;
+  b->upper_x = hi.x, b->upper_y = hi.y, b->upper_z = hi.z;
+}
+
+// Where ray i of a packet meets the capsule, or nullopt (also for ignored bodies).
+std::optional<float> body_ray_hit(const BodyGeometry& g, const RTCIntersectContext* context, unsigned prim,
+                                  RTCRayN* ray, unsigned n, unsigned i) {
+  const auto* ctx = reinterpret_cast<const QueryContext*>(context);
+  const int body = static_cast<int>((*g.owner)[prim]);
+  if (body == ctx->ignore_body || body == ctx->ignore_body2) return std::nullopt;
+  const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+  const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+  const double t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.capsules)[prim]);
+  if (!std::isfinite(t) || t > RTCRayN_tfar(ray, n, i)) return std::nullopt;
+  return static_cast<float>(t);
+}
+
+void body_intersect(const RTCIntersectFunctionNArguments* args) {
+  const auto& g = *static_cast<const BodyGeometry*>(args->geometryUserPtr);
+  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    const auto t = body_ray_hit(g, args->context, args->primID, ray, args->N, i);
+    if (!t) continue;
+    RTCRayN_tfar(ray, args->N, i) = *t;
+    // The hit's normal is recomputed from the capsule (decode_hit); Ng only
+    // has to be non-zero.
+    RTCHitN_Ng_x(hit, args->N, i) = 0.0f;
+    RTCHitN_Ng_y(hit, args->N, i) = 1.0f;
+    RTCHitN_Ng_z(hit, args->N, i) = 0.0f;
+    RTCHitN_u(hit, args->N, i) = 0.0f;
+    RTCHitN_v(hit, args->N, i) = 0.0f;
+    RTCHitN_primID(hit, args->N, i) = args->primID;
+    RTCHitN_geomID(hit, args->N, i) = args->geomID;
+    RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
+  }
+}
+
+void body_occluded(const RTCOccludedFunctionNArguments* args) {
+  const auto& g = *static_cast<const BodyGeometry*>(args->geometryUserPtr);
+  for (unsigned i = 0; i < args->N; ++i) {
+    if (args->valid[i] != -1) continue;
+    if (body_ray_hit(g, args->context, args->primID, args->ray, args->N, i))
+      RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
+  }
+}
+
 // 4096 steps of linear intensity to 8-bit sRGB: finer than the output's
 // quantisation in the darks, and no pow() per pixel.
 constexpr int kSrgbSteps = 4096;
@@ -143,8 +225,7 @@ std::uint8_t to_srgb(float linear, const std::array<std::uint8_t, kSrgbSteps + 1
 struct TopEntry {
   enum class Kind : std::uint8_t { Statics, Object, Body };
   Kind kind = Kind::Statics;
-  std::uint32_t index = 0;  // slot for Object (Body: every body is in one geometry pair)
-  bool ends = false;        // the bodies' end spheres: two primitives per capsule
+  std::uint32_t index = 0;  // slot for Object (Body: every body is in one geometry)
 };
 
 // Capsules as Embree geometry: a round linear curve segment per capsule for
@@ -158,11 +239,8 @@ struct CapsuleGeometry {
   RTCGeometry ends = nullptr;
 
   // user: the geometries' user data (the same for both, or per geometry).
-  // deforming: the vertices change every tick (the bodies), so the BVH is
-  // refitted to them rather than rebuilt.
   CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, void* sides_user,
-                  void* ends_user, RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter,
-                  bool deforming = false) {
+                  void* ends_user, RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter) {
     sides = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
     ends = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
     rtcSetSharedGeometryBuffer(sides, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
@@ -177,18 +255,8 @@ struct CapsuleGeometry {
     rtcSetGeometryUserData(sides, sides_user);
     rtcSetGeometryUserData(ends, ends_user);
     for (RTCGeometry g : {sides, ends}) {
-      if (deforming) rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
       if (intersect_filter) rtcSetGeometryIntersectFilterFunction(g, intersect_filter);
       if (occluded_filter) rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
-      rtcCommitGeometry(g);
-    }
-  }
-  // After the shared vertices changed; rebuild: a fresh BVH instead of
-  // refitting the old one (which loosens as the capsules wander).
-  void update(bool rebuild) const {
-    for (RTCGeometry g : {sides, ends}) {
-      rtcUpdateGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0);
-      rtcSetGeometryBuildQuality(g, rebuild ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_REFIT);
       rtcCommitGeometry(g);
     }
   }
@@ -233,12 +301,12 @@ struct RayScene::Impl {
   std::vector<std::uint32_t> static_slots;  // static child geometry id -> slot
   std::vector<TopEntry> top_entries;        // top-level geometry id -> what it is
   std::vector<BodyRecord> bodies;
-  // Every body's capsules in one geometry pair: vertices (shared with it),
-  // which body each capsule is, and the capsules themselves.
-  std::vector<float> body_vertices;
+  // Every body's capsules in one user geometry: the capsules themselves and
+  // which body each is.
   std::vector<Capsule> body_capsules;
-  BodyMap sides_map, ends_map;
-  std::optional<CapsuleGeometry> body_geometry;
+  std::vector<std::uint32_t> capsule_body;
+  BodyGeometry body_user{&body_capsules, &capsule_body};
+  RTCGeometry body_geometry = nullptr;
   int refits = 0;  // since the bodies' BVH was last built
   std::vector<glm::vec3> body_colors;
   // Tessellations and sample points by shape, so rebuilding after an object
@@ -292,16 +360,14 @@ struct RayScene::Impl {
       if (s.instance) rtcReleaseGeometry(s.instance);
       if (s.child) rtcReleaseScene(s.child);
     }
-    if (body_geometry) body_geometry->release();
-    body_geometry.reset();
+    if (body_geometry) rtcReleaseGeometry(body_geometry);
+    body_geometry = nullptr;
     if (statics) rtcReleaseScene(statics);
     if (top) rtcReleaseScene(top);
     slots.clear();
     bodies.clear();
-    body_vertices.clear();
     body_capsules.clear();
-    sides_map.capsule_body.clear();
-    ends_map.capsule_body.clear();
+    capsule_body.clear();
     static_slots.clear();
     top_entries.clear();
     statics = nullptr;
@@ -447,17 +513,18 @@ struct RayScene::Impl {
       const auto& caps = bs[i].capsules;
       bodies.push_back({body_capsules.size(), caps.size()});
       body_capsules.insert(body_capsules.end(), caps.begin(), caps.end());
-      sides_map.capsule_body.insert(sides_map.capsule_body.end(), caps.size(), static_cast<std::uint32_t>(i));
+      capsule_body.insert(capsule_body.end(), caps.size(), static_cast<std::uint32_t>(i));
     }
-    ends_map.capsule_body = sides_map.capsule_body;
-    ends_map.ends = true;
     if (!body_capsules.empty()) {
-      body_vertices.assign(8 * body_capsules.size(), 0.0f);
-      for (std::size_t k = 0; k < body_capsules.size(); ++k) write_capsule_vertices(body_capsules[k], &body_vertices[8 * k]);
-      body_geometry.emplace(device, body_vertices.data(), body_capsules.size(), &sides_map, &ends_map, &body_filter,
-                            &body_filter, true);
-      attach_top(body_geometry->sides, {TopEntry::Kind::Body, 0, false});
-      attach_top(body_geometry->ends, {TopEntry::Kind::Body, 0, true});
+      body_geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+      rtcSetGeometryUserPrimitiveCount(body_geometry, static_cast<unsigned>(body_capsules.size()));
+      rtcSetGeometryUserData(body_geometry, &body_user);
+      rtcSetGeometryBoundsFunction(body_geometry, &body_bounds, nullptr);
+      rtcSetGeometryIntersectFunction(body_geometry, &body_intersect);
+      rtcSetGeometryOccludedFunction(body_geometry, &body_occluded);
+      rtcSetGeometryBuildQuality(body_geometry, RTC_BUILD_QUALITY_LOW);
+      rtcCommitGeometry(body_geometry);
+      attach_top(body_geometry, {TopEntry::Kind::Body, 0});
     }
     refits = 0;
     rtcCommitScene(top);
@@ -514,7 +581,6 @@ struct RayScene::Impl {
         Capsule& mine = body_capsules[b.first + k];
         if (caps[k].a == mine.a && caps[k].b == mine.b && caps[k].radius == mine.radius) continue;
         mine = caps[k];
-        write_capsule_vertices(mine, &body_vertices[8 * (b.first + k)]);
         bodies_moved = true;
       }
     }
@@ -523,7 +589,8 @@ struct RayScene::Impl {
       // one every kRefitsPerBuild updates keeps rays through a crowd fast.
       const bool rebuild = ++refits >= kRefitsPerBuild;
       if (rebuild) refits = 0;
-      body_geometry->update(rebuild);
+      rtcSetGeometryBuildQuality(body_geometry, rebuild ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_REFIT);
+      rtcCommitGeometry(body_geometry);
       dirty = true;
     }
     if (dirty) rtcCommitScene(top);
@@ -556,9 +623,8 @@ struct RayScene::Impl {
         break;
       case TopEntry::Kind::Body: {
         d.kind = RayHit::Kind::Body;
-        const std::size_t capsule = e.ends ? h.primID / 2 : h.primID;
-        d.index = sides_map.capsule_body[capsule];
-        const Capsule& c = body_capsules[capsule];
+        d.index = capsule_body[h.primID];
+        const Capsule& c = body_capsules[h.primID];
         const glm::vec3 radial = point - closest_on_segment(c.a, c.b, point);
         if (glm::dot(radial, radial) > 0.0f) n = radial;
         break;

@@ -8,13 +8,6 @@
 // walk steers along its own path (motion::Locomotion) and the crowd only
 // avoids — a walker slows or steps aside for the others and stays on the
 // navigation mesh; someone standing is an obstacle that pushes do not move.
-//
-// In a crowd (over kCrowdSize agents) the ray scene, which GazeNet's
-// perception traces, follows the bodies every kCrowdRaysEvery ticks (15 Hz at
-// 60 Hz): what people see of each other is then up to 50 ms old, within
-// human visual latency (≈ 100 ms), and the per-tick BVH update, the largest
-// cost of a big crowd after perception, is paid a quarter as often. rays()
-// (frames, expectations, answers) always sees the world as it is.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -81,9 +74,6 @@ struct Agent {
 
 class Simulation {
  public:
-  static constexpr std::size_t kCrowdSize = 64;
-  static constexpr std::uint64_t kCrowdRaysEvery = 4;
-
   // Throws InputError if the scene's agent parameters are invalid.
   Simulation(const world::SceneDesc& scene, SimOptions options);
   ~Simulation();
@@ -147,7 +137,6 @@ class Simulation {
   SimOptions options_;
   world::World world_;
   std::unique_ptr<world::RayScene> rays_;
-  mutable bool rays_stale_ = false;  // the world moved since rays_ was updated
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
   std::vector<glm::vec3> wanted_;  // move_roots' scratch: each walk's velocity this tick
