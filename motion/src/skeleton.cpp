@@ -180,32 +180,66 @@ void forward_kinematics(const Skeleton& skeleton, const Pose& pose, WorldPose& o
   }
 }
 
-glm::vec3 joint_angles(const glm::quat& q) {
+namespace {
+
+// The joint angles of a unit quaternion n, with the matrix terms they came from.
+struct Decomposition {
+  glm::vec3 angles;
+  bool locked;  // gimbal lock: x reported as 0, all of it put in y
+  float sz;     // sin z
+  float m00, m02, m11, m21;  // cos z (cos y, -sin y), cos z (cos x, -sin x)
+};
+
+Decomposition decompose(const glm::quat& n) {
   // With q = Ry(y) Rz(z) Rx(x) the rotation matrix has M10 = sin z,
   // (M11, M12) = cos z (cos x, -sin x), (M00, M20) = cos z (cos y, -sin y).
   // glm matrices are column-major: m[col][row].
-  const glm::mat3 m = glm::mat3_cast(glm::normalize(q));
-  const float sz = clampf(m[0][1], -1.0f, 1.0f);
-  const float z = std::asin(sz);
-  if (std::abs(sz) > 0.99999f) {
-    // Gimbal lock: x and y rotate about the same axis; put it all in y.
-    return {0.0f, std::atan2(m[2][0], m[2][2]), z};
+  const glm::mat3 m = glm::mat3_cast(n);
+  Decomposition d{};
+  d.sz = clampf(m[0][1], -1.0f, 1.0f);
+  const float z = std::asin(d.sz);
+  d.locked = std::abs(d.sz) > 0.99999f;
+  if (d.locked) {
+    d.angles = {0.0f, std::atan2(m[2][0], m[2][2]), z};
+    return d;
   }
-  const float x = std::atan2(-m[2][1], m[1][1]);
-  const float y = std::atan2(-m[0][2], m[0][0]);
-  return {x, y, z};
+  d.m00 = m[0][0];
+  d.m02 = m[0][2];
+  d.m11 = m[1][1];
+  d.m21 = m[2][1];
+  d.angles = {std::atan2(-d.m21, d.m11), std::atan2(-d.m02, d.m00), z};
+  return d;
 }
 
+}  // namespace
+
+glm::vec3 joint_angles(const glm::quat& q) { return decompose(glm::normalize(q)).angles; }
+
 glm::quat from_joint_angles(const glm::vec3& a) {
-  const glm::quat rx = glm::angleAxis(a.x, glm::vec3(1, 0, 0));
-  const glm::quat ry = glm::angleAxis(a.y, glm::vec3(0, 1, 0));
-  const glm::quat rz = glm::angleAxis(a.z, glm::vec3(0, 0, 1));
-  return ry * rz * rx;
+  // Ry(y) · Rz(z) · Rx(x) with the products' zero terms left out (the same
+  // values as multiplying the three quaternions in full).
+  const float cx = std::cos(0.5f * a.x), sx = std::sin(0.5f * a.x);
+  const float cy = std::cos(0.5f * a.y), sy = std::sin(0.5f * a.y);
+  const float cz = std::cos(0.5f * a.z), sz = std::sin(0.5f * a.z);
+  const float w = cy * cz, x = sy * sz, y = sy * cz, z = cy * sz;  // Ry · Rz
+  return glm::quat(w * cx - x * sx, w * sx + x * cx, y * cx + z * sx, z * cx - y * sx);
 }
 
 glm::quat clamp_to_limits(const glm::quat& q, const JointLimits& limits) {
-  const glm::vec3 a = joint_angles(q);
-  return from_joint_angles(glm::clamp(a, limits.min, limits.max));
+  const glm::quat n = glm::normalize(q);
+  const Decomposition d = decompose(n);
+  const glm::vec3 clamped = glm::clamp(d.angles, limits.min, limits.max);
+  if (d.locked || clamped != d.angles) return from_joint_angles(clamped);
+  // Within the limits: the rotation stays as it is, as from_joint_angles
+  // would give it back, i.e. with w of the sign of cos(x/2) cos(y/2) cos(z/2)
+  // - sin(x/2) sin(y/2) sin(z/2). The half-angle cosines are >= 0 (|x|, |y|
+  // <= pi, |z| <= pi/2), so that is the sign of 1 - tan(x/2) tan(y/2) tan(z/2),
+  // with tan(x/2) = -M21 / (cos z + M11), tan(y/2) = -M02 / (cos z + M00),
+  // tan(z/2) = sin z / (1 + cos z), every denominator >= 0.
+  const float cz = std::sqrt(std::max(0.0f, 1.0f - d.sz * d.sz));
+  const float den = (cz + d.m11) * (cz + d.m00) * (1.0f + cz);
+  const float num = d.m21 * d.m02 * d.sz;
+  return (den >= num) == (n.w >= 0.0f) ? n : -n;
 }
 
 bool within_limits(const glm::quat& q, const JointLimits& limits, float tolerance) {
