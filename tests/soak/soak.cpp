@@ -15,7 +15,9 @@
 //    quarters of the run, for the report.
 // Exit code 0 and "soak: passed" when all hold; 1 with the first violation.
 //   vh_soak [--agents N] [--seconds S] [--seed K] [--fps F] [--tolerance R]
-//           [--head-tolerance R] [--task-bound S] [--rss-bound MB]
+//           [--head-tolerance R] [--task-bound S] [--rss-bound MB] [--hold MB]
+// --hold MB makes the soak itself keep MB of touched memory, a little every
+// tick of the second half: a leak of known size the RSS check must catch.
 #include <unistd.h>
 
 #include <algorithm>
@@ -52,12 +54,13 @@ struct Options {
   float head_tolerance = -1.0f;  // the same for the Head joint; < 0: `tolerance`
   double task_bound = 90.0;  // seconds a bounded task may run
   double rss_bound_mb = 8.0;  // MB over the second half: docs/reliability.md says why
+  double hold_mb = 0.0;  // MB the soak itself allocates and keeps over the second half (checks the check)
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "vh_soak: %s\nusage: vh_soak [--agents N] [--seconds S] [--seed K] [--fps F] "
-               "[--tolerance R] [--head-tolerance R] [--task-bound S] [--rss-bound MB]\n",
+               "[--tolerance R] [--head-tolerance R] [--task-bound S] [--rss-bound MB] [--hold MB]\n",
                why);
   std::exit(2);
 }
@@ -78,11 +81,13 @@ Options parse_options(int argc, char** argv) {
     else if (flag == "--head-tolerance") o.head_tolerance = static_cast<float>(v);
     else if (flag == "--task-bound") o.task_bound = v;
     else if (flag == "--rss-bound") o.rss_bound_mb = v;
+    else if (flag == "--hold") o.hold_mb = v;
     else usage(("unknown option " + flag).c_str());
   }
   if (o.head_tolerance < 0.0f) o.head_tolerance = o.tolerance;
   if (o.agents < 1 || o.agents > 50) usage("--agents is 1 to 50");
   if (o.fps < 1 || o.fps > 1000) usage("--fps is 1 to 1000");
+  if (o.seconds * o.fps < 4) usage("--seconds times --fps is under 4 ticks: no checkpoints");
   return o;
 }
 
@@ -256,9 +261,12 @@ int main(int argc, char** argv) {
     // RSS (MB) at a quarter, half and three quarters of the ticks, then at the end.
     std::array<double, 4> rss{};
     std::array<bool, 3> rss_taken{};
+    std::vector<std::vector<char>> held;  // --hold
+    const auto hold_per_tick = static_cast<std::size_t>(opt.hold_mb * 1024.0 * 1024.0 / static_cast<double>(ticks - ticks / 2));
     auto fail = [&](const std::string& agent, const std::string& what) {
-      std::fprintf(stderr, "soak: FAILED at t=%.3f s (tick %llu), %s: %s\n", sim.time(),
-                   static_cast<unsigned long long>(sim.tick()), agent.c_str(), what.c_str());
+      std::fprintf(stderr, "soak: FAILED at t=%.3f s (tick %llu), %s%s\n", sim.time(),
+                   static_cast<unsigned long long>(sim.tick()), agent.empty() ? "" : (agent + ": ").c_str(),
+                   what.c_str());
       for (std::size_t i = 0; i < names.size(); ++i) {
         if (names[i] != agent) continue;
         std::string tasks;
@@ -304,6 +312,7 @@ int main(int argc, char** argv) {
           rss[q] = rss_mb();
           rss_taken[q] = true;
         }
+      if (hold_per_tick > 0 && k + 1 > ticks / 2) held.emplace_back(hold_per_tick, static_cast<char>(k | 1));
     }
     rss[3] = rss_mb();
     const double rss_growth = rss[3] - rss[1];
