@@ -808,25 +808,37 @@ void GazeNet::sense_periphery(const Tick& k) {
     const double phase = std::fmod(0.6180339887 * std::max(0, k.p.self_body), 1.0);
     near_at_ = near_bodies_ == bodies.size() ? k.now : k.now - params_.sensed_people_refresh_s * phase;
     near_bodies_ = bodies.size();
-    near_.clear();
+    ranking_.clear();
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
       const glm::vec3 r = bodies[i].centre - k.body.eye;
       const float d2 = glm::dot(r, r);
-      if (d2 <= range2) near_.emplace_back(d2, i);
+      if (d2 <= range2) ranking_.emplace_back(d2, i);
     }
-    if (near_.size() > most) {
-      std::nth_element(near_.begin(), near_.begin() + static_cast<std::ptrdiff_t>(most), near_.end());
-      near_.resize(most);
+    if (ranking_.size() > most) {
+      std::nth_element(ranking_.begin(), ranking_.begin() + static_cast<std::ptrdiff_t>(most), ranking_.end());
+      ranking_.resize(most);
     }
-    std::sort(near_.begin(), near_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    std::sort(ranking_.begin(), ranking_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    // Both lists are in body order: who stays keeps its percept, who drops
+    // out files it back, who comes in takes its own out.
+    resensed_.clear();
+    std::size_t j = 0;
+    for (const auto& ranked : ranking_) {
+      const std::size_t i = ranked.second;
+      for (; j < sensed_.size() && sensed_[j].body < i; ++j) body_percepts_[sensed_[j].body] = sensed_[j].pc;
+      if (j < sensed_.size() && sensed_[j].body == i) resensed_.push_back(sensed_[j++]);
+      else resensed_.push_back({i, body_percepts_[i]});
+    }
+    for (; j < sensed_.size(); ++j) body_percepts_[sensed_[j].body] = sensed_[j].pc;
+    sensed_.swap(resensed_);
   }
-  for (const auto& sensed : near_) {
-    const std::size_t i = sensed.second;
+  for (Sensed& sensed : sensed_) {
+    const std::size_t i = sensed.body;
     if (bodies[i].capsules.empty()) continue;
     const glm::vec3 c = bodies[i].centre;
     if (glm::dot(c - k.body.eye, c - k.body.eye) > range2) continue;
-    Percept& pc = body_percepts_[i];
+    Percept& pc = sensed.pc;
     if (pc.sampled != last_now_) {
       pc.valid = false;
       pc.in_view = false;

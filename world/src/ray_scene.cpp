@@ -13,7 +13,6 @@
 
 #include <embree3/rtcore.h>
 #include <glm/common.hpp>
-#include <glm/ext/vector_double3.hpp>
 #include <glm/geometric.hpp>
 
 #include "mesh.h"
@@ -113,38 +112,46 @@ struct BodyGeometry {
 
 // The first t >= tnear where o + t d crosses the surface of capsule c (the
 // union of its lateral surface and end spheres: from outside, the earliest
-// entry into any of the three), or infinity. Double precision: at tens of
-// metres the lateral test's terms cancel to within a float's rounding.
-double capsule_hit(const glm::dvec3& o, const glm::dvec3& d, double tnear, const Capsule& c) {
-  constexpr double kNone = INFINITY;
-  const double r2 = static_cast<double>(c.radius) * c.radius;
-  const double dd = glm::dot(d, d);
-  // Roots of a t^2 + 2 b t + k = 0, the first not before tnear.
-  const auto first = [&](double a, double b, double k, auto&& on_surface) {
-    const double h = b * b - a * k;
-    if (h < 0.0) return kNone;
-    const double q = std::sqrt(h);
-    for (const double t : {(-b - q) / a, (-b + q) / a})
-      if (t >= tnear && on_surface(t)) return t;
+// entry into any of the three), or infinity. The ray is first moved to where
+// it passes the capsule's middle, so the quadratics' terms stay as small as
+// the capsule (from tens of metres away they would cancel to a float's
+// rounding), and a ray passing wide of the capsule's bounding sphere stops there.
+float capsule_hit(const glm::vec3& origin, const glm::vec3& d, float tnear, const Capsule& c) {
+  constexpr float kNone = INFINITY;
+  const float dd = glm::dot(d, d);
+  const glm::vec3 mid = (c.a + c.b) * 0.5f;
+  const float shift = glm::dot(mid - origin, d) / dd;
+  const glm::vec3 o = origin + d * shift;
+  const float bound = 0.5f * glm::distance(c.a, c.b) + c.radius;
+  if (glm::dot(o - mid, o - mid) > bound * bound) return kNone;
+  const float near = tnear - shift;
+  const float r2 = c.radius * c.radius;
+  // Roots of a t^2 + 2 b t + k = 0, the first not before near.
+  const auto first = [&](float a, float b, float k, auto&& on_surface) {
+    const float h = b * b - a * k;
+    if (h < 0.0f) return kNone;
+    const float q = std::sqrt(h);
+    for (const float t : {(-b - q) / a, (-b + q) / a})
+      if (t >= near && on_surface(t)) return t;
     return kNone;
   };
   const auto sphere = [&](const glm::vec3& centre) {
-    const glm::dvec3 oc = o - glm::dvec3(centre);
-    return first(dd, glm::dot(d, oc), glm::dot(oc, oc) - r2, [](double) { return true; });
+    const glm::vec3 oc = o - centre;
+    return first(dd, glm::dot(d, oc), glm::dot(oc, oc) - r2, [](float) { return true; });
   };
-  double best = std::min(sphere(c.a), sphere(c.b));
-  const glm::dvec3 ba = glm::dvec3(c.b) - glm::dvec3(c.a), oa = o - glm::dvec3(c.a);
-  const double baba = glm::dot(ba, ba), bd = glm::dot(ba, d), baoa = glm::dot(ba, oa);
-  const double a = baba * dd - bd * bd;
-  if (baba > 0.0 && a > 1e-12 * baba * dd) {
-    const double b = baba * glm::dot(d, oa) - baoa * bd;
-    const double k = baba * glm::dot(oa, oa) - baoa * baoa - r2 * baba;
-    best = std::min(best, first(a, b, k, [&](double t) {
-                      const double y = baoa + t * bd;
-                      return y >= 0.0 && y <= baba;
+  float best = std::min(sphere(c.a), sphere(c.b));
+  const glm::vec3 ba = c.b - c.a, oa = o - c.a;
+  const float baba = glm::dot(ba, ba), bd = glm::dot(ba, d), baoa = glm::dot(ba, oa);
+  const float a = baba * dd - bd * bd;
+  if (baba > 0.0f && a > 1e-6f * baba * dd) {
+    const float b = baba * glm::dot(d, oa) - baoa * bd;
+    const float k = baba * glm::dot(oa, oa) - baoa * baoa - r2 * baba;
+    best = std::min(best, first(a, b, k, [&](float t) {
+                      const float y = baoa + t * bd;
+                      return y >= 0.0f && y <= baba;
                     }));
   }
-  return best;
+  return best + shift;
 }
 
 void body_bounds(const RTCBoundsFunctionArguments* args) {
@@ -162,11 +169,11 @@ std::optional<float> body_ray_hit(const BodyGeometry& g, const RTCIntersectConte
   const auto* ctx = reinterpret_cast<const QueryContext*>(context);
   const int body = static_cast<int>((*g.owner)[prim]);
   if (body == ctx->ignore_body || body == ctx->ignore_body2) return std::nullopt;
-  const glm::dvec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-  const glm::dvec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-  const double t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.capsules)[prim]);
+  const glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
+  const glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
+  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.capsules)[prim]);
   if (!std::isfinite(t) || t > RTCRayN_tfar(ray, n, i)) return std::nullopt;
-  return static_cast<float>(t);
+  return t;
 }
 
 void body_intersect(const RTCIntersectFunctionNArguments* args) {

@@ -311,9 +311,16 @@ class GazeNet {
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
-  // The people sensed: (squared distance when ranked, body), in body order,
-  // ranked at near_at_ (s) among near_bodies_ bodies.
-  std::vector<std::pair<float, std::size_t>> near_;
+  // The people sensed, in body order, ranked at near_at_ (s) among
+  // near_bodies_ bodies, with their percepts: kept together so the update
+  // reads a few contiguous records, not one scattered across every body's
+  // slot in body_percepts_, which holds the percepts of those not sensed.
+  struct Sensed {
+    std::size_t body;
+    Percept pc;
+  };
+  std::vector<Sensed> sensed_, resensed_;
+  std::vector<std::pair<float, std::size_t>> ranking_;  // scratch: (squared distance, body)
   double near_at_ = -1e9;
   std::size_t near_bodies_ = 0;
   // Some object percept holds a motion sample (an object moved lately).
