@@ -91,6 +91,7 @@ glm::quat frame_rotation(glm::vec3 a, glm::vec3 c, glm::vec3 u, glm::vec3 w) {
 }
 
 float limit_violation(const glm::quat& q, const JointLimits& l) {
+  if (within_limits(q, l, 0.0f)) return 0.0f;  // the common case, told without std::atan2
   const glm::vec3 a = joint_angles(q);
   float v = 0.0f;
   for (int k = 0; k < 3; ++k) v += std::max(0.0f, l.min[k] - a[k]) + std::max(0.0f, a[k] - l.max[k]);

@@ -182,38 +182,69 @@ void forward_kinematics(const Skeleton& skeleton, const Pose& pose, WorldPose& o
 
 namespace {
 
-// The joint angles of a unit quaternion n, with the matrix terms they came from.
-struct Decomposition {
-  glm::vec3 angles;
-  bool locked;  // gimbal lock: x reported as 0, all of it put in y
-  float sz;     // sin z
-  float m00, m02, m11, m21;  // cos z (cos y, -sin y), cos z (cos x, -sin x)
+// The terms of a unit quaternion's rotation matrix that its joint angles are
+// read from. With q = Ry(y) Rz(z) Rx(x): M10 = sin z, (M11, M12) = cos z
+// (cos x, -sin x), (M00, M20) = cos z (cos y, -sin y); M02, M22 give y at
+// gimbal lock.
+struct AngleTerms {
+  float sz, m00, m20, m11, m12, m02, m22;
 };
 
-Decomposition decompose(const glm::quat& n) {
-  // With q = Ry(y) Rz(z) Rx(x) the rotation matrix has M10 = sin z,
-  // (M11, M12) = cos z (cos x, -sin x), (M00, M20) = cos z (cos y, -sin y).
-  // glm matrices are column-major: m[col][row].
-  const glm::mat3 m = glm::mat3_cast(n);
-  Decomposition d{};
-  d.sz = clampf(m[0][1], -1.0f, 1.0f);
-  const float z = std::asin(d.sz);
-  d.locked = std::abs(d.sz) > 0.99999f;
-  if (d.locked) {
-    d.angles = {0.0f, std::atan2(m[2][0], m[2][2]), z};
-    return d;
-  }
-  d.m00 = m[0][0];
-  d.m02 = m[0][2];
-  d.m11 = m[1][1];
-  d.m21 = m[2][1];
-  d.angles = {std::atan2(-d.m21, d.m11), std::atan2(-d.m02, d.m00), z};
-  return d;
+AngleTerms angle_terms(const glm::quat& n) {
+  const glm::mat3 m = glm::mat3_cast(n);  // column-major: m[col][row]
+  return {clampf(m[0][1], -1.0f, 1.0f), m[0][0], m[0][2], m[1][1], m[2][1], m[2][0], m[2][2]};
+}
+
+bool gimbal_locked(const AngleTerms& t) { return std::abs(t.sz) > 0.99999f; }
+
+glm::vec3 angles_of(const AngleTerms& t) {
+  const float z = std::asin(t.sz);
+  // Gimbal lock: x and y rotate about the same axis; put it all in y.
+  if (gimbal_locked(t)) return {0.0f, std::atan2(t.m02, t.m22), z};
+  return {std::atan2(-t.m12, t.m11), std::atan2(-t.m20, t.m00), z};
+}
+
+// atan2 to within 2e-6 rad (a minimax polynomial for atan on [0, 1]).
+float rough_atan2(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  if (!(hi > 0.0f)) return 0.0f;
+  const float t = lo / hi, t2 = t * t;
+  float r = t * (0.99997726f +
+                 t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f - t2 * 0.01172120f)))));
+  if (ay > ax) r = 1.57079633f - r;
+  if (x < 0.0f) r = 3.14159265f - r;
+  return y < 0.0f ? -r : r;
+}
+
+// True when the joint angles are surely within the limits: read with
+// rough_atan2, at least kSureMargin inside every limit (far more than that
+// estimate's error, so std::atan2 and std::asin would find them inside too).
+// False near gimbal lock, where the estimate of z loses precision.
+constexpr float kSureMargin = 1e-3f;
+bool surely_within(const AngleTerms& t, const JointLimits& l) {
+  if (std::abs(t.sz) > 0.999f) return false;
+  const float cz = std::sqrt(1.0f - t.sz * t.sz);
+  const glm::vec3 a{rough_atan2(-t.m12, t.m11), rough_atan2(-t.m20, t.m00), rough_atan2(t.sz, cz)};
+  return glm::all(glm::greaterThanEqual(a, l.min + kSureMargin)) && glm::all(glm::lessThanEqual(a, l.max - kSureMargin));
+}
+
+// n, or -n: the one from_joint_angles gives for n's joint angles (gimbal
+// lock aside). Its w has the sign of cos(x/2) cos(y/2) cos(z/2) - sin(x/2)
+// sin(y/2) sin(z/2); the half-angle cosines are >= 0 (|x|, |y| <= pi, |z| <=
+// pi/2), so that is the sign of 1 - tan(x/2) tan(y/2) tan(z/2), with tan(x/2)
+// = -M12 / (cos z + M11), tan(y/2) = -M20 / (cos z + M00) and tan(z/2) =
+// sin z / (1 + cos z), every denominator >= 0.
+glm::quat as_from_angles(const glm::quat& n, const AngleTerms& t) {
+  const float cz = std::sqrt(std::max(0.0f, 1.0f - t.sz * t.sz));
+  const float den = (cz + t.m11) * (cz + t.m00) * (1.0f + cz);
+  const float num = t.m12 * t.m20 * t.sz;
+  return (den >= num) == (n.w >= 0.0f) ? n : -n;
 }
 
 }  // namespace
 
-glm::vec3 joint_angles(const glm::quat& q) { return decompose(glm::normalize(q)).angles; }
+glm::vec3 joint_angles(const glm::quat& q) { return angles_of(angle_terms(glm::normalize(q))); }
 
 glm::quat from_joint_angles(const glm::vec3& a) {
   // Ry(y) · Rz(z) · Rx(x) with the products' zero terms left out (the same
@@ -226,24 +257,21 @@ glm::quat from_joint_angles(const glm::vec3& a) {
 }
 
 glm::quat clamp_to_limits(const glm::quat& q, const JointLimits& limits) {
+  // A rotation within its limits stays as it is (as from_joint_angles would
+  // give it back); only one outside is rebuilt from its clamped angles.
   const glm::quat n = glm::normalize(q);
-  const Decomposition d = decompose(n);
-  const glm::vec3 clamped = glm::clamp(d.angles, limits.min, limits.max);
-  if (d.locked || clamped != d.angles) return from_joint_angles(clamped);
-  // Within the limits: the rotation stays as it is, as from_joint_angles
-  // would give it back, i.e. with w of the sign of cos(x/2) cos(y/2) cos(z/2)
-  // - sin(x/2) sin(y/2) sin(z/2). The half-angle cosines are >= 0 (|x|, |y|
-  // <= pi, |z| <= pi/2), so that is the sign of 1 - tan(x/2) tan(y/2) tan(z/2),
-  // with tan(x/2) = -M21 / (cos z + M11), tan(y/2) = -M02 / (cos z + M00),
-  // tan(z/2) = sin z / (1 + cos z), every denominator >= 0.
-  const float cz = std::sqrt(std::max(0.0f, 1.0f - d.sz * d.sz));
-  const float den = (cz + d.m11) * (cz + d.m00) * (1.0f + cz);
-  const float num = d.m21 * d.m02 * d.sz;
-  return (den >= num) == (n.w >= 0.0f) ? n : -n;
+  const AngleTerms t = angle_terms(n);
+  if (surely_within(t, limits)) return as_from_angles(n, t);
+  const glm::vec3 a = angles_of(t);
+  const glm::vec3 clamped = glm::clamp(a, limits.min, limits.max);
+  if (gimbal_locked(t) || clamped != a) return from_joint_angles(clamped);
+  return as_from_angles(n, t);
 }
 
 bool within_limits(const glm::quat& q, const JointLimits& limits, float tolerance) {
-  const glm::vec3 a = joint_angles(q);
+  const AngleTerms t = angle_terms(glm::normalize(q));
+  if (tolerance >= 0.0f && surely_within(t, limits)) return true;
+  const glm::vec3 a = angles_of(t);
   for (int k = 0; k < 3; ++k) {
     if (a[k] < limits.min[k] - tolerance || a[k] > limits.max[k] + tolerance) return false;
   }
