@@ -49,6 +49,11 @@ constexpr float kLiftNorm = 10.911f;
 // knee folds as the foot leaves the ground) and comes down as the leg reaches
 // forward; 1 / its maximum.
 constexpr float kRunLiftNorm = 21.22f;
+// least() in solve_pose: the fraction of its range it narrows the answer to
+// (as 16 bisections did), and at most this many tries (walking and running
+// take at most 17).
+constexpr float kLeastResolution = 1.0f / 65536.0f;
+constexpr int kLeastTries = 32;
 // The pelvis never drops more than this fraction of height to reach the feet.
 constexpr float kMaxDrop = 0.15f;
 
@@ -497,13 +502,32 @@ void Gait::solve_pose() {
     return g.tilt + at_ankle - pitch - dorsi_max;
   };
   // The smallest value in [lo, hi] where fn is not positive (fn falls as its
-  // argument grows); hi when even that breaks it.
+  // argument grows, continuously); hi when even that breaks it. Found to
+  // within kLeastResolution of the range by regula falsi, Illinois-style (an
+  // end kept twice running has its value halved, so both ends close in):
+  // about 6 tries where bisecting to that resolution takes 16.
   const auto least = [](float lo, float hi, const auto& fn) {
-    if (fn(lo) <= 0.0f) return lo;
-    if (fn(hi) > 0.0f) return hi;
-    for (int k = 0; k < 16; ++k) {
-      const float m = 0.5f * (lo + hi);
-      (fn(m) > 0.0f ? lo : hi) = m;
+    float f_lo = fn(lo);
+    if (f_lo <= 0.0f) return lo;
+    float f_hi = fn(hi);
+    if (f_hi > 0.0f) return hi;
+    const float resolution = (hi - lo) * kLeastResolution;
+    int kept = 0;  // the end the last try kept: -1 lo, +1 hi
+    for (int k = 0; k < kLeastTries && hi - lo > resolution; ++k) {
+      const float guess = lo + (hi - lo) * (f_lo / (f_lo - f_hi));
+      const float m = std::clamp(guess, lo + 0.5f * resolution, hi - 0.5f * resolution);
+      const float f_m = fn(m);
+      if (f_m > 0.0f) {
+        lo = m;
+        f_lo = f_m;
+        if (kept > 0) f_hi *= 0.5f;
+        kept = 1;
+      } else {
+        hi = m;
+        f_hi = f_m;
+        if (kept < 0) f_lo *= 0.5f;
+        kept = -1;
+      }
     }
     return hi;
   };
