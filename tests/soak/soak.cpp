@@ -18,6 +18,7 @@
 //           [--head-tolerance R] [--task-bound S] [--rss-bound MB] [--hold MB]
 // --hold MB makes the soak itself keep MB of touched memory, a little every
 // tick of the second half: a leak of known size the RSS check must catch.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -96,6 +97,18 @@ double rss_mb() {
   long pages = 0, resident = 0;
   statm >> pages >> resident;
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// Bytes the program has allocated and not freed, MB (glibc's count): unlike
+// RSS it leaves out pages the allocator keeps after a free, so the two
+// together tell a live grower from allocator slack. -1 without glibc 2.33+.
+double heap_mb() {
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+  struct mallinfo2 mi = mallinfo2();
+  return static_cast<double>(mi.uordblks + mi.hblkhd) / (1024.0 * 1024.0);
+#else
+  return -1.0;
+#endif
 }
 
 // Names unlikely to be English words the parser knows.
@@ -259,7 +272,7 @@ int main(int argc, char** argv) {
     std::array<float, vh::motion::kJointCount> worst_excess{};  // radians, over all agents and ticks
     long instructions = 0;
     // RSS (MB) at a quarter, half and three quarters of the ticks, then at the end.
-    std::array<double, 4> rss{};
+    std::array<double, 4> rss{}, heap{};
     std::array<bool, 3> rss_taken{};
     std::vector<std::vector<char>> held;  // --hold
     const auto hold_per_tick = static_cast<std::size_t>(opt.hold_mb * 1024.0 * 1024.0 / static_cast<double>(ticks - ticks / 2));
@@ -310,11 +323,13 @@ int main(int argc, char** argv) {
       for (std::size_t q = 0; q < rss_taken.size(); ++q)
         if (!rss_taken[q] && (k + 1) * 4 >= ticks * (q + 1)) {
           rss[q] = rss_mb();
+          heap[q] = heap_mb();
           rss_taken[q] = true;
         }
       if (hold_per_tick > 0 && k + 1 > ticks / 2) held.emplace_back(hold_per_tick, static_cast<char>(k | 1));
     }
     rss[3] = rss_mb();
+    heap[3] = heap_mb();
     const double rss_growth = rss[3] - rss[1];
 
     for (const std::string& n : names) sim.instruct(n + ", stop", n);
@@ -329,6 +344,12 @@ int main(int argc, char** argv) {
     std::printf("soak: RSS %.1f / %.1f / %.1f / %.1f MB at 1/4, 1/2, 3/4 and the end; %+.1f MB over the second half "
                 "(bound +%.1f MB); %.1f s wall\n",
                 rss[0], rss[1], rss[2], rss[3], rss_growth, opt.rss_bound_mb, wall);
+    std::printf("soak: heap in use %.1f / %.1f / %.1f / %.1f MB at the same points\n", heap[0], heap[1], heap[2],
+                heap[3]);
+    const auto& trace = sim.trace();
+    std::printf("soak: trace %zu events, %zu frames: %.1f MB in its temporary file, %.1f MB in memory\n",
+                trace.event_count(), trace.frame_count(), static_cast<double>(trace.spilled_bytes()) / (1024.0 * 1024.0),
+                static_cast<double>(trace.buffered_bytes()) / (1024.0 * 1024.0));
     for (std::size_t j = 0; j < vh::motion::kJointCount; ++j)
       if (worst_excess[j] > 1e-3f)
         std::printf("soak: %s went up to %.3f rad beyond its limits\n",
