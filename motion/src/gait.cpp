@@ -628,8 +628,16 @@ void Gait::solve_pose() {
   Pose pose;
   pose.root = pelvis;
   pose.rotation[index(Joint::Hips)] = qp;
+  // solve_leg reads only the pelvis's orientation and the hip joints'
+  // positions of the world pose: those, as forward_kinematics would put them.
   WorldPose world;
-  forward_kinematics(sk, pose, world);
+  world.position[index(Joint::Hips)] = pelvis;
+  world.orientation[index(Joint::Hips)] = qp;
+  for (int s = 0; s < 2; ++s) {
+    const std::size_t hip = index(legs[s].hip);
+    world.position[hip] = pelvis + qp * sk.offset[hip];
+    world.orientation[hip] = qp * pose.rotation[hip];
+  }
   ik_error_ = 0.0f;
   for (int s = 0; s < 2; ++s) {
     FootState& f = feet_[static_cast<std::size_t>(s)].state;

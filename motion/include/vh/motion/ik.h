@@ -86,7 +86,8 @@ IkResult solve_arm(const Skeleton& skeleton, Side side, const WorldPose& world,
 // Leg IK for foot placement: `target` is the ankle position (world), `swivel`
 // 0 points the knee straight ahead of the pelvis, positive turns it outward.
 // The foot is set to foot_orientation (world; by default level with the
-// pelvis's heading), clamped to the ankle's limits.
+// pelvis's heading), clamped to the ankle's limits. Of `world` it reads only
+// the Hips' orientation and the hip joint's (UpLeg's) position.
 IkResult solve_leg(const Skeleton& skeleton, Side side, const WorldPose& world,
                    const glm::vec3& target, float swivel, Pose& pose,
                    std::optional<glm::quat> foot_orientation = std::nullopt);
