@@ -118,7 +118,8 @@ glm::quat yaw_pitch(float yaw, float pitch) {
 
 // One agent's pose phase of a crowd tick, as Simulation::step pays it: the
 // gait's update, a base pose with the gait applied, neck, head and eyes set
-// from the gaze, every joint held to its limits, FK and the body's capsules.
+// from the gaze, every joint held to its limits, FK and the body's capsules
+// (into a buffer kept across ticks).
 // Arg: root speed, cm/s (135: walking, 300: running).
 void BM_WalkingAgentTick(benchmark::State& state) {
   const float dt = 1.0f / 60.0f;
@@ -149,7 +150,7 @@ void BM_WalkingAgentTick(benchmark::State& state) {
     pose.rotation[index(Joint::RightEye)] = yaw_pitch(0.2f * glance, -0.05f);
     for (std::size_t j = 1; j < kJointCount; ++j) pose.rotation[j] = clamp_to_limits(pose.rotation[j], skel().limits[j]);
     forward_kinematics(skel(), pose, world);
-    caps = body_capsules(skel(), world);
+    body_capsules(skel(), world, caps);
     benchmark::DoNotOptimize(caps.data());
     benchmark::ClobberMemory();
   }
@@ -200,6 +201,20 @@ void BM_BodyCapsules(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BodyCapsules);
+
+// The same into a buffer kept across calls (no allocation).
+void BM_BodyCapsulesIntoBuffer(benchmark::State& state) {
+  const Pose p = rest_pose(skel());
+  WorldPose w;
+  forward_kinematics(skel(), p, w);
+  std::vector<vh::world::Capsule> caps;
+  for (auto _ : state) {
+    body_capsules(skel(), w, caps);
+    benchmark::DoNotOptimize(caps.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_BodyCapsulesIntoBuffer);
 
 }  // namespace
 

@@ -279,14 +279,20 @@ bool within_limits(const glm::quat& q, const JointLimits& limits, float toleranc
 }
 
 std::vector<world::Capsule> body_capsules(const Skeleton& skeleton, const WorldPose& pose) {
+  std::vector<world::Capsule> c;
+  body_capsules(skeleton, pose, c);
+  return c;
+}
+
+void body_capsules(const Skeleton& skeleton, const WorldPose& pose, std::vector<world::Capsule>& c) {
   const float h = skeleton.height;
   const auto& p = pose.position;
   const auto& o = pose.orientation;
   auto at = [&](Joint j) { return p[index(j)]; };
   // A point in joint j's frame, offset by a fraction of height.
   auto local = [&](Joint j, glm::vec3 frac) { return p[index(j)] + o[index(j)] * (frac * h); };
-  std::vector<world::Capsule> c;
-  c.reserve(24);
+  c.clear();
+  c.reserve(23);
   auto add = [&](glm::vec3 a, glm::vec3 b, float radius_frac) {
     c.push_back(world::Capsule{a, b, radius_frac * h});
   };
@@ -326,7 +332,6 @@ std::vector<world::Capsule> body_capsules(const Skeleton& skeleton, const WorldP
     add(local(foot, {0.0f, foot_r - 0.039f, -0.025f}), at(toe), foot_r);
     add(at(toe), local(toe, {0.0f, 0.0f, skeleton.toe_length / h - 0.015f}), 0.015f);
   }
-  return c;
 }
 
 }  // namespace vh::motion

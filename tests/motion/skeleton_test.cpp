@@ -213,5 +213,28 @@ TEST(Skeleton, CapsulesFollowThePose) {
   }
 }
 
+// The buffer-filling overload gives exactly the capsules of the returning
+// one, and replaces whatever the buffer held (here another body's capsules).
+TEST(Skeleton, CapsulesIntoABufferAreTheSame) {
+  const Skeleton s = Skeleton::humanoid(1.75f);
+  Pose pose = rest_pose(s);
+  pose.root += glm::vec3(1.0f, 0.0f, 2.0f);
+  pose.rotation[index(Joint::Hips)] = glm::angleAxis(0.7f, glm::vec3(0, 1, 0));
+  pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-1.2f, glm::vec3(0, 0, 1));
+  pose.rotation[index(Joint::RightUpLeg)] = glm::angleAxis(-0.5f, glm::vec3(1, 0, 0));
+  WorldPose w;
+  forward_kinematics(s, pose, w);
+  const auto expected = body_capsules(s, w);
+  std::vector<world::Capsule> buffer = body_capsules(Skeleton::humanoid(1.2f), rest_world(Skeleton::humanoid(1.2f)));
+  buffer.push_back(world::Capsule{glm::vec3(9.0f), glm::vec3(9.0f), 1.0f});
+  body_capsules(s, w, buffer);
+  ASSERT_EQ(buffer.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(buffer[i].a, expected[i].a) << i;
+    EXPECT_EQ(buffer[i].b, expected[i].b) << i;
+    EXPECT_EQ(buffer[i].radius, expected[i].radius) << i;
+  }
+}
+
 }  // namespace
 }  // namespace vh::motion

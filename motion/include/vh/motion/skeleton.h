@@ -93,5 +93,8 @@ bool within_limits(const glm::quat& q, const JointLimits& limits, float toleranc
 // a ball): pelvis, three torso segments, clavicles, neck, head (a short capsule
 // between chin and crown), upper arms, forearms, hands, thighs, shanks, feet, toes.
 std::vector<world::Capsule> body_capsules(const Skeleton& skeleton, const WorldPose& pose);
+// The same capsules written into out (its contents replaced), so a caller
+// posing many bodies a tick can keep one buffer instead of allocating for each.
+void body_capsules(const Skeleton& skeleton, const WorldPose& pose, std::vector<world::Capsule>& out);
 
 }  // namespace vh::motion
