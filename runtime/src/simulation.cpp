@@ -48,6 +48,13 @@ constexpr float kFinalApproach = 0.75f;
 // A root that starts off the walkable area closes the gap by this fraction
 // of the distance it walks.
 constexpr float kOffsetClosing = 0.5f;
+// A movable object is a crowd obstacle while it moves and for this long
+// after (s), if it is no wider than a crowd member may be (m, radius of its
+// footprint) and its underside is within kObstacleClearance (m) of the
+// walkable surface, so people walk into it, not under it.
+constexpr double kObstacleRestS = 0.5;
+constexpr float kObstacleMaxRadius = 1.0f;
+constexpr float kObstacleClearance = 0.5f;
 
 // Trace numbers are rounded so that the file reads well and diffs stay small;
 // 0.1 mm and 1e-4 rad are below anything a viewer can see.
@@ -93,11 +100,57 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
     rays_->set_body_color(agents_[i]->body.body, scene.agents[i].color);
 }
 
+bool Simulation::crowd_has_room() {
+  if (crowd_->agent_count() < crowd_->capacity()) return true;
+  if (crowd_->capacity() >= world::NavCrowd::kMaxAgents) return false;
+  crowd_->reserve(std::min(2 * crowd_->capacity(), world::NavCrowd::kMaxAgents));
+  return true;
+}
+
+void Simulation::track_obstacles(float dt) {
+  const auto rest_ticks = static_cast<std::uint64_t>(kObstacleRestS * options_.fps);
+  const auto footprint = [&](const world::Object& o) {
+    const world::Aabb b = world_.bounds(o.id);
+    return glm::vec3(0.5f * (b.min.x + b.max.x), b.min.y, 0.5f * (b.min.z + b.max.z));
+  };
+  std::erase_if(obstacles_, [&](CrowdObstacle& t) {
+    const world::Object* o = world_.get(t.object);
+    if (!o || o->held_by >= 0 || o->moved_tick + rest_ticks < tick_) {
+      crowd_->remove(t.member);
+      return true;
+    }
+    const glm::vec3 at = footprint(*o);
+    if (!crowd_->place(t.member, at, (at - t.at) / dt)) {
+      crowd_->remove(t.member);
+      return true;
+    }
+    t.at = at;
+    return false;
+  });
+  // Only what moved since the last tick can join.
+  if (world_.last_moved_tick() + 1 < tick_) return;
+  world_.for_each([&](const world::Object& o) {
+    if (!(o.desc.flags & world::kMovable) || o.held_by >= 0 || o.moved_tick + 1 < tick_) return;
+    if (std::any_of(obstacles_.begin(), obstacles_.end(), [&](const CrowdObstacle& t) { return t.object == o.id; }))
+      return;
+    const world::Aabb b = world_.bounds(o.id);
+    const float radius = 0.5f * std::max(b.max.x - b.min.x, b.max.z - b.min.z);
+    const glm::vec3 at = footprint(o);
+    const auto floor = nav_->nearest_point(at, radius);
+    if (!(radius > 0.0f && radius <= kObstacleMaxRadius) || !floor || at.y - floor->y > kObstacleClearance)
+      return;
+    if (!crowd_has_room()) return;
+    world::CrowdAgentParams p;
+    p.radius = radius;
+    p.height = std::max(b.max.y - b.min.y, 0.01f);
+    p.obstacle = true;
+    const int member = crowd_->add(at, p);
+    if (member >= 0) obstacles_.push_back({o.id, member, at});
+  });
+}
+
 void Simulation::join_crowd(Agent& a) {
-  if (crowd_->agent_count() >= crowd_->capacity()) {
-    if (crowd_->capacity() >= world::NavCrowd::kMaxAgents) return;
-    crowd_->reserve(std::min(2 * crowd_->capacity(), world::NavCrowd::kMaxAgents));
-  }
+  if (!crowd_has_room()) return;
   world::CrowdAgentParams p;
   p.radius = nav_->params().agent_radius;
   p.height = a.body.skeleton.height;
@@ -111,6 +164,7 @@ void Simulation::join_crowd(Agent& a) {
 }
 
 void Simulation::move_roots(float dt) {
+  track_obstacles(dt);
   std::vector<glm::vec3>& wanted = wanted_;
   wanted.resize(agents_.size());
   for (std::size_t i = 0; i < agents_.size(); ++i) {

@@ -189,4 +189,37 @@ TEST(Crowd, ManyAgentsCrossingARoomKeepApart) {
 }
 
 }  // namespace
+// A ball rolling straight at a walker (1 m/s along the walk's line, from the
+// far side) is a moving obstacle: the walker steps out of its way instead of
+// walking through it, and still arrives; once the ball rests it is no longer
+// in the crowd.
+TEST(Crowd, ABallRollingAtAWalkerIsSteppedRound) {
+  world::SceneDesc scene = floor_scene({person("ava", {-4.0f, 0.0f, 0.0f}, 1.5708f)});
+  world::ObjectDesc ball = box("ball", glm::vec3(0.3f), {4.0f, 0.0f, 0.0f});
+  ball.category = "ball";
+  ball.shape.kind = world::ShapeKind::Sphere;
+  ball.flags = world::kMovable;
+  scene.objects.push_back(ball);
+  Simulation sim(scene, {});
+  const world::ObjectId id = *sim.world().find_by_name("ball");
+  sim.instruct("walk to the east post", "ava");
+  float closest = INFINITY;
+  const int ticks = 20 * sim.fps();
+  for (int i = 0; i < ticks; ++i) {
+    // Rolls 7 m west over 7 s, then rests.
+    const float x = std::max(-3.0f, 4.0f - static_cast<float>(i + 1) / static_cast<float>(sim.fps()));
+    sim.world().set_transform(id, {x, 0.0f, 0.0f}, 0.0f, sim.tick());
+    sim.step();
+    const glm::vec3 a = sim.agent("ava")->body.root;
+    closest = std::min(closest, std::hypot(a.x - x, a.z));
+    if (sim.idle() && x <= -3.0f) break;
+  }
+  ASSERT_TRUE(sim.idle()) << said(sim);
+  // Root to ball centre: the crowd keeps a body's radius (0.25 m) and the
+  // ball's (0.15 m) apart, less 5 cm of slack.
+  EXPECT_GE(closest, 0.35f) << "walked through the ball";
+  const glm::vec3 a = sim.agent("ava")->body.root;
+  EXPECT_LT(std::hypot(a.x - kStop, a.z), 0.1f) << said(sim);
+}
+
 }  // namespace vh::runtime

@@ -479,8 +479,9 @@ struct NavCrowd::Impl {
     // (3 m), which turns a walker away from a person it would pass at arm's
     // length; the velocity-obstacle avoidance alone steers round people.
     ap.separationWeight = 0.0f;
-    ap.updateFlags = DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OBSTACLE_AVOIDANCE | DT_CROWD_OPTIMIZE_VIS |
-                     DT_CROWD_OPTIMIZE_TOPO;
+    ap.updateFlags = m.params.obstacle ? 0
+                                       : DT_CROWD_ANTICIPATE_TURNS | DT_CROWD_OBSTACLE_AVOIDANCE |
+                                             DT_CROWD_OPTIMIZE_VIS | DT_CROWD_OPTIMIZE_TOPO;
     ap.obstacleAvoidanceType = 0;
     ap.queryFilterType = 0;
     return crowd->addAgent(&m.position.x, &ap);
@@ -579,6 +580,21 @@ void NavCrowd::set_max_speed(int agent, float speed) {
 }
 
 bool NavCrowd::place(int agent, const glm::vec3& position) { return impl_->pin(impl_->member(agent), position); }
+
+bool NavCrowd::place(int agent, const glm::vec3& position, const glm::vec3& velocity) {
+  Impl::Member& m = impl_->member(agent);
+  if (!impl_->pin(m, position)) return false;
+  // What the others' avoidance reads of a neighbour: its velocity and the
+  // velocity it wants; requesting it keeps the two the same after steering.
+  const glm::vec3 v{velocity.x, 0.0f, velocity.z};
+  dtCrowdAgent* a = impl_->crowd->getEditableAgent(m.index);
+  dtVcopy(a->vel, &v.x);
+  dtVcopy(a->dvel, &v.x);
+  dtVcopy(a->nvel, &v.x);
+  impl_->crowd->requestMoveVelocity(m.index, &v.x);
+  m.velocity = v;
+  return true;
+}
 
 void NavCrowd::reserve(int max_agents) {
   if (max_agents < 1 || max_agents > kMaxAgents)

@@ -122,6 +122,10 @@ class Simulation {
  private:
   void act(Agent& agent, const par::Par& par);
   void join_crowd(Agent& agent);
+  bool crowd_has_room();
+  // Movable objects in motion on the walkable area join the crowd as
+  // obstacles the walkers steer round, and leave once they rest or are held.
+  void track_obstacles(float dt);
   // Locomotion for everyone: each walk steers, the crowd keeps them apart.
   void move_roots(float dt);
   void compose_pose(Agent& agent);
@@ -140,6 +144,12 @@ class Simulation {
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
   std::vector<glm::vec3> wanted_;  // move_roots' scratch: each walk's velocity this tick
+  struct CrowdObstacle {
+    world::ObjectId object;
+    int member = -1;      // in crowd_
+    glm::vec3 at{0.0f};   // its footprint's centre last tick
+  };
+  std::vector<CrowdObstacle> obstacles_;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<planner::AgentBody*> bodies_;  // agents_' bodies, for tasks that involve others
   parser::Parser parser_;

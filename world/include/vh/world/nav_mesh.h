@@ -120,6 +120,9 @@ struct CrowdAgentParams {
   float height = 1.8f;            // m, > 0
   float max_speed = 1.35f;        // m/s, > 0
   float max_acceleration = 1.2f;  // m/s², > 0
+  // Something its owner moves (a rolling ball): placed every tick with its
+  // velocity, which the others' avoidance anticipates; it avoids nobody.
+  bool obstacle = false;
 };
 
 // Several agents walking on one NavMesh and steering round each other
@@ -161,6 +164,8 @@ class NavCrowd {
   // at rest: for someone standing, whom the others' pushes must not move.
   // False (and the agent stays) when nothing walkable is near.
   bool place(int agent, const glm::vec3& position);
+  // The same, moving at velocity (m/s, horizontal): for an obstacle member.
+  bool place(int agent, const glm::vec3& position, const glm::vec3& velocity);
   // Room for this many agents in all; growing keeps every agent and its goal
   // (velocities restart from rest). Out of range throws std::invalid_argument.
   void reserve(int max_agents);
