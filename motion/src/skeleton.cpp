@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <glm/gtc/quaternion.hpp>
@@ -204,17 +205,16 @@ glm::vec3 angles_of(const AngleTerms& t) {
   return {std::atan2(-t.m12, t.m11), std::atan2(-t.m20, t.m00), z};
 }
 
-// atan2 to within 2e-6 rad (a minimax polynomial for atan on [0, 1]).
+// atan2 to within 2e-6 rad (a minimax polynomial for atan on [0, 1]), and
+// without branches: the joints' signs and octants vary call to call.
 float rough_atan2(float y, float x) {
   const float ax = std::abs(x), ay = std::abs(y);
-  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
-  if (!(hi > 0.0f)) return 0.0f;
-  const float t = lo / hi, t2 = t * t;
-  float r = t * (0.99997726f +
-                 t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f - t2 * 0.01172120f)))));
-  if (ay > ax) r = 1.57079633f - r;
-  if (x < 0.0f) r = 3.14159265f - r;
-  return y < 0.0f ? -r : r;
+  const float hi = std::max(std::max(ax, ay), std::numeric_limits<float>::min());
+  const float t = std::min(ax, ay) / hi, t2 = t * t;
+  const float a = t * (0.99997726f +
+                       t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f - t2 * 0.01172120f)))));
+  const float octant = ay > ax ? 1.57079633f - a : a;
+  return std::copysign(x < 0.0f ? 3.14159265f - octant : octant, y);
 }
 
 // True when the joint angles are surely within the limits: read with
