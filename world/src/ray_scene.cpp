@@ -13,6 +13,7 @@
 
 #include <embree3/rtcore.h>
 #include <glm/common.hpp>
+#include <glm/ext/vector_float4.hpp>
 #include <glm/geometric.hpp>
 
 #include "mesh.h"
@@ -108,22 +109,30 @@ glm::vec3 closest_on_segment(const glm::vec3& a, const glm::vec3& b, const glm::
 struct BodyGeometry {
   const std::vector<Capsule>* capsules = nullptr;
   const std::vector<std::uint32_t>* owner = nullptr;  // capsule -> body
+  // Each capsule's bounding sphere (centre, radius): most rays that reach a
+  // capsule's box in a crowd pass wide of it, and this rejects them first.
+  const std::vector<glm::vec4>* spheres = nullptr;
 };
+
+glm::vec4 bounding_sphere(const Capsule& c) {
+  return {(c.a + c.b) * 0.5f, 0.5f * glm::distance(c.a, c.b) + c.radius};
+}
 
 // The first t >= tnear where o + t d crosses the surface of capsule c (the
 // union of its lateral surface and end spheres: from outside, the earliest
 // entry into any of the three), or infinity. The ray is first moved to where
 // it passes the capsule's middle, so the quadratics' terms stay as small as
 // the capsule (from tens of metres away they would cancel to a float's
-// rounding), and a ray passing wide of the capsule's bounding sphere stops there.
-float capsule_hit(const glm::vec3& origin, const glm::vec3& d, float tnear, const Capsule& c) {
+// rounding), and a ray passing wide of its bounding sphere stops there.
+float capsule_hit(const glm::vec3& origin, const glm::vec3& d, float tnear, const glm::vec4& bound,
+                  const std::vector<Capsule>& capsules, unsigned prim) {
   constexpr float kNone = INFINITY;
   const float dd = glm::dot(d, d);
-  const glm::vec3 mid = (c.a + c.b) * 0.5f;
+  const glm::vec3 mid(bound);
   const float shift = glm::dot(mid - origin, d) / dd;
   const glm::vec3 o = origin + d * shift;
-  const float bound = 0.5f * glm::distance(c.a, c.b) + c.radius;
-  if (glm::dot(o - mid, o - mid) > bound * bound) return kNone;
+  if (glm::dot(o - mid, o - mid) > bound.w * bound.w) return kNone;
+  const Capsule& c = capsules[prim];
   const float near = tnear - shift;
   const float r2 = c.radius * c.radius;
   // Roots of a t^2 + 2 b t + k = 0, the first not before near.
@@ -171,7 +180,7 @@ std::optional<float> body_ray_hit(const BodyGeometry& g, const RTCIntersectConte
   if (body == ctx->ignore_body || body == ctx->ignore_body2) return std::nullopt;
   const glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
   const glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.capsules)[prim]);
+  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.spheres)[prim], *g.capsules, prim);
   if (!std::isfinite(t) || t > RTCRayN_tfar(ray, n, i)) return std::nullopt;
   return t;
 }
@@ -312,7 +321,8 @@ struct RayScene::Impl {
   // which body each is.
   std::vector<Capsule> body_capsules;
   std::vector<std::uint32_t> capsule_body;
-  BodyGeometry body_user{&body_capsules, &capsule_body};
+  std::vector<glm::vec4> body_spheres;
+  BodyGeometry body_user{&body_capsules, &capsule_body, &body_spheres};
   RTCGeometry body_geometry = nullptr;
   int refits = 0;  // since the bodies' BVH was last built
   std::vector<glm::vec3> body_colors;
@@ -374,6 +384,7 @@ struct RayScene::Impl {
     slots.clear();
     bodies.clear();
     body_capsules.clear();
+    body_spheres.clear();
     capsule_body.clear();
     static_slots.clear();
     top_entries.clear();
@@ -520,6 +531,7 @@ struct RayScene::Impl {
       const auto& caps = bs[i].capsules;
       bodies.push_back({body_capsules.size(), caps.size()});
       body_capsules.insert(body_capsules.end(), caps.begin(), caps.end());
+      for (const Capsule& c : caps) body_spheres.push_back(bounding_sphere(c));
       capsule_body.insert(capsule_body.end(), caps.size(), static_cast<std::uint32_t>(i));
     }
     if (!body_capsules.empty()) {
@@ -588,6 +600,7 @@ struct RayScene::Impl {
         Capsule& mine = body_capsules[b.first + k];
         if (caps[k].a == mine.a && caps[k].b == mine.b && caps[k].radius == mine.radius) continue;
         mine = caps[k];
+        body_spheres[b.first + k] = bounding_sphere(mine);
         bodies_moved = true;
       }
     }
