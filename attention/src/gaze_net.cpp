@@ -343,12 +343,14 @@ bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
 
 // Whether at least `enough` of the target's sample points can be seen (the
 // ray count stops once that is known).
-// glance: a coarse look (the periphery's), fewer rays at a body.
+// glance: a coarse look (the periphery's, or a walker's at its
+// destination), one ray packet at an object or a body.
 bool target_visible(const GazeTarget& t, const Perception& p, const glm::vec3& eye, float enough,
                     bool glance = false) {
   if (!p.rays) return true;
   switch (t.kind) {
-    case GazeTarget::Kind::Object: return p.rays->visibility(eye, t.object, p.self_body, enough) >= enough;
+    case GazeTarget::Kind::Object:
+      return p.rays->visibility(eye, t.object, p.self_body, enough, glance) >= enough;
     case GazeTarget::Kind::Body:
       return p.rays->body_visibility(eye, t.body, p.self_body, enough, glance) >= enough;
     case GazeTarget::Kind::Point: return true;
@@ -380,7 +382,9 @@ void GazeNet::perceive(Entry& e, const Tick& k) {
   }
   if (k.now - pc.checked >= params_.visibility_refresh_s - 1e-9) {
     bool field = in_field(yaw_pitch_of(*pos, k.body), state_, params_);
-    pc.visible = field && target_visible(e.request.target, k.p, k.body.eye, params_.min_visible_fraction);
+    // Walking, the destination is only glanced at for whether it is in sight.
+    pc.visible = field && target_visible(e.request.target, k.p, k.body.eye, params_.min_visible_fraction,
+                                         e.mode == Mode::Locomotion);
     pc.checked = k.now;
   }
   // Position and velocity are what the agent saw, not what is.

@@ -412,22 +412,27 @@ struct RayScene::Impl {
     for (const auto& v : m.vertices) lo = glm::min(lo, v), hi = glm::max(hi, v);
     const glm::vec3 centre = (lo + hi) * 0.5f;
     const float tie = 1e-4f * std::max(1e-3f, glm::length(hi - lo));
-    std::vector<glm::vec3> out{centre};
-    for (int dx = -1; dx <= 1; ++dx) {
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dz = -1; dz <= 1; ++dz) {
-          if (dx == 0 && dy == 0 && dz == 0) continue;
-          const glm::vec3 d = glm::normalize(glm::vec3(dx, dy, dz));
-          float best = -INFINITY;
-          for (const auto& v : m.vertices) best = std::max(best, glm::dot(v - centre, d));
-          glm::vec3 sum(0.0f);
-          int n = 0;
-          for (const auto& v : m.vertices) {
-            if (glm::dot(v - centre, d) >= best - tie) sum += v, ++n;
-          }
-          out.push_back(centre + (sum / static_cast<float>(n) - centre) * kSampleInset);
-        }
+    // The 8 corner directions first (a coarse look takes only those), then
+    // the centre, then the 18 face and edge directions.
+    const auto toward = [&](const glm::vec3& dir) {
+      const glm::vec3 d = glm::normalize(dir);
+      float best = -INFINITY;
+      for (const auto& v : m.vertices) best = std::max(best, glm::dot(v - centre, d));
+      glm::vec3 sum(0.0f);
+      int n = 0;
+      for (const auto& v : m.vertices) {
+        if (glm::dot(v - centre, d) >= best - tie) sum += v, ++n;
       }
+      return centre + (sum / static_cast<float>(n) - centre) * kSampleInset;
+    };
+    std::vector<glm::vec3> out;
+    for (const bool corners : {true, false}) {
+      if (!corners) out.push_back(centre);
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz)
+            if ((dx != 0 || dy != 0 || dz != 0) && (dx != 0 && dy != 0 && dz != 0) == corners)
+              out.push_back(toward(glm::vec3(dx, dy, dz)));
     }
     return out;
   }
@@ -746,14 +751,16 @@ RayHit RayScene::intersect(const glm::vec3& origin, const glm::vec3& dir, float 
   return out;
 }
 
-float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_body, float enough) const {
+float RayScene::visibility(const glm::vec3& eye, ObjectId object, int ignore_body, float enough,
+                           bool coarse) const {
   const auto& slots = impl_->slots;
   if (!object.valid() || object.index >= slots.size()) return 0.0f;
   const Impl::SlotRecord& r = slots[object.index];
   if (!r.live || r.generation != object.generation) return 0.0f;
+  const std::size_t n = coarse ? std::min<std::size_t>(kCoarseObjectPoints, r.samples.size()) : r.samples.size();
   std::vector<glm::vec3> points;
-  points.reserve(r.samples.size());
-  for (const auto& s : r.samples) points.push_back(r.pose.apply(s));
+  points.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) points.push_back(r.pose.apply(r.samples[i]));
   QueryContext ctx = make_context(ignore_body, -1, object.index);
   return impl_->fraction_visible(eye, points, ctx, enough);
 }

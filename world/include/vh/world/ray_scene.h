@@ -87,7 +87,11 @@ class RayScene {
   // invalid id. With enough < 1 the count may stop early, once that fraction
   // is known to be visible: the result is then at least enough (not exact),
   // and a result below enough is still exact.
-  float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1, float enough = 1.0f) const;
+  // coarse: only the kCoarseObjectPoints corner samples (one ray packet),
+  // for a glance.
+  float visibility(const glm::vec3& eye, ObjectId object, int ignore_body = -1, float enough = 1.0f,
+                   bool coarse = false) const;
+  static constexpr std::size_t kCoarseObjectPoints = 8;
   // The same for a body: the ends and midpoint of each of its capsules'
   // axes (coarse: the midpoints of at most kCoarseBodyPoints capsules spread
   // evenly over the body's list, one ray packet, for a glance at the
