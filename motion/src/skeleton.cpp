@@ -1,6 +1,7 @@
 #include "vh/motion/skeleton.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -291,10 +292,12 @@ void body_capsules(const Skeleton& skeleton, const WorldPose& pose, std::vector<
   auto at = [&](Joint j) { return p[index(j)]; };
   // A point in joint j's frame, offset by a fraction of height.
   auto local = [&](Joint j, glm::vec3 frac) { return p[index(j)] + o[index(j)] * (frac * h); };
-  c.clear();
-  c.reserve(23);
+  // Written in place: the buffer is sized once for all of them.
+  constexpr std::size_t kCapsules = 23;
+  c.resize(kCapsules);
+  std::size_t n = 0;
   auto add = [&](glm::vec3 a, glm::vec3 b, float radius_frac) {
-    c.push_back(world::Capsule{a, b, radius_frac * h});
+    c[n++] = world::Capsule{a, b, radius_frac * h};
   };
   // Radii are half the typical segment breadths (Winter, Table 4.1 circumferences
   // / 2π), e.g. chest depth ≈ 0.13 H, thigh ≈ 0.08 H, upper arm ≈ 0.05 H.
@@ -332,6 +335,7 @@ void body_capsules(const Skeleton& skeleton, const WorldPose& pose, std::vector<
     add(local(foot, {0.0f, foot_r - 0.039f, -0.025f}), at(toe), foot_r);
     add(at(toe), local(toe, {0.0f, 0.0f, skeleton.toe_length / h - 0.015f}), 0.015f);
   }
+  assert(n == kCapsules);
 }
 
 }  // namespace vh::motion
