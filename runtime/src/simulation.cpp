@@ -90,6 +90,8 @@ Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
   if (options_.fps < 1 || options_.fps > 1000)
     throw InputError({}, "--fps must be between 1 and 1000, got " + std::to_string(options_.fps));
   if (options_.trace_every < 1) options_.trace_every = 1;
+  if (!(options_.said_seconds > 0.0))
+    throw InputError({}, "said_seconds must be above 0, got " + std::to_string(options_.said_seconds));
   for (const world::AgentDesc& d : scene.agents) add_agent(d);
   rays_ = std::make_unique<world::RayScene>(world_);
   nav_ = std::make_unique<world::NavMesh>(world_, world::nav_mesh_params(scene));
@@ -322,6 +324,7 @@ void Simulation::event(const std::string& agent, const char* type, ordered_json 
 void Simulation::say(Agent& agent, const std::string& text) {
   event(agent.body.name, "say", {{"text", text}});
   said_.push_back({time(), agent.body.name, text});
+  while (said_.front().t < time() - options_.said_seconds) said_.pop_front();
   narrate(agent.body.name, "\"" + text + "\"");
 }
 

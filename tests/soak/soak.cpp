@@ -252,6 +252,7 @@ int main(int argc, char** argv) {
   so.fps = opt.fps;
   so.seed = opt.seed;
   so.trace_every = opt.fps * 10;  // a trace frame every 10 s: the soak watches memory, not the trace
+  so.said_seconds = 60.0;         // nothing here reads further back; hours of speech would grow
   try {
     Simulation sim(vh::world::default_scene(), so);
     add_agents(sim, opt.agents, rng);

@@ -8,7 +8,9 @@
 // walk steers along its own path (motion::Locomotion) and the crowd only
 // avoids — a walker slows or steps aside for the others and stays on the
 // navigation mesh; someone standing is an obstacle that pushes do not move.
+#include <cmath>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <random>
 #include <string>
@@ -30,6 +32,10 @@ struct SimOptions {
   int fps = 60;             // ticks per second, [1, 1000]
   std::uint64_t seed = 1;   // seeds every agent's random stream
   int trace_every = 1;      // record a trace frame every N ticks, >= 1
+  // said() keeps what was said over the last this many seconds (> 0): a
+  // story keeps it all (its expectations may look back over any span); a
+  // run of hours bounds it so memory stays flat.
+  double said_seconds = INFINITY;
 };
 
 // A line of what happened, for the terminal.
@@ -111,7 +117,7 @@ class Simulation {
   // Records a line an agent speaks (a say event) and narrates it.
   void say(Agent& agent, const std::string& text);
   // Every line spoken so far, in order (agent = the speaker).
-  const std::vector<Narration>& said() const { return said_; }
+  const std::deque<Narration>& said() const { return said_; }
 
   // Brings a new agent into the running scene (a person entering the room).
   // Throws InputError if the name is taken.
@@ -155,7 +161,7 @@ class Simulation {
   parser::Parser parser_;
   io::TraceWriter trace_;
   std::vector<Narration> narration_;
-  std::vector<Narration> said_;
+  std::deque<Narration> said_;
   std::uint64_t tick_ = 0;
   SimStats stats_;
   SimProfile profile_;
