@@ -673,7 +673,20 @@ void SearchTask::start(TaskContext& ctx) {
 
 TaskStatus SearchTask::step(TaskContext& ctx) {
   AgentBody& a = ctx.agent;
+  // Someone searching gives up after a while, whatever else holds the eyes
+  // or the body.
+  if (ctx.now - started_ > kSearchPatience) {
+    reason_ = "I can't find the " + plain(place_.name()) + ".";
+    return TaskStatus::Failed;
+  }
   if (turn_to_) {
+    // A walk that starts meanwhile owns the heading: the turn is dropped and
+    // the search goes on from wherever the walk faces.
+    if (a.locomotion.active()) {
+      turn_to_.reset();
+      post(ctx);
+      return TaskStatus::Running;
+    }
     float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
     float err = wrap(*turn_to_ - a.heading);
     a.heading = wrap(a.heading + std::clamp(err, -rate, rate));
@@ -681,11 +694,6 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
     turn_to_.reset();
     post(ctx);
     return TaskStatus::Running;
-  }
-  // Someone searching gives up after a while, whatever else holds the eyes.
-  if (ctx.now - started_ > kSearchPatience) {
-    reason_ = "I can't find the " + plain(place_.name()) + ".";
-    return TaskStatus::Failed;
   }
   switch (a.gaze.status(request_)) {
     case attention::RequestStatus::Found:

@@ -1,6 +1,7 @@
 // Arm tasks through the whole pipeline on the default scene: preparatory walks,
 // eye leads hand, taking, carrying, putting down, giving, switching, and
 // failures said in words.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -166,6 +167,58 @@ TEST(Manipulation, SearchFindsTheKeys) {
   sim.instruct("look for the keys", "ava");
   sim.run_until_idle(30.0);
   EXPECT_NE(said(sim).find("There it is: the keys."), std::string::npos) << said(sim);
+}
+
+// A search that finds nothing turns the body round; walks told during that
+// turn take the heading, and the search still gives up within its patience.
+// (The 600 s soak once found a search turning against walks for ever; this
+// scene does not recreate that exact interleaving: the fix, patience before
+// the turn, is checked by the soak.)
+TEST(Manipulation, ASearchTurningRoundWhileWalksGoOnStillEnds) {
+  world::SceneDesc scene;
+  scene.name = "hidden";
+  scene.file = "<test>";
+  const auto box = [](const char* name, const char* category, glm::vec3 size, glm::vec3 at) {
+    world::ObjectDesc o;
+    o.name = name;
+    o.category = category;
+    o.shape.size = size;
+    o.position = at;
+    return o;
+  };
+  scene.objects.push_back(box("floor", "floor", {14.0f, 0.1f, 14.0f}, {0.0f, -0.1f, 0.0f}));
+  scene.objects.push_back(box("north_post", "post", {0.2f, 1.2f, 0.2f}, {0.0f, 0.0f, 6.0f}));
+  scene.objects.push_back(box("south_post", "post", {0.2f, 1.2f, 0.2f}, {0.0f, 0.0f, -6.0f}));
+  // The cup stands inside a closed crate: no ray reaches it.
+  scene.objects.push_back(box("crate", "crate", {1.0f, 1.0f, 1.0f}, {3.0f, 0.0f, 3.0f}));
+  world::ObjectDesc cup = box("cup", "cup", {0.08f, 0.1f, 0.08f}, {3.0f, 0.4f, 3.0f});
+  cup.flags = world::kMovable;
+  scene.objects.push_back(cup);
+  world::AgentDesc ava;
+  ava.name = "ava";
+  scene.agents.push_back(ava);
+  Simulation sim(scene, {});
+  sim.instruct("look for the cup", "ava");
+  const float heading = sim.agent("ava")->body.heading;
+  const auto searching = [&] {
+    const auto running = sim.agent("ava")->tasks.running();
+    return std::find(running.begin(), running.end(), "search") != running.end();
+  };
+  bool turned = false, north = true;
+  int t = 0;
+  for (; t < 90 * sim.fps() && (!turned || searching()); ++t) {
+    sim.step();
+    if (!turned && std::abs(sim.agent("ava")->body.heading - heading) > 0.2f) turned = true;
+    // A new walk every 2 s, each interrupting the last: the legs never rest.
+    if (turned && t % (2 * sim.fps()) == 0) {
+      sim.instruct(north ? "walk to the north post" : "walk to the south post", "ava");
+      north = !north;
+    }
+  }
+  ASSERT_TRUE(turned) << "the search never turned round: " << said(sim);
+  EXPECT_FALSE(searching()) << said(sim);
+  EXPECT_LT(t, 50 * sim.fps()) << "the search outlived its patience (45 s)";
+  EXPECT_NE(said(sim).find("I can't find the cup."), std::string::npos) << said(sim);
 }
 
 }  // namespace
