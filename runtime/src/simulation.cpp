@@ -553,8 +553,8 @@ void Simulation::step() {
 
   // World update: bodies follow the poses.
   for (auto& a : agents_) {
-    auto caps = motion::body_capsules(a->body.skeleton, a->body.world_pose);
-    world_.set_body(a->body.body, caps, tick_);
+    motion::body_capsules(a->body.skeleton, a->body.world_pose, capsules_);
+    world_.set_body(a->body.body, capsules_, tick_);
   }
   nav_->update(world_);
   split(profile_.world);

@@ -150,6 +150,7 @@ class Simulation {
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
   std::vector<glm::vec3> wanted_;  // move_roots' scratch: each walk's velocity this tick
+  std::vector<world::Capsule> capsules_;  // step's scratch: one body's capsules
   struct CrowdObstacle {
     world::ObjectId object;
     int member = -1;      // in crowd_
