@@ -142,16 +142,6 @@ const char* to_string(RequestStatus s) {
   return "unknown";
 }
 
-struct GazeNet::Bid {
-  Key key;
-  std::string behavior;
-  GazeTarget target;
-  std::string site;        // aim at this site of an object target ("grasp")
-  double priority = 0.0;
-  double posted = 0.0;     // for latency
-  bool is_target = false;  // the request's own target (fixating() reports it)
-};
-
 struct GazeNet::Tick {
   double now;
   BodyFrame body;
@@ -244,15 +234,9 @@ std::optional<glm::vec3> GazeNet::target_point(const GazeTarget& t, const world:
     case GazeTarget::Kind::Body: {
       const auto& bodies = w.bodies();
       if (t.body < 0 || t.body >= static_cast<int>(bodies.size())) return std::nullopt;
-      const auto& caps = bodies[static_cast<std::size_t>(t.body)].capsules;
-      if (caps.empty()) return std::nullopt;
-      // The highest capsule end is the head.
-      glm::vec3 top = caps.front().a;
-      for (const auto& c : caps) {
-        if (c.a.y > top.y) top = c.a;
-        if (c.b.y > top.y) top = c.b;
-      }
-      return top;
+      const world::Body& b = bodies[static_cast<std::size_t>(t.body)];
+      if (b.capsules.empty()) return std::nullopt;
+      return b.top;  // the head
     }
   }
   return std::nullopt;
@@ -1039,7 +1023,8 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   sense_periphery(k);
 
   // 2. Bids from every level.
-  std::vector<Bid> bids;
+  std::vector<Bid>& bids = bids_;
+  bids.clear();
   for (Entry& e : intentions_) step_entry(e, k, bids);
   for (const CollisionThreat& t : threats_) {
     Bid b;

@@ -164,7 +164,9 @@ float World::distance(ObjectId a, ObjectId b) const {
 }
 
 int World::add_body(std::string agent) {
-  bodies_.push_back(Body{std::move(agent), {}, glm::vec3(0.0f), 0});
+  Body b;
+  b.agent = std::move(agent);
+  bodies_.push_back(std::move(b));
   ++layout_version_;
   return static_cast<int>(bodies_.size()) - 1;
 }
@@ -174,7 +176,12 @@ void World::set_body(int body, std::span<const Capsule> capsules, std::uint64_t 
   Body& b = bodies_[static_cast<std::size_t>(body)];
   b.capsules.assign(capsules.begin(), capsules.end());
   b.centre = glm::vec3(0.0f);
-  for (const Capsule& c : capsules) b.centre += c.a + c.b;
+  b.top = capsules.empty() ? glm::vec3(0.0f) : capsules.front().a;
+  for (const Capsule& c : capsules) {
+    b.centre += c.a + c.b;
+    if (c.a.y > b.top.y) b.top = c.a;
+    if (c.b.y > b.top.y) b.top = c.b;
+  }
   if (!capsules.empty()) b.centre /= static_cast<float>(2 * capsules.size());
   b.moved_tick = tick;
 }

@@ -270,6 +270,17 @@ class GazeNet {
     int sub = 0;
     bool operator==(const Key&) const = default;
   };
+  // One level's claim on the eyes this update.
+  struct Bid {
+    Key key;
+    std::string behavior;
+    GazeTarget target;
+    std::string site;        // aim at this site of an object target ("grasp")
+    double priority = 0.0;
+    double posted = 0.0;     // for latency
+    bool is_target = false;  // the request's own target (fixating() reports it)
+  };
+  std::vector<Bid> bids_;  // run()'s scratch, kept so its room is reused
   std::optional<Key> current_;
   bool current_is_target_ = false;  // the current bid is its request's own target
   GazeTarget current_target_;

@@ -48,6 +48,7 @@ struct Body {
   std::string agent;
   std::vector<Capsule> capsules;
   glm::vec3 centre{0.0f};  // mean of the capsules' end points (m): where the body is, for perception
+  glm::vec3 top{0.0f};     // the highest capsule end (the first of equals): the head, to look at
   std::uint64_t moved_tick = 0;
 };
 
