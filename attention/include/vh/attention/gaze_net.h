@@ -131,7 +131,7 @@ struct BodyFrame {
 // and no spontaneous looking (the gaze rests ahead when idle).
 struct Perception {
   const world::World& world;
-  const world::RayScene* rays = nullptr;  // what can be seen (a crowd's may be a few ticks behind the world)
+  const world::RayScene* rays = nullptr;  // what can be seen (null: everything is)
   int self_body = -1;                     // the agent's own body (its eyes sit inside it)
   std::uint64_t tick = 0;                 // World's tick, for Object::moved_tick
   std::mt19937_64* rng = nullptr;         // null: the GazeNet's own stream (GazeParams::seed)
