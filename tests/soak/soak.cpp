@@ -41,6 +41,21 @@
 #include "vh/runtime/simulation.h"
 #include "vh/world/scene.h"
 
+// Under AddressSanitizer RSS says nothing about leaks: freed memory waits in
+// its quarantine (up to 256 MB) and glibc's heap counters read 0. The memory
+// check is for the plain build; ASan reports real leaks itself.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 namespace {
 
 using vh::runtime::Agent;
@@ -355,7 +370,9 @@ int main(int argc, char** argv) {
       if (worst_excess[j] > 1e-3f)
         std::printf("soak: %s went up to %.3f rad beyond its limits\n",
                     vh::motion::joint_name(static_cast<vh::motion::Joint>(j)), worst_excess[j]);
-    if (rss_growth > opt.rss_bound_mb) {
+    if (kAddressSanitizer) {
+      std::printf("soak: memory not judged: AddressSanitizer keeps freed memory in quarantine, so RSS grows\n");
+    } else if (rss_growth > opt.rss_bound_mb) {
       char buf[256];
       std::snprintf(buf, sizeof buf, "resident memory grew by %.1f MB over the second half (%.1f -> %.1f MB), over the bound of %.1f MB",
                     rss_growth, rss[1], rss[3], opt.rss_bound_mb);
