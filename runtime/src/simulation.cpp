@@ -138,7 +138,9 @@ void Simulation::track_obstacles(float dt) {
     const world::Aabb b = world_.bounds(o.id);
     const float radius = 0.5f * std::max(b.max.x - b.min.x, b.max.z - b.min.z);
     const glm::vec3 at = footprint(o);
-    const auto floor = nav_->nearest_point(at, radius);
+    // The walkable area keeps a body's radius from walls and furniture, so a
+    // ball rolling along a wall is that far from it.
+    const auto floor = nav_->nearest_point(at, radius + nav_->params().agent_radius);
     if (!(radius > 0.0f && radius <= kObstacleMaxRadius) || !floor || at.y - floor->y > kObstacleClearance)
       return;
     if (!crowd_has_room()) return;
