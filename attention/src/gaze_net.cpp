@@ -734,42 +734,42 @@ void GazeNet::sense_periphery(const Tick& k) {
   // still holds a motion sample, the scan would only clear what is clear.
   const bool any_moved = !first && k.p.tick > last_tick_ && w.last_moved_tick() > last_tick_;
   if (any_moved || object_motion_) {
-  object_motion_ = false;
-  w.for_each([&](const world::Object& o) {
-    if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
-    Percept& pc = object_percepts_[o.id.index];
-    if (pc.generation != o.id.generation) pc = Percept{o.id.generation};
-    bool moved = !first && o.moved_tick > last_tick_ && k.p.tick > last_tick_;
-    if (!moved) {
-      pc.valid = false;
-      pc.velocity = glm::vec3(0.0f);
-      return;
-    }
-    glm::vec3 c = w.bounds(o.id).center();
-    sample(k.now, c, 1.0f, pc);
-    object_motion_ = true;
-    if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
-    // Any move nearby may change the idle view (it may have left the field).
-    view_dirty_ = true;
-    if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
-    YawPitch yp = yaw_pitch_of(c, k.body);
-    if (!in_field(yp, state_, params_)) return;
-    GazeTarget t;
-    t.kind = GazeTarget::Kind::Object;
-    t.object = o.id;
-    t.name = o.desc.name;
-    float tc = 0, closest = 0;
-    bool threat = collision_course(c, pc.velocity, tc, closest);
-    if (threat && visible_now(t, pc)) {
-      add_threat({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
-      return;
-    }
-    if (already_attended(t)) return;
-    bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
-    if (!peripheral || k.now - pc.rolled < params_.capture_refractory_s) return;
-    if (!visible_now(t, pc)) return;
-    roll(t, pc, params_.distractibility * diffuse, false, false);
-  });
+    object_motion_ = false;
+    w.for_each([&](const world::Object& o) {
+      if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
+      Percept& pc = object_percepts_[o.id.index];
+      if (pc.generation != o.id.generation) pc = Percept{o.id.generation};
+      bool moved = !first && o.moved_tick > last_tick_ && k.p.tick > last_tick_;
+      if (!moved) {
+        pc.valid = false;
+        pc.velocity = glm::vec3(0.0f);
+        return;
+      }
+      glm::vec3 c = w.bounds(o.id).center();
+      sample(k.now, c, 1.0f, pc);
+      object_motion_ = true;
+      if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
+      // Any move nearby may change the idle view (it may have left the field).
+      view_dirty_ = true;
+      if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
+      YawPitch yp = yaw_pitch_of(c, k.body);
+      if (!in_field(yp, state_, params_)) return;
+      GazeTarget t;
+      t.kind = GazeTarget::Kind::Object;
+      t.object = o.id;
+      t.name = o.desc.name;
+      float tc = 0, closest = 0;
+      bool threat = collision_course(c, pc.velocity, tc, closest);
+      if (threat && visible_now(t, pc)) {
+        add_threat({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
+        return;
+      }
+      if (already_attended(t)) return;
+      bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
+      if (!peripheral || k.now - pc.rolled < params_.capture_refractory_s) return;
+      if (!visible_now(t, pc)) return;
+      roll(t, pc, params_.distractibility * diffuse, false, false);
+    });
   }
 
   // Other agents' bodies: moving in the periphery, or entering the field.
@@ -791,11 +791,11 @@ void GazeNet::sense_periphery(const Tick& k) {
   // Observers' rankings are spread over the period by body index, so a crowd
   // does not re-rank all on one tick.
   const bool crowd = bodies.size() > most + 1;
-  if (!crowd || near_bodies_ != bodies.size() ||
-      k.now - near_at_ >= params_.sensed_people_refresh_s - 1e-9) {
+  if (!crowd || sensed_bodies_ != bodies.size() ||
+      k.now - sensed_at_ >= params_.sensed_people_refresh_s - 1e-9) {
     const double phase = std::fmod(0.6180339887 * std::max(0, k.p.self_body), 1.0);
-    near_at_ = near_bodies_ == bodies.size() ? k.now : k.now - params_.sensed_people_refresh_s * phase;
-    near_bodies_ = bodies.size();
+    sensed_at_ = sensed_bodies_ == bodies.size() ? k.now : k.now - params_.sensed_people_refresh_s * phase;
+    sensed_bodies_ = bodies.size();
     ranking_.clear();
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;

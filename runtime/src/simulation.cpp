@@ -111,8 +111,8 @@ bool Simulation::crowd_has_room() {
 
 void Simulation::track_obstacles(float dt) {
   const auto rest_ticks = static_cast<std::uint64_t>(kObstacleRestS * options_.fps);
-  const auto footprint = [&](const world::Object& o) {
-    const world::Aabb b = world_.bounds(o.id);
+  // The centre of an object's underside.
+  const auto footprint = [](const world::Aabb& b) {
     return glm::vec3(0.5f * (b.min.x + b.max.x), b.min.y, 0.5f * (b.min.z + b.max.z));
   };
   std::erase_if(obstacles_, [&](CrowdObstacle& t) {
@@ -121,7 +121,7 @@ void Simulation::track_obstacles(float dt) {
       crowd_->remove(t.member);
       return true;
     }
-    const glm::vec3 at = footprint(*o);
+    const glm::vec3 at = footprint(world_.bounds(t.object));
     if (!crowd_->place(t.member, at, (at - t.at) / dt)) {
       crowd_->remove(t.member);
       return true;
@@ -137,12 +137,12 @@ void Simulation::track_obstacles(float dt) {
       return;
     const world::Aabb b = world_.bounds(o.id);
     const float radius = 0.5f * std::max(b.max.x - b.min.x, b.max.z - b.min.z);
-    const glm::vec3 at = footprint(o);
+    if (!(radius > 0.0f && radius <= kObstacleMaxRadius)) return;
+    const glm::vec3 at = footprint(b);
     // The walkable area keeps a body's radius from walls and furniture, so a
     // ball rolling along a wall is that far from it.
     const auto floor = nav_->nearest_point(at, radius + nav_->params().agent_radius);
-    if (!(radius > 0.0f && radius <= kObstacleMaxRadius) || !floor || at.y - floor->y > kObstacleClearance)
-      return;
+    if (!floor || at.y - floor->y > kObstacleClearance) return;
     if (!crowd_has_room()) return;
     world::CrowdAgentParams p;
     p.radius = radius;

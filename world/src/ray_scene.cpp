@@ -124,15 +124,15 @@ glm::vec4 bounding_sphere(const Capsule& c) {
 // it passes the capsule's middle, so the quadratics' terms stay as small as
 // the capsule (from tens of metres away they would cancel to a float's
 // rounding), and a ray passing wide of its bounding sphere stops there.
+// bound: the capsule's bounding sphere.
 float capsule_hit(const glm::vec3& origin, const glm::vec3& d, float tnear, const glm::vec4& bound,
-                  const std::vector<Capsule>& capsules, unsigned prim) {
+                  const Capsule& c) {
   constexpr float kNone = INFINITY;
   const float dd = glm::dot(d, d);
   const glm::vec3 mid(bound);
   const float shift = glm::dot(mid - origin, d) / dd;
   const glm::vec3 o = origin + d * shift;
   if (glm::dot(o - mid, o - mid) > bound.w * bound.w) return kNone;
-  const Capsule& c = capsules[prim];
   const float near = tnear - shift;
   const float r2 = c.radius * c.radius;
   // Roots of a t^2 + 2 b t + k = 0, the first not before near.
@@ -180,7 +180,7 @@ std::optional<float> body_ray_hit(const BodyGeometry& g, const RTCIntersectConte
   if (body == ctx->ignore_body || body == ctx->ignore_body2) return std::nullopt;
   const glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
   const glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.spheres)[prim], *g.capsules, prim);
+  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.spheres)[prim], (*g.capsules)[prim]);
   if (!std::isfinite(t) || t > RTCRayN_tfar(ray, n, i)) return std::nullopt;
   return t;
 }

@@ -322,8 +322,8 @@ class GazeNet {
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
-  // The people sensed, in body order, ranked at near_at_ (s) among
-  // near_bodies_ bodies, with their percepts: kept together so the update
+  // The people sensed, in body order, ranked at sensed_at_ (s) among
+  // sensed_bodies_ bodies, with their percepts: kept together so the update
   // reads a few contiguous records, not one scattered across every body's
   // slot in body_percepts_, which holds the percepts of those not sensed.
   struct Sensed {
@@ -332,8 +332,8 @@ class GazeNet {
   };
   std::vector<Sensed> sensed_, resensed_;
   std::vector<std::pair<float, std::size_t>> ranking_;  // scratch: (squared distance, body)
-  double near_at_ = -1e9;
-  std::size_t near_bodies_ = 0;
+  double sensed_at_ = -1e9;
+  std::size_t sensed_bodies_ = 0;
   // Some object percept holds a motion sample (an object moved lately).
   bool object_motion_ = false;
   std::uint64_t views_rendered_ = 0;
