@@ -13,8 +13,8 @@ option(WERROR "Treat compiler warnings as errors" OFF)
 option(VH_BUILD_TESTS "Build the test suite" ON)
 option(VH_BUILD_BENCH "Build the benchmarks" ON)
 
-# Warnings and sanitizer flags are INTERFACE targets linked PRIVATE by every
-# project target, so third-party code keeps its own flags.
+# Warnings are an INTERFACE target linked PRIVATE by every project target, so
+# third-party code keeps its own flags.
 add_library(vh_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports std::string concatenation inlined at -O2 as an
 # overlapping memcpy (GCC bug 105329), a false positive.
@@ -22,6 +22,10 @@ target_compile_options(vh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${WERROR}>:-
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 add_library(vh::warnings ALIAS vh_warnings)
 
+# The sanitizers, unlike the warnings, are global: every object linked into one
+# binary (GoogleTest, the header-only libraries' code compiled into ours) must be
+# instrumented alike, or ASan misses overflows through them and reports false
+# container-overflow errors.
 if(ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -42,6 +46,7 @@ include(cmake/Embed.cmake)
 include(cmake/Module.cmake)
 
 # Bottom to top: a module only links modules listed before it.
+add_subdirectory(base)
 add_subdirectory(data)
 add_subdirectory(par)
 add_subdirectory(world)

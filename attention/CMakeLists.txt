@@ -1,1 +1,1 @@
-vh_module(attention PUBLIC vh::world vh::motion)
+vh_module(attention PUBLIC vh::world)

@@ -1,1 +1,1 @@
-vh_module(par PUBLIC nlohmann_json::nlohmann_json PRIVATE vh::data)
+vh_module(par PUBLIC vh::base nlohmann_json::nlohmann_json PRIVATE vh::data)

@@ -10,7 +10,7 @@ function(vh_module_tests module)
   gtest_discover_tests(test_${module} PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(m par world parser motion attention planner io runtime)
+foreach(m base par world parser motion attention planner io runtime)
   vh_module_tests(${m})
 endforeach()
 

@@ -7,13 +7,13 @@
 
 #include <glm/geometric.hpp>
 
+#include "vh/base/angles.h"
 #include "vh/attention/spontaneous_looking.h"
 
 namespace vh::attention {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kDeg = kPi / 180.0f;
+constexpr float kDeg = kDegToRad;
 
 // Mechanical limits: eye in head, and head on the body (yaw, pitch).
 constexpr float kEyeMechanicalDeg = 45.0f;
@@ -36,11 +36,6 @@ constexpr float kMinConspicuity = 24.0f;
 // Sub-key of a search or track bid that is the request's own target.
 constexpr int kTargetSub = 1 << 20;
 
-float wrap(float a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
 
 glm::vec3 direction_of(float heading, float yaw, float pitch) {
   float y = heading + yaw;
@@ -66,7 +61,7 @@ struct YawPitch {
 YawPitch yaw_pitch_of(const glm::vec3& p, const BodyFrame& body) {
   glm::vec3 d = p - body.eye;
   float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
-  return {wrap(std::atan2(d.x, d.z) - body.heading), std::atan2(d.y, horizontal)};
+  return {wrap_angle(heading_of(d) - body.heading), std::atan2(d.y, horizontal)};
 }
 
 float minimum_jerk(float tau) {
@@ -146,7 +141,7 @@ struct GazeNet::Tick {
   double now;
   BodyFrame body;
   const Perception& p;
-  std::mt19937_64& rng;
+  Random& rng;
   glm::vec3 own_velocity;
 };
 
@@ -321,7 +316,7 @@ namespace {
 
 // True when a body-frame direction lies in the visual field around the head.
 bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
-  return std::abs(wrap(d.yaw - s.head_yaw)) <= p.field_half_width_deg * kDeg &&
+  return std::abs(wrap_angle(d.yaw - s.head_yaw)) <= p.field_half_width_deg * kDeg &&
          std::abs(d.pitch - s.head_pitch) <= p.field_half_height_deg * kDeg;
 }
 
@@ -467,7 +462,7 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
         float f = params_.search_step_deg / remaining;
         float omega = remaining * kDeg;
         glm::vec3 d = (std::sin((1 - f) * omega) * from + std::sin(f * omega) * to) / std::sin(omega);
-        float yaw = std::atan2(d.x, d.z);
+        float yaw = heading_of(d);
         float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
         e.step_point = k.body.eye + direction_of(k.body.heading, yaw, pitch) * glm::length(*pos - k.body.eye);
       }
@@ -669,7 +664,6 @@ void GazeNet::sense_periphery(const Tick& k) {
   const world::World& w = k.p.world;
   int budget = params_.max_visibility_checks;
   glm::vec3 gaze_dir = direction_of(k.body.heading, state_.gaze_yaw, state_.gaze_pitch);
-  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   const float diffuse = diffuseness();
   const bool first = last_now_ < 0.0;
 
@@ -689,7 +683,7 @@ void GazeNet::sense_periphery(const Tick& k) {
     ev.person = person;
     ev.collision = collision;
     ev.probability = probability;
-    ev.noticed = probability > 0.0f && uniform(k.rng) < probability;
+    ev.noticed = probability > 0.0f && k.rng.uniform(0.0f, 1.0f) < probability;
     captures_.push_back(ev);
     if (ev.noticed) plist_.push_back({next_capture_++, t, k.now});
   };
@@ -892,7 +886,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
   // idle_refresh_s old. A still scene seen from a still place is never re-rendered.
   bool stale = views_rendered_ == 0 || (view_dirty_ && k.now - view_time_ >= params_.idle_refresh_s) ||
                glm::length(k.body.eye - view_eye_) > params_.idle_moved_m ||
-               std::abs(wrap(k.body.heading - view_heading_)) > params_.idle_turned_deg * kDeg ||
+               std::abs(wrap_angle(k.body.heading - view_heading_)) > params_.idle_turned_deg * kDeg ||
                k.p.world.layout_version() != view_layout_;
   if (stale) {
     world::Camera cam;
@@ -941,7 +935,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     }
     float total = 0.0f;
     for (const IdlePoint* p : options) total += p->score;
-    float pick = std::uniform_real_distribution<float>(0.0f, total)(k.rng);
+    float pick = k.rng.uniform(0.0f, total);
     const IdlePoint* chosen = options.back();
     for (const IdlePoint* p : options) {
       if (pick < p->score) {
@@ -954,7 +948,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     ior_.push_back(chosen->point);
     while (static_cast<int>(ior_.size()) > std::max(1, params_.ior_memory)) ior_.erase(ior_.begin());
     float lo = params_.idle_fixation_min_s, hi = std::max(lo, params_.idle_fixation_max_s);
-    idle_dwell_ = std::uniform_real_distribution<float>(lo, hi)(k.rng);
+    idle_dwell_ = k.rng.uniform(lo, hi);
     ++idle_sub_;
   }
   Bid b;
@@ -1104,7 +1098,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
         begin_shift(now, now, a->yaw, a->pitch, params_.correction_latency_s);
       } else {
         float step = std::min(1.0f, params_.pursuit_max_dps * dt / std::max(err, 1e-6f));
-        state_.gaze_yaw += wrap(a->yaw - state_.gaze_yaw) * step;
+        state_.gaze_yaw += wrap_angle(a->yaw - state_.gaze_yaw) * step;
         state_.gaze_pitch += (a->pitch - state_.gaze_pitch) * step;
         err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
         bool on = a->reachable && err <= kOnTargetDeg;
@@ -1128,7 +1122,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
       }
     s.from_yaw = state_.gaze_yaw;
     s.from_pitch = state_.gaze_pitch;
-    s.to_yaw = state_.gaze_yaw + wrap(s.to_yaw - state_.gaze_yaw);
+    s.to_yaw = state_.gaze_yaw + wrap_angle(s.to_yaw - state_.gaze_yaw);
     float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
 
     // The head's share grows with amplitude beyond the threshold, and at least
@@ -1213,7 +1207,7 @@ void GazeNet::advance(double now) {
     // Fixation begins when the eyes land; the head may still be moving (VOR).
     if (current_ && s.reachable) on_target_since_ = now;
   }
-  state_.gaze_yaw = wrap(state_.gaze_yaw);
+  state_.gaze_yaw = wrap_angle(state_.gaze_yaw);
   if (t >= s.duration && head_t >= s.head_duration) shift_.reset();
 }
 

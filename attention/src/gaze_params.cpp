@@ -7,7 +7,7 @@
 #include <iterator>
 #include <variant>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::attention {
 namespace {

@@ -25,7 +25,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 // Both set by bench/CMakeLists.txt from the build tree that built the benchmarks.
 #ifndef VH_COMPILER

@@ -13,8 +13,9 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
 #include "vh/io/file_output.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::io {
 
@@ -23,7 +24,7 @@ namespace {
 using motion::Joint;
 using motion::kJointCount;
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPiDouble;
 constexpr float kEyeEnd = 0.03f;       // metres ahead of the eye for its End Site
 constexpr float kChinToHeight = 0.870f;  // chin (Head joint) height / stature, Drillis & Contini
 

@@ -11,6 +11,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <tiny_gltf.h>
 
+#include "vh/base/angles.h"
 #include "vh/io/file_output.h"
 
 namespace vh::io {
@@ -18,7 +19,6 @@ namespace {
 
 using motion::Joint;
 using motion::index;
-constexpr float kPi = 3.14159265358979f;
 // Facets around a round shape, and rings from pole to pole of a sphere.
 constexpr int kAround = 24;
 constexpr int kRings = 12;

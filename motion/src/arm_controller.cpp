@@ -6,11 +6,12 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 constexpr float kApproach = 0.08f;     // metres short of the target for the approach via point
 constexpr float kPlaceClearance = 0.03f;  // metres above a placing spot
 constexpr float kGiveHold = 0.4f;      // seconds the hand is held out before the hand-over

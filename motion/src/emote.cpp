@@ -7,11 +7,12 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 float unit_factor(float f) {
   if (!std::isfinite(f)) return std::isnan(f) ? 0.0f : (f > 0 ? 1.0f : -1.0f);

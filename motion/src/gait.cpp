@@ -6,11 +6,11 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kTwoPi = 2.0f * kPi;
 const glm::vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
 
 // Root travel below this in one tick counts as standing still, m.
@@ -57,11 +57,6 @@ constexpr int kLeastTries = 32;
 // The pelvis never drops more than this fraction of height to reach the feet.
 constexpr float kMaxDrop = 0.15f;
 
-float wrap(float a) {
-  while (a > kPi) a -= kTwoPi;
-  while (a <= -kPi) a += kTwoPi;
-  return a;
-}
 
 float frac(float x) { return x - std::floor(x); }
 
@@ -75,7 +70,6 @@ float smooth(float lo, float hi, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
-glm::vec3 forward_of(float heading) { return {std::sin(heading), 0.0f, std::cos(heading)}; }
 glm::vec3 left_of(float heading) { return {std::cos(heading), 0.0f, -std::sin(heading)}; }
 
 float horizontal(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
@@ -169,7 +163,7 @@ bool Gait::standing() const {
     const FootState& f = feet_[static_cast<std::size_t>(s)].state;
     if (!f.planted) return false;
     if (horizontal(f.ball, standing_ball(s, root_, heading_)) > kSquareDistance) return false;
-    if (std::abs(wrap(f.yaw - heading_)) > kSquareYaw) return false;
+    if (std::abs(wrap_angle(f.yaw - heading_)) > kSquareYaw) return false;
   }
   return true;
 }
@@ -179,7 +173,7 @@ glm::vec3 Gait::standing_ball(int side, const glm::vec3& root, float heading) co
   const glm::vec3 toe = skeleton_.offset[index(Joint::LeftToeBase)];
   const float ball_height = skeleton_.offset[index(Joint::Hips)].y + skeleton_.offset[index(Joint::LeftLeg)].y +
                             skeleton_.offset[index(Joint::LeftFoot)].y + toe.y;
-  return glm::vec3(root.x, root.y + ball_height, root.z) + forward_of(heading) * toe.z +
+  return glm::vec3(root.x, root.y + ball_height, root.z) + forward(heading) * toe.z +
          left_of(heading) * (side_sign(side) * params_.stance_width * h);
 }
 
@@ -190,7 +184,7 @@ glm::vec3 Gait::walking_ball(int side, float phase_of_foot) const {
   const float reach = p.landing_reach + (p.run_landing_reach - p.landing_reach) * r;
   const float width = p.step_width + (p.run_step_width - p.step_width) * r;
   const float ahead = (1.0f - phase_of_foot) * 2.0f * step + reach * step;
-  glm::vec3 b = standing_ball(side, root_, heading_) + forward_of(heading_) * ahead;
+  glm::vec3 b = standing_ball(side, root_, heading_) + forward(heading_) * ahead;
   b += left_of(heading_) * (side_sign(side) * (width - p.stance_width) * skeleton_.height);
   return b;
 }
@@ -228,7 +222,7 @@ void Gait::lift_off(int side, const glm::vec3& target, float target_yaw) {
   f.from_pitch = f.state.pitch;
   f.toe = f.state.pitch;
   const glm::vec3 under = f.from - standing_ball(side, root_, heading_);
-  f.from_ahead = glm::dot(under, forward_of(heading_));
+  f.from_ahead = glm::dot(under, forward(heading_));
   f.from_side = glm::dot(under, left_of(heading_));
   f.target = target;
   f.target_yaw = target_yaw;
@@ -269,7 +263,7 @@ void Gait::swing_pose(int side) {
     // ahead of the hip. Mid-swing it travels with the body instead, from
     // where it left (relative to the hip) to its landing spot ahead; the
     // ends stay the ground's, so it leaves and lands at rest.
-    const glm::vec3 fwd = forward_of(heading_);
+    const glm::vec3 fwd = forward(heading_);
     const glm::vec3 from = standing_ball(side, root_, heading_) + fwd * f.from_ahead + left_of(heading_) * f.from_side;
     const glm::vec3 body = from + (walking_ball(side, 1.0f) - from) * s;
     const float w = f.run * smooth(0.0f, 0.4f, t) * (1.0f - smooth(0.8f, 1.0f, t));
@@ -282,7 +276,7 @@ void Gait::swing_pose(int side) {
   const float run_bump = f.run > 0.0f ? kRunLiftNorm * t * std::sqrt(t) * std::pow(1.0f - t, 3.5f) : 0.0f;
   const float bump = walk_bump + (run_bump - walk_bump) * f.run;
   f.state.ball.y += f.lift * bump;
-  f.state.yaw = f.from_yaw + wrap(f.target_yaw - f.from_yaw) * s;
+  f.state.yaw = f.from_yaw + wrap_angle(f.target_yaw - f.from_yaw) * s;
   f.toe = f.from_pitch * (1.0f - smooth(0.0f, 0.7f, t));
   f.state.pitch = f.toe + f.tuck * bump;
 }
@@ -322,7 +316,7 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
         f.lift_duty = beta;
         psi = beta + f.state.swing * (1.0f - beta);
       } else {
-        const glm::vec3 fwd = forward_of(heading_);
+        const glm::vec3 fwd = forward(heading_);
         const float l = glm::dot(feet_[0].state.ball - root_, fwd);
         const float r = glm::dot(feet_[1].state.ball - root_, fwd);
         side = l < r - 0.01f ? 0 : 1;
@@ -382,7 +376,7 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
       for (int s = 0; s < 2; ++s) {
         const FootState& f = feet_[static_cast<std::size_t>(s)].state;
         const float d = horizontal(f.ball, standing_ball(s, root_, heading_)) / kSquareDistance;
-        const float y = std::abs(wrap(f.yaw - heading_)) / kSquareYaw;
+        const float y = std::abs(wrap_angle(f.yaw - heading_)) / kSquareYaw;
         const float e = std::max(d, y);
         if (e > 1.0f && e > worst_error) {
           worst = s;
@@ -478,7 +472,7 @@ void Gait::solve_pose() {
   // come down to reach it.
   // Both read the hip-to-ankle line once: its length (m) and its forward
   // tilt from the vertical in the knees' plane (rad).
-  const glm::vec3 leg_forward = forward_of(heading_ + pelvis_yaw);  // the knees' plane
+  const glm::vec3 leg_forward = forward(heading_ + pelvis_yaw);  // the knees' plane
   struct LegLine {
     float length;
     float tilt;
@@ -550,7 +544,7 @@ void Gait::solve_pose() {
       const bool behind = past_ball > 0.0f;
       if (f.planted) {
         const float pelvis_heading = heading_ + pelvis_yaw;
-        f.yaw = pelvis_heading + std::clamp(wrap(f.yaw - pelvis_heading), -kPivot, kPivot);
+        f.yaw = pelvis_heading + std::clamp(wrap_angle(f.yaw - pelvis_heading), -kPivot, kPivot);
       }
       const float cos_yaw = std::cos(f.yaw), sin_yaw = std::sin(f.yaw);
       if (f.planted) {

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vh/data/embedded.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::motion {
 

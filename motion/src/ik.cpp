@@ -7,11 +7,12 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 constexpr float kSwivelStep = 10.0f * kPi / 180.0f;  // coarse search step
 constexpr int kSwivelSteps = 18;                      // ± 180°
 constexpr int kBisections = 8;                        // refines the step to 0.04°
@@ -227,7 +228,7 @@ glm::quat heading_of(const glm::quat& q) {
   glm::vec3 fwd = q * glm::vec3(0, 0, 1);
   fwd.y = 0.0f;
   if (glm::length(fwd) < 1e-6f) return glm::quat(1, 0, 0, 0);
-  return glm::angleAxis(std::atan2(fwd.x, fwd.z), glm::vec3(0, 1, 0));
+  return glm::angleAxis(vh::heading_of(fwd), glm::vec3(0, 1, 0));
 }
 
 }  // namespace

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 // Indirect's sideways shift fades in and out over this far from each end of a leg, m.
 constexpr float kMeanderFade = 1.0f;
 // A right-angle (or sharper) corner is taken at this fraction of the speed.
@@ -16,17 +17,11 @@ constexpr float kHeldBackMargin = 0.5f;
 // Turning toward where the crowd pushes needs at least this speed, m/s.
 constexpr float kCrabMinSpeed = 0.3f;
 
-float wrap(float a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
 
 float horizontal_distance(const glm::vec3& a, const glm::vec3& b) {
   return std::hypot(b.x - a.x, b.z - a.z);
 }
 
-glm::vec3 forward(float heading) { return {std::sin(heading), 0.0f, std::cos(heading)}; }
 
 }  // namespace
 
@@ -90,10 +85,10 @@ glm::vec3 Locomotion::steer(float dt, const glm::vec3& root, float& heading) {
 
   const glm::vec3 target = aim(root, remaining);
   const float want = std::atan2(target.x - root.x, target.z - root.z);
-  const float error = wrap(want - heading);
+  const float error = wrap_angle(want - heading);
   const bool spot_turn = std::abs(error) > params_.spot_turn_angle && speed_ < 0.2f;
   const float rate = spot_turn ? params_.spot_turn_rate : params_.turn_rate * (1.0f + 0.5f * std::max(0.0f, space_));
-  heading = wrap(heading + std::clamp(error, -rate * dt, rate * dt));
+  heading = wrap_angle(heading + std::clamp(error, -rate * dt, rate * dt));
 
   // Speed: accelerate, slow for sharp turns, brake to stop on the goal and
   // to take the next corner at a speed its angle allows.
@@ -131,11 +126,11 @@ void Locomotion::moved(float dt, const glm::vec3& velocity, float& heading) {
   speed_ = std::min(speed_, actual + kHeldBackMargin);
   if (actual < kCrabMinSpeed || path_.empty()) return;
   // Pushed aside: turn toward where the body really goes, beyond a little crabbing.
-  const float error = wrap(std::atan2(velocity.x, velocity.z) - heading);
+  const float error = wrap_angle(heading_of(velocity) - heading);
   const float excess = std::abs(error) - kCrabAngle;
   if (excess <= 0.0f) return;
   const float turn = std::min(excess, params_.turn_rate * dt);
-  heading = wrap(heading + std::copysign(turn, error));
+  heading = wrap_angle(heading + std::copysign(turn, error));
 }
 
 void Locomotion::update(float dt, glm::vec3& root, float& heading) {

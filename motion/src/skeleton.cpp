@@ -8,11 +8,13 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 
 namespace {
 
-constexpr float kDeg = 3.14159265358979f / 180.0f;
+constexpr float kDeg = kDegToRad;
 
 constexpr std::array<const char*, kJointCount> kNames = {
     "Hips",         "Spine",       "Spine1",       "Spine2",      "Neck",

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <set>
 
-#include "suggest.h"
 #include "wordnet_lookup.h"
+
+#include "vh/base/angles.h"
+#include "vh/base/spelling.h"
 
 namespace vh::parser {
 namespace {
@@ -20,7 +22,6 @@ constexpr float kMaxDistanceM = 1000.0f;
 constexpr float kMaxDurationS = 3600.0f;
 constexpr float kMaxAngleRad = 62.8318531f;  // ten turns
 constexpr float kNearM = 1.0f;               // "near", "by", "next to": within this of the bounds
-constexpr float kPi = 3.14159265f;
 constexpr int kMaxRepeat = 10;             // "wave 10 times" at most
 constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (WordNet gloss, lexicon)
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vh/data/embedded.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::parser {
 namespace {

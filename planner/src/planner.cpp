@@ -6,12 +6,12 @@
 
 #include "conditions.h"
 #include "tasks.h"
+#include "vh/base/angles.h"
 #include "vh/par/actionary.h"
 
 namespace vh::planner {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 // Gaze holds, seconds: how long "look at" and "glance at" rest on the target.
 constexpr double kLookHold = 2.0;
 constexpr double kGlanceHold = 0.3;

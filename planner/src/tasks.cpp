@@ -5,10 +5,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "vh/base/angles.h"
+
 namespace vh::planner {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 // How far from an object's footprint an agent stops, metres: close enough to
 // reach it (arm length is about 0.35 × height), clear of touching it.
 constexpr float kStandOff = 0.35f;
@@ -36,11 +37,6 @@ constexpr float kTurnedToLook = 0.5f;
 // Speaking rate for how long the voice is busy, seconds per word.
 constexpr double kSecondsPerWord = 0.35;
 
-float wrap(float a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
 
 
 // How long the hand waits for the eyes to land on its target, seconds: the
@@ -275,13 +271,13 @@ TaskStatus LookTask::step(TaskContext& ctx) {
     return TaskStatus::Failed;
   }
   AgentBody& a = ctx.agent;
-  float bearing = wrap(std::atan2(p->x - a.root.x, p->z - a.root.z) - a.heading);
+  float bearing = wrap_angle(std::atan2(p->x - a.root.x, p->z - a.root.z) - a.heading);
   if (a.locomotion.active()) turning_ = false;
   else if (std::abs(bearing) > kTurnToLook) turning_ = true;
   else if (std::abs(bearing) < kTurnedToLook) turning_ = false;
   if (turning_) {
     float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
-    a.heading = wrap(a.heading + std::clamp(bearing, -rate, rate));
+    a.heading = wrap_angle(a.heading + std::clamp(bearing, -rate, rate));
   }
   if (std::isfinite(hold_s_) && ctx.agent.gaze.fixated_for(request_, ctx.now) >= hold_s_)
     return TaskStatus::Done;
@@ -300,7 +296,7 @@ TurnTask::TurnTask(Place place) : Task("turn", par::kLegs), place_(std::move(pla
 TurnTask::TurnTask(float angle) : Task("turn", par::kLegs), angle_(angle) {}
 
 void TurnTask::start(TaskContext& ctx) {
-  goal_heading_ = wrap(ctx.agent.heading + angle_);
+  goal_heading_ = wrap_angle(ctx.agent.heading + angle_);
   if (place_) {
     if (auto p = place_->position(ctx.world))
       goal_heading_ = std::atan2(p->x - ctx.agent.root.x, p->z - ctx.agent.root.z);
@@ -309,9 +305,9 @@ void TurnTask::start(TaskContext& ctx) {
 
 TaskStatus TurnTask::step(TaskContext& ctx) {
   float rate = ctx.agent.locomotion.params().spot_turn_rate;
-  float err = wrap(goal_heading_ - ctx.agent.heading);
+  float err = wrap_angle(goal_heading_ - ctx.agent.heading);
   float turn = std::clamp(err, -rate * ctx.dt, rate * ctx.dt);
-  ctx.agent.heading = wrap(ctx.agent.heading + turn);
+  ctx.agent.heading = wrap_angle(ctx.agent.heading + turn);
   return std::abs(err - turn) < 1e-3f ? TaskStatus::Done : TaskStatus::Running;
 }
 
@@ -385,10 +381,10 @@ TaskStatus ArmTask::step(TaskContext& ctx) {
   switch (phase_) {
     case Phase::Face: {
       // Turn to face what the hands will work on, then find the lean it needs.
-      float bearing = wrap(std::atan2(aim_.x - a.root.x, aim_.z - a.root.z) - a.heading);
+      float bearing = wrap_angle(std::atan2(aim_.x - a.root.x, aim_.z - a.root.z) - a.heading);
       float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
       if (std::abs(bearing) > kFacedAngle && !a.locomotion.active()) {
-        a.heading = wrap(a.heading + std::clamp(bearing, -rate, rate));
+        a.heading = wrap_angle(a.heading + std::clamp(bearing, -rate, rate));
         return TaskStatus::Running;
       }
       posture_ = a.posture_to_reach(hand_, aim_);
@@ -688,8 +684,8 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
       return TaskStatus::Running;
     }
     float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
-    float err = wrap(*turn_to_ - a.heading);
-    a.heading = wrap(a.heading + std::clamp(err, -rate, rate));
+    float err = wrap_angle(*turn_to_ - a.heading);
+    a.heading = wrap_angle(a.heading + std::clamp(err, -rate, rate));
     if (std::abs(err) > rate) return TaskStatus::Running;
     turn_to_.reset();
     post(ctx);
@@ -703,7 +699,7 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
       if (!turned_ && !a.locomotion.active()) {
         turned_ = true;
         a.gaze.withdraw(request_);
-        turn_to_ = wrap(a.heading + kPi);
+        turn_to_ = wrap_angle(a.heading + kPi);
         return TaskStatus::Running;
       }
       reason_ = "I can't find the " + plain(place_.name()) + ".";

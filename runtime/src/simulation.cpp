@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "answers.h"
+#include "vh/base/angles.h"
 #include "vh/attention/gaze_params.h"
 #include "vh/motion/pose_layers.h"
 #include "vh/planner/planner.h"
@@ -19,8 +20,6 @@ using nlohmann::ordered_json;
 using motion::Joint;
 using motion::index;
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kRadToDeg = 180.0f / kPi;
 // Relaxed arms: the T-pose's upper arms lowered this far (radians) toward the sides.
 constexpr float kArmsDown = 1.3f;
 // The head's gaze share is spread over neck and head in this proportion: at

@@ -11,6 +11,7 @@
 
 #include "story_refs.h"
 #include "story_text.h"
+#include "vh/base/angles.h"
 #include "vh/io/bvh.h"
 #include "vh/io/contact_sheet.h"
 #include "vh/io/file_output.h"
@@ -387,7 +388,7 @@ void StoryRun::bring_in(const WorldEvent& e, const std::string& text) {
   world::AgentDesc d;
   d.name = e.value;
   d.position = {centre.x + dir.x * (out + kEntryClearance), 0.0f, centre.z + dir.z * (out + kEntryClearance)};
-  d.heading = std::atan2(dir.x, dir.z);
+  d.heading = heading_of(dir);
   d.height = kNewcomerHeight;
   d.color = kNewcomerColors[entered_++ % 3];
   colors_[d.name] = d.color;

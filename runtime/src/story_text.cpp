@@ -5,33 +5,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vh/base/spelling.h"
 #include "vh/runtime/expectation.h"
 
 namespace vh::runtime {
 
 std::string suggest(std::string_view word, const std::vector<std::string>& options) {
-  // Longer than any option by far: no suggestion, and no quadratic table of a
-  // megabyte-long word.
-  constexpr std::size_t kMaxWord = 64;
-  if (word.size() > kMaxWord) return {};
   std::string w = story_text::lower(word);
   std::string best;
   std::size_t best_d = SIZE_MAX;
   for (const std::string& o : options) {
-    // Edit distance counting a swap of neighbours as one edit (optimal string
-    // alignment), the commonest typing slip.
-    std::vector<std::vector<std::size_t>> d(w.size() + 1, std::vector<std::size_t>(o.size() + 1));
-    for (std::size_t i = 0; i <= w.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= o.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= w.size(); ++i)
-      for (std::size_t j = 1; j <= o.size(); ++j) {
-        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (w[i - 1] == o[j - 1] ? 0 : 1)});
-        if (i > 1 && j > 1 && w[i - 1] == o[j - 2] && w[i - 2] == o[j - 1])
-          d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    const std::vector<std::size_t>& row = d[w.size()];
-    if (row[o.size()] < best_d) {
-      best_d = row[o.size()];
+    const auto d = static_cast<std::size_t>(edit_distance(w, o));
+    if (d < best_d) {
+      best_d = d;
       best = o;
     }
   }

@@ -12,14 +12,14 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "vh/base/angles.h"
 #include "vh/attention/gaze_net.h"
 #include "vh/world/ray_scene.h"
 
 namespace vh::attention {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kDeg = kPi / 180.0f;
+constexpr float kDeg = kDegToRad;
 constexpr double kDt = 1.0 / 60.0;
 
 world::ObjectDesc box(const std::string& name, glm::vec3 size, glm::vec3 pos, glm::vec3 color,
@@ -53,7 +53,7 @@ struct Rig {
   std::unique_ptr<world::RayScene> rays;
   GazeNet net;
   BodyFrame body{{0.0f, 1.6f, 0.0f}, 0.0f};
-  std::mt19937_64 rng{7};
+  Random rng{7};
   std::uint64_t tick = 0;
   double now = 0.0;
   std::vector<GazeShift> shifts;

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
+#include "vh/base/angles.h"
 #include "vh/attention/gaze_net.h"
 
 namespace vh::attention {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 constexpr double kDt = 1.0 / 240.0;  // fine steps so durations are measured closely
 
 // Runs a GazeNet looking from the origin at a point `deg` degrees to the left,

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "vh/attention/gaze_params.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::attention {
 namespace {

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "vh/io/bvh.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);

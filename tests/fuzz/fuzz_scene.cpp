@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/world/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -9,7 +9,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::io {
 namespace {

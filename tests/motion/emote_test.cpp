@@ -8,10 +8,11 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 namespace {
 
-constexpr float kPi = 3.14159265f;
 
 par::Effort effort(float space, float weight, float time, float flow) { return {space, weight, time, flow}; }
 const par::Effort kNeutral{};

@@ -15,6 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "gait_probe.h"
+#include "vh/base/angles.h"
 #include "vh/motion/gait.h"
 
 namespace vh::motion {
@@ -26,7 +27,7 @@ using test::kArmsDown;
 using test::kHeight;
 using test::toe_of;
 
-constexpr float kDeg = 3.14159265f / 180.0f;
+constexpr float kDeg = kDegToRad;
 
 struct Frame {
   float t = 0.0f;

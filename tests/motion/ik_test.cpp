@@ -5,10 +5,11 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 namespace {
 
-constexpr float kPi = 3.14159265f;
 
 struct Fixture {
   Skeleton s = Skeleton::humanoid(1.75f);

@@ -8,10 +8,11 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include "vh/base/angles.h"
+
 namespace vh::motion {
 namespace {
 
-constexpr float kPi = 3.14159265f;
 
 float point_segment_distance(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
   const glm::vec3 ab = b - a;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vh/par/actionary.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/par/effort.h"
 #include "vh/par/par.h"
 

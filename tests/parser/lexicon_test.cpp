@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../../parser/src/lexicon.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::parser {
 namespace {

@@ -37,7 +37,7 @@
 #include <glm/geometric.hpp>
 
 #include "vh/motion/skeleton.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/runtime/simulation.h"
 #include "vh/world/scene.h"
 

@@ -20,10 +20,11 @@
 
 #include "mesh.h"
 
+#include "vh/base/angles.h"
+
 namespace vh::world {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 // Polygons a path may cross, straight-path corners, and the search's node pool:
 // ample for a furnished room or a floor of rooms (a 10 m room is ~150 polys).
 constexpr int kMaxPathPolys = 1024;

@@ -26,7 +26,6 @@
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +33,7 @@
 #include <glm/vec3.hpp>
 
 #include "vh/attention/gaze_params.h"
+#include "vh/base/random.h"
 #include "vh/world/ray_scene.h"
 #include "vh/world/world.h"
 
@@ -134,7 +134,7 @@ struct Perception {
   const world::RayScene* rays = nullptr;  // what can be seen (null: everything is)
   int self_body = -1;                     // the agent's own body (its eyes sit inside it)
   std::uint64_t tick = 0;                 // World's tick, for Object::moved_tick
-  std::mt19937_64* rng = nullptr;         // null: the GazeNet's own stream (GazeParams::seed)
+  Random* rng = nullptr;                  // null: the GazeNet's own stream (GazeParams::seed)
 };
 
 struct GazeState {
@@ -259,7 +259,7 @@ class GazeNet {
 
   GazeParams params_;
   GazeState state_;
-  std::mt19937_64 own_rng_;
+  Random own_rng_;
   std::vector<Entry> intentions_;
   int next_id_ = 1;
   // The bid being served: level, entry (request id, or the PList/idle index)

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::runtime {
 

@@ -12,11 +12,11 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
-#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "vh/base/random.h"
 #include "vh/io/trace_writer.h"
 #include "vh/parser/parser.h"
 #include "vh/planner/agent_body.h"
@@ -69,7 +69,7 @@ struct Agent {
   Agent(std::string name, float height) : body(std::move(name), height) {}
   planner::AgentBody body;
   planner::TaskManager tasks;
-  std::mt19937_64 rng;
+  Random rng;
   std::string narrated_gaze;  // last gaze target told on the terminal
   // Its member of the crowd (-1: none, nothing walkable near), and how far
   // the root stands off the crowd's walkable point (a start off the mesh;

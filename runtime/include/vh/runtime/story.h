@@ -25,7 +25,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/par/effort.h"
 #include "vh/runtime/expectation.h"
 

@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/par/effort.h"
 
 namespace vh::world {

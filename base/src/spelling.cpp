@@ -1,10 +1,10 @@
-#include "suggest.h"
+#include "vh/base/spelling.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdlib>
 
-namespace vh::parser {
+namespace vh {
 namespace {
 constexpr std::size_t kMaxLen = 64;
 }
@@ -45,4 +45,4 @@ std::string nearest_word(std::string_view word, const std::vector<std::string>& 
   return best;
 }
 
-}  // namespace vh::parser
+}  // namespace vh

@@ -1,4 +1,4 @@
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 #include <gtest/gtest.h>
 
