@@ -98,16 +98,16 @@ void BM_Crowd(benchmark::State& state) {
   world::RayScene rays(room.world);
   std::vector<GazeNet> nets(kAgents);
   std::vector<attention::BodyFrame> bodies(kAgents);
-  std::vector<std::mt19937_64> rngs;
+  std::vector<vh::Random> rngs;
   for (int i = 0; i < kAgents; ++i) {
     float x = -4.0f + 8.0f * static_cast<float>(i % 20) / 19.0f;
     float z = -3.5f + 2.5f * static_cast<float>(i / 20) / 9.0f;
     bodies[static_cast<std::size_t>(i)] = {{x, 1.6f, z}, 0.3f * std::sin(static_cast<float>(i))};
     rngs.emplace_back(static_cast<std::uint64_t>(i) + 1);
     GazeNet& n = nets[static_cast<std::size_t>(i)];
-    attention::AttentionRequest track{"track", object(room.world, room.balls[static_cast<std::size_t>(i) % 4]), 5};
-    attention::AttentionRequest monitor{"monitor", object(room.world, room.light), 3};
-    attention::AttentionRequest walk{"locomotion", object(room.world, room.door), 1};
+    attention::AttentionRequest track{attention::Behavior::Track, object(room.world, room.balls[static_cast<std::size_t>(i) % 4]), 5};
+    attention::AttentionRequest monitor{attention::Behavior::Monitor, object(room.world, room.light), 3};
+    attention::AttentionRequest walk{attention::Behavior::Locomotion, object(room.world, room.door), 1};
     n.post(track, 0.0);
     n.post(monitor, 0.0);
     n.post(walk, 0.0);
@@ -144,7 +144,7 @@ void BM_IdleCrowd(benchmark::State& state) {
   world::RayScene rays(room.world);
   std::vector<GazeNet> nets(kAgents);
   std::vector<attention::BodyFrame> bodies(kAgents);
-  std::vector<std::mt19937_64> rngs;
+  std::vector<vh::Random> rngs;
   for (int i = 0; i < kAgents; ++i) {
     float x = -4.0f + 8.0f * static_cast<float>(i % 20) / 19.0f;
     float z = -3.5f + 2.5f * static_cast<float>(i / 20) / 9.0f;

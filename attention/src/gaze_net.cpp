@@ -84,20 +84,6 @@ float saccade_progress(float tau, float mix) {
   return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
 }
 
-using Mode = GazeNet::Mode;
-
-const char* mode_behavior(Mode m, const std::string& asked) {
-  switch (m) {
-    case Mode::Search: return "search";
-    case Mode::Track: return "track";
-    case Mode::Monitor: return "monitor";
-    case Mode::Limit: return "limit";
-    case Mode::Locomotion: return "locomotion";
-    case Mode::Reach: return "reach";
-    case Mode::Look: break;
-  }
-  return asked.c_str();
-}
 
 // Signal states, by how close to critical they are (limit monitoring).
 constexpr std::array<std::string_view, 5> kCaution = {"yellow", "amber", "caution", "warning", "orange"};
@@ -122,6 +108,23 @@ const char* to_string(Level l) {
     case Level::Idle: return "idle";
   }
   return "deliberate";
+}
+
+const char* to_string(Behavior b) {
+  switch (b) {
+    case Behavior::Look: return "look";
+    case Behavior::Search: return "search";
+    case Behavior::Track: return "track";
+    case Behavior::Monitor: return "monitor";
+    case Behavior::Limit: return "limit";
+    case Behavior::Locomotion: return "locomotion";
+    case Behavior::Reach: return "reach";
+    case Behavior::Rest: return "rest";
+    case Behavior::Spontaneous: return "spontaneous";
+    case Behavior::Collision: return "collision";
+    case Behavior::Peripheral: return "peripheral";
+  }
+  return "look";
 }
 
 const char* to_string(RequestStatus s) {
@@ -157,14 +160,10 @@ int GazeNet::post(const AttentionRequest& request, double now) {
   e.id = next_id_++;
   e.request = request;
   e.posted = now;
-  const std::string& b = request.behavior;
-  if (b == "search") e.mode = Mode::Search;
-  else if (b == "track") e.mode = Mode::Track;
-  else if (b == "limit") e.mode = Mode::Limit;
-  else if (b == "monitor") e.mode = Mode::Monitor;
-  else if (b == "locomotion") e.mode = Mode::Locomotion;
-  else if (b == "reach") e.mode = Mode::Reach;
-  if (e.mode == Mode::Search) e.status = RequestStatus::Searching;
+  // Only the task behaviours run a request; GazeNet's own (rest, idle,
+  // capture) asked for by a task mean "look".
+  e.mode = request.behavior <= Behavior::Reach ? request.behavior : Behavior::Look;
+  if (e.mode == Behavior::Search) e.status = RequestStatus::Searching;
   // What a task asks to monitor is looked at first: it starts due.
   e.due = true;
   e.due_since = now;
@@ -190,7 +189,7 @@ double GazeNet::fixated_for(int request_id, double now) const {
 RequestStatus GazeNet::status(int request_id) const {
   for (const Entry& e : intentions_) {
     if (e.id != request_id) continue;
-    if (e.mode == Mode::Search) return e.status;
+    if (e.mode == Behavior::Search) return e.status;
     if (e.status == RequestStatus::Hidden) return e.status;
     return fixating(request_id) ? RequestStatus::Fixating : RequestStatus::Pending;
   }
@@ -200,7 +199,7 @@ RequestStatus GazeNet::status(int request_id) const {
 std::optional<glm::vec3> GazeNet::known_position(int request_id) const {
   for (const Entry& e : intentions_) {
     if (e.id != request_id) continue;
-    if (e.mode == Mode::Search) return e.known;
+    if (e.mode == Behavior::Search) return e.known;
     if (e.seen.ever_seen) return e.seen.seen_position;
     return std::nullopt;
   }
@@ -247,7 +246,7 @@ std::optional<glm::vec3> site_point(const world::World& w, const GazeTarget& t, 
 }  // namespace
 
 std::optional<glm::vec3> GazeNet::aim_point(const Entry& e, const world::World& w) const {
-  if (e.mode == Mode::Reach)
+  if (e.mode == Behavior::Reach)
     if (auto s = site_point(w, e.request.target, "grasp")) return s;
   return target_point(e.request.target, w);
 }
@@ -268,7 +267,7 @@ float GazeNet::load() const {
   };
   std::vector<Item> items;
   for (const Entry& e : intentions_) {
-    bool monitor = e.mode == Mode::Monitor || e.mode == Mode::Limit || e.mode == Mode::Locomotion;
+    bool monitor = e.mode == Behavior::Monitor || e.mode == Behavior::Limit || e.mode == Behavior::Locomotion;
     float w = monitor ? params_.load_weight_monitor : params_.load_weight_task;
     const GazeTarget& t = e.request.target;
     auto same = std::find_if(items.begin(), items.end(), [&](const Item& i) {
@@ -299,13 +298,18 @@ float GazeNet::diffuseness() const {
   for (const Entry& e : intentions_) {
     if (e.id != current_->entry) continue;
     switch (e.mode) {
-      case Mode::Search: return params_.diffuse_search;
-      case Mode::Monitor:
-      case Mode::Limit: return params_.diffuse_monitor;
-      case Mode::Locomotion: return params_.diffuse_locomotion;
-      case Mode::Track: return params_.diffuse_track;
-      case Mode::Reach: return params_.diffuse_reach;
-      case Mode::Look: return params_.diffuse_look;
+      case Behavior::Search: return params_.diffuse_search;
+      case Behavior::Monitor:
+      case Behavior::Limit: return params_.diffuse_monitor;
+      case Behavior::Locomotion: return params_.diffuse_locomotion;
+      case Behavior::Track: return params_.diffuse_track;
+      case Behavior::Reach: return params_.diffuse_reach;
+      // A request's mode is one of the task behaviours (post() makes the rest Look).
+      case Behavior::Look:
+      case Behavior::Rest:
+      case Behavior::Spontaneous:
+      case Behavior::Collision:
+      case Behavior::Peripheral: return params_.diffuse_look;
     }
   }
   // A collision threat is being tracked: attention is focused.
@@ -363,7 +367,7 @@ void GazeNet::perceive(Entry& e, const Tick& k) {
     bool field = in_field(yaw_pitch_of(*pos, k.body), state_, params_);
     // Walking, the destination is only glanced at for whether it is in sight.
     pc.visible = field && target_visible(e.request.target, k.p, k.body.eye, params_.min_visible_fraction,
-                                         e.mode == Mode::Locomotion);
+                                         e.mode == Behavior::Locomotion);
     pc.checked = k.now;
   }
   // Position and velocity are what the agent saw, not what is.
@@ -421,7 +425,7 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       }
       Bid b;
       b.key = {Level::Deliberate, e.id, 100 + static_cast<int>(e.sweep_next)};
-      b.behavior = "search";
+      b.behavior = Behavior::Search;
       b.target.point = e.sweep[e.sweep_next];
       b.priority = e.request.priority;
       b.posted = e.step_asked;
@@ -476,7 +480,7 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
     if (e.status == RequestStatus::Found) e.known = e.seen.visible ? *pos : e.known;
     Bid b;
     b.key = {Level::Deliberate, e.id, e.sub};
-    b.behavior = "search";
+    b.behavior = Behavior::Search;
     b.priority = e.request.priority;
     b.posted = e.step_asked;
     if (e.sub == kTargetSub) {
@@ -492,7 +496,7 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
 void GazeNet::step_track(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   Percept& pc = e.seen;
   Bid b;
-  b.behavior = "track";
+  b.behavior = Behavior::Track;
   b.priority = e.request.priority;
   // Glances when outranked: uncertainty grows at track_rate_per_s.
   float u = params_.track_rate_per_s * static_cast<float>(k.now - e.last_fixated);
@@ -560,17 +564,17 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   float overdue_gain = params_.overdue_priority_gain;
   float thr = params_.monitor_threshold;
   switch (e.mode) {
-    case Mode::Search: step_search(e, k, bids); return;
-    case Mode::Track: step_track(e, k, bids); return;
-    case Mode::Monitor:
-    case Mode::Limit: {
+    case Behavior::Search: step_search(e, k, bids); return;
+    case Behavior::Track: step_track(e, k, bids); return;
+    case Behavior::Monitor:
+    case Behavior::Limit: {
       float rate = params_.monitor_rate_per_s *
                    (1.0f + params_.monitor_speed_gain * glm::length(e.seen.velocity));
-      bool limit = e.mode == Mode::Limit;
+      bool limit = e.mode == Behavior::Limit;
       if (e.request.target.kind == GazeTarget::Kind::Object) {
         if (const world::Object* o = k.p.world.get(e.request.target.object); o && o->desc.state) {
           const std::string& v = o->desc.state->value;
-          if (e.mode == Mode::Monitor && is_signal(*o->desc.state)) limit = true;
+          if (e.mode == Behavior::Monitor && is_signal(*o->desc.state)) limit = true;
           if (limit && one_of(v, kCaution)) rate *= params_.limit_caution_gain;
           else if (limit && one_of(v, kCritical)) rate *= params_.limit_critical_gain;
         }
@@ -588,7 +592,7 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       if (!e.due) return;
       Bid b;
       b.key = {Level::Deliberate, e.id, e.sub};
-      b.behavior = limit ? "limit" : "monitor";
+      b.behavior = limit ? Behavior::Limit : Behavior::Monitor;
       b.target = e.request.target;
       b.priority = e.request.priority + overdue_gain * std::max(0.0f, u / thr - 1.0f);
       b.posted = e.due_since;
@@ -596,7 +600,7 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       bids.push_back(b);
       return;
     }
-    case Mode::Locomotion: {
+    case Behavior::Locomotion: {
       float ug = params_.ground_rate_per_s * static_cast<float>(k.now - e.ground_last);
       if (!e.ground_due && ug >= thr) {
         e.ground_due = true;
@@ -622,7 +626,7 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       float ud = params_.destination_rate_per_s * static_cast<float>(k.now - e.last_fixated);
       Bid home;
       home.key = {Level::Deliberate, e.id, 0};
-      home.behavior = "locomotion";
+      home.behavior = Behavior::Locomotion;
       home.target = e.request.target;
       home.priority = e.request.priority + overdue_gain * std::max(0.0f, ud / thr - 1.0f);
       home.posted = e.posted;
@@ -630,7 +634,7 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       if (e.ground_due) {
         Bid g;
         g.key = {Level::Deliberate, e.id, e.sub};
-        g.behavior = "locomotion";
+        g.behavior = Behavior::Locomotion;
         g.target.point = e.ground_point;
         g.target.name = "ground";
         g.priority = home.priority + 1.0 + overdue_gain * std::max(0.0f, ug / thr - 1.0f);
@@ -641,13 +645,17 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
       bids.push_back(home);
       return;
     }
-    case Mode::Look:
-    case Mode::Reach: {
+    case Behavior::Look:
+    case Behavior::Reach:
+    case Behavior::Rest:
+    case Behavior::Spontaneous:
+    case Behavior::Collision:
+    case Behavior::Peripheral: {
       Bid b;
       b.key = {Level::Deliberate, e.id, 0};
-      b.behavior = mode_behavior(e.mode, e.request.behavior);
+      b.behavior = e.mode;
       b.target = e.request.target;
-      if (e.mode == Mode::Reach) b.site = "grasp";
+      if (e.mode == Behavior::Reach) b.site = "grasp";
       b.priority = e.request.priority;
       b.posted = e.posted;
       b.is_target = true;
@@ -871,7 +879,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
       return;
     Bid b;
     b.key = {Level::Idle, 0, 0};
-    b.behavior = "rest";
+    b.behavior = Behavior::Rest;
     b.target.point = k.body.eye + direction_of(k.body.heading, 0.0f, 0.0f) * 10.0f;
     b.priority = -1e9;
     b.posted = k.now;
@@ -953,7 +961,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
   }
   Bid b;
   b.key = {Level::Idle, 1, idle_sub_};
-  b.behavior = "spontaneous";
+  b.behavior = Behavior::Spontaneous;
   b.target.point = *idle_point_;
   b.priority = -1e9;
   b.posted = k.now;
@@ -1023,7 +1031,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   for (const CollisionThreat& t : threats_) {
     Bid b;
     b.key = {Level::Deliberate, -1 - (t.body >= 0 ? 100000 + t.body : static_cast<int>(t.id.index)), 0};
-    b.behavior = "collision";
+    b.behavior = Behavior::Collision;
     b.target.kind = t.body >= 0 ? GazeTarget::Kind::Body : GazeTarget::Kind::Object;
     b.target.object = t.id;
     b.target.body = t.body;
@@ -1045,7 +1053,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   for (const Capture& c : plist_) {
     Bid b;
     b.key = {Level::Exogenous, c.key, 0};
-    b.behavior = "peripheral";
+    b.behavior = Behavior::Peripheral;
     b.target = c.target;
     b.priority = params_.capture_priority;
     b.posted = c.since;

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
+
+#include "vh/motion/pose_job.h"
 
 namespace vh::planner {
 
@@ -53,23 +54,6 @@ std::optional<Hand> AgentBody::holding(world::ObjectId object) const {
   return std::nullopt;
 }
 
-void apply_lean(motion::Pose& pose, float lean) {
-  using motion::Joint;
-  using motion::index;
-  // People bend mostly at the hips: the pelvis tips forward over the legs,
-  // which keep their place, and the spine curves the rest of the way.
-  // Positive rotation about +X tips +Y (up) towards +Z (forward).
-  constexpr float kHipShare = 0.7f;
-  const glm::vec3 x{1.0f, 0.0f, 0.0f};
-  glm::quat hip = glm::angleAxis(kHipShare * lean, x);
-  pose.rotation[index(Joint::Hips)] = pose.rotation[index(Joint::Hips)] * hip;
-  for (Joint leg : {Joint::LeftUpLeg, Joint::RightUpLeg})
-    pose.rotation[index(leg)] = glm::inverse(hip) * pose.rotation[index(leg)];
-  glm::quat spine = glm::angleAxis((1.0f - kHipShare) * lean / 3.0f, x);
-  for (Joint j : {Joint::Spine, Joint::Spine1, Joint::Spine2})
-    pose.rotation[index(j)] = pose.rotation[index(j)] * spine;
-}
-
 std::optional<AgentBody::Posture> AgentBody::posture_to_reach(Hand h, const glm::vec3& target) const {
   using motion::Joint;
   Joint shoulder = h == Hand::Left ? Joint::LeftArm : Joint::RightArm;
@@ -85,7 +69,7 @@ std::optional<AgentBody::Posture> AgentBody::posture_to_reach(Hand h, const glm:
     for (float l = 0.0f; l <= kMaxLean + 1e-4f; l += kLeanStep) {
       motion::Pose trial = pose;
       trial.root.y += crouch - c;
-      apply_lean(trial, l - lean);
+      motion::apply_lean(trial, l - lean);
       motion::forward_kinematics(skeleton, trial, wp);
       if (glm::length(target - wp.position[motion::index(shoulder)]) <= reach) return Posture{l, c};
     }

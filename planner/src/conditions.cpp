@@ -95,7 +95,7 @@ WaitForTask::WaitForTask(ConditionTest test) : Task("wait", par::kNoResource), t
 void WaitForTask::start(TaskContext& ctx) {
   if (!test_.watched()) return;
   attention::AttentionRequest r;
-  r.behavior = "monitor";
+  r.behavior = attention::Behavior::Monitor;
   r.target = test_.subject().target;
   r.priority = 4;
   request_ = ctx.agent.gaze.post(r, ctx.now);

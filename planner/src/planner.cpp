@@ -102,6 +102,19 @@ bool holds(const PlanState& s, world::ObjectId id) {
   return std::find(s.holding.begin(), s.holding.end(), id) != s.holding.end();
 }
 
+bool fail(Planning& p, std::string why) {
+  p.plan.error = std::move(why);
+  return false;
+}
+
+// A spot 0.3 m in front of the agent's feet, where things are put down.
+Place at_the_feet(const Planning& p) {
+  Place floor;
+  floor.target.point = p.state.root + forward(p.agent.heading) * 0.3f;
+  floor.target.name = "floor";
+  return floor;
+}
+
 bool add_steps(const par::Par& par, Planning& p, int depth);
 
 // A preparatory action, made into a PAR of its own with the roles it needs.
@@ -145,10 +158,7 @@ bool preparations(const par::Par& par, const par::UPar& u, Planning& p, int dept
       world::ObjectId id = p.state.holding.back();
       const world::Object* o = p.world.get(id);
       if (!o) continue;
-      Place floor;
-      floor.target.point = p.state.root + glm::vec3(std::sin(p.agent.heading), 0.0f, std::cos(p.agent.heading)) * 0.3f;
-      floor.target.name = "floor";
-      p.plan.steps.push_back(std::make_unique<PutTask>(id, o->desc.name, floor, par.manner.effort));
+      p.plan.steps.push_back(std::make_unique<PutTask>(id, o->desc.name, at_the_feet(p), par.manner.effort));
       p.state.holding.pop_back();
       ++p.state.free_hands;
     }
@@ -158,167 +168,198 @@ bool preparations(const par::Par& par, const par::UPar& u, Planning& p, int dept
   return true;
 }
 
+// The expanders: each adds the step (or steps) that performs one family of
+// actions, after its preparations; false with p.plan.error set if it cannot.
+bool expand_locomotion(const par::Par& par, Planning& p) {
+  const std::string& a = par.action;
+  const bool run = a == "run" || (a != "follow" && urgent(par));
+  const float speed = run ? (a == "run" ? run_speed(par) : kJogFactor) : walk_speed(par);
+  par::Role role = par.object(par::Role::Destination) ? par::Role::Destination : par::Role::Theme;
+  if (par.object(role)) {
+    Resolved r = resolve(par, role, p, "");
+    if (!r.place) return fail(p, r.error);
+    p.plan.steps.push_back(std::make_unique<WalkTask>(*r.place, speed, run, par.manner.effort, a == "follow"));
+    if (auto pos = r.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
+    return true;
+  }
+  if (par.distance_m || !par.direction.empty()) {
+    p.plan.steps.push_back(std::make_unique<WalkTask>(direction_angle(par.direction), par.distance_m.value_or(1.0f),
+                                                      speed, par.manner.effort));
+    return true;
+  }
+  return fail(p, "Where should I " + a + " to?");
+}
+
+bool expand_look(const par::Par& par, Planning& p) {
+  const std::string& a = par.action;
+  Resolved r = resolve(par, par::Role::Theme, p, "What should I look at?");
+  if (!r.place) return fail(p, r.error);
+  bool follow = a == "watch" || a == "track" || a == "monitor";
+  double hold = follow ? std::numeric_limits<double>::infinity() : a == "glance_at" ? kGlanceHold : kLookHold;
+  if (par.duration_s) hold = *par.duration_s;
+  attention::Behavior behavior = !follow          ? attention::Behavior::Look
+                                 : a == "monitor" ? attention::Behavior::Monitor
+                                                  : attention::Behavior::Track;
+  p.plan.steps.push_back(std::make_unique<LookTask>(a, *r.place, hold, behavior, 5));
+  return true;
+}
+
+bool expand_search(const par::Par& par, Planning& p) {
+  Resolved r = resolve(par, par::Role::Theme, p, "What should I look for?");
+  if (!r.place) return fail(p, r.error);
+  p.plan.steps.push_back(std::make_unique<SearchTask>(*r.place));
+  return true;
+}
+
+bool expand_turn(const par::Par& par, Planning& p) {
+  par::Role role = par.object(par::Role::Theme) ? par::Role::Theme : par::Role::Destination;
+  if (par.object(role)) {
+    Resolved r = resolve(par, role, p, "");
+    if (!r.place) return fail(p, r.error);
+    p.plan.steps.push_back(std::make_unique<TurnTask>(*r.place));
+    return true;
+  }
+  float angle = par.angle_rad ? *par.angle_rad : direction_angle(par.direction);
+  if (par.direction == "right" && par.angle_rad) angle = -std::abs(*par.angle_rad);
+  if (angle == 0.0f) return fail(p, "Which way should I turn?");
+  p.plan.steps.push_back(std::make_unique<TurnTask>(angle));
+  return true;
+}
+
+bool expand_pick_up(const par::Par& par, Planning& p) {
+  Resolved r = resolve(par, par::Role::Theme, p, "What should I pick up?");
+  if (!r.place) return fail(p, r.error);
+  if (r.place->target.kind != attention::GazeTarget::Kind::Object)
+    return fail(p, "I can't pick up " + r.place->name() + ".");
+  p.plan.steps.push_back(std::make_unique<PickUpTask>(*r.place, par.manner.effort));
+  p.state.holding.push_back(r.place->target.object);
+  --p.state.free_hands;
+  return true;
+}
+
+// put, drop, give, carry: the theme leaves the hands (carry keeps it until the
+// destination, or for the next walk when none is named).
+bool expand_transfer(const par::Par& par, Planning& p) {
+  const std::string& a = par.action;
+  const par::Effort& effort = par.manner.effort;
+  auto& steps = p.plan.steps;
+  Resolved theme = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
+  if (!theme.place || theme.place->target.kind != attention::GazeTarget::Kind::Object)
+    return fail(p, theme.place ? "I can't " + a + " " + theme.place->name() + "." : theme.error);
+  world::ObjectId id = theme.place->target.object;
+  std::string name = theme.place->name();
+  if (a == "give") {
+    Resolved to = resolve(par, par::Role::Recipient, p, "Who should I give it to?");
+    if (!to.place) return fail(p, to.error);
+    if (to.place->target.kind != attention::GazeTarget::Kind::Body) return fail(p, "I can only give things to people.");
+    steps.push_back(std::make_unique<GiveTask>(id, name, *to.place, effort));
+  } else if (a == "drop" || !par.object(par::Role::Destination)) {
+    if (a == "put") return fail(p, "Where should I put it?");
+    if (a == "carry") return true;  // picked up: carried wherever the agent goes next
+    steps.push_back(std::make_unique<PutTask>(id, name, at_the_feet(p), effort));
+  } else {
+    Resolved dest = resolve(par, par::Role::Destination, p, "");
+    if (!dest.place) return fail(p, dest.error);
+    if (a == "carry") {
+      steps.push_back(std::make_unique<WalkTask>(*dest.place, walk_speed(par), false, effort));
+      if (auto pos = dest.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
+    }
+    const world::Object* support = dest.place->target.kind == attention::GazeTarget::Kind::Object
+                                       ? p.world.get(dest.place->target.object)
+                                       : nullptr;
+    if (!support || !(support->desc.flags & world::kSupport))
+      return fail(p, "I can't put things on " + dest.place->name() + ".");
+    steps.push_back(std::make_unique<PutTask>(id, name, *dest.place, effort));
+  }
+  std::erase(p.state.holding, id);
+  ++p.state.free_hands;
+  return true;
+}
+
+// turn on/off, open, close, reach for: the hand goes to the object and, at
+// contact, sets its state; push is a gesture at it.
+bool expand_touch(const par::Par& par, Planning& p) {
+  const std::string& a = par.action;
+  Resolved r = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
+  if (!r.place) return fail(p, r.error);
+  if (a == "push") {
+    p.plan.steps.push_back(std::make_unique<GestureTask>(a, "push", *r.place, par.manner.effort));
+    return true;
+  }
+  std::string value = a == "turn_on" ? "on" : a == "turn_off" ? "off" : a == "open" ? "open" : a == "close" ? "closed" : "";
+  p.plan.steps.push_back(std::make_unique<TouchTask>(a, *r.place, value, par.manner.effort));
+  return true;
+}
+
+bool expand_gesture(const par::Par& par, Planning& p) {
+  const std::string& a = par.action;
+  std::optional<Place> target;
+  par::Role role = a == "point_at" || a == "punch" ? par::Role::Theme : par::Role::Recipient;
+  if (par.object(role)) {
+    Resolved r = resolve(par, role, p, "");
+    if (!r.place) return fail(p, r.error);
+    target = r.place;
+  }
+  if (a == "point_at" && !target) return fail(p, "What should I point at?");
+  // "demonstrate" performs the five-keypoint EMOTE demonstration (the
+  // paper's Fig. 3); the others are the gestures of the same name.
+  p.plan.steps.push_back(std::make_unique<GestureTask>(a, a == "demonstrate" ? "emote_demo" : a, target, par.manner.effort));
+  return true;
+}
+
+bool expand_head_gesture(const par::Par& par, Planning& p) {
+  p.plan.steps.push_back(std::make_unique<HeadGestureTask>(
+      par.action == "nod" ? motion::HeadGesture::Kind::Nod : motion::HeadGesture::Kind::Shake, par.manner.effort));
+  return true;
+}
+
+bool expand_wait(const par::Par& par, Planning& p) {
+  // "wait until …" waits for its condition alone.
+  bool until = std::any_of(par.conditions.begin(), par.conditions.end(),
+                           [](const par::Condition& c) { return c.kind == par::ConditionKind::Until; });
+  double forever = std::numeric_limits<double>::infinity();
+  p.plan.steps.push_back(std::make_unique<WaitTask>(par.duration_s ? *par.duration_s : until ? forever : 1.0));
+  return true;
+}
+
+bool expand_say(const par::Par& par, Planning& p) {
+  const auto* ref = par.object(par::Role::Theme);
+  if (!ref || ref->text.empty()) return fail(p, "What should I say?");
+  p.plan.steps.push_back(std::make_unique<SayTask>(ref->text));
+  return true;
+}
+
+bool expand_posture(const par::Par&, Planning& p) { return fail(p, "I can't sit down or stand up yet."); }
+
+using Expander = bool (*)(const par::Par&, Planning&);
+
+// Actionary action → the expander that performs it. An action the parser
+// knows but that is not here is answered "I don't know how to … yet.".
+struct Expansion {
+  std::string_view action;
+  Expander expand;
+};
+constexpr Expansion kExpansions[] = {
+    {"walk", expand_locomotion},   {"run", expand_locomotion},      {"go", expand_locomotion},
+    {"come", expand_locomotion},   {"approach", expand_locomotion}, {"cross", expand_locomotion},
+    {"follow", expand_locomotion}, {"look_at", expand_look},        {"glance_at", expand_look},
+    {"watch", expand_look},        {"track", expand_look},          {"monitor", expand_look},
+    {"look", expand_look},         {"look_for", expand_search},     {"turn", expand_turn},
+    {"face", expand_turn},         {"pick_up", expand_pick_up},     {"put", expand_transfer},
+    {"drop", expand_transfer},     {"give", expand_transfer},       {"carry", expand_transfer},
+    {"turn_on", expand_touch},     {"turn_off", expand_touch},      {"open", expand_touch},
+    {"close", expand_touch},       {"reach_for", expand_touch},     {"push", expand_touch},
+    {"point_at", expand_gesture},  {"wave", expand_gesture},        {"beckon", expand_gesture},
+    {"punch", expand_gesture},     {"demonstrate", expand_gesture}, {"nod", expand_head_gesture},
+    {"shake_head", expand_head_gesture}, {"wait", expand_wait},     {"say", expand_say},
+    {"tell", expand_say},          {"sit_down", expand_posture},    {"stand_up", expand_posture},
+};
+
 // The step that performs the action itself, after its preparations.
 bool core(const par::Par& par, Planning& p) {
-  const std::string& a = par.action;
-  auto& steps = p.plan.steps;
-  const par::Effort& effort = par.manner.effort;
-  auto error = [&](std::string why) {
-    p.plan.error = std::move(why);
-    return false;
-  };
-
-  if (a == "walk" || a == "run" || a == "go" || a == "come" || a == "approach" || a == "cross" ||
-      a == "follow") {
-    const bool run = a == "run" || (a != "follow" && urgent(par));
-    const float speed = run ? (a == "run" ? run_speed(par) : kJogFactor) : walk_speed(par);
-    par::Role role = par.object(par::Role::Destination) ? par::Role::Destination : par::Role::Theme;
-    if (par.object(role)) {
-      Resolved r = resolve(par, role, p, "");
-      if (!r.place) return error(r.error);
-      steps.push_back(std::make_unique<WalkTask>(*r.place, speed, run, effort, a == "follow"));
-      if (auto pos = r.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
-      return true;
-    }
-    if (par.distance_m || !par.direction.empty()) {
-      steps.push_back(std::make_unique<WalkTask>(direction_angle(par.direction),
-                                                 par.distance_m.value_or(1.0f), speed, effort));
-      return true;
-    }
-    return error("Where should I " + a + " to?");
-  }
-
-  if (a == "look_at" || a == "glance_at" || a == "watch" || a == "track" || a == "monitor" || a == "look") {
-    Resolved r = resolve(par, par::Role::Theme, p, "What should I look at?");
-    if (!r.place) return error(r.error);
-    bool follow = a == "watch" || a == "track" || a == "monitor";
-    double hold = follow ? std::numeric_limits<double>::infinity() : a == "glance_at" ? kGlanceHold : kLookHold;
-    if (par.duration_s) hold = *par.duration_s;
-    std::string behavior = follow ? (a == "monitor" ? "monitor" : "track") : "look";
-    steps.push_back(std::make_unique<LookTask>(a, *r.place, hold, behavior, 5));
-    return true;
-  }
-
-  if (a == "look_for") {
-    Resolved r = resolve(par, par::Role::Theme, p, "What should I look for?");
-    if (!r.place) return error(r.error);
-    steps.push_back(std::make_unique<SearchTask>(*r.place));
-    return true;
-  }
-
-  if (a == "turn" || a == "face") {
-    par::Role role = par.object(par::Role::Theme) ? par::Role::Theme : par::Role::Destination;
-    if (par.object(role)) {
-      Resolved r = resolve(par, role, p, "");
-      if (!r.place) return error(r.error);
-      steps.push_back(std::make_unique<TurnTask>(*r.place));
-      return true;
-    }
-    float angle = par.angle_rad ? *par.angle_rad : direction_angle(par.direction);
-    if (par.direction == "right" && par.angle_rad) angle = -std::abs(*par.angle_rad);
-    if (angle == 0.0f) return error("Which way should I turn?");
-    steps.push_back(std::make_unique<TurnTask>(angle));
-    return true;
-  }
-
-  if (a == "pick_up") {
-    Resolved r = resolve(par, par::Role::Theme, p, "What should I pick up?");
-    if (!r.place) return error(r.error);
-    if (r.place->target.kind != attention::GazeTarget::Kind::Object) return error("I can't pick up " + r.place->name() + ".");
-    steps.push_back(std::make_unique<PickUpTask>(*r.place, effort));
-    p.state.holding.push_back(r.place->target.object);
-    --p.state.free_hands;
-    return true;
-  }
-
-  if (a == "put" || a == "drop" || a == "give" || a == "carry") {
-    Resolved theme = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
-    if (!theme.place || theme.place->target.kind != attention::GazeTarget::Kind::Object)
-      return error(theme.place ? "I can't " + a + " " + theme.place->name() + "." : theme.error);
-    world::ObjectId id = theme.place->target.object;
-    std::string name = theme.place->name();
-    if (a == "give") {
-      Resolved to = resolve(par, par::Role::Recipient, p, "Who should I give it to?");
-      if (!to.place) return error(to.error);
-      if (to.place->target.kind != attention::GazeTarget::Kind::Body) return error("I can only give things to people.");
-      steps.push_back(std::make_unique<GiveTask>(id, name, *to.place, effort));
-    } else if (a == "drop" || !par.object(par::Role::Destination)) {
-      if (a == "put") return error("Where should I put it?");
-      if (a == "carry") return true;  // picked up: carried wherever the agent goes next
-      Place floor;
-      floor.target.point = p.state.root + glm::vec3(std::sin(p.agent.heading), 0.0f, std::cos(p.agent.heading)) * 0.3f;
-      floor.target.name = "floor";
-      steps.push_back(std::make_unique<PutTask>(id, name, floor, effort));
-    } else {
-      Resolved dest = resolve(par, par::Role::Destination, p, "");
-      if (!dest.place) return error(dest.error);
-      if (a == "carry") {
-        steps.push_back(std::make_unique<WalkTask>(*dest.place, walk_speed(par), false, effort));
-        if (auto pos = dest.place->position(p.world)) p.state.root = {pos->x, 0.0f, pos->z};
-      }
-      const world::Object* support = dest.place->target.kind == attention::GazeTarget::Kind::Object
-                                         ? p.world.get(dest.place->target.object)
-                                         : nullptr;
-      if (!support || !(support->desc.flags & world::kSupport))
-        return error("I can't put things on " + dest.place->name() + ".");
-      steps.push_back(std::make_unique<PutTask>(id, name, *dest.place, effort));
-    }
-    std::erase(p.state.holding, id);
-    ++p.state.free_hands;
-    return true;
-  }
-
-  if (a == "turn_on" || a == "turn_off" || a == "open" || a == "close" || a == "reach_for" || a == "push") {
-    Resolved r = resolve(par, par::Role::Theme, p, "What should I " + a + "?");
-    if (!r.place) return error(r.error);
-    if (a == "push") {
-      steps.push_back(std::make_unique<GestureTask>(a, "push", *r.place, effort));
-      return true;
-    }
-    std::string value = a == "turn_on" ? "on" : a == "turn_off" ? "off" : a == "open" ? "open" : a == "close" ? "closed" : "";
-    steps.push_back(std::make_unique<TouchTask>(a, *r.place, value, effort));
-    return true;
-  }
-
-  if (a == "point_at" || a == "wave" || a == "beckon" || a == "punch" || a == "demonstrate") {
-    std::optional<Place> target;
-    par::Role role = a == "point_at" || a == "punch" ? par::Role::Theme : par::Role::Recipient;
-    if (par.object(role)) {
-      Resolved r = resolve(par, role, p, "");
-      if (!r.place) return error(r.error);
-      target = r.place;
-    }
-    if (a == "point_at" && !target) return error("What should I point at?");
-    // "demonstrate" performs the five-keypoint EMOTE demonstration (the
-    // paper's Fig. 3); the others are the gestures of the same name.
-    steps.push_back(std::make_unique<GestureTask>(a, a == "demonstrate" ? "emote_demo" : a, target, effort));
-    return true;
-  }
-
-  if (a == "nod" || a == "shake_head") {
-    steps.push_back(std::make_unique<HeadGestureTask>(
-        a == "nod" ? motion::HeadGesture::Kind::Nod : motion::HeadGesture::Kind::Shake, effort));
-    return true;
-  }
-
-  if (a == "wait") {
-    // "wait until …" waits for its condition alone.
-    bool until = std::any_of(par.conditions.begin(), par.conditions.end(),
-                             [](const par::Condition& c) { return c.kind == par::ConditionKind::Until; });
-    double forever = std::numeric_limits<double>::infinity();
-    steps.push_back(std::make_unique<WaitTask>(par.duration_s ? *par.duration_s : until ? forever : 1.0));
-    return true;
-  }
-
-  if (a == "say" || a == "tell") {
-    const auto* ref = par.object(par::Role::Theme);
-    if (!ref || ref->text.empty()) return error("What should I say?");
-    steps.push_back(std::make_unique<SayTask>(ref->text));
-    return true;
-  }
-
-  if (a == "sit_down" || a == "stand_up") return error("I can't sit down or stand up yet.");
-  return error("I don't know how to " + (par.text.empty() ? a : par.text) + " yet.");
+  for (const Expansion& e : kExpansions)
+    if (e.action == par.action) return e.expand(par, p);
+  return fail(p, "I don't know how to " + (par.text.empty() ? par.action : par.text) + " yet.");
 }
 
 bool add_steps(const par::Par& par, Planning& p, int depth) {

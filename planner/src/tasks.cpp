@@ -199,13 +199,13 @@ bool WalkTask::stuck(const TaskContext& ctx) {
 }
 
 void WalkTask::start(TaskContext& ctx) {
-  ctx.agent.motion_effort = effort_;
+  ctx.intent.locomotion_effort = effort_;
   auto g = goal(ctx);
   if (!g) return;
   blocked_ = !route(ctx, *g);
   if (place_) {
     attention::AttentionRequest r;
-    r.behavior = "locomotion";
+    r.behavior = attention::Behavior::Locomotion;
     r.target = place_->target;
     r.priority = 1;
     gaze_request_ = ctx.agent.gaze.post(r, ctx.now);
@@ -213,6 +213,7 @@ void WalkTask::start(TaskContext& ctx) {
 }
 
 TaskStatus WalkTask::step(TaskContext& ctx) {
+  ctx.intent.locomotion_effort = effort_;
   auto g = goal(ctx);
   if (!g) {
     reason_ = "I can't see the " + plain(place_->name()) + " any more.";
@@ -241,16 +242,16 @@ TaskStatus WalkTask::step(TaskContext& ctx) {
 }
 
 void WalkTask::finish(TaskContext& ctx, TaskStatus how) {
-  ctx.agent.motion_effort = ctx.agent.effort;
+  ctx.intent.locomotion_effort.reset();
   if (gaze_request_) ctx.agent.gaze.withdraw(gaze_request_);
   if (how != TaskStatus::Done) ctx.agent.locomotion.stop();
 }
 
-LookTask::LookTask(std::string name, Place place, double hold_s, std::string behavior, int priority)
+LookTask::LookTask(std::string name, Place place, double hold_s, attention::Behavior behavior, int priority)
     : Task(std::move(name), par::kNoResource),
       place_(std::move(place)),
       hold_s_(hold_s),
-      behavior_(std::move(behavior)),
+      behavior_(behavior),
       priority_(priority) {
   object_ = place_.name();
 }
@@ -366,7 +367,7 @@ void ArmTask::start(TaskContext& ctx) {
   hand_ = *h;
   if (look_) {
     attention::AttentionRequest r;
-    r.behavior = "reach";
+    r.behavior = attention::Behavior::Reach;
     r.target = look_->target;
     r.priority = 6;
     gaze_request_ = ctx.agent.gaze.post(r, ctx.now);
@@ -375,6 +376,12 @@ void ArmTask::start(TaskContext& ctx) {
 }
 
 TaskStatus ArmTask::step(TaskContext& ctx) {
+  const TaskStatus st = advance(ctx);
+  if (bend_ && st == TaskStatus::Running) ctx.intent.posture = *bend_;
+  return st;
+}
+
+TaskStatus ArmTask::advance(TaskContext& ctx) {
   if (failed_) return TaskStatus::Failed;
   AgentBody& a = ctx.agent;
   motion::ArmController& arm = a.arms[slot(hand_)];
@@ -400,19 +407,15 @@ TaskStatus ArmTask::step(TaskContext& ctx) {
       // The eyes land on the target first; then the body bends; then the hand goes.
       bool eyes = !gaze_request_ || a.gaze.fixating(gaze_request_) || ctx.now - started_ >= kEyeLeadMax;
       if (!eyes) return TaskStatus::Running;
-      if (posture_) {
-        a.lean_target = posture_->lean;
-        a.crouch_target = posture_->crouch;
-      }
-      if (std::abs(a.lean - a.lean_target) >= kLeanTolerance ||
-          std::abs(a.crouch - a.crouch_target) >= kCrouchTolerance)
+      if (posture_) bend_ = posture_;
+      const AgentBody::Posture want = bend_.value_or(AgentBody::Posture{});
+      if (std::abs(a.lean - want.lean) >= kLeanTolerance || std::abs(a.crouch - want.crouch) >= kCrouchTolerance)
         return TaskStatus::Running;
       if (auto fresh = aim(ctx)) aim_ = wrist_for(a, *fresh);
       motion::ArmPlan plan = begin(ctx, arm, aim_);
       if (!plan.started) {
         reason_ = "I can't reach " + target_words() + " from here.";
-        a.lean_target = 0.0f;
-        a.crouch_target = 0.0f;
+        bend_.reset();
         return TaskStatus::Failed;
       }
       phase_ = Phase::Move;
@@ -421,8 +424,7 @@ TaskStatus ArmTask::step(TaskContext& ctx) {
     case Phase::Move:
       if (arm.contact()) on_contact(ctx);
       if (!arm.finished()) return TaskStatus::Running;
-      a.lean_target = 0.0f;
-      a.crouch_target = 0.0f;
+      bend_.reset();
       phase_ = Phase::Recover;
       return TaskStatus::Running;
     case Phase::Recover:
@@ -435,8 +437,8 @@ TaskStatus ArmTask::step(TaskContext& ctx) {
 
 void ArmTask::finish(TaskContext& ctx, TaskStatus how) {
   if (gaze_request_) ctx.agent.gaze.withdraw(gaze_request_);
-  ctx.agent.lean_target = 0.0f;
-  ctx.agent.crouch_target = 0.0f;
+  bend_.reset();
+  ctx.intent.posture = {};
   motion::ArmController& arm = ctx.agent.arms[slot(hand_)];
   // Interrupted: the arm returns, unless it holds something.
   if (how != TaskStatus::Done && arm.active() && !ctx.world.get(ctx.agent.held[slot(hand_)]))
@@ -477,16 +479,22 @@ void PickUpTask::on_contact(TaskContext& ctx) {
   ctx.world.set_held_by(look_->target.object, ctx.agent.body);
 }
 
-PutTask::PutTask(world::ObjectId object, std::string object_name, Place destination, par::Effort effort)
-    : ArmTask("put", effort, destination), object_id_(object), destination_(std::move(destination)) {
+HandOverTask::HandOverTask(std::string name, world::ObjectId object, std::string object_name, Place to,
+                           par::Effort effort)
+    : ArmTask(std::move(name), effort, std::move(to)), object_id_(object) {
   object_ = std::move(object_name);
 }
 
-std::optional<Hand> PutTask::choose_hand(const TaskContext& ctx, const glm::vec3&) {
+std::optional<Hand> HandOverTask::choose_hand(const TaskContext& ctx, const glm::vec3&) {
   auto h = ctx.agent.holding(object_id_);
   if (!h) reason_ = "I'm not holding the " + plain(object_) + ".";
   return h;
 }
+
+void HandOverTask::let_go(TaskContext& ctx) const { ctx.agent.held[slot(hand_)] = {}; }
+
+PutTask::PutTask(world::ObjectId object, std::string object_name, Place destination, par::Effort effort)
+    : HandOverTask("put", object, std::move(object_name), destination, effort), destination_(std::move(destination)) {}
 
 std::optional<glm::vec3> PutTask::aim(const TaskContext& ctx) {
   const world::Object* held = ctx.world.get(object_id_);
@@ -513,11 +521,11 @@ std::optional<glm::vec3> PutTask::aim(const TaskContext& ctx) {
     spot_ = {inset(a.root.x, b.min.x, b.max.x), b.max.y, inset(a.root.z, b.min.z, b.max.z)};
   } else if (destination_.name() == "floor") {
     // At the feet, in front of the hand that holds it.
-    glm::vec3 forward{std::sin(a.heading), 0.0f, std::cos(a.heading)};
+    glm::vec3 ahead = forward(a.heading);
     glm::vec3 left{std::cos(a.heading), 0.0f, -std::sin(a.heading)};
     auto h = a.holding(object_id_);
     float side = h == Hand::Left ? kFloorSpotSide : -kFloorSpotSide;
-    spot_ = a.root + forward * kFloorSpotAhead + left * side;
+    spot_ = a.root + ahead * kFloorSpotAhead + left * side;
     spot_.y = 0.0f;
   } else {
     spot_ = {destination_.target.point.x, 0.0f, destination_.target.point.z};
@@ -531,22 +539,14 @@ motion::ArmPlan PutTask::begin(TaskContext& ctx, motion::ArmController& arm, con
 }
 
 void PutTask::on_contact(TaskContext& ctx) {
-  ctx.agent.held[slot(hand_)] = {};
+  let_go(ctx);
   ctx.world.set_held_by(object_id_, -1);
   ctx.world.set_transform(object_id_, spot_, ctx.agent.heading, 0);
   reason_ = "The " + plain(object_) + " is on " + target_words() + ".";
 }
 
 GiveTask::GiveTask(world::ObjectId object, std::string object_name, Place recipient, par::Effort effort)
-    : ArmTask("give", effort, recipient), object_id_(object), recipient_(std::move(recipient)) {
-  object_ = std::move(object_name);
-}
-
-std::optional<Hand> GiveTask::choose_hand(const TaskContext& ctx, const glm::vec3&) {
-  auto h = ctx.agent.holding(object_id_);
-  if (!h) reason_ = "I'm not holding the " + plain(object_) + ".";
-  return h;
-}
+    : HandOverTask("give", object, std::move(object_name), recipient, effort), recipient_(std::move(recipient)) {}
 
 std::optional<glm::vec3> GiveTask::aim(const TaskContext& ctx) {
   AgentBody* other = agent_with_body(ctx, recipient_.target.body);
@@ -572,7 +572,7 @@ void GiveTask::on_contact(TaskContext& ctx) {
   if (!other) return;
   auto h = other->free_hand(ctx.world, ctx.agent.root);
   if (!h) return;
-  ctx.agent.held[slot(hand_)] = {};
+  let_go(ctx);
   other->held[slot(*h)] = object_id_;
   ctx.world.set_held_by(object_id_, other->body);
   reason_ = other->name + " has the " + plain(object_) + " now.";
@@ -655,7 +655,7 @@ SearchTask::SearchTask(Place place) : Task("search", par::kNoResource), place_(s
 
 void SearchTask::post(TaskContext& ctx) {
   attention::AttentionRequest r;
-  r.behavior = "search";
+  r.behavior = attention::Behavior::Search;
   r.target = place_.target;
   // Above looking and watching (5): a search must have the eyes to progress.
   r.priority = 6;

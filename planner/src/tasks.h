@@ -65,7 +65,7 @@ class WalkTask : public Task {
 // body turns towards it.
 class LookTask : public Task {
  public:
-  LookTask(std::string name, Place place, double hold_s, std::string behavior, int priority);
+  LookTask(std::string name, Place place, double hold_s, attention::Behavior behavior, int priority);
   void start(TaskContext& ctx) override;
   TaskStatus step(TaskContext& ctx) override;
   void finish(TaskContext& ctx, TaskStatus how) override;
@@ -73,7 +73,7 @@ class LookTask : public Task {
  private:
   Place place_;
   double hold_s_;
-  std::string behavior_;
+  attention::Behavior behavior_;
   int priority_;
   int request_ = 0;
   double started_ = 0.0;
@@ -155,11 +155,14 @@ class ArmTask : public Task {
 
  private:
   enum class Phase : std::uint8_t { Face, Prepare, Move, Recover };
+  TaskStatus advance(TaskContext& ctx);
+
   Phase phase_ = Phase::Face;
   int gaze_request_ = 0;
   double started_ = 0.0;
   glm::vec3 aim_{0.0f};
   std::optional<AgentBody::Posture> posture_;  // what reaching the target needs
+  std::optional<AgentBody::Posture> bend_;     // the posture the task holds the body in now
   bool failed_ = false;
 };
 
@@ -175,36 +178,44 @@ class PickUpTask : public ArmTask {
 };
 
 // Sets a held object down on a support's top surface (or the floor).
-class PutTask : public ArmTask {
+// What puts and gives share: the object must be in one of the agent's hands,
+// which is the hand that moves, and leaves it at contact.
+class HandOverTask : public ArmTask {
+ protected:
+  HandOverTask(std::string name, world::ObjectId object, std::string object_name, Place to, par::Effort effort);
+  std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim) override;
+  // The hand lets go: the object is in neither of the agent's hands now.
+  void let_go(TaskContext& ctx) const;
+
+  world::ObjectId object_id_;
+};
+
+class PutTask : public HandOverTask {
  public:
   // destination: an object with kSupport, or a floor point.
   PutTask(world::ObjectId object, std::string object_name, Place destination, par::Effort effort);
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim) override;
   motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
   void on_contact(TaskContext& ctx) override;
 
  private:
-  world::ObjectId object_id_;
   Place destination_;
   glm::vec3 spot_{0.0f};  // where the object's base goes
 };
 
 // Hands a held object to another agent, into their free hand.
-class GiveTask : public ArmTask {
+class GiveTask : public HandOverTask {
  public:
   GiveTask(world::ObjectId object, std::string object_name, Place recipient, par::Effort effort);
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim) override;
   motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
   void on_contact(TaskContext& ctx) override;
 
  private:
-  world::ObjectId object_id_;
   Place recipient_;
 };
 

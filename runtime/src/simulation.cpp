@@ -4,28 +4,17 @@
 #include <chrono>
 #include <cmath>
 
-#include <glm/gtc/quaternion.hpp>
-#include <nlohmann/json.hpp>
 
 #include "answers.h"
 #include "vh/base/angles.h"
 #include "vh/attention/gaze_params.h"
-#include "vh/motion/pose_layers.h"
+#include "vh/motion/pose_job.h"
 #include "vh/planner/planner.h"
 
 namespace vh::runtime {
 namespace {
 
-using nlohmann::ordered_json;
-using motion::Joint;
-using motion::index;
 
-// Relaxed arms: the T-pose's upper arms lowered this far (radians) toward the sides.
-constexpr float kArmsDown = 1.3f;
-// The head's gaze share is spread over neck and head in this proportion: at
-// GazeNet's largest head turn (75°) the Head turns 45° and the Neck 30°, each
-// within its limits.
-constexpr float kNeckShare = 0.4f;
 // A held object's centre sits this far in front of the wrist, metres (the palm).
 constexpr float kPalmOffset = 0.06f;
 // How fast the body leans and crouches towards a task's posture: radians and
@@ -55,21 +44,6 @@ constexpr double kObstacleRestS = 0.5;
 constexpr float kObstacleMaxRadius = 1.0f;
 constexpr float kObstacleClearance = 0.5f;
 
-// Trace numbers are rounded so that the file reads well and diffs stay small;
-// 0.1 mm and 1e-4 rad are below anything a viewer can see.
-double round4(double v) { return std::round(v * 1e4) / 1e4; }
-ordered_json vec(const glm::vec3& v) { return {round4(v.x), round4(v.y), round4(v.z)}; }
-
-ordered_json effort_json(const par::Effort& e) {
-  return {{"space", round4(e.space)}, {"weight", round4(e.weight)}, {"time", round4(e.time)},
-          {"flow", round4(e.flow)}};
-}
-
-glm::quat yaw_pitch(float yaw, float pitch) {
-  // Yaw about +Y (left positive), then pitch about the turned +X (up positive).
-  return glm::angleAxis(yaw, glm::vec3(0, 1, 0)) * glm::angleAxis(-pitch, glm::vec3(1, 0, 0));
-}
-
 // FNV-1a: a name hash that is the same on every platform and library.
 std::uint64_t fnv1a(std::string_view s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -77,15 +51,15 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
-std::string plain(std::string s) {
-  std::replace(s.begin(), s.end(), '_', ' ');
-  return s;
-}
-
 }  // namespace
 
 Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
-    : options_(options), world_(scene), trace_(options.fps, options.seed) {
+    : options_(options),
+      world_(scene),
+      recorder_(options.fps, options.seed),
+      narrator_([this](std::string_view name) {
+        return std::any_of(agents_.begin(), agents_.end(), [&](const auto& a) { return a->body.name == name; });
+      }) {
   if (options_.fps < 1 || options_.fps > 1000)
     throw InputError({}, "--fps must be between 1 and 1000, got " + std::to_string(options_.fps));
   if (options_.trace_every < 1) options_.trace_every = 1;
@@ -166,7 +140,8 @@ void Simulation::join_crowd(Agent& a) {
   }
 }
 
-void Simulation::move_roots(float dt) {
+// Locomotion moves the roots: each walk steers, the crowd keeps them apart.
+void Simulation::stage_locomotion(float dt) {
   track_obstacles(dt);
   std::vector<glm::vec3>& wanted = wanted_;
   wanted.resize(agents_.size());
@@ -230,13 +205,11 @@ Agent& Simulation::add_agent(const world::AgentDesc& d) {
   attention::apply_agent_params(gp, d.params);
   a->body.gaze.set_params(gp);
   a->body.gait.reset(a->body.root, a->body.heading, d.effort);
-  a->body.motion_effort = d.effort;
   compose_pose(*a);
   world_.set_body(a->body.body, motion::body_capsules(a->body.skeleton, a->body.world_pose), tick_);
-  ordered_json params = ordered_json::object();
-  for (const auto& [k, v] : d.params) params[k] = v.value;
-  trace_.add_agent({{"name", d.name}, {"height", round4(d.height)},
-                    {"effort", effort_json(d.effort)}, {"parameters", params}});
+  io::AgentInfo info{d.name, d.height, d.effort, {}};
+  for (const auto& [k, v] : d.params) info.parameters.emplace_back(k, v.value);
+  recorder_.add_agent(info);
   agents_.push_back(std::move(a));
   bodies_.push_back(&agents_.back()->body);
   if (crowd_) join_crowd(*agents_.back());
@@ -248,8 +221,8 @@ Agent& Simulation::add_agent(const world::AgentDesc& d) {
 }
 
 void Simulation::world_event(const std::string& text) {
-  event("", "world", {{"text", text}});
-  narrate("world", text);
+  emit("", io::WorldEvent{text});
+  report();
 }
 
 Simulation::~Simulation() = default;
@@ -280,58 +253,39 @@ std::vector<Narration> Simulation::take_narration() {
   return out;
 }
 
-void Simulation::write_trace(const std::string& path) const { trace_.write(path, time()); }
-
-std::string Simulation::noun_phrase(const std::string& name) const {
-  for (const auto& a : agents_)
-    if (a->body.name == name) return name;
-  return "the " + plain(name);
-}
-
-std::string Simulation::task_phrase(const planner::TaskEvent& e) const {
-  // The verb as a person says it, and the word that joins it to its object.
-  struct Phrase {
-    const char* task;
-    const char* verb;
-    const char* join;
-  };
-  static const Phrase kPhrases[] = {
-      {"look_at", "look at", " "},     {"glance_at", "glance at", " "}, {"point_at", "point at", " "},
-      {"wave", "wave", " at "},        {"search", "look for", " "},     {"pick_up", "pick up", " "},
-      {"turn_on", "turn on", " "},     {"turn_off", "turn off", " "},   {"reach_for", "reach for", " "},
-      {"shake_head", "shake my head", " "}, {"walk", "walk", " to "},  {"run", "run", " to "},
-      {"follow", "follow", " "},       {"turn", "turn", " to "},        {"put", "put down", " "},
-      {"wait", "wait for", " "}};
-  std::string verb = plain(e.task), join = " ";
-  for (const Phrase& p : kPhrases)
-    if (e.task == p.task) {
-      verb = p.verb;
-      join = p.join;
-    }
-  if (e.object.empty()) return verb;
-  return verb + join + noun_phrase(e.object);
-}
-
-void Simulation::narrate(const std::string& agent, std::string text) {
-  narration_.push_back({time(), agent, std::move(text)});
-}
-
-void Simulation::event(const std::string& agent, const char* type, ordered_json fields) {
-  ordered_json e = {{"t", round4(time())}, {"agent", agent}, {"type", type}};
-  for (auto& [k, v] : fields.items()) e[k] = v;
-  trace_.add_event(e);
-}
+void Simulation::write_trace(const std::string& path) const { recorder_.writer().write(path, time()); }
 
 void Simulation::say(Agent& agent, const std::string& text) {
-  event(agent.body.name, "say", {{"text", text}});
-  said_.push_back({time(), agent.body.name, text});
-  while (said_.front().t < time() - options_.said_seconds) said_.pop_front();
-  narrate(agent.body.name, "\"" + text + "\"");
+  emit(agent.body.name, io::SayEvent{text, {}, {}});
+  report();
+}
+
+void Simulation::emit(const std::string& agent, io::EventData data) {
+  events_.push_back({time(), agent, std::move(data)});
+}
+
+void Simulation::report() {
+  for (; reported_ < events_.size(); ++reported_) {
+    io::SimEvent& e = events_[reported_];
+    if (auto* say = std::get_if<io::SayEvent>(&e.data)) {
+      if (!say->failed_task.empty()) say->text = narrator_.could_not(say->failed_task, say->failed_object);
+      said_.push_back({e.t, e.agent, say->text});
+      while (said_.front().t < e.t - options_.said_seconds) said_.pop_front();
+    } else if (const auto* task = std::get_if<planner::TaskEvent>(&e.data)) {
+      if (task->status == planner::TaskStatus::Done) ++stats_.tasks_done;
+      if (task->status == planner::TaskStatus::Failed) ++stats_.tasks_failed;
+    } else if (const auto* shift = std::get_if<attention::GazeShift>(&e.data)) {
+      ++stats_.gaze_shifts[static_cast<int>(shift->level)];
+    }
+    recorder_.record(e);
+    narrator_.narrate(e, narration_);
+  }
 }
 
 void Simulation::instruct(std::string_view text, std::string_view addressee) {
   if (agents_.empty()) {
-    narrate("", "There is nobody in the scene to instruct.");
+    emit("", io::NoticeEvent{"There is nobody in the scene to instruct."});
+    report();
     return;
   }
   parser::Context ctx;
@@ -344,7 +298,8 @@ void Simulation::instruct(std::string_view text, std::string_view addressee) {
   Agent* to = agent(ctx.addressee);
   if (!result.pars.empty() && !result.pars.front().agent.empty())
     if (Agent* named = agent(result.pars.front().agent)) to = named;
-  event(to ? to->body.name : "", "instruction", {{"text", std::string(text)}});
+  emit(to ? to->body.name : "", io::InstructionEvent{std::string(text)});
+  report();
 
   for (const parser::Diagnostic& d : result.diagnostics) {
     if (d.severity == parser::Diagnostic::Severity::Warning) continue;
@@ -354,9 +309,8 @@ void Simulation::instruct(std::string_view text, std::string_view addressee) {
   for (const par::Par& p : result.pars) {
     Agent* who = p.agent.empty() ? to : agent(p.agent);
     if (!who) continue;
-    nlohmann::json pj;
-    par::to_json(pj, p);
-    event(who->body.name, "par", {{"par", ordered_json(pj)}});
+    emit(who->body.name, io::ParEvent{p});
+    report();
     act(*who, p);
   }
 }
@@ -389,59 +343,28 @@ void Simulation::act(Agent& agent, const par::Par& par) {
 
 planner::TaskContext Simulation::task_context(Agent& agent, std::vector<std::string>& says) {
   return planner::TaskContext{agent.body, world_, time(), 1.0f / static_cast<float>(options_.fps),
-                              says, nav_.get(), bodies_, rays_.get(), tick_};
+                              says, agent.intent, nav_.get(), bodies_, rays_.get(), tick_};
 }
 
 void Simulation::compose_pose(Agent& agent) {
   planner::AgentBody& b = agent.body;
-  motion::Pose& pose = b.pose;
-  // Base: standing with the arms relaxed, facing the heading; then the gait's
-  // legs, pelvis and arm swing; the arms' task layers; the lean; the head
-  // gesture; and last the gaze, which owns eyes and head.
-  pose = motion::Pose{};
-  pose.root = b.root + b.skeleton.offset[index(Joint::Hips)];
-  pose.rotation[index(Joint::Hips)] = glm::angleAxis(b.heading, glm::vec3(0, 1, 0));
-  pose.rotation[index(Joint::LeftArm)] = glm::angleAxis(-kArmsDown, glm::vec3(0, 0, 1));
-  pose.rotation[index(Joint::RightArm)] = glm::angleAxis(kArmsDown, glm::vec3(0, 0, 1));
-  auto arm_weight = [&](std::size_t i) { return b.arms[i].weight() * b.arm_blend[i]; };
-  float arm_busy = std::max(arm_weight(0), arm_weight(1));
-  b.gait.apply(pose, 1.0f - arm_busy);
-  for (planner::Hand h : {planner::Hand::Left, planner::Hand::Right}) {
-    const motion::ArmController& arm = b.arms[static_cast<std::size_t>(h)];
-    if (!arm.active()) continue;
-    motion::Pose layer = pose;
-    arm.write(layer);
-    motion::blend_pose(pose, layer, motion::JointMask::arm(planner::side_of(h)),
-                       arm_weight(static_cast<std::size_t>(h)));
-  }
-  if (b.lean > 0.0f || b.crouch > 0.0f) {
-    // Bend: lower the pelvis and tip it forward, with the feet kept where the
-    // gait put them by leg IK.
-    motion::WorldPose feet;
-    motion::forward_kinematics(b.skeleton, pose, feet);
-    pose.root.y -= b.crouch;
-    planner::apply_lean(pose, b.lean);
-    motion::WorldPose bent;
-    motion::forward_kinematics(b.skeleton, pose, bent);
-    for (motion::Side side : {motion::Side::Left, motion::Side::Right}) {
-      Joint ankle = side == motion::Side::Left ? Joint::LeftFoot : Joint::RightFoot;
-      motion::solve_leg(b.skeleton, side, bent, feet.position[index(ankle)], 0.0f, pose,
-                        feet.orientation[index(ankle)]);
-    }
-  }
   const attention::GazeState& g = b.gaze.state();
-  pose.rotation[index(Joint::Neck)] = yaw_pitch(kNeckShare * g.head_yaw, kNeckShare * g.head_pitch);
-  pose.rotation[index(Joint::Head)] =
-      yaw_pitch((1 - kNeckShare) * g.head_yaw, (1 - kNeckShare) * g.head_pitch);
-  if (b.head_gesture) motion::add_pose(pose, b.head_gesture->delta(), motion::JointMask::head(), 1.0f);
-  pose.rotation[index(Joint::LeftEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
-  pose.rotation[index(Joint::RightEye)] = yaw_pitch(g.eye_yaw, g.eye_pitch);
-  // The layers together may ask for more than a joint allows (a running arm
-  // swing): every joint but the Hips, which carries the heading, is held to its
-  // limits.
-  for (std::size_t j = 1; j < motion::kJointCount; ++j)
-    pose.rotation[j] = motion::clamp_to_limits(pose.rotation[j], b.skeleton.limits[j]);
-  motion::forward_kinematics(b.skeleton, pose, b.world_pose);
+  motion::PoseJob job;
+  job.skeleton = &b.skeleton;
+  job.root = b.root;
+  job.heading = b.heading;
+  job.gait = &b.gait;
+  for (std::size_t i = 0; i < b.arms.size(); ++i) job.arms[i] = {&b.arms[i], b.arms[i].weight() * b.arm_blend[i]};
+  job.lean = b.lean;
+  job.crouch = b.crouch;
+  job.head_yaw = g.head_yaw;
+  job.head_pitch = g.head_pitch;
+  job.eye_yaw = g.eye_yaw;
+  job.eye_pitch = g.eye_pitch;
+  job.head_gesture = b.head_gesture ? &*b.head_gesture : nullptr;
+  job.pose = &b.pose;
+  job.world_pose = &b.world_pose;
+  job.Run();
 }
 
 void Simulation::move_held_objects(Agent& agent) {
@@ -462,136 +385,117 @@ void Simulation::step() {
   const float dt = 1.0f / static_cast<float>(options_.fps);
   ++tick_;
   ++profile_.ticks;
+  events_.clear();
+  reported_ = 0;
   const double now = time();
   auto lap = std::chrono::steady_clock::now();
-  // Adds the time since the last lap to one phase's total.
+  // Adds the time since the last lap to one stage's total.
   auto split = [&lap](double& total) {
     const auto t = std::chrono::steady_clock::now();
     total += std::chrono::duration<double>(t - lap).count();
     lap = t;
   };
+  stage_tasks();
+  split(profile_.tasks);
+  stage_attention(now, dt);
+  split(profile_.gaze);
+  stage_locomotion(dt);
+  split(profile_.crowd);
+  stage_pose(dt);
+  split(profile_.pose);
+  stage_world_sync();
+  split(profile_.world);
+  rays_->update(world_);
+  split(profile_.rays);
+  if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) stage_record();
+  report();
+  split(profile_.trace);
+}
 
-  // Task managers: start, advance and finish tasks; tasks post attention requests.
+// Tasks start, advance and finish, and post their attention requests; what
+// they say and how they end are the stage's events.
+void Simulation::stage_tasks() {
   for (auto& a : agents_) {
     std::vector<std::string> says;
+    a->intent = {};
     planner::TaskContext ctx = task_context(*a, says);
     a->tasks.step(ctx);
-    for (const planner::TaskEvent& e : a->tasks.take_events()) {
-      event(a->body.name, "task",
-            {{"task", e.task}, {"id", e.id}, {"object", e.object.empty() ? ordered_json() : ordered_json(e.object)},
-             {"status", planner::to_string(e.status)},
-             {"reason", e.reason.empty() ? ordered_json() : ordered_json(e.reason)}});
-      if (e.status == planner::TaskStatus::Done) ++stats_.tasks_done;
-      if (e.status == planner::TaskStatus::Failed) ++stats_.tasks_failed;
-      if (e.status == planner::TaskStatus::Started)
-        narrate(a->body.name, "starts to " + task_phrase(e));
-      else if (e.status == planner::TaskStatus::Done)
-        narrate(a->body.name, "done: " + task_phrase(e));
-      else if (e.status == planner::TaskStatus::Interrupted)
-        narrate(a->body.name, "stops: " + task_phrase(e) + " (" + e.reason + ")");
-      else if (e.status == planner::TaskStatus::Failed)
-        says.push_back(e.reason.empty() ? "I couldn't " + task_phrase(e) + "." : e.reason);
-      if (e.announce && !e.reason.empty()) says.push_back(e.reason);
+    std::vector<io::SayEvent> lines;
+    for (std::string& s : says) lines.push_back({std::move(s), {}, {}});
+    for (planner::TaskEvent& e : a->tasks.take_events()) {
+      if (e.status == planner::TaskStatus::Failed)
+        lines.push_back(e.reason.empty() ? io::SayEvent{{}, e.task, e.object} : io::SayEvent{e.reason, {}, {}});
+      if (e.announce && !e.reason.empty()) lines.push_back({e.reason, {}, {}});
+      emit(a->body.name, std::move(e));
     }
-    for (const std::string& s : says) say(*a, s);
+    for (io::SayEvent& l : lines) emit(a->body.name, std::move(l));
   }
-  split(profile_.tasks);
+}
 
-  // GazeNet: arbitration and eye/head dynamics.
+// GazeNet: perception, arbitration and eye/head dynamics.
+void Simulation::stage_attention(double now, float dt) {
   for (auto& a : agents_) {
     attention::BodyFrame frame{a->body.eye(), a->body.heading};
     attention::Perception perception{world_, rays_.get(), a->body.body, tick_, &a->rng};
     a->body.gaze.update(now, dt, frame, perception);
-    for (const attention::CaptureEvent& c : a->body.gaze.take_captures()) {
-      event(a->body.name, "capture",
-            {{"object", c.object}, {"noticed", c.noticed}, {"person", c.person},
-             {"collision", c.collision}, {"probability", round4(c.probability)}});
-    }
-    for (const attention::GazeShift& s : a->body.gaze.take_shifts()) {
-      ++stats_.gaze_shifts[static_cast<int>(s.level)];
-      event(a->body.name, "gaze_shift",
-            {{"level", attention::to_string(s.level)},
-             {"behavior", s.behavior},
-             {"target", s.target.empty() ? ordered_json() : ordered_json(s.target)},
-             {"point", vec(s.point)},
-             {"amplitude_deg", round4(s.amplitude_deg)},
-             {"duration_s", round4(s.duration_s)},
-             {"peak_velocity_dps", round4(s.peak_velocity_dps)},
-             {"latency_s", round4(s.latency_s)},
-             {"head_amplitude_deg", round4(s.head_amplitude_deg)},
-             {"load", round4(s.load)}});
-      // The terminal hears about new targets; every shift is in the trace.
-      if (!s.target.empty() && s.target != a->narrated_gaze) {
-        a->narrated_gaze = s.target;
-        char buf[96];
-        std::snprintf(buf, sizeof buf, " (%s %s, %.0f deg, head %.0f deg)",
-                      attention::to_string(s.level), s.behavior.c_str(), s.amplitude_deg,
-                      s.head_amplitude_deg);
-        narrate(a->body.name, "looks at " + noun_phrase(s.target) + buf);
-      }
-    }
+    for (attention::CaptureEvent& c : a->body.gaze.take_captures()) emit(a->body.name, std::move(c));
+    for (attention::GazeShift& s : a->body.gaze.take_shifts()) emit(a->body.name, std::move(s));
   }
+}
 
-  split(profile_.gaze);
-
-  // Motion: locomotion moves the roots; each pose is composed from every layer.
-  move_roots(dt);
-  split(profile_.crowd);
+// Each pose is composed from every layer; held objects follow the hands.
+void Simulation::stage_pose(float dt) {
   for (auto& a : agents_) {
     planner::AgentBody& b = a->body;
-    b.gait.update(dt, b.root, b.heading, b.motion_effort);
+    b.gait.update(dt, b.root, b.heading, a->intent.locomotion_effort.value_or(b.effort));
     for (std::size_t i = 0; i < b.arms.size(); ++i) {
       b.arms[i].update(dt);
       b.arm_blend[i] = b.arms[i].active() ? std::min(1.0f, b.arm_blend[i] + dt / kArmFadeIn) : 0.0f;
     }
     if (b.head_gesture) b.head_gesture->update(dt);
-    b.lean += std::clamp(b.lean_target - b.lean, -kLeanRate * dt, kLeanRate * dt);
-    b.crouch += std::clamp(b.crouch_target - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);
+    const planner::AgentBody::Posture& want = a->intent.posture;
+    b.lean += std::clamp(want.lean - b.lean, -kLeanRate * dt, kLeanRate * dt);
+    b.crouch += std::clamp(want.crouch - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);
     compose_pose(*a);
     move_held_objects(*a);
   }
-  split(profile_.pose);
+}
 
-  // World update: bodies follow the poses.
+// Bodies follow the poses; the nav mesh sees what moved. (The ray scene's
+// refit follows, timed on its own.)
+void Simulation::stage_world_sync() {
   for (auto& a : agents_) {
     motion::body_capsules(a->body.skeleton, a->body.world_pose, capsules_);
     world_.set_body(a->body.body, capsules_, tick_);
   }
   nav_->update(world_);
-  split(profile_.world);
-  rays_->update(world_);
-  split(profile_.rays);
-
-  if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) record_frame();
-  split(profile_.trace);
 }
 
-void Simulation::record_frame() {
-  ordered_json agents = ordered_json::object();
+// A trace frame of every agent's state.
+void Simulation::stage_record() {
+  io::FrameSample frame{time(), {}};
+  frame.agents.reserve(agents_.size());
   for (const auto& a : agents_) {
     const planner::AgentBody& b = a->body;
     const attention::GazeState& g = b.gaze.state();
-    ordered_json holding = ordered_json::array();
+    io::AgentSample& s = frame.agents.emplace_back();
+    s.name = b.name;
+    s.root = b.root;
+    s.heading = b.heading;
+    s.gaze_target = g.target;
+    s.gaze_dir = g.direction;
+    s.eye_yaw = g.eye_yaw;
+    s.eye_pitch = g.eye_pitch;
+    s.head_yaw = g.head_yaw;
+    s.head_pitch = g.head_pitch;
+    s.left_hand = b.world_pose.position[motion::index(motion::Joint::LeftHand)];
+    s.right_hand = b.world_pose.position[motion::index(motion::Joint::RightHand)];
     for (const world::ObjectId& h : b.held)
-      if (const world::Object* o = world_.get(h)) holding.push_back(o->desc.name);
-    ordered_json tasks = ordered_json::array();
-    for (const std::string& t : a->tasks.running()) tasks.push_back(t);
-    agents[b.name] = {
-        {"root", vec(b.root)},
-        {"heading_deg", round4(b.heading * kRadToDeg)},
-        {"gaze_target", g.target.empty() ? ordered_json() : ordered_json(g.target)},
-        {"gaze_dir", vec(g.direction)},
-        {"eye_yaw_deg", round4(g.eye_yaw * kRadToDeg)},
-        {"eye_pitch_deg", round4(g.eye_pitch * kRadToDeg)},
-        {"head_yaw_deg", round4(g.head_yaw * kRadToDeg)},
-        {"head_pitch_deg", round4(g.head_pitch * kRadToDeg)},
-        {"left_hand", vec(b.world_pose.position[index(Joint::LeftHand)])},
-        {"right_hand", vec(b.world_pose.position[index(Joint::RightHand)])},
-        {"holding", holding},
-        {"tasks", tasks},
-        {"effort", effort_json(b.effort)}};
+      if (const world::Object* o = world_.get(h)) s.holding.push_back(o->desc.name);
+    s.tasks = a->tasks.running();
+    s.effort = b.effort;
   }
-  trace_.add_frame({{"t", round4(time())}, {"agents", agents}});
+  recorder_.record(frame);
 }
 
 void Simulation::run_until_idle(double max_seconds) {

@@ -84,7 +84,7 @@ struct Rig {
     t.name = name;
     return t;
   }
-  int post(const std::string& behavior, const GazeTarget& t, int priority = 5) {
+  int post(Behavior behavior, const GazeTarget& t, int priority = 5) {
     AttentionRequest r;
     r.behavior = behavior;
     r.target = t;
@@ -104,7 +104,7 @@ TEST(Search, PresentKeysAreFoundWithIntermediateSaccades) {
   Rig rig{world::World(world::default_scene())};
   rig.build();
   rig.body = {{-1.5f, 1.57f, -2.5f}, 0.0f};  // ava's place in the default scene
-  int id = rig.post("search", rig.object("keys"));
+  int id = rig.post(Behavior::Search, rig.object("keys"));
   EXPECT_EQ(rig.net.status(id), RequestStatus::Searching);
   rig.run(6.0);
   ASSERT_EQ(rig.net.status(id), RequestStatus::Found);
@@ -116,7 +116,7 @@ TEST(Search, PresentKeysAreFoundWithIntermediateSaccades) {
   // than the search step, lead there.
   int steps = 0;
   for (const GazeShift& s : rig.shifts) {
-    EXPECT_EQ(s.behavior, "search");
+    EXPECT_EQ(s.behavior, Behavior::Search);
     if (s.target.empty()) ++steps;
     EXPECT_LE(s.amplitude_deg, rig.net.params().search_step_deg + 0.5f);
   }
@@ -131,7 +131,7 @@ TEST(Search, AbsentKeysGiveAFullSweepThenNotFound) {
   rig.world.remove(keys);  // the agent was told about keys that are not there
   rig.build();
   rig.body = {{-1.5f, 1.57f, -2.5f}, 0.0f};
-  int id = rig.post("search", t);
+  int id = rig.post(Behavior::Search, t);
   const GazeParams& p = rig.net.params();
   int per_row = static_cast<int>(std::ceil(2 * p.search_sweep_yaw_deg / p.search_sweep_step_deg)) + 1;
   double found_not_found_at = -1.0;
@@ -163,7 +163,7 @@ TEST(Search, OccludedTargetIsNotFoundButVisibleOneIs) {
   for (bool screened : {false, true}) {
     Rig rig{make(screened)};
     rig.build();
-    int id = rig.post("search", rig.object("cup"));
+    int id = rig.post(Behavior::Search, rig.object("cup"));
     rig.run(15.0);
     EXPECT_EQ(rig.net.status(id), screened ? RequestStatus::NotFound : RequestStatus::Found) << screened;
   }
@@ -177,7 +177,7 @@ TEST(Search, TargetBehindIsFoundByTurningTheHeadDuringTheSweep) {
             {0.8f, 0.1f, 0.1f}));
   Rig rig{std::move(w)};
   rig.build();
-  int id = rig.post("search", rig.object("cup"));
+  int id = rig.post(Behavior::Search, rig.object("cup"));
   rig.run(0.5);
   EXPECT_EQ(rig.net.status(id), RequestStatus::Searching);
   rig.run(15.0);
@@ -198,7 +198,7 @@ TEST(Search, TheAgentsOwnBodyDoesNotHideTheWorld) {
     Rig rig{std::move(w)};
     rig.self_body = ignore ? self : -1;
     rig.build();
-    int id = rig.post("search", rig.object("cup"));
+    int id = rig.post(Behavior::Search, rig.object("cup"));
     rig.run(15.0);
     EXPECT_EQ(rig.net.status(id), ignore ? RequestStatus::Found : RequestStatus::NotFound) << ignore;
   }
@@ -212,7 +212,7 @@ TEST(Track, GazeWaitsAtThePredictedExitBeforeTheBallReappears) {
   world::ObjectId ball = w.add(sphere("ball", 0.2f, {-2.0f, 0.9f, 5.0f}));
   Rig rig{std::move(w)};
   rig.build();
-  int id = rig.post("track", rig.object("ball"));
+  int id = rig.post(Behavior::Track, rig.object("ball"));
   rig.run(0.8);  // acquire it
   const float speed = 0.6f;  // m/s: about 7 °/s at 5 m, pursuit
   double hidden_at = -1, back_at = -1, arrived_at = -1;
@@ -240,7 +240,7 @@ TEST(Track, GazeWaitsAtThePredictedExitBeforeTheBallReappears) {
   // The shifts say where the gaze went while the ball was hidden.
   const GazeShift* ahead = nullptr;
   for (const GazeShift& s : rig.shifts)
-    if (s.t > hidden_at && s.t < back_at && s.behavior == "track") ahead = &s;
+    if (s.t > hidden_at && s.t < back_at && s.behavior == Behavior::Track) ahead = &s;
   ASSERT_NE(ahead, nullptr);
   arrived_at = ahead->t + ahead->duration_s;
   EXPECT_LT(arrived_at, back_at);
@@ -258,7 +258,7 @@ TEST(Track, BallBehindAPersonIsAwaitedWhereItComesOut) {
   world::ObjectId ball = w.add(sphere("ball", 0.2f, {-1.5f, 0.7f, 4.0f}));
   Rig rig{std::move(w)};
   rig.build();
-  int id = rig.post("track", rig.object("ball"));
+  int id = rig.post(Behavior::Track, rig.object("ball"));
   rig.run(0.8);
   double hidden_at = -1, back_at = -1;
   bool hidden_status = false;
@@ -287,7 +287,7 @@ TEST(Track, SlowTargetIsPursuedWithoutSaccades) {
   world::ObjectId ball = w.add(sphere("ball", 0.2f, {0.0f, 1.5f, 5.0f}));
   Rig rig{std::move(w)};
   rig.build();
-  rig.post("track", rig.object("ball"));
+  rig.post(Behavior::Track, rig.object("ball"));
   rig.run(1.0);
   rig.shifts.clear();
   for (int i = 0; i < 120; ++i) {
@@ -317,12 +317,12 @@ int light_checks(const std::string& state, double seconds) {
   w.add(box("poster", {0.6f, 0.6f, 0.05f}, {-1.5f, 1.2f, 5.9f}, {0.1f, 0.3f, 0.9f}));
   Rig rig{std::move(w)};
   rig.build();
-  rig.post("monitor", rig.object("crossing_light"), 3);
+  rig.post(Behavior::Monitor, rig.object("crossing_light"), 3);
   rig.run(seconds);
   int n = 0;
   for (const GazeShift& s : rig.shifts) {
     if (s.target != "crossing_light") continue;
-    EXPECT_EQ(s.behavior, "limit");
+    EXPECT_EQ(s.behavior, Behavior::Limit);
     ++n;
   }
   return n;
@@ -346,7 +346,7 @@ TEST(Monitor, GlanceIntervalFollowsThresholdOverRate) {
     w.add(box("poster", {0.6f, 0.6f, 0.05f}, {-1.5f, 1.2f, 5.9f}, {0.1f, 0.3f, 0.9f}));
     Rig rig{std::move(w), p};
     rig.build();
-    rig.post("monitor", rig.object("gauge"), 3);
+    rig.post(Behavior::Monitor, rig.object("gauge"), 3);
     rig.run(30.0);
     std::vector<double> starts;
     for (const GazeShift& s : rig.shifts)
@@ -372,15 +372,15 @@ Walk walk(GazeParams p, bool also_watch, double seconds) {
   w.add(box("sign", {0.5f, 0.5f, 0.1f}, {-6.0f, 1.5f, 8.0f}, {0.9f, 0.9f, 0.1f}));
   Rig rig{std::move(w), p};
   rig.build();
-  rig.post("locomotion", rig.object("door"), 1);
-  if (also_watch) rig.post("look", rig.object("sign"), 5);
+  rig.post(Behavior::Locomotion, rig.object("door"), 1);
+  if (also_watch) rig.post(Behavior::Look, rig.object("sign"), 5);
   for (double end = seconds; rig.now < end;) {
     rig.body.eye.z += static_cast<float>(1.3 * kDt);  // walking at 1.3 m/s
     rig.step();
   }
   Walk out;
   for (const GazeShift& s : rig.shifts) {
-    EXPECT_EQ(s.behavior, also_watch && s.target == "sign" ? "look" : "locomotion");
+    EXPECT_EQ(s.behavior, also_watch && s.target == "sign" ? Behavior::Look : Behavior::Locomotion);
     if (s.target == "ground") {
       out.ground.push_back(s.t);
       EXPECT_LT(s.point.y, 0.05f);  // on the floor
@@ -425,11 +425,11 @@ TEST(Reach, EyeGoesToTheGraspSiteFirst) {
   Rig rig{std::move(w)};
   rig.build();
   rig.body.eye = {0.0f, 1.5f, 0.0f};
-  int id = rig.post("reach", rig.object("cup"));
+  int id = rig.post(Behavior::Reach, rig.object("cup"));
   EXPECT_FALSE(rig.net.fixating(id));
   rig.run(0.4);
   ASSERT_EQ(rig.shifts.size(), 1u);
-  EXPECT_EQ(rig.shifts[0].behavior, "reach");
+  EXPECT_EQ(rig.shifts[0].behavior, Behavior::Reach);
   glm::vec3 site = *rig.world.site(*rig.world.find_by_name("cup"), "grasp");
   EXPECT_LT(glm::length(rig.shifts[0].point - site), 0.01f);
   // The hand can start: the gaze is already on the site, within 0.4 s.
@@ -440,7 +440,7 @@ TEST(Reach, EyeGoesToTheGraspSiteFirst) {
 
 // Fraction of trials in which a ball rolling across the periphery captured the
 // gaze while the agent did `behavior` on a cup ahead.
-double capture_rate(float distractibility, const std::string& behavior, int trials, int* rolls = nullptr) {
+double capture_rate(float distractibility, Behavior behavior, int trials, int* rolls = nullptr) {
   int noticed = 0, rolled = 0;
   for (int trial = 0; trial < trials; ++trial) {
     GazeParams p;
@@ -481,13 +481,13 @@ double capture_rate(float distractibility, const std::string& behavior, int tria
 
 TEST(Capture, DistractibilityZeroNeverCaptures) {
   int rolls = 0;
-  EXPECT_EQ(capture_rate(0.0f, "reach", 20, &rolls), 0.0);
+  EXPECT_EQ(capture_rate(0.0f, Behavior::Reach, 20, &rolls), 0.0);
   EXPECT_EQ(rolls, 20);  // the motion was sensed each time, and ignored
-  EXPECT_EQ(capture_rate(0.0f, "search", 20), 0.0);
+  EXPECT_EQ(capture_rate(0.0f, Behavior::Search, 20), 0.0);
 }
 
 TEST(Capture, DistractibleAgentIsCapturedMoreDuringSearchThanFocusedReach) {
-  double search = capture_rate(1.0f, "search", 60), reach = capture_rate(1.0f, "reach", 60);
+  double search = capture_rate(1.0f, Behavior::Search, 60), reach = capture_rate(1.0f, Behavior::Reach, 60);
   EXPECT_GT(search, 0.75);
   EXPECT_LT(reach, search - 0.3);
   EXPECT_GT(reach, 0.0);
@@ -528,7 +528,7 @@ TEST(Capture, PersonEnteringIsNoticed) {
   w.set_body(ben, standing({0.0f, 0.0f, -4.0f}), 0);  // behind the agent
   Rig rig{std::move(w), p};
   rig.build();
-  rig.post("look", rig.object("cup"));
+  rig.post(Behavior::Look, rig.object("cup"));
   rig.run(1.0);
   EXPECT_TRUE(rig.captures.empty());
   // Ben walks in from behind on the right, at 1.2 m/s, to stand at 3 m, 50° right.
@@ -566,7 +566,7 @@ bool far_entrance_noticed(int max_sensed) {
   w.set_body(ben, standing({-9.0f, 0.0f, -6.0f}), 0);
   Rig rig{std::move(w), p};
   rig.build();
-  rig.post("look", rig.object("cup"));
+  rig.post(Behavior::Look, rig.object("cup"));
   rig.run(1.0);
   glm::vec3 from{-9.0f, 0.0f, -6.0f}, to{-6.0f, 0.0f, 6.0f};
   for (int i = 0; i <= 480; ++i) {
@@ -590,7 +590,7 @@ TEST(Capture, ObjectOnACollisionCourseIsTrackedAndReported) {
   world::ObjectId ball = w.add(sphere("ball", 0.22f, {-3.0f, 0.11f, 4.0f}));
   Rig rig{std::move(w)};
   rig.build();
-  rig.post("look", rig.object("cup"));
+  rig.post(Behavior::Look, rig.object("cup"));
   rig.run(0.8);
   bool reported = false;
   for (int i = 0; i < 60; ++i) {
@@ -611,7 +611,7 @@ TEST(Capture, ObjectOnACollisionCourseIsTrackedAndReported) {
   EXPECT_EQ(collisions, 1);
   bool tracked = false;
   for (const GazeShift& s : rig.shifts)
-    if (s.behavior == "collision" && s.target == "ball") tracked = true;
+    if (s.behavior == Behavior::Collision && s.target == "ball") tracked = true;
   EXPECT_TRUE(tracked);
 }
 
@@ -635,7 +635,7 @@ TEST(Idle, LooksLandOnConspicuousFeaturesNotBlankWallsAndDoNotRepeat) {
   const GazeShift* prev = nullptr;
   for (const GazeShift& s : rig.shifts) {
     EXPECT_EQ(s.level, Level::Idle);
-    EXPECT_EQ(s.behavior, "spontaneous");
+    EXPECT_EQ(s.behavior, Behavior::Spontaneous);
     float nearest = 1e9f;
     for (world::ObjectId f : features) {
       world::Aabb b = rig.world.bounds(f);
@@ -706,11 +706,11 @@ double acquisition_time(int concurrent) {
   w.add(box("clock", {0.2f, 0.2f, 0.2f}, {0.0f, 2.0f, 3.0f}, {0.1f, 0.1f, 0.8f}));
   Rig rig{std::move(w)};
   rig.build();
-  if (concurrent >= 2) rig.post("monitor", rig.object("gauge"), 1);
-  if (concurrent >= 3) rig.post("track", rig.object("clock"), 2);
+  if (concurrent >= 2) rig.post(Behavior::Monitor, rig.object("gauge"), 1);
+  if (concurrent >= 3) rig.post(Behavior::Track, rig.object("clock"), 2);
   rig.run(2.0);
   double asked = rig.now;
-  int id = rig.post("look", rig.object("target"), 5);
+  int id = rig.post(Behavior::Look, rig.object("target"), 5);
   while (!rig.net.fixating(id) && rig.now < asked + 3.0) rig.step();
   return rig.now - asked;
 }

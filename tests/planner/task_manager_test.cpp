@@ -33,8 +33,9 @@ struct TaskManagerTest : ::testing::Test {
   world::World world;
   AgentBody body{"ava", 1.7f};
   std::vector<std::string> says, log;
+  Intent intent;
   TaskManager tm;
-  TaskContext ctx{body, world, 0.0, 1.0f / 60, says, nullptr, {}, nullptr, 0};
+  TaskContext ctx{body, world, 0.0, 1.0f / 60, says, intent, nullptr, {}, nullptr, 0};
 
   std::vector<std::unique_ptr<Task>> chain(std::initializer_list<std::tuple<const char*, par::Resources, int>> steps) {
     std::vector<std::unique_ptr<Task>> out;

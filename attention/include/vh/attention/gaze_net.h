@@ -53,22 +53,30 @@ struct GazeTarget {
   std::string name;       // for the trace and narration; empty for a bare point
 };
 
-// A deliberate request from a task: the IntentionList's entries. behavior
-// selects the behaviour that runs it:
-//   "look"       fixate the target and follow it;
-//   "search"     visual search: intermediate saccades toward the target if it
-//                is visible, else a sweep of the field; status() says found /
-//                not_found;
-//   "track"      follow with pursuit and catch-up saccades; predict where a
-//                hidden target reappears and look there first;
-//   "monitor"    glance whenever the item's uncertainty crosses the threshold;
-//                on an object with a signal state (green/yellow/red…) this is
-//                limit monitoring ("limit" asks for it explicitly);
-//   "locomotion" the destination, with glances at the ground ahead;
-//   "reach"      the object's "grasp" site (eye leads hand).
-// Any other word behaves as "look" and is reported under its own name.
+// The behaviour behind a gaze: what a deliberate request asks for, and what
+// each gaze shift was for. A request's behaviour selects what runs it:
+//   Look        fixate the target and follow it;
+//   Search      visual search: intermediate saccades toward the target if it
+//               is visible, else a sweep of the field; status() says found /
+//               not found;
+//   Track       follow with pursuit and catch-up saccades; predict where a
+//               hidden target reappears and look there first;
+//   Monitor     glance whenever the item's uncertainty crosses the threshold;
+//               on an object with a signal state (green/yellow/red…) this is
+//               limit monitoring (Limit asks for it explicitly);
+//   Locomotion  the destination, with glances at the ground ahead;
+//   Reach       the object's "grasp" site (eye leads hand).
+// The rest are GazeNet's own: Rest (ahead, with nothing to do), Spontaneous
+// (idle looking), Collision and Peripheral (exogenous capture).
+enum class Behavior : std::uint8_t {
+  Look, Search, Track, Monitor, Limit, Locomotion, Reach, Rest, Spontaneous, Collision, Peripheral
+};
+// The trace's name of it ("look", "search", …).
+const char* to_string(Behavior b);
+
+// A deliberate request from a task: the IntentionList's entries.
 struct AttentionRequest {
-  std::string behavior = "look";
+  Behavior behavior = Behavior::Look;
   GazeTarget target;
   int priority = 0;  // higher wins
 };
@@ -88,7 +96,7 @@ const char* to_string(RequestStatus s);
 struct GazeShift {
   double t = 0.0;  // seconds, when the eyes started moving
   Level level = Level::Deliberate;
-  std::string behavior;
+  Behavior behavior = Behavior::Look;
   std::string target;  // empty: a point with no name
   glm::vec3 point{0.0f};
   float amplitude_deg = 0.0f;       // gaze amplitude
@@ -179,8 +187,6 @@ class GazeNet {
   // Views rendered for spontaneous looking so far (its cost signature).
   std::uint64_t views_rendered() const { return views_rendered_; }
 
-  // The behaviour that runs a request, chosen from AttentionRequest::behavior.
-  enum class Mode : std::uint8_t { Look, Search, Track, Monitor, Limit, Locomotion, Reach };
 
  private:
   // What was perceived of one thing: visibility (checked at most every
@@ -204,7 +210,7 @@ class GazeNet {
     int id = 0;
     AttentionRequest request;
     double posted = 0.0;
-    Mode mode = Mode::Look;
+    Behavior mode = Behavior::Look;  // the request's behaviour
     RequestStatus status = RequestStatus::Pending;
     Percept seen;
     double last_fixated = 0.0;  // uncertainty grows from here
@@ -273,7 +279,7 @@ class GazeNet {
   // One level's claim on the eyes this update.
   struct Bid {
     Key key;
-    std::string behavior;
+    Behavior behavior = Behavior::Look;
     GazeTarget target;
     std::string site;        // aim at this site of an object target ("grasp")
     double priority = 0.0;
@@ -289,7 +295,7 @@ class GazeNet {
   double on_target_since_ = -1.0;
   double idle_since_ = 0.0;
   Level pending_level_ = Level::Deliberate;
-  std::string pending_behavior_;
+  Behavior pending_behavior_ = Behavior::Look;
   GazeTarget pending_target_;
   std::string pending_site_;
   std::vector<GazeShift> shifts_;

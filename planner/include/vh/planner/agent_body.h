@@ -1,7 +1,8 @@
 #pragma once
 // What an agent's tasks act on: its body, locomotion, gait, arms, gaze and
 // hands. The runtime owns one per agent; tasks change it only through the task
-// manager's step, and the runtime's motion stage turns it into a pose.
+// manager's step (and say what they want of the posture and gait in the tick's
+// planner::Intent), and the runtime's pose stage turns it into a pose.
 #include <array>
 #include <optional>
 #include <string>
@@ -42,15 +43,12 @@ struct AgentBody {
   // blends in over a moment instead of taking the arm at once.
   std::array<float, 2> arm_blend{};
   std::optional<motion::HeadGesture> head_gesture;
-  // Forward bend of the spine, radians: tasks set the target (leaning over a
-  // table to reach), the motion stage moves `lean` towards it.
+  // Forward bend of the spine, radians: a task's Intent names the posture
+  // (leaning over a table to reach), the motion stage moves `lean` towards it.
   float lean = 0.0f;
-  float lean_target = 0.0f;
   // How far the pelvis is lowered by bending the knees, metres (picking
   // something up from the floor); the feet stay where they stand.
   float crouch = 0.0f;
-  float crouch_target = 0.0f;
-  par::Effort motion_effort;  // Effort of the motion under way (gait, gestures)
   attention::GazeNet gaze;
   std::array<world::ObjectId, 2> held{};  // by Hand
 
@@ -80,9 +78,5 @@ struct AgentBody {
 inline constexpr float kMaxLean = 1.2f;
 // Deepest crouch, metres of pelvis drop (a squat to reach the floor).
 inline constexpr float kMaxCrouch = 0.65f;
-
-// Bends the upper body forward by `lean` radians, mostly at the hips (the legs
-// keep their place), the rest spread over the spine.
-void apply_lean(motion::Pose& pose, float lean);
 
 }  // namespace vh::planner

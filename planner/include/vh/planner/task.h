@@ -1,6 +1,7 @@
 #pragma once
 // A task: one primitive the task manager runs for an agent (walk somewhere, look
 // at something, wait, turn, speak). It claims body resources while it runs.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,6 +19,16 @@ namespace vh::planner {
 enum class TaskStatus : std::uint8_t { Queued, Started, Running, Done, Failed, Interrupted };
 const char* to_string(TaskStatus s);
 
+// What the agent's tasks want of the body this tick. The runtime resets it
+// before the tasks run and its motion stages read it after: a task says what it
+// wants on each tick it wants it, so nothing lingers once the task is gone.
+struct Intent {
+  // The Effort the walk under way moves with; none: the agent's own (effort).
+  std::optional<par::Effort> locomotion_effort;
+  // Lean and crouch for the body to move toward; {0, 0}: upright.
+  AgentBody::Posture posture;
+};
+
 // What a task sees each tick.
 struct TaskContext {
   AgentBody& agent;
@@ -25,6 +36,7 @@ struct TaskContext {
   double now = 0.0;  // seconds
   float dt = 0.0f;   // seconds, > 0
   std::vector<std::string>& says;  // lines the agent speaks this tick
+  Intent& intent;                  // filled by the tasks that run this tick
   const world::NavMesh* nav = nullptr;  // walkable area; null: walk straight lines
   std::span<AgentBody* const> agents;   // everyone, this agent included (giving, following)
   const world::RayScene* rays = nullptr;  // what can be seen; null: nothing is

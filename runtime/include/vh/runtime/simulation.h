@@ -1,8 +1,13 @@
 #pragma once
 // The simulation: the world, the agents and the fixed-step loop. Every tick runs
-// the same order (DESIGN.md): world events → task managers → GazeNet → motion →
-// world update (bodies, held objects) → trace sample. Same scene, instructions
-// and seed ⇒ byte-identical trace.
+// the same named stages (docs/architecture.md), each timed in SimProfile: tasks
+// (start, advance, finish; they post attention requests) → attention (GazeNet
+// arbitration and eye/head dynamics) → locomotion (paths and the crowd) → pose
+// (one motion::PoseJob per agent, held objects follow the hands) → world sync
+// (bodies, nav mesh, ray scene) → record (a trace frame). Stages emit typed
+// records (io/sim_events.h) into the step's event array; after the stages they
+// become trace lines and narration, so no JSON and no sentence is built while
+// the stages run. Same scene, instructions and seed ⇒ byte-identical trace.
 //
 // Every agent on the walkable area is a member of one world::NavCrowd: each
 // walk steers along its own path (motion::Locomotion) and the crowd only
@@ -17,7 +22,9 @@
 #include <vector>
 
 #include "vh/base/random.h"
-#include "vh/io/trace_writer.h"
+#include "vh/io/narrator.h"
+#include "vh/io/sim_events.h"
+#include "vh/io/trace_recorder.h"
 #include "vh/parser/parser.h"
 #include "vh/planner/agent_body.h"
 #include "vh/planner/task_manager.h"
@@ -38,12 +45,7 @@ struct SimOptions {
   double said_seconds = INFINITY;
 };
 
-// A line of what happened, for the terminal.
-struct Narration {
-  double t = 0.0;
-  std::string agent;  // empty for the system
-  std::string text;
-};
+using io::Narration;
 
 // Counts for the end-of-run summary.
 struct SimStats {
@@ -52,16 +54,16 @@ struct SimStats {
   int gaze_shifts[3] = {0, 0, 0};  // by attention::Level
 };
 
-// Where the ticks' time went: wall-clock seconds per phase, summed over every
+// Where the ticks' time went: wall-clock seconds per stage, summed over every
 // step() so far. For profiling only; nothing the simulation does depends on it.
 struct SimProfile {
-  double tasks = 0.0;   // task managers (planning, walking decisions, conditions)
-  double gaze = 0.0;    // GazeNet: perception, arbitration, eye/head dynamics
-  double crowd = 0.0;   // locomotion and crowd avoidance
-  double pose = 0.0;    // gait, arms, layers, limits, forward kinematics
-  double world = 0.0;   // bodies to the world, nav mesh update
-  double rays = 0.0;    // ray scene update (the bodies' BVH)
-  double trace = 0.0;   // trace frames
+  double tasks = 0.0;   // tasks stage: task managers (planning, walking decisions, conditions)
+  double gaze = 0.0;    // attention stage: perception, arbitration, eye/head dynamics
+  double crowd = 0.0;   // locomotion stage: paths and crowd avoidance
+  double pose = 0.0;    // pose stage: gait, arms, layers, limits, forward kinematics
+  double world = 0.0;   // world sync: bodies to the world, nav mesh update
+  double rays = 0.0;    // world sync: ray scene update (the bodies' BVH)
+  double trace = 0.0;   // record stage and the step's events to trace lines and narration
   std::uint64_t ticks = 0;
 };
 
@@ -69,8 +71,8 @@ struct Agent {
   Agent(std::string name, float height) : body(std::move(name), height) {}
   planner::AgentBody body;
   planner::TaskManager tasks;
+  planner::Intent intent;  // what its tasks want this tick (the tasks stage fills it)
   Random rng;
-  std::string narrated_gaze;  // last gaze target told on the terminal
   // Its member of the crowd (-1: none, nothing walkable near), and how far
   // the root stands off the crowd's walkable point (a start off the mesh;
   // closed while walking).
@@ -111,7 +113,10 @@ class Simulation {
   std::vector<Narration> take_narration();
   const SimStats& stats() const { return stats_; }
   const SimProfile& profile() const { return profile_; }
-  const io::TraceWriter& trace() const { return trace_; }
+  const io::TraceWriter& trace() const { return recorder_.writer(); }
+  // What happened since the current step began (the step's stages, then any
+  // instruction or world event told after it), in order.
+  const std::vector<io::SimEvent>& events() const { return events_; }
   void write_trace(const std::string& path) const;
 
   // Records a line an agent speaks (a say event) and narrates it.
@@ -132,24 +137,28 @@ class Simulation {
   // Movable objects in motion on the walkable area join the crowd as
   // obstacles the walkers steer round, and leave once they rest or are held.
   void track_obstacles(float dt);
-  // Locomotion for everyone: each walk steers, the crowd keeps them apart.
-  void move_roots(float dt);
   void compose_pose(Agent& agent);
   void move_held_objects(Agent& agent);
   planner::TaskContext task_context(Agent& agent, std::vector<std::string>& says);
-  void record_frame();
-  void narrate(const std::string& agent, std::string text);
-  // "the red cup" for an object, "ben" for an agent.
-  std::string noun_phrase(const std::string& name) const;
-  std::string task_phrase(const planner::TaskEvent& e) const;
-  void event(const std::string& agent, const char* type, nlohmann::ordered_json fields);
+
+  // The step's stages, in order.
+  void stage_tasks();
+  void stage_attention(double now, float dt);
+  void stage_locomotion(float dt);
+  void stage_pose(float dt);
+  void stage_world_sync();  // then the ray scene's refit, timed apart
+  void stage_record();
+
+  void emit(const std::string& agent, io::EventData data);
+  // The events not yet reported become trace lines, narration and said().
+  void report();
 
   SimOptions options_;
   world::World world_;
   std::unique_ptr<world::RayScene> rays_;
   std::unique_ptr<world::NavMesh> nav_;
   std::unique_ptr<world::NavCrowd> crowd_;
-  std::vector<glm::vec3> wanted_;  // move_roots' scratch: each walk's velocity this tick
+  std::vector<glm::vec3> wanted_;  // stage_locomotion's scratch: each walk's velocity this tick
   std::vector<world::Capsule> capsules_;  // step's scratch: one body's capsules
   struct CrowdObstacle {
     world::ObjectId object;
@@ -160,7 +169,10 @@ class Simulation {
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<planner::AgentBody*> bodies_;  // agents_' bodies, for tasks that involve others
   parser::Parser parser_;
-  io::TraceWriter trace_;
+  io::TraceRecorder recorder_;
+  io::Narrator narrator_;
+  std::vector<io::SimEvent> events_;
+  std::size_t reported_ = 0;  // events_ already reported
   std::vector<Narration> narration_;
   std::deque<Narration> said_;
   std::uint64_t tick_ = 0;

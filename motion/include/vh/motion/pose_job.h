@@ -1,0 +1,54 @@
+#pragma once
+// One agent's pose for one tick, composed from every motion layer: the job the
+// runtime's pose stage runs (as ozz's SamplingJob: fill the inputs, Validate(),
+// Run() into the caller's output). The order is fixed: standing with the arms
+// relaxed and facing the heading; the gait's legs, pelvis and arm swing; each
+// arm's task layer, blended by its weight; the bend (lean and crouch, the feet
+// kept where the gait put them by leg IK); the gaze's head share over Neck and
+// Head; the head gesture; the eyes; every joint but the Hips held to its
+// limits; forward kinematics.
+#include <array>
+
+#include "vh/motion/arm_controller.h"
+#include "vh/motion/gait.h"
+#include "vh/motion/skeleton.h"
+
+namespace vh::motion {
+
+// Bends the upper body forward by `lean` radians, mostly at the hips (the legs
+// keep their place), the rest spread over the spine.
+void apply_lean(Pose& pose, float lean);
+
+struct PoseJob {
+  // One arm's task layer (by Side: Left, Right).
+  struct ArmLayer {
+    const ArmController* arm = nullptr;  // null or inactive: no layer
+    float weight = 0.0f;                 // [0, 1]: the arm's own weight × how far it has faded in
+  };
+
+  // Inputs. The skeleton and gait must outlive Run().
+  const Skeleton* skeleton = nullptr;
+  glm::vec3 root{0.0f};   // floor point under the pelvis, world frame, metres
+  float heading = 0.0f;   // radians, 0 faces +Z
+  const Gait* gait = nullptr;
+  std::array<ArmLayer, 2> arms{};
+  float lean = 0.0f;      // forward bend, radians [0, kMaxLean of the planner]
+  float crouch = 0.0f;    // pelvis drop by bending the knees, metres [>= 0]
+  // The gaze: the head's share (relative to the body) and the eyes' (relative
+  // to the head), radians; yaw left positive, pitch up positive.
+  float head_yaw = 0.0f, head_pitch = 0.0f;
+  float eye_yaw = 0.0f, eye_pitch = 0.0f;
+  const HeadGesture* head_gesture = nullptr;  // null: none
+
+  // Outputs, written by Run(): the local pose and its world pose.
+  Pose* pose = nullptr;
+  WorldPose* world_pose = nullptr;
+
+  // The inputs are usable: skeleton, gait and both outputs set, finite angles,
+  // weights in [0, 1], lean and crouch not negative.
+  bool Validate() const;
+  // Composes the pose; false (outputs untouched) if Validate() fails.
+  bool Run() const;
+};
+
+}  // namespace vh::motion
