@@ -17,14 +17,16 @@
 #include <glm/geometric.hpp>
 
 #include "mesh.h"
+#include "ray_geometry.h"
 
 namespace vh::world {
 namespace {
 
+using namespace rays;
+
 constexpr unsigned kInvalid = RTC_INVALID_GEOMETRY_ID;
 // The bodies' BVH is refitted as they move, and built afresh this often (updates).
 constexpr int kRefitsPerBuild = 30;
-constexpr std::uint32_t kNoSlot = UINT32_MAX;
 
 // Sample points sit this fraction of the way from the bounds' centre to the
 // surface, so they never touch what the object rests on.
@@ -35,186 +37,6 @@ const glm::vec3 kLightDir = glm::normalize(glm::vec3(0.35f, 1.0f, 0.25f));
 constexpr float kAmbient = 0.3f;
 constexpr float kDiffuse = 0.7f;
 const glm::vec3 kDefaultBodyColor = AgentDesc{}.color;
-
-// The context every query passes: Embree hands it to the filter functions,
-// which reject hits on the ignored bodies (any query) and on the ignored object
-// (occlusion queries only, so rendering pays nothing for it).
-struct QueryContext {
-  RTCIntersectContext base;  // first, so Embree's pointer converts back
-  int ignore_body = -1;
-  int ignore_body2 = -1;
-  std::uint32_t ignore_slot = kNoSlot;
-};
-
-QueryContext make_context(int ignore_body, int ignore_body2 = -1,
-                          std::uint32_t ignore_slot = kNoSlot) {
-  QueryContext c;
-  rtcInitIntersectContext(&c.base);
-  c.ignore_body = ignore_body;
-  c.ignore_body2 = ignore_body2;
-  c.ignore_slot = ignore_slot;
-  return c;
-}
-
-void* encode(std::uint32_t v) { return reinterpret_cast<void*>(static_cast<std::uintptr_t>(v)); }
-std::uint32_t decode(void* p) {
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(p));
-}
-
-void reject_all(const RTCFilterFunctionNArguments* args) {
-  for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
-}
-
-void object_occlusion_filter(const RTCFilterFunctionNArguments* args) {
-  const auto* ctx = reinterpret_cast<const QueryContext*>(args->context);
-  if (decode(args->geometryUserPtr) == ctx->ignore_slot) reject_all(args);
-}
-
-// Rotation about +Y by yaw, then translation: the object frame to the world.
-struct Pose {
-  glm::vec3 position{0.0f};
-  float c = 1.0f;  // cos(yaw)
-  float s = 0.0f;  // sin(yaw)
-
-  static Pose of(const glm::vec3& position, float yaw) {
-    return {position, std::cos(yaw), std::sin(yaw)};
-  }
-  glm::vec3 rotate(const glm::vec3& v) const {
-    return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
-  }
-  glm::vec3 apply(const glm::vec3& v) const { return position + rotate(v); }
-  // Embree's 3×4 column-major affine matrix.
-  std::array<float, 12> matrix() const {
-    return {c, 0.0f, -s, 0.0f, 1.0f, 0.0f, s, 0.0f, c, position.x, position.y, position.z};
-  }
-};
-
-bool nearly_equal(float a, float b) {
-  return std::abs(a - b) <= 1e-6f * std::max({1.0f, std::abs(a), std::abs(b)});
-}
-
-glm::vec3 closest_on_segment(const glm::vec3& a, const glm::vec3& b, const glm::vec3& p) {
-  const glm::vec3 ab = b - a;
-  const float len2 = glm::dot(ab, ab);
-  if (len2 <= 0.0f) return a;
-  return a + ab * std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f);
-}
-
-// Every body's capsules as one Embree user geometry, one primitive per
-// capsule. Embree 3.13 rebuilds round curves and sphere points on every
-// commit whatever their build quality (following 500 people of 15 capsules
-// cost 5 ms an update either way, bench_world BM_UpdateCrowd), but refits a
-// user geometry's BVH from the primitives' bounds, and user callbacks can
-// drop the ignored bodies themselves (Embree calls no filter for them).
-struct BodyGeometry {
-  const std::vector<Capsule>* capsules = nullptr;
-  const std::vector<std::uint32_t>* owner = nullptr;  // capsule -> body
-  // Each capsule's bounding sphere (centre, radius): most rays that reach a
-  // capsule's box in a crowd pass wide of it, and this rejects them first.
-  const std::vector<glm::vec4>* spheres = nullptr;
-};
-
-glm::vec4 bounding_sphere(const Capsule& c) {
-  return {(c.a + c.b) * 0.5f, 0.5f * glm::distance(c.a, c.b) + c.radius};
-}
-
-// The first t >= tnear where o + t d crosses the surface of capsule c (the
-// union of its lateral surface and end spheres: from outside, the earliest
-// entry into any of the three), or infinity. The ray is first moved to where
-// it passes the capsule's middle, so the quadratics' terms stay as small as
-// the capsule (from tens of metres away they would cancel to a float's
-// rounding), and a ray passing wide of its bounding sphere stops there.
-// bound: the capsule's bounding sphere.
-float capsule_hit(const glm::vec3& origin, const glm::vec3& d, float tnear, const glm::vec4& bound,
-                  const Capsule& c) {
-  constexpr float kNone = INFINITY;
-  const float dd = glm::dot(d, d);
-  const glm::vec3 mid(bound);
-  const float shift = glm::dot(mid - origin, d) / dd;
-  const glm::vec3 o = origin + d * shift;
-  if (glm::dot(o - mid, o - mid) > bound.w * bound.w) return kNone;
-  const float near = tnear - shift;
-  const float r2 = c.radius * c.radius;
-  // Roots of a t^2 + 2 b t + k = 0, the first not before near.
-  const auto first = [&](float a, float b, float k, auto&& on_surface) {
-    const float h = b * b - a * k;
-    if (h < 0.0f) return kNone;
-    const float q = std::sqrt(h);
-    for (const float t : {(-b - q) / a, (-b + q) / a})
-      if (t >= near && on_surface(t)) return t;
-    return kNone;
-  };
-  const auto sphere = [&](const glm::vec3& centre) {
-    const glm::vec3 oc = o - centre;
-    return first(dd, glm::dot(d, oc), glm::dot(oc, oc) - r2, [](float) { return true; });
-  };
-  float best = std::min(sphere(c.a), sphere(c.b));
-  const glm::vec3 ba = c.b - c.a, oa = o - c.a;
-  const float baba = glm::dot(ba, ba), bd = glm::dot(ba, d), baoa = glm::dot(ba, oa);
-  const float a = baba * dd - bd * bd;
-  if (baba > 0.0f && a > 1e-6f * baba * dd) {
-    const float b = baba * glm::dot(d, oa) - baoa * bd;
-    const float k = baba * glm::dot(oa, oa) - baoa * baoa - r2 * baba;
-    best = std::min(best, first(a, b, k, [&](float t) {
-                      const float y = baoa + t * bd;
-                      return y >= 0.0f && y <= baba;
-                    }));
-  }
-  return best + shift;
-}
-
-void body_bounds(const RTCBoundsFunctionArguments* args) {
-  const auto* g = static_cast<const BodyGeometry*>(args->geometryUserPtr);
-  const Capsule& c = (*g->capsules)[args->primID];
-  const glm::vec3 lo = glm::min(c.a, c.b) - c.radius, hi = glm::max(c.a, c.b) + c.radius;
-  RTCBounds* b = args->bounds_o;
-  b->lower_x = lo.x, b->lower_y = lo.y, b->lower_z = lo.z;
-  b->upper_x = hi.x, b->upper_y = hi.y, b->upper_z = hi.z;
-}
-
-// Where ray i of a packet meets the capsule, or nullopt (also for ignored bodies).
-std::optional<float> body_ray_hit(const BodyGeometry& g, const RTCIntersectContext* context, unsigned prim,
-                                  RTCRayN* ray, unsigned n, unsigned i) {
-  const auto* ctx = reinterpret_cast<const QueryContext*>(context);
-  const int body = static_cast<int>((*g.owner)[prim]);
-  if (body == ctx->ignore_body || body == ctx->ignore_body2) return std::nullopt;
-  const glm::vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
-  const glm::vec3 d(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i));
-  const float t = capsule_hit(o, d, RTCRayN_tnear(ray, n, i), (*g.spheres)[prim], (*g.capsules)[prim]);
-  if (!std::isfinite(t) || t > RTCRayN_tfar(ray, n, i)) return std::nullopt;
-  return t;
-}
-
-void body_intersect(const RTCIntersectFunctionNArguments* args) {
-  const auto& g = *static_cast<const BodyGeometry*>(args->geometryUserPtr);
-  RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
-  RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    const auto t = body_ray_hit(g, args->context, args->primID, ray, args->N, i);
-    if (!t) continue;
-    RTCRayN_tfar(ray, args->N, i) = *t;
-    // The hit's normal is recomputed from the capsule (decode_hit); Ng only
-    // has to be non-zero.
-    RTCHitN_Ng_x(hit, args->N, i) = 0.0f;
-    RTCHitN_Ng_y(hit, args->N, i) = 1.0f;
-    RTCHitN_Ng_z(hit, args->N, i) = 0.0f;
-    RTCHitN_u(hit, args->N, i) = 0.0f;
-    RTCHitN_v(hit, args->N, i) = 0.0f;
-    RTCHitN_primID(hit, args->N, i) = args->primID;
-    RTCHitN_geomID(hit, args->N, i) = args->geomID;
-    RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
-  }
-}
-
-void body_occluded(const RTCOccludedFunctionNArguments* args) {
-  const auto& g = *static_cast<const BodyGeometry*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    if (body_ray_hit(g, args->context, args->primID, args->ray, args->N, i))
-      RTCRayN_tfar(args->ray, args->N, i) = -INFINITY;
-  }
-}
 
 // 4096 steps of linear intensity to 8-bit sRGB: finer than the output's
 // quantisation in the darks, and no pow() per pixel.
@@ -243,49 +65,6 @@ struct TopEntry {
   Kind kind = Kind::Statics;
   std::uint32_t index = 0;  // slot for Object (Body: every body is in one geometry)
 };
-
-// Capsules as Embree geometry: a round linear curve segment per capsule for
-// the sides and sphere points for the ends, sharing one vertex buffer (x, y,
-// z, radius; vertices 2k and 2k + 1 are capsule k's ends), which the caller
-// keeps alive. The spheres are needed because Embree's curves miss rays
-// within about 1e-4 rad of a segment's direction; such rays can only enter a
-// capsule through an end, where the spheres catch them exactly.
-struct CapsuleGeometry {
-  RTCGeometry sides = nullptr;
-  RTCGeometry ends = nullptr;
-
-  // user: the geometries' user data (the same for both, or per geometry).
-  CapsuleGeometry(RTCDevice device, const float* vertices, std::size_t capsules, void* sides_user,
-                  void* ends_user, RTCFilterFunctionN intersect_filter, RTCFilterFunctionN occluded_filter) {
-    sides = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
-    ends = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    rtcSetSharedGeometryBuffer(sides, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
-                               4 * sizeof(float), 2 * capsules);
-    rtcSetSharedGeometryBuffer(ends, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, vertices, 0,
-                               4 * sizeof(float), 2 * capsules);
-    // Segment k starts at vertex 2k; no two segments share a vertex, so
-    // Embree treats each as having no neighbours.
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        sides, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), capsules));
-    for (std::size_t k = 0; k < capsules; ++k) idx[k] = static_cast<unsigned>(2 * k);
-    rtcSetGeometryUserData(sides, sides_user);
-    rtcSetGeometryUserData(ends, ends_user);
-    for (RTCGeometry g : {sides, ends}) {
-      if (intersect_filter) rtcSetGeometryIntersectFilterFunction(g, intersect_filter);
-      if (occluded_filter) rtcSetGeometryOccludedFilterFunction(g, occluded_filter);
-      rtcCommitGeometry(g);
-    }
-  }
-  void release() const {
-    rtcReleaseGeometry(sides);
-    rtcReleaseGeometry(ends);
-  }
-};
-
-void write_capsule_vertices(const Capsule& c, float* v) {
-  v[0] = c.a.x, v[1] = c.a.y, v[2] = c.a.z, v[3] = c.radius;
-  v[4] = c.b.x, v[5] = c.b.y, v[6] = c.b.z, v[7] = c.radius;
-}
 
 }  // namespace
 
