@@ -34,6 +34,35 @@ std::string full_message(const SourceLoc& loc, const std::string& message) {
 
 }  // namespace
 
+const char* to_string(DiagnosticCode c) {
+  switch (c) {
+    case DiagnosticCode::Other: return "other";
+    case DiagnosticCode::Syntax: return "syntax";
+    case DiagnosticCode::UnknownWord: return "unknown_word";
+    case DiagnosticCode::UnknownAgent: return "unknown_agent";
+    case DiagnosticCode::Reference: return "reference";
+    case DiagnosticCode::Ambiguous: return "ambiguous";
+    case DiagnosticCode::Range: return "range";
+    case DiagnosticCode::Limit: return "limit";
+    case DiagnosticCode::Unsupported: return "unsupported";
+    case DiagnosticCode::Ignored: return "ignored";
+    case DiagnosticCode::Assumed: return "assumed";
+    case DiagnosticCode::Cancelled: return "cancelled";
+  }
+  return "other";
+}
+
+bool depends_on_world(DiagnosticCode c) { return c == DiagnosticCode::Reference || c == DiagnosticCode::Ambiguous; }
+
+const char* to_string(Diagnostic::Severity s) {
+  switch (s) {
+    case Diagnostic::Severity::Error: return "error";
+    case Diagnostic::Severity::Warning: return "warning";
+    case Diagnostic::Severity::Question: return "question";
+  }
+  return "error";
+}
+
 InputError::InputError(SourceLoc loc, const std::string& message)
     : std::runtime_error(full_message(loc, message)), loc_(std::move(loc)), message_(message) {}
 

@@ -121,7 +121,7 @@ Grammar::Grammar(const Lexicon& lex, const par::Actionary& actionary, const Cont
 
 // ---------------------------------------------------------------- utilities
 
-void Grammar::diag(Severity s, std::string msg, std::size_t first_tok, std::size_t last_tok) {
+void Grammar::diag(Severity s, DiagnosticCode code, std::string msg, std::size_t first_tok, std::size_t last_tok) {
   if (out_.diagnostics.size() > kMaxDiagnostics) return;
   std::size_t b = 0, e = input_.size();
   if (first_tok < toks_.size()) b = toks_[first_tok].begin;
@@ -129,7 +129,7 @@ void Grammar::diag(Severity s, std::string msg, std::size_t first_tok, std::size
     e = toks_[last_tok - 1].end;
   else if (first_tok < toks_.size())
     e = toks_[first_tok].end;
-  out_.diagnostics.push_back({s, std::move(msg), b, e});
+  out_.diagnostics.push_back({s, std::move(msg), b, e, code});
 }
 
 std::string Grammar::span_text(std::size_t first_tok, std::size_t last_tok) const {
@@ -382,10 +382,10 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
     std::string s = nearest_word(word, firsts);
     auto* self = const_cast<Grammar*>(this);
     if (is_known_word(i) || !find_agent(word).empty())
-      self->diag(Severity::Error,
+      self->diag(Severity::Error, DiagnosticCode::Syntax,
                  "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i, i + 1);
     else
-      self->diag(Severity::Error,
+      self->diag(Severity::Error, DiagnosticCode::UnknownWord,
                  "I don't know how to '" + word + "'." + (s.empty() ? std::string() : " Did you mean '" + s + "'?"), i,
                  i + 1);
   }
@@ -973,7 +973,7 @@ void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::s
       remember({r.name, r.category, role == par::Role::Theme});
       break;
     case Resolution::Kind::Missing:
-      diag(Severity::Error, r.message, np.first, np.last);
+      diag(Severity::Error, DiagnosticCode::Reference, r.message, np.first, np.last);
       break;
     case Resolution::Kind::Ambiguous: {
       std::vector<std::string> names;
@@ -1083,7 +1083,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     i += mm.length;
   }
   if (i < e && toks_[i].kind != Token::Kind::Word) {
-    diag(Severity::Error, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i,
+    diag(Severity::Error, DiagnosticCode::Syntax, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i,
          i + 1);
     c.ok = false;
     return e;
@@ -1154,7 +1154,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     if (!c.last_np || !c.last_binding) return false;
     NounPhrase np = *c.last_np;
     if (np.modifiers.size() >= static_cast<std::size_t>(kMaxNpDepth)) {
-      diag(Severity::Warning, "Too many place phrases on one object; ignored the rest.", inner.first, inner.last);
+      diag(Severity::Warning, DiagnosticCode::Ignored, "Too many place phrases on one object; ignored the rest.", inner.first, inner.last);
       return true;
     }
     np.modifiers.push_back({relation, {inner}});
@@ -1227,9 +1227,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
             ref.resolved = r.name;
             remember({r.name, r.category, role == par::Role::Theme});
           } else if (r.kind == Resolution::Kind::Missing) {
-            diag(Severity::Error, r.message, np.first, np.last);
+            diag(Severity::Error, DiagnosticCode::Reference, r.message, np.first, np.last);
           } else if (r.kind == Resolution::Kind::Ambiguous) {
-            diag(Severity::Error, which_question(r.category, r.candidates) + " Name each object on its own.", np.first,
+            diag(Severity::Error, DiagnosticCode::Ambiguous, which_question(r.category, r.candidates) + " Name each object on its own.", np.first,
                  np.last);
           }
           copy.par.objects.push_back({role, ref});
@@ -1301,7 +1301,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       if (n >= 1.0f && n <= static_cast<float>(kMaxRepeat) && n == std::floor(n)) {
         c.repeat = static_cast<int>(n);
       } else {
-        diag(Severity::Error,
+        diag(Severity::Error, DiagnosticCode::Range,
              "Expected between 1 and " + std::to_string(kMaxRepeat) + " times, not '" + span_text(i, i + 2) + "'.", i,
              i + 2);
       }
@@ -1317,12 +1317,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         const bool angle_like = c.par.action == "turn";
         if (angle_like) {
           c.par.angle_rad = v * kPi / 180.0f;
-          diag(Severity::Warning, "No unit given: taking " + t.text + " as degrees.", i, k);
+          diag(Severity::Warning, DiagnosticCode::Assumed, "No unit given: taking " + t.text + " as degrees.", i, k);
         } else if (u_ptr->resources & par::kLegs) {
           c.par.distance_m = v;
-          diag(Severity::Warning, "No unit given: taking " + t.text + " as metres.", i, k);
+          diag(Severity::Warning, DiagnosticCode::Assumed, "No unit given: taking " + t.text + " as metres.", i, k);
         } else {
-          diag(Severity::Warning, "Ignored the number '" + t.text + "': it fits nothing here.", i, k);
+          diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored the number '" + t.text + "': it fits nothing here.", i, k);
         }
         i = k;
         continue;
@@ -1330,20 +1330,20 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       const float value = v * unit->second.scale;
       ++k;
       if (!(value >= 0.0f)) {
-        diag(Severity::Error, "Expected a positive quantity, not '" + span_text(i, k) + "'.", i, k);
+        diag(Severity::Error, DiagnosticCode::Range, "Expected a positive quantity, not '" + span_text(i, k) + "'.", i, k);
       } else if (unit->second.kind == UnitKind::Distance) {
         if (value > kMaxDistanceM)
-          diag(Severity::Error, "The distance '" + span_text(i, k) + "' is out of range (at most 1000 m).", i, k);
+          diag(Severity::Error, DiagnosticCode::Range, "The distance '" + span_text(i, k) + "' is out of range (at most 1000 m).", i, k);
         else
           c.par.distance_m = value;
       } else if (unit->second.kind == UnitKind::Duration) {
         if (value > kMaxDurationS)
-          diag(Severity::Error, "The duration '" + span_text(i, k) + "' is out of range (at most 1 hour).", i, k);
+          diag(Severity::Error, DiagnosticCode::Range, "The duration '" + span_text(i, k) + "' is out of range (at most 1 hour).", i, k);
         else
           c.par.duration_s = value;
       } else {
         if (value > kMaxAngleRad)
-          diag(Severity::Error, "The angle '" + span_text(i, k) + "' is out of range (at most ten turns).", i, k);
+          diag(Severity::Error, DiagnosticCode::Range, "The angle '" + span_text(i, k) + "' is out of range (at most ten turns).", i, k);
         else
           c.par.angle_rad = value;
       }
@@ -1397,7 +1397,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           for (float x : xs) bad = bad || !(std::fabs(x) <= kMaxDistanceM);
           if (bad) {
             c.par.location.reset();
-            diag(Severity::Error, "The location is out of range (each coordinate at most 1000 m).", j, k);
+            diag(Severity::Error, DiagnosticCode::Range, "The location is out of range (each coordinate at most 1000 m).", j, k);
           }
           i = k;
           continue;
@@ -1429,7 +1429,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           role = par::Role::Theme;
       }
       if (p == "for" && !(a == "look_for" || a == "wait")) {
-        diag(Severity::Warning, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
+        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
         role = par::Role::Theme;
       }
       if (role == par::Role::Theme || role == par::Role::Recipient) relation.clear();
@@ -1443,7 +1443,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         continue;
       }
       if (k == j || (np.head.empty() && np.pronoun.empty())) {
-        diag(Severity::Error, "Expected an object after '" + pw + "'.", i, j);
+        diag(Severity::Error, DiagnosticCode::Syntax, "Expected an object after '" + pw + "'.", i, j);
         i = j;
         continue;
       }
@@ -1476,7 +1476,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         if (u_ptr->takes(role) || role == par::Role::Instrument) {
           bind(role, np, relation);
         } else {
-          diag(Severity::Warning, "'" + span_text(i, k) + "' does not fit '" + a + "': ignored.", i, k);
+          diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + a + "': ignored.", i, k);
         }
         i = k;
         continue;
@@ -1525,12 +1525,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         role = par::Role::Recipient;
       const std::size_t k = noun_phrase(i, e, !open_dest || role == par::Role::Destination, np, 0);
       if (k == i) {
-        diag(Severity::Warning, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
         ++i;
         continue;
       }
       if (!role) {
-        diag(Severity::Warning, "'" + span_text(i, k) + "' does not fit '" + c.par.action + "': ignored.", i, k);
+        diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + c.par.action + "': ignored.", i, k);
         i = k;
         continue;
       }
@@ -1538,7 +1538,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i = k;
       continue;
     }
-    diag(Severity::Warning, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+    diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
     ++i;
   }
   if (c.par.angle_rad) {
@@ -1556,7 +1556,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   for (par::Role r : required) {
     if (!bound(r)) {
       const std::string words = span_text(verb_begin, verb_begin + verb->length);
-      diag(Severity::Error,
+      diag(Severity::Error, DiagnosticCode::Syntax,
            "What should I " + words + "? Say, for example, '" + words + " the " +
                (r == par::Role::Recipient ? std::string("ben") : std::string("table")) + "'.",
            text_begin, i);
@@ -1574,7 +1574,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       const bool speeds_clash = (sx <= 0.7f && sy >= 1.3f) || (sy <= 0.7f && sx >= 1.3f);
       for (int f = 0; f < 4; ++f) {
         if (speeds_clash || (fx[f] * fy[f] < 0.0f && std::fabs(fx[f]) >= 0.4f && std::fabs(fy[f]) >= 0.4f)) {
-          diag(Severity::Warning,
+          diag(Severity::Warning, DiagnosticCode::Other,
                "'" + c.manner_phrases[a] + "' and '" + c.manner_phrases[bb] +
                    "' pull against each other; their effects partly cancel.",
                text_begin, i);
@@ -1628,7 +1628,7 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
       kind.clear();
     }
     if (kind.empty() && question_mark) {
-      diag(Severity::Error, "Where is what? Ask, for example, 'where is the cup?'.", b, e);
+      diag(Severity::Error, DiagnosticCode::Syntax, "Where is what? Ask, for example, 'where is the cup?'.", b, e);
       return true;
     }
   } else if (at(k, {"what"})) {
@@ -1688,7 +1688,7 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
     const bool yes_no = question_mark && at(b, {"is", "are", "do", "does", "did", "can", "could", "will", "would"});
     const bool polite_request = at(b, {"can", "could", "would", "will"}) && starts_clause(b + 2, e);
     if ((wh || yes_no) && !polite_request) {
-      diag(Severity::Error,
+      diag(Severity::Error, DiagnosticCode::Unsupported,
            "I can't answer that. I can answer: where is …?, what are you doing?, what are you looking at?, "
            "what are you holding?, what do you see?, can you reach …?, who is there?",
            b, e);
@@ -1713,7 +1713,7 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
       ref.resolved = r.name;
       remember({r.name, r.category, true});
     } else if (r.kind == Resolution::Kind::Missing) {
-      diag(Severity::Error, r.message, theme->first, theme->last);
+      diag(Severity::Error, DiagnosticCode::Reference, r.message, theme->first, theme->last);
     } else if (r.kind == Resolution::Kind::Ambiguous && kind == "where") {
       // "where is the cup?" with two cups: tell where each one is.
       for (const std::string& a : agents) {
@@ -1782,7 +1782,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
                                 : kind == "while"                     ? par::ConditionKind::While
                                                                       : par::ConditionKind::After;
         if (text.empty()) {
-          diag(Severity::Error, "Expected a condition after '" + span_text(i, i + cj->second) + "'.", i,
+          diag(Severity::Error, DiagnosticCode::Syntax, "Expected a condition after '" + span_text(i, i + cj->second) + "'.", i,
                i + cj->second);
         } else if (clauses.empty()) {
           carried = make_condition(ck, i + cj->second, k);
@@ -1804,7 +1804,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
         continue;
       }
       if (kind == "or") {
-        diag(Severity::Error, "Tell me one thing to do, not alternatives joined by 'or'.", i, i + cj->second);
+        diag(Severity::Error, DiagnosticCode::Syntax, "Tell me one thing to do, not alternatives joined by 'or'.", i, i + cj->second);
         return;
       }
       i += cj->second;
@@ -1874,7 +1874,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
     clauses.push_back(std::move(c));
   }
   if (clauses.empty() && out_.diagnostics.size() == diagnostics_before)
-    diag(Severity::Error, "Expected an instruction, such as 'walk to the table'.", b, e);
+    diag(Severity::Error, DiagnosticCode::Syntax, "Expected an instruction, such as 'walk to the table'.", b, e);
   // Emit one Par per clause (and coordinated object) per agent.
   for (Clause& c : clauses) {
     if (!c.ok || c.par.action.empty()) continue;
@@ -1931,7 +1931,7 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
   // Vocatives: "ava,", "ava and ben:", "both of you,", "everyone,".
   if (auto g = lex_.vocative_groups.match(words_, i); g && (punct(i + g->second) || starts_clause(i + g->second, e))) {
     agents = ctx_.agents;
-    if (agents.empty()) diag(Severity::Error, "There is no one here to address.", i, i + g->second);
+    if (agents.empty()) diag(Severity::Error, DiagnosticCode::UnknownAgent, "There is no one here to address.", i, i + g->second);
     i += g->second;
     if (punct(i)) ++i;
   } else if (i < e && !find_agent(words_[i]).empty()) {
@@ -1962,7 +1962,7 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
       }
       return v;
     }());
-    diag(Severity::Error,
+    diag(Severity::Error, DiagnosticCode::UnknownAgent,
          "There is no one called '" + toks_[i].text + "' here." +
              (near.empty() ? " I can talk to: " + join(ctx_.agents, ", ") + "." : " Did you mean '" + near + "'?"),
          i, i + 1);
@@ -1986,7 +1986,7 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
       agents = {std::string()};
   }
   if (i >= e) {
-    diag(Severity::Error, "Expected an instruction after the name.", b, e);
+    diag(Severity::Error, DiagnosticCode::Syntax, "Expected an instruction after the name.", b, e);
     return;
   }
   if (question(i, e, agents, question_mark)) return;
@@ -1997,7 +1997,8 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
   PendingInstruction& pend = *state_.pending;
   if (lex_.cancel.match(words_, b)) {
     state_.pending.reset();
-    out_.diagnostics.push_back({Severity::Warning, "Okay, never mind.", toks_[b].begin, toks_[e - 1].end});
+    out_.diagnostics.push_back(
+        {Severity::Warning, "Okay, never mind.", toks_[b].begin, toks_[e - 1].end, DiagnosticCode::Cancelled});
     return true;
   }
   // A new instruction, not an answer.
@@ -2100,7 +2101,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
     out_.diagnostics.push_back(
         {Severity::Question,
          (kept.empty() ? "That is none of them. " : "That is still more than one. ") + slot.question, toks_[b].begin,
-         toks_[e - 1].end});
+         toks_[e - 1].end, DiagnosticCode::Ambiguous});
     return true;
   }
   const world::ObjectDesc& chosen = w.get(kept.front())->desc;
@@ -2120,7 +2121,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
   pend.slots = std::move(rest);
   if (!pend.slots.empty()) {
     const PendingSlot& next = pend.slots.front();
-    out_.diagnostics.push_back({Severity::Question, next.question, next.begin, next.end});
+    out_.diagnostics.push_back({Severity::Question, next.question, next.begin, next.end, DiagnosticCode::Ambiguous});
     return true;
   }
   out_.pars = std::move(pend.pars);
@@ -2180,7 +2181,8 @@ void Grammar::run(const std::vector<Token>& tokens) {
   for (const Token& t : toks_) words += t.kind != Token::Kind::Punct;
   if (words == 0) {
     if (out_.diagnostics.empty())
-      out_.diagnostics.push_back({Severity::Error, "Nothing to do: the instruction is empty.", 0, input_.size()});
+      out_.diagnostics.push_back(
+          {Severity::Error, "Nothing to do: the instruction is empty.", 0, input_.size(), DiagnosticCode::Syntax});
     return;
   }
   if (state_.pending) {
@@ -2197,12 +2199,12 @@ void Grammar::run(const std::vector<Token>& tokens) {
     b = i + 1;
   }
   if (clauses_ >= kMaxClauses)
-    diag(Severity::Error, "Too many steps in one instruction (at most 64); the rest was not read.", 0, toks_.size());
+    diag(Severity::Error, DiagnosticCode::Limit, "Too many steps in one instruction (at most 64); the rest was not read.", 0, toks_.size());
   if (slots_.empty()) return;
   const bool errors = std::any_of(out_.diagnostics.begin(), out_.diagnostics.end(),
                                   [](const Diagnostic& d) { return d.severity == Severity::Error; });
   const PendingSlot& first = slots_.front();
-  out_.diagnostics.push_back({Severity::Question, first.question, first.begin, first.end});
+  out_.diagnostics.push_back({Severity::Question, first.question, first.begin, first.end, DiagnosticCode::Ambiguous});
   if (!errors) state_.pending = PendingInstruction{std::move(out_.pars), slots_};
   out_.pars.clear();
 }

@@ -119,7 +119,8 @@ class Grammar {
   // Numbers and quantities.
   std::optional<std::pair<float, std::size_t>> number_at(std::size_t i, std::size_t e) const;
 
-  void diag(Diagnostic::Severity s, std::string msg, std::size_t first_tok, std::size_t last_tok);
+  void diag(Diagnostic::Severity s, DiagnosticCode code, std::string msg, std::size_t first_tok,
+            std::size_t last_tok);
   std::string span_text(std::size_t first_tok, std::size_t last_tok) const;
   std::string suggestion_for(const std::string& word) const;
   void remember(Referent r);

@@ -11,6 +11,7 @@ nlohmann::json to_json(const ParseResult& result, std::string_view input) {
   nlohmann::json diags = nlohmann::json::array();
   for (const Diagnostic& d : result.diagnostics) {
     diags.push_back({{"severity", to_string(d.severity)},
+                     {"code", to_string(d.code)},
                      {"message", d.message},
                      {"span", nlohmann::json::array({d.begin, d.end})}});
   }

@@ -13,15 +13,6 @@ namespace vh::parser {
 
 struct Parser::State : DialogueState {};
 
-const char* to_string(Diagnostic::Severity s) {
-  switch (s) {
-    case Diagnostic::Severity::Error: return "error";
-    case Diagnostic::Severity::Warning: return "warning";
-    case Diagnostic::Severity::Question: return "question";
-  }
-  return "error";
-}
-
 bool ParseResult::ok() const {
   return std::none_of(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& d) {
     return d.severity != Diagnostic::Severity::Warning;
@@ -43,7 +34,7 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
                                   "The instruction is too long (" + std::to_string(text.size()) +
                                       " bytes; the limit is " + std::to_string(kMaxInputBytes) +
                                       "): split it into shorter instructions.",
-                                  0, text.size()});
+                                  0, text.size(), DiagnosticCode::Limit});
     return result;
   }
   Tokenized tok = tokenize(text);
@@ -52,14 +43,14 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
     result.diagnostics.push_back({Diagnostic::Severity::Error,
                                   "The input is not valid UTF-8 (" + std::to_string(tok.invalid_utf8.size()) +
                                       " bad byte(s), the first at byte " + std::to_string(at) + ").",
-                                  at, at + 1});
+                                  at, at + 1, DiagnosticCode::Syntax});
   }
   if (!tok.foreign.empty()) {
     const std::size_t at = tok.foreign.front();
     result.diagnostics.push_back({Diagnostic::Severity::Warning,
                                   "Ignored " + std::to_string(tok.foreign.size()) +
                                       " character(s) I cannot read, the first at byte " + std::to_string(at) + ".",
-                                  at, at + 1});
+                                  at, at + 1, DiagnosticCode::Ignored});
   }
   // "1e999" arrives as the number 1, the word "e" and the number 999, which the
   // grammar would take for an object called "e": say what it is instead.
@@ -78,7 +69,7 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
       result.diagnostics.push_back({Diagnostic::Severity::Error,
                                     "'" + written + "' is not a number I can use; expected a plain number "
                                     "(like 2 or 2.5).",
-                                    a.begin, b.end});
+                                    a.begin, b.end, DiagnosticCode::Range});
       return result;
     }
   }
@@ -89,7 +80,7 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
     result.diagnostics.resize(kMaxDiagnostics);
     result.diagnostics.push_back({Diagnostic::Severity::Error,
                                   "… and " + std::to_string(dropped) + " more problem(s) not shown.", 0,
-                                  text.size()});
+                                  text.size(), DiagnosticCode::Limit});
   }
   return result;
 }

@@ -274,7 +274,7 @@ void StoryRun::check_instructions(Problems& problems) {
     parser::ParseResult r = parser.parse(c->instruction, ctx);
     std::vector<const parser::Diagnostic*> errors;
     for (const parser::Diagnostic& d : r.diagnostics)
-      if (d.severity == parser::Diagnostic::Severity::Error) errors.push_back(&d);
+      if (d.severity == parser::Diagnostic::Severity::Error && !depends_on_world(d.code)) errors.push_back(&d);
     if (errors.empty() || answers_a_question(*c, ctx)) continue;
     ++unreadable;
     for (const parser::Diagnostic* d : errors) {

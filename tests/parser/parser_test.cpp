@@ -304,3 +304,54 @@ TEST_F(ParserTest, ConditionsNameTheirSubjectAndState) {
 
 }  // namespace
 }  // namespace vh::parser
+
+namespace vh::parser {
+namespace {
+
+// The first diagnostic's kind for each way an instruction can go wrong, so a
+// caller can act on the kind instead of the message.
+class DiagnosticCodes : public ::testing::Test {
+ protected:
+  DiagnosticCodes() : world_(testing::test_scene()) {
+    ctx_.world = &world_;
+    ctx_.agents = {"ava", "ben"};
+    ctx_.addressee = "ava";
+  }
+  DiagnosticCode first(std::string_view text) {
+    Parser parser;
+    ParseResult r = parser.parse(text, ctx_);
+    return r.diagnostics.empty() ? DiagnosticCode::Other : r.diagnostics.front().code;
+  }
+  world::World world_;
+  Context ctx_;
+};
+
+TEST_F(DiagnosticCodes, NameTheKindOfEachProblem) {
+  EXPECT_EQ(first("florb the table"), DiagnosticCode::UnknownWord);
+  EXPECT_EQ(first("walk 5000 metres forward"), DiagnosticCode::Range);
+  EXPECT_EQ(first("pick up the unicorn"), DiagnosticCode::Reference);
+  EXPECT_EQ(first("pick up the cup"), DiagnosticCode::Ambiguous);  // a red and a blue cup
+  EXPECT_EQ(first("zed, walk to the table"), DiagnosticCode::UnknownAgent);
+  EXPECT_EQ(first("walk to the table or the lamp"), DiagnosticCode::Syntax);
+  EXPECT_EQ(first("turn 30"), DiagnosticCode::Assumed);
+  EXPECT_EQ(first(std::string(kMaxInputBytes + 1, 'a')), DiagnosticCode::Limit);
+}
+
+TEST_F(DiagnosticCodes, OnlyReferencesAndAmbiguityDependOnTheWorld) {
+  EXPECT_TRUE(depends_on_world(DiagnosticCode::Reference));
+  EXPECT_TRUE(depends_on_world(DiagnosticCode::Ambiguous));
+  for (DiagnosticCode c : {DiagnosticCode::Syntax, DiagnosticCode::UnknownWord, DiagnosticCode::UnknownAgent,
+                           DiagnosticCode::Range, DiagnosticCode::Limit, DiagnosticCode::Unsupported})
+    EXPECT_FALSE(depends_on_world(c)) << to_string(c);
+}
+
+TEST_F(DiagnosticCodes, AppearInTheJson) {
+  Parser parser;
+  const std::string text = "florb the table";
+  nlohmann::json j = to_json(parser.parse(text, ctx_), text);
+  ASSERT_FALSE(j["diagnostics"].empty());
+  EXPECT_EQ(j["diagnostics"][0]["code"], "unknown_word");
+}
+
+}  // namespace
+}  // namespace vh::parser

@@ -62,18 +62,16 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "vh/base/diagnostic.h"
 #include "vh/par/effort.h"
 #include "vh/par/par.h"
 #include "vh/world/world.h"
 
 namespace vh::parser {
 
-struct Diagnostic {
-  enum class Severity { Error, Warning, Question } severity = Severity::Error;
-  std::string message;
-  std::size_t begin = 0, end = 0;  // byte span in the input, end exclusive
-};
-const char* to_string(Diagnostic::Severity s);
+// A finding about the instruction, with its byte span and kind (base/diagnostic.h).
+using vh::Diagnostic;
+using vh::DiagnosticCode;
 
 struct Context {
   const world::World* world = nullptr;  // null: parse without a scene (--no-world)
