@@ -1,10 +1,16 @@
 // Whole-simulation cost: one tick of the default scene with both agents walking
 // and looking, and the latency from an instruction to the first tick of motion.
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "vh/runtime/simulation.h"
+#include "vh/world/nav_mesh.h"
+#include "vh/world/scene.h"
+#include "vh/world/world.h"
 
 namespace {
 
@@ -45,8 +51,9 @@ void BM_InstructionToFirstMotion(benchmark::State& state) {
 }
 BENCHMARK(BM_InstructionToFirstMotion)->Unit(benchmark::kMicrosecond);
 
-// A larger generated scene: a 60 m × 60 m floor with an 8 × 8 grid of posts
-// 7.5 m apart, and N agents standing 1.8 m apart in rows, each walking from
+// A larger generated scene: a 60 m × 60 m floor (longer past 1000 agents) with
+// an 8 × 8 grid of posts 7.5 m apart, and N agents standing 1.8 m apart in
+// rows, each walking from
 // post to post (every third walk waving as it goes), steering round the
 // others (crowd avoidance) and looking about (GazeNet). Trace frames are
 // sampled once a second (trace_every = 60) so the cost is the simulation's.
@@ -55,11 +62,16 @@ vh::world::SceneDesc crowd_scene(int agents) {
   vh::world::SceneDesc s;
   s.name = "crowd";
   s.file = "<generated>";
+  constexpr int kPerRow = 32;
+  // The floor runs 2 m past the last row of agents (more than 1000 need more
+  // than the 60 m square).
+  const int rows = (agents + kPerRow - 1) / kPerRow;
+  const float far_z = std::max(30.0f, -29.0f + 1.8f * static_cast<float>(rows - 1) + 2.0f);
   vh::world::ObjectDesc floor;
   floor.name = "floor";
   floor.category = "floor";
-  floor.shape.size = {60.0f, 0.1f, 60.0f};
-  floor.position = {0.0f, -0.1f, 0.0f};
+  floor.shape.size = {60.0f, 0.1f, far_z + 30.0f};
+  floor.position = {0.0f, -0.1f, 0.5f * (far_z - 30.0f)};
   s.objects.push_back(floor);
   for (int i = 0; i < kPostsPerSide * kPostsPerSide; ++i) {
     vh::world::ObjectDesc post;
@@ -70,7 +82,6 @@ vh::world::SceneDesc crowd_scene(int agents) {
                      -26.25f + 7.5f * static_cast<float>(i / kPostsPerSide)};
     s.objects.push_back(post);
   }
-  constexpr int kPerRow = 32;
   for (int i = 0; i < agents; ++i) {
     vh::world::AgentDesc a;
     a.name = "agent_" + std::to_string(i);
@@ -132,7 +143,50 @@ void BM_Crowd(benchmark::State& state) {
   const char* names[] = {"f_tasks", "f_gaze", "f_crowd", "f_pose", "f_world", "f_rays", "f_trace"};
   for (int i = 0; i < 7; ++i) state.counters[names[i]] = total > 0.0 ? phases[i] / total : 0.0;
 }
-BENCHMARK(BM_Crowd)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Crowd)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+// The floor any crowd runtime pays: bare DetourCrowd (through world::NavCrowd,
+// a thin wrapper) moving the same agents on the same nav mesh from post to post
+// with its own path planning and avoidance, and nothing else: no gait, no pose,
+// no attention, no tasks. docs/performance.md reports BM_Crowd as a ratio of it.
+void BM_BareDetourCrowd(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const vh::world::SceneDesc scene = crowd_scene(n);
+  vh::world::World world(scene);
+  vh::world::NavMesh mesh(world, vh::world::nav_mesh_params(scene));
+  vh::world::NavCrowd crowd(mesh, std::max(n, 1));
+  std::vector<glm::vec3> posts;
+  for (const auto& o : scene.objects)
+    if (o.category == "post") posts.push_back(o.position + glm::vec3(0.6f, 0.0f, 0.0f));
+  vh::world::CrowdAgentParams p;
+  p.radius = mesh.params().agent_radius;
+  p.max_speed = 1.1f * 1.35f;  // the simulation's walking pace and margin
+  std::vector<int> members;
+  std::vector<std::size_t> goal;
+  for (int i = 0; i < n; ++i) {
+    members.push_back(crowd.add(scene.agents[static_cast<std::size_t>(i)].position, p));
+    goal.push_back(static_cast<std::size_t>(i * 11 + 5) % posts.size());
+    crowd.set_goal(members.back(), posts[goal.back()]);
+  }
+  for (auto _ : state) {
+    crowd.update(1.0f / 60.0f);
+    // A member within half a metre of its post heads for the next one.
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      const glm::vec3 at = crowd.position(members[i]);
+      const glm::vec3& g = posts[goal[i]];
+      if (std::hypot(at.x - g.x, at.z - g.z) < 0.5f) {
+        goal[i] = (goal[i] + 11) % posts.size();
+        crowd.set_goal(members[i], posts[goal[i]]);
+      }
+    }
+  }
+  state.counters["agent_steps/s"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] = benchmark::Counter(static_cast<double>(state.iterations()) / 60.0,
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareDetourCrowd)->Arg(1)->Arg(10)->Arg(100)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
