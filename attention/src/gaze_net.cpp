@@ -7,23 +7,12 @@
 
 #include <glm/geometric.hpp>
 
-#include "vh/base/angles.h"
+#include "gaze_geometry.h"
 #include "vh/attention/spontaneous_looking.h"
 
 namespace vh::attention {
 namespace {
 
-constexpr float kDeg = kDegToRad;
-
-// Mechanical limits: eye in head, and head on the body (yaw, pitch).
-constexpr float kEyeMechanicalDeg = 45.0f;
-constexpr float kHeadYawLimitDeg = 75.0f;
-constexpr float kHeadPitchLimitDeg = 40.0f;
-constexpr float kGazePitchLimitDeg = 60.0f;
-// Gaze counts as on a target within this angle (fovea plus a margin).
-constexpr float kOnTargetDeg = 3.0f;
-// Farthest gaze yaw eye and head reach together; beyond it the body must turn.
-constexpr float kGazeYawReachDeg = kHeadYawLimitDeg + kEyeMechanicalDeg;
 // A captured event is dropped if the gaze has not reached it within this, s.
 constexpr double kCaptureTimeoutS = 1.5;
 // Bodies are re-checked for visibility (entering the field) at most this often, s.
@@ -35,55 +24,6 @@ constexpr float kSweepDistanceM = 4.0f;
 constexpr float kMinConspicuity = 24.0f;
 // Sub-key of a search or track bid that is the request's own target.
 constexpr int kTargetSub = 1 << 20;
-
-
-glm::vec3 direction_of(float heading, float yaw, float pitch) {
-  float y = heading + yaw;
-  return {std::cos(pitch) * std::sin(y), std::sin(pitch), std::cos(pitch) * std::cos(y)};
-}
-
-// Angle between two gaze directions given as body-frame yaw/pitch, degrees.
-float angle_between(float y0, float p0, float y1, float p1) {
-  glm::vec3 a = direction_of(0, y0, p0), b = direction_of(0, y1, p1);
-  return std::acos(std::clamp(glm::dot(a, b), -1.0f, 1.0f)) / kDeg;
-}
-
-float angle_between(const glm::vec3& a, const glm::vec3& b) {
-  float la = glm::length(a), lb = glm::length(b);
-  if (la < 1e-6f || lb < 1e-6f) return 0.0f;
-  return std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f)) / kDeg;
-}
-
-// Body-frame yaw and pitch of a world point seen from the eye.
-struct YawPitch {
-  float yaw, pitch;
-};
-YawPitch yaw_pitch_of(const glm::vec3& p, const BodyFrame& body) {
-  glm::vec3 d = p - body.eye;
-  float horizontal = std::sqrt(d.x * d.x + d.z * d.z);
-  return {wrap_angle(heading_of(d) - body.heading), std::atan2(d.y, horizontal)};
-}
-
-float minimum_jerk(float tau) {
-  tau = std::clamp(tau, 0.0f, 1.0f);
-  return tau * tau * tau * (10.0f + tau * (-15.0f + 6.0f * tau));
-}
-
-// Eye profile for a saccade of amplitude a_deg and duration d: minimum jerk,
-// flattened towards constant velocity where the main sequence's saturating peak
-// velocity is below minimum jerk's 1.875·A/D. Returns the mix weight of minimum jerk.
-float saccade_mix(float a_deg, float d, const GazeParams& p) {
-  if (a_deg <= 0.0f || d <= 0.0f) return 1.0f;
-  float vp = p.peak_velocity_eta_dps * (1.0f - std::exp(-a_deg / p.peak_velocity_c_deg));
-  float ratio = vp * d / a_deg;  // 1 = constant velocity, 1.875 = minimum jerk
-  return std::clamp((ratio - 1.0f) / 0.875f, 0.0f, 1.0f);
-}
-
-float saccade_progress(float tau, float mix) {
-  tau = std::clamp(tau, 0.0f, 1.0f);
-  return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
-}
-
 
 // Signal states, by how close to critical they are (limit monitoring).
 constexpr std::array<std::string_view, 5> kCaution = {"yellow", "amber", "caution", "warning", "orange"};
@@ -100,45 +40,6 @@ bool is_signal(const world::ObjectState& s) {
 }
 
 }  // namespace
-
-const char* to_string(Level l) {
-  switch (l) {
-    case Level::Deliberate: return "deliberate";
-    case Level::Exogenous: return "exogenous";
-    case Level::Idle: return "idle";
-  }
-  return "deliberate";
-}
-
-const char* to_string(Behavior b) {
-  switch (b) {
-    case Behavior::Look: return "look";
-    case Behavior::Search: return "search";
-    case Behavior::Track: return "track";
-    case Behavior::Monitor: return "monitor";
-    case Behavior::Limit: return "limit";
-    case Behavior::Locomotion: return "locomotion";
-    case Behavior::Reach: return "reach";
-    case Behavior::Rest: return "rest";
-    case Behavior::Spontaneous: return "spontaneous";
-    case Behavior::Collision: return "collision";
-    case Behavior::Peripheral: return "peripheral";
-  }
-  return "look";
-}
-
-const char* to_string(RequestStatus s) {
-  switch (s) {
-    case RequestStatus::Unknown: return "unknown";
-    case RequestStatus::Pending: return "pending";
-    case RequestStatus::Fixating: return "fixating";
-    case RequestStatus::Searching: return "searching";
-    case RequestStatus::Found: return "found";
-    case RequestStatus::NotFound: return "not_found";
-    case RequestStatus::Hidden: return "hidden";
-  }
-  return "unknown";
-}
 
 struct GazeNet::Tick {
   double now;
@@ -179,11 +80,11 @@ void GazeNet::withdraw(int request_id) {
 
 bool GazeNet::fixating(int request_id) const {
   return current_ && current_->level == Level::Deliberate && current_->entry == request_id &&
-         current_is_target_ && on_target_since_ >= 0.0;
+         current_is_target_ && eyes_.on_target_since() >= 0.0;
 }
 
 double GazeNet::fixated_for(int request_id, double now) const {
-  return fixating(request_id) ? now - on_target_since_ : 0.0;
+  return fixating(request_id) ? now - eyes_.on_target_since() : 0.0;
 }
 
 RequestStatus GazeNet::status(int request_id) const {
@@ -253,7 +154,7 @@ std::optional<glm::vec3> GazeNet::aim_point(const Entry& e, const world::World& 
 
 bool GazeNet::on_entry_target(const Entry& e) const {
   return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
-         current_is_target_ && on_target_since_ >= 0.0;
+         current_is_target_ && eyes_.on_target_since() >= 0.0;
 }
 
 float GazeNet::load() const {
@@ -383,7 +284,7 @@ void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   using Phase = Entry::Phase;
   auto dwell_done = [&](int sub, float dwell) {
     return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
-           current_->sub == sub && on_target_since_ >= 0.0 && k.now - on_target_since_ >= dwell;
+           current_->sub == sub && eyes_.on_target_since() >= 0.0 && k.now - eyes_.on_target_since() >= dwell;
   };
   if (e.phase == Phase::Start) {
     if (e.seen.visible) {
@@ -557,9 +458,9 @@ void GazeNet::step_track(Entry& e, const Tick& k, std::vector<Bid>& bids) {
 void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   auto dwell_on = [&](int sub) {
     if (!current_ || current_->level != Level::Deliberate || current_->entry != e.id ||
-        current_->sub != sub || on_target_since_ < 0.0)
+        current_->sub != sub || eyes_.on_target_since() < 0.0)
       return -1.0;
-    return k.now - on_target_since_;
+    return k.now - eyes_.on_target_since();
   };
   float overdue_gain = params_.overdue_priority_gain;
   float thr = params_.monitor_threshold;
@@ -918,7 +819,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     view_dirty_ = false;
   }
   bool serving = current_ && current_->level == Level::Idle && current_->entry == 1 && idle_point_;
-  bool done = serving && on_target_since_ >= 0.0 && k.now - on_target_since_ >= idle_dwell_;
+  bool done = serving && eyes_.on_target_since() >= 0.0 && k.now - eyes_.on_target_since() >= idle_dwell_;
   if (!serving || done) {
     // The most conspicuous points not looked at lately; pick among the best
     // three, weighted by conspicuity.
@@ -968,18 +869,6 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
   bids.push_back(b);
 }
 
-void GazeNet::begin_shift(double now, double posted, float yaw, float pitch, float delay) {
-  double start = now + delay;
-  if (landed_at_ >= 0.0) start = std::max(start, landed_at_ + params_.min_fixation_s);
-  Shift s{};
-  s.start = start;
-  s.posted = posted;
-  s.to_yaw = yaw;
-  s.to_pitch = pitch;
-  shift_ = s;
-  on_target_since_ = -1.0;
-}
-
 void GazeNet::update(double now, float dt, const BodyFrame& body, const world::World& world) {
   run(now, dt, body, Perception{world});
 }
@@ -995,21 +884,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
     own_velocity = (body.eye - last_eye_) / static_cast<float>(now - last_now_);
   Tick k{now, body, perception, perception.rng ? *perception.rng : own_rng_, own_velocity};
 
-  // Where the gaze should go for a point: body-frame yaw and pitch, clamped to
-  // what eyes and head reach; `reachable` is false when the clamp bit.
-  struct Aim {
-    float yaw, pitch;
-    bool reachable;
-  };
-  auto aim_at = [&](const glm::vec3& p) -> std::optional<Aim> {
-    glm::vec3 d = p - body.eye;
-    if (glm::length(d) < 1e-4f) return std::nullopt;
-    YawPitch yp = yaw_pitch_of(p, body);
-    Aim a{std::clamp(yp.yaw, -kGazeYawReachDeg * kDeg, kGazeYawReachDeg * kDeg),
-          std::clamp(yp.pitch, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg), true};
-    a.reachable = a.yaw == yp.yaw && a.pitch == yp.pitch;
-    return a;
-  };
+  auto aim_at = [&](const glm::vec3& p) { return EyeHeadDynamics::aim_at(p, body); };
   auto point_of = [&](const GazeTarget& t, const std::string& site) {
     if (auto s = site_point(world, t, site)) return s;
     return target_point(t, world);
@@ -1042,11 +917,11 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   }
   std::erase_if(plist_, [&](const Capture& c) {
     bool serving = current_ && current_->level == Level::Exogenous && current_->entry == c.key;
-    bool dwelt = serving && on_target_since_ >= 0.0 && now - on_target_since_ >= params_.capture_dwell_s;
+    bool dwelt = serving && eyes_.on_target_since() >= 0.0 && now - eyes_.on_target_since() >= params_.capture_dwell_s;
     bool gone = !target_point(c.target, world);
     // Not reached in time, even while being served (beyond what eyes and head
     // reach): the capture lapses instead of holding the gaze for ever.
-    bool reached = serving && on_target_since_ >= 0.0;
+    bool reached = serving && eyes_.on_target_since() >= 0.0;
     bool stale = !reached && now - c.since > kCaptureTimeoutS;
     return dwelt || gone || stale;
   });
@@ -1084,7 +959,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
       float delay = win->key.level == Level::Exogenous ? params_.exogenous_latency_s : latency();
       // Latency runs from when the bid was asked for, not from now.
       delay = std::max(0.0f, delay - static_cast<float>(now - win->posted));
-      begin_shift(now, win->posted, a->yaw, a->pitch, delay);
+      eyes_.begin(now, win->posted, a->yaw, a->pitch, delay, params_);
       if (win->site.empty()) pending_site_.clear();
       else pending_site_ = win->site;
     }
@@ -1094,98 +969,32 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
     pending_target_ = win->target;
   } else if (!win && current_) {
     current_.reset();
-    on_target_since_ = -1.0;
+    eyes_.lose_target();
   }
 
   // 4. Following the current target: pursuit absorbs small errors, larger ones
   // need a catch-up saccade.
-  if (current_ && !shift_) {
-    if (auto a = desired(current_target_, pending_site_)) {
-      float err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
-      if (err > params_.pursuit_window_deg + params_.pursuit_max_dps * dt) {
-        begin_shift(now, now, a->yaw, a->pitch, params_.correction_latency_s);
-      } else {
-        float step = std::min(1.0f, params_.pursuit_max_dps * dt / std::max(err, 1e-6f));
-        state_.gaze_yaw += wrap_angle(a->yaw - state_.gaze_yaw) * step;
-        state_.gaze_pitch += (a->pitch - state_.gaze_pitch) * step;
-        err = angle_between(state_.gaze_yaw, state_.gaze_pitch, a->yaw, a->pitch);
-        bool on = a->reachable && err <= kOnTargetDeg;
-        if (on && on_target_since_ < 0.0) on_target_since_ = now;
-        if (!on) on_target_since_ = -1.0;
-      }
-    }
-  }
+  if (current_ && !eyes_.shifting())
+    if (auto a = desired(current_target_, pending_site_)) eyes_.pursue(now, dt, *a, state_, params_);
 
   // 5. A pending shift whose latency is over starts now.
-  if (shift_ && now >= shift_->start && !shift_->reported) {
+  if (eyes_.due(now)) {
     // The target may have moved during the latency: aim at where it is now.
-    Shift& s = *shift_;
     std::optional<glm::vec3> where = point_of(pending_target_, pending_site_);
-    bool reachable = true;
-    if (where)
-      if (auto a = aim_at(*where)) {
-        s.to_yaw = a->yaw;
-        s.to_pitch = a->pitch;
-        reachable = a->reachable;
-      }
-    s.from_yaw = state_.gaze_yaw;
-    s.from_pitch = state_.gaze_pitch;
-    s.to_yaw = state_.gaze_yaw + wrap_angle(s.to_yaw - state_.gaze_yaw);
-    float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-
-    // The head's share grows with amplitude beyond the threshold, and at least
-    // keeps the final eye-in-head position within the used range.
-    float share = amp > params_.head_threshold_deg
-                      ? std::min(1.0f, params_.head_gain * (amp - params_.head_threshold_deg) / amp)
-                      : 0.0f;
-    s.head_from_yaw = state_.head_yaw;
-    s.head_from_pitch = state_.head_pitch;
-    float hy = state_.head_yaw + share * (s.to_yaw - s.from_yaw);
-    float hp = state_.head_pitch + share * (s.to_pitch - s.from_pitch);
-    float range = params_.eye_range_deg * kDeg;
-    hy = std::clamp(hy, s.to_yaw - range, s.to_yaw + range);
-    hp = std::clamp(hp, s.to_pitch - range, s.to_pitch + range);
-    s.head_to_yaw = std::clamp(hy, -kHeadYawLimitDeg * kDeg, kHeadYawLimitDeg * kDeg);
-    s.head_to_pitch = std::clamp(hp, -kHeadPitchLimitDeg * kDeg, kHeadPitchLimitDeg * kDeg);
-    // The gaze cannot go beyond what eye and head together reach.
-    float unclamped = s.to_yaw;
-    s.to_yaw = std::clamp(s.to_yaw, s.head_to_yaw - kEyeMechanicalDeg * kDeg,
-                          s.head_to_yaw + kEyeMechanicalDeg * kDeg);
-    s.reachable = reachable && unclamped == s.to_yaw;
-    amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-    s.duration = params_.saccade_intercept_s + params_.saccade_slope_s_per_deg * amp;
-    float head_amp = angle_between(s.head_from_yaw, s.head_from_pitch, s.head_to_yaw, s.head_to_pitch);
-    float head_peak = params_.head_peak_velocity_dps * (1.0f - std::exp(-head_amp / 25.0f));
-    s.head_duration = head_amp > 0.0f ? 1.875f * head_amp / std::max(head_peak, 1.0f) : 0.0f;
-    s.reported = true;
-
-    float mix = saccade_mix(amp, s.duration, params_);
-    GazeShift g;
-    g.t = now;
+    std::optional<Aim> aim;
+    if (where) aim = aim_at(*where);
+    GazeShift g = eyes_.launch(now, aim, where ? glm::length(*where - body.eye) : 10.0f, body, state_, params_);
     g.level = pending_level_;
     g.behavior = pending_behavior_;
     g.target = pending_target_.name;
-    g.point = body.eye + direction_of(body.heading, s.to_yaw, s.to_pitch) *
-                             (where ? glm::length(*where - body.eye) : 10.0f);
-    g.amplitude_deg = amp;
-    g.duration_s = s.duration;
-    g.peak_velocity_dps = amp / s.duration * (mix * 1.875f + (1.0f - mix));
-    g.latency_s = static_cast<float>(now - s.posted);
-    g.head_amplitude_deg = head_amp;
-    g.load = state_.load;
     shifts_.push_back(g);
     state_.target = pending_target_.name;
-    state_.saccade = true;
   }
 
-  advance(now);
+  eyes_.advance(now, current_.has_value(), state_, params_);
 
-  state_.eye_yaw = std::clamp(state_.gaze_yaw - state_.head_yaw, -kEyeMechanicalDeg * kDeg,
-                              kEyeMechanicalDeg * kDeg);
-  state_.eye_pitch = std::clamp(state_.gaze_pitch - state_.head_pitch, -kEyeMechanicalDeg * kDeg,
-                                kEyeMechanicalDeg * kDeg);
-  state_.direction = direction_of(body.heading, state_.gaze_yaw, state_.gaze_pitch);
-  if (!current_ && !shift_) state_.target.clear();
+  EyeHeadDynamics::settle(state_, body);
+  if (!current_ && !eyes_.shifting()) state_.target.clear();
 
   // 6. Uncertainty resets while an item is fixated.
   for (Entry& e : intentions_)
@@ -1195,28 +1004,6 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   last_now_ = now;
   last_eye_ = body.eye;
   have_last_eye_ = true;
-}
-
-void GazeNet::advance(double now) {
-  if (!shift_ || !shift_->reported) return;
-  Shift& s = *shift_;
-  float t = static_cast<float>(now - s.start);
-  float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-  float eye = saccade_progress(t / s.duration, saccade_mix(amp, s.duration, params_));
-  state_.gaze_yaw = s.from_yaw + (s.to_yaw - s.from_yaw) * eye;
-  state_.gaze_pitch = s.from_pitch + (s.to_pitch - s.from_pitch) * eye;
-  float head_t = t - params_.head_lag_s;
-  float head = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
-  state_.head_yaw = s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * head;
-  state_.head_pitch = s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * head;
-  if (t >= s.duration && state_.saccade) {
-    state_.saccade = false;
-    landed_at_ = now;
-    // Fixation begins when the eyes land; the head may still be moving (VOR).
-    if (current_ && s.reachable) on_target_since_ = now;
-  }
-  state_.gaze_yaw = wrap_angle(state_.gaze_yaw);
-  if (t >= s.duration && head_t >= s.head_duration) shift_.reset();
 }
 
 }  // namespace vh::attention

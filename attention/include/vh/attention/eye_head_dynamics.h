@@ -1,0 +1,83 @@
+#pragma once
+// Eye–head dynamics (human-data.md): the gaze shift in progress, smooth
+// pursuit, and the eye-in-head that VOR leaves. Part of GazeNet (gaze_net.h).
+//
+// A shift starts after a latency, never sooner than min_fixation_s after the
+// last landing. The eyes make a saccade of main-sequence duration
+// D = saccade_intercept_s + saccade_slope_s_per_deg·A, with a minimum-jerk
+// profile flattened so the peak velocity saturates at η(1 − e^(−A/c)). The head
+// joins beyond head_threshold_deg with share head_gain·(A − threshold)/A, keeps
+// the eye within eye_range_deg of straight ahead, starts head_lag_s after the
+// eyes and moves with a minimum-jerk profile; the eyes counter-rotate (VOR), so
+// the gaze stays where the saccade put it. Limits: eye in head ±45°, head yaw
+// ±75°, pitch ±40°, gaze pitch ±60°.
+// Angles are radians in the body frame (yaw positive to the left, pitch up).
+#include <optional>
+
+#include <glm/vec3.hpp>
+
+#include "vh/attention/gaze_params.h"
+#include "vh/attention/gaze_types.h"
+
+namespace vh::attention {
+
+// Where the gaze should go for a point: body-frame yaw and pitch, clamped to
+// what eyes and head reach; `reachable` is false when the clamp bit.
+struct Aim {
+  float yaw, pitch;
+  bool reachable;
+};
+
+// One gaze shift: the eyes' saccade and the head's share of it.
+struct Shift {
+  double start;            // s, when the eyes start moving
+  double posted;           // s, when it was asked for (latency)
+  float from_yaw, from_pitch, to_yaw, to_pitch;
+  float duration;          // eye saccade duration, s
+  float head_from_yaw, head_from_pitch, head_to_yaw, head_to_pitch;
+  float head_duration;     // s
+  bool reachable = true;   // the clamps to eye and head range did not bite
+  bool reported = false;   // launched: the eyes are moving
+};
+
+class EyeHeadDynamics {
+ public:
+  // The gaze direction for a world point seen from `body` (nullopt: the point is
+  // within 0.1 mm of the eye).
+  static std::optional<Aim> aim_at(const glm::vec3& point, const BodyFrame& body);
+
+  // Asks for a shift to (yaw, pitch), starting `delay` s from now; `posted` is
+  // when it was asked for. Replaces any shift not yet finished; the gaze is off
+  // target until it lands.
+  void begin(double now, double posted, float yaw, float pitch, float delay, const GazeParams& p);
+  // A shift is pending or under way (eyes or head still moving).
+  bool shifting() const { return shift_.has_value(); }
+  // The pending shift's latency is over: launch() it now.
+  bool due(double now) const { return shift_ && now >= shift_->start && !shift_->reported; }
+  // Starts the due shift from where the gaze is, re-aimed at `aim` when given
+  // (the target may have moved during the latency), and reports it: t,
+  // amplitude, duration, peak velocity, latency, head amplitude, and the point
+  // `distance` m along the final gaze direction. Sets the state's saccade flag.
+  GazeShift launch(double now, const std::optional<Aim>& aim, float distance, const BodyFrame& body,
+                   GazeState& s, const GazeParams& p);
+  // Smooth pursuit of `aim` over dt s, or a catch-up saccade (correction_latency_s)
+  // when the error exceeds pursuit_window_deg + pursuit_max_dps·dt.
+  void pursue(double now, float dt, const Aim& aim, GazeState& s, const GazeParams& p);
+  // Moves eyes and head along the shift to `now`. `serving`: a bid holds the
+  // gaze, so landing on a reachable point starts a fixation.
+  void advance(double now, bool serving, GazeState& s, const GazeParams& p);
+  // Eye in head (gaze minus head, within the eye's mechanical range) and the
+  // world-frame gaze direction, from the state's gaze and head angles.
+  static void settle(GazeState& s, const BodyFrame& body);
+
+  // When the gaze landed on the current target, s; negative: not on target.
+  double on_target_since() const { return on_target_since_; }
+  void lose_target() { on_target_since_ = -1.0; }
+
+ private:
+  std::optional<Shift> shift_;  // the movement in progress or pending
+  double landed_at_ = -1.0;     // when the last saccade ended
+  double on_target_since_ = -1.0;
+};
+
+}  // namespace vh::attention

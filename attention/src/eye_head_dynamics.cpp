@@ -1,0 +1,157 @@
+#include "vh/attention/eye_head_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "gaze_geometry.h"
+
+namespace vh::attention {
+namespace {
+
+float minimum_jerk(float tau) {
+  tau = std::clamp(tau, 0.0f, 1.0f);
+  return tau * tau * tau * (10.0f + tau * (-15.0f + 6.0f * tau));
+}
+
+// Eye profile for a saccade of amplitude a_deg and duration d: minimum jerk,
+// flattened towards constant velocity where the main sequence's saturating peak
+// velocity is below minimum jerk's 1.875·A/D. Returns the mix weight of minimum jerk.
+float saccade_mix(float a_deg, float d, const GazeParams& p) {
+  if (a_deg <= 0.0f || d <= 0.0f) return 1.0f;
+  float vp = p.peak_velocity_eta_dps * (1.0f - std::exp(-a_deg / p.peak_velocity_c_deg));
+  float ratio = vp * d / a_deg;  // 1 = constant velocity, 1.875 = minimum jerk
+  return std::clamp((ratio - 1.0f) / 0.875f, 0.0f, 1.0f);
+}
+
+float saccade_progress(float tau, float mix) {
+  tau = std::clamp(tau, 0.0f, 1.0f);
+  return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
+}
+
+}  // namespace
+
+std::optional<Aim> EyeHeadDynamics::aim_at(const glm::vec3& p, const BodyFrame& body) {
+  glm::vec3 d = p - body.eye;
+  if (glm::length(d) < 1e-4f) return std::nullopt;
+  YawPitch yp = yaw_pitch_of(p, body);
+  Aim a{std::clamp(yp.yaw, -kGazeYawReachDeg * kDeg, kGazeYawReachDeg * kDeg),
+        std::clamp(yp.pitch, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg), true};
+  a.reachable = a.yaw == yp.yaw && a.pitch == yp.pitch;
+  return a;
+}
+
+void EyeHeadDynamics::begin(double now, double posted, float yaw, float pitch, float delay,
+                            const GazeParams& p) {
+  double start = now + delay;
+  if (landed_at_ >= 0.0) start = std::max(start, landed_at_ + p.min_fixation_s);
+  Shift s{};
+  s.start = start;
+  s.posted = posted;
+  s.to_yaw = yaw;
+  s.to_pitch = pitch;
+  shift_ = s;
+  on_target_since_ = -1.0;
+}
+
+GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, float distance,
+                                  const BodyFrame& body, GazeState& state, const GazeParams& p) {
+  Shift& s = *shift_;
+  bool reachable = true;
+  if (aim) {
+    s.to_yaw = aim->yaw;
+    s.to_pitch = aim->pitch;
+    reachable = aim->reachable;
+  }
+  s.from_yaw = state.gaze_yaw;
+  s.from_pitch = state.gaze_pitch;
+  s.to_yaw = state.gaze_yaw + wrap_angle(s.to_yaw - state.gaze_yaw);
+  float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
+
+  // The head's share grows with amplitude beyond the threshold, and at least
+  // keeps the final eye-in-head position within the used range.
+  float share = amp > p.head_threshold_deg
+                    ? std::min(1.0f, p.head_gain * (amp - p.head_threshold_deg) / amp)
+                    : 0.0f;
+  s.head_from_yaw = state.head_yaw;
+  s.head_from_pitch = state.head_pitch;
+  float hy = state.head_yaw + share * (s.to_yaw - s.from_yaw);
+  float hp = state.head_pitch + share * (s.to_pitch - s.from_pitch);
+  float range = p.eye_range_deg * kDeg;
+  hy = std::clamp(hy, s.to_yaw - range, s.to_yaw + range);
+  hp = std::clamp(hp, s.to_pitch - range, s.to_pitch + range);
+  s.head_to_yaw = std::clamp(hy, -kHeadYawLimitDeg * kDeg, kHeadYawLimitDeg * kDeg);
+  s.head_to_pitch = std::clamp(hp, -kHeadPitchLimitDeg * kDeg, kHeadPitchLimitDeg * kDeg);
+  // The gaze cannot go beyond what eye and head together reach.
+  float unclamped = s.to_yaw;
+  s.to_yaw = std::clamp(s.to_yaw, s.head_to_yaw - kEyeMechanicalDeg * kDeg,
+                        s.head_to_yaw + kEyeMechanicalDeg * kDeg);
+  s.reachable = reachable && unclamped == s.to_yaw;
+  amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
+  s.duration = p.saccade_intercept_s + p.saccade_slope_s_per_deg * amp;
+  float head_amp = angle_between(s.head_from_yaw, s.head_from_pitch, s.head_to_yaw, s.head_to_pitch);
+  float head_peak = p.head_peak_velocity_dps * (1.0f - std::exp(-head_amp / 25.0f));
+  s.head_duration = head_amp > 0.0f ? 1.875f * head_amp / std::max(head_peak, 1.0f) : 0.0f;
+  s.reported = true;
+
+  float mix = saccade_mix(amp, s.duration, p);
+  GazeShift g;
+  g.t = now;
+  g.point = body.eye + direction_of(body.heading, s.to_yaw, s.to_pitch) * distance;
+  g.amplitude_deg = amp;
+  g.duration_s = s.duration;
+  g.peak_velocity_dps = amp / s.duration * (mix * 1.875f + (1.0f - mix));
+  g.latency_s = static_cast<float>(now - s.posted);
+  g.head_amplitude_deg = head_amp;
+  g.load = state.load;
+  state.saccade = true;
+  return g;
+}
+
+void EyeHeadDynamics::pursue(double now, float dt, const Aim& a, GazeState& state, const GazeParams& p) {
+  float err = angle_between(state.gaze_yaw, state.gaze_pitch, a.yaw, a.pitch);
+  if (err > p.pursuit_window_deg + p.pursuit_max_dps * dt) {
+    begin(now, now, a.yaw, a.pitch, p.correction_latency_s, p);
+  } else {
+    float step = std::min(1.0f, p.pursuit_max_dps * dt / std::max(err, 1e-6f));
+    state.gaze_yaw += wrap_angle(a.yaw - state.gaze_yaw) * step;
+    state.gaze_pitch += (a.pitch - state.gaze_pitch) * step;
+    err = angle_between(state.gaze_yaw, state.gaze_pitch, a.yaw, a.pitch);
+    bool on = a.reachable && err <= kOnTargetDeg;
+    if (on && on_target_since_ < 0.0) on_target_since_ = now;
+    if (!on) on_target_since_ = -1.0;
+  }
+}
+
+void EyeHeadDynamics::advance(double now, bool serving, GazeState& state, const GazeParams& p) {
+  if (!shift_ || !shift_->reported) return;
+  Shift& s = *shift_;
+  float t = static_cast<float>(now - s.start);
+  float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
+  float eye = saccade_progress(t / s.duration, saccade_mix(amp, s.duration, p));
+  state.gaze_yaw = s.from_yaw + (s.to_yaw - s.from_yaw) * eye;
+  state.gaze_pitch = s.from_pitch + (s.to_pitch - s.from_pitch) * eye;
+  float head_t = t - p.head_lag_s;
+  float head = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
+  state.head_yaw = s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * head;
+  state.head_pitch = s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * head;
+  if (t >= s.duration && state.saccade) {
+    state.saccade = false;
+    landed_at_ = now;
+    // Fixation begins when the eyes land; the head may still be moving (VOR).
+    if (serving && s.reachable) on_target_since_ = now;
+  }
+  state.gaze_yaw = wrap_angle(state.gaze_yaw);
+  if (t >= s.duration && head_t >= s.head_duration) shift_.reset();
+}
+
+void EyeHeadDynamics::settle(GazeState& state, const BodyFrame& body) {
+  state.eye_yaw = std::clamp(state.gaze_yaw - state.head_yaw, -kEyeMechanicalDeg * kDeg,
+                             kEyeMechanicalDeg * kDeg);
+  state.eye_pitch = std::clamp(state.gaze_pitch - state.head_pitch, -kEyeMechanicalDeg * kDeg,
+                               kEyeMechanicalDeg * kDeg);
+  state.direction = direction_of(body.heading, state.gaze_yaw, state.gaze_pitch);
+}
+
+}  // namespace vh::attention
