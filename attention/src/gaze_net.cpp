@@ -8,15 +8,12 @@
 #include <glm/geometric.hpp>
 
 #include "gaze_geometry.h"
+#include "perception.h"
 #include "vh/attention/spontaneous_looking.h"
 
 namespace vh::attention {
 namespace {
 
-// A captured event is dropped if the gaze has not reached it within this, s.
-constexpr double kCaptureTimeoutS = 1.5;
-// Bodies are re-checked for visibility (entering the field) at most this often, s.
-constexpr double kBodyRecheckS = 0.2;
 // A sweep fixation or prediction point is placed this far along its direction, m.
 constexpr float kSweepDistanceM = 4.0f;
 // Minimum summed RGB distance (sRGB units) for a pixel to be conspicuous: below
@@ -40,14 +37,6 @@ bool is_signal(const world::ObjectState& s) {
 }
 
 }  // namespace
-
-struct GazeNet::Tick {
-  double now;
-  BodyFrame body;
-  const Perception& p;
-  Random& rng;
-  glm::vec3 own_velocity;
-};
 
 GazeNet::GazeNet(GazeParams params) : params_(params), own_rng_(params.seed) {}
 
@@ -79,8 +68,8 @@ void GazeNet::withdraw(int request_id) {
 }
 
 bool GazeNet::fixating(int request_id) const {
-  return current_ && current_->level == Level::Deliberate && current_->entry == request_id &&
-         current_is_target_ && eyes_.on_target_since() >= 0.0;
+  return served_.key && served_.key->level == Level::Deliberate && served_.key->entry == request_id &&
+         served_.is_target && eyes_.on_target_since() >= 0.0;
 }
 
 double GazeNet::fixated_for(int request_id, double now) const {
@@ -114,37 +103,8 @@ std::vector<GazeShift> GazeNet::take_shifts() {
 }
 
 std::vector<CaptureEvent> GazeNet::take_captures() {
-  std::vector<CaptureEvent> out;
-  out.swap(captures_);
-  return out;
+  return plist_.take_events();
 }
-
-std::optional<glm::vec3> GazeNet::target_point(const GazeTarget& t, const world::World& w) const {
-  switch (t.kind) {
-    case GazeTarget::Kind::Point: return t.point;
-    case GazeTarget::Kind::Object: {
-      if (!w.get(t.object)) return std::nullopt;
-      return w.bounds(t.object).center();
-    }
-    case GazeTarget::Kind::Body: {
-      const auto& bodies = w.bodies();
-      if (t.body < 0 || t.body >= static_cast<int>(bodies.size())) return std::nullopt;
-      const world::Body& b = bodies[static_cast<std::size_t>(t.body)];
-      if (b.capsules.empty()) return std::nullopt;
-      return b.top;  // the head
-    }
-  }
-  return std::nullopt;
-}
-
-namespace {
-
-std::optional<glm::vec3> site_point(const world::World& w, const GazeTarget& t, const std::string& site) {
-  if (site.empty() || t.kind != GazeTarget::Kind::Object) return std::nullopt;
-  return w.site(t.object, site);
-}
-
-}  // namespace
 
 std::optional<glm::vec3> GazeNet::aim_point(const Entry& e, const world::World& w) const {
   if (e.mode == Behavior::Reach)
@@ -153,8 +113,8 @@ std::optional<glm::vec3> GazeNet::aim_point(const Entry& e, const world::World& 
 }
 
 bool GazeNet::on_entry_target(const Entry& e) const {
-  return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
-         current_is_target_ && eyes_.on_target_since() >= 0.0;
+  return served_.key && served_.key->level == Level::Deliberate && served_.key->entry == e.id &&
+         served_.is_target && eyes_.on_target_since() >= 0.0;
 }
 
 float GazeNet::load() const {
@@ -185,7 +145,7 @@ float GazeNet::load() const {
   }
   float total = 0.0f;
   for (const Item& i : items) total += i.weight;
-  return total + params_.load_weight_distractor * static_cast<float>(plist_.size() + threats_.size());
+  return total + params_.load_weight_distractor * static_cast<float>(plist_.distractors());
 }
 
 float GazeNet::latency() const {
@@ -194,10 +154,10 @@ float GazeNet::latency() const {
 }
 
 float GazeNet::diffuseness() const {
-  if (!current_ || current_->level == Level::Idle) return 1.0f;
-  if (current_->level == Level::Exogenous) return 1.0f;
+  if (!served_.key || served_.key->level == Level::Idle) return 1.0f;
+  if (served_.key->level == Level::Exogenous) return 1.0f;
   for (const Entry& e : intentions_) {
-    if (e.id != current_->entry) continue;
+    if (e.id != served_.key->entry) continue;
     switch (e.mode) {
       case Behavior::Search: return params_.diffuse_search;
       case Behavior::Monitor:
@@ -216,46 +176,6 @@ float GazeNet::diffuseness() const {
   // A collision threat is being tracked: attention is focused.
   return params_.diffuse_track;
 }
-
-namespace {
-
-// True when a body-frame direction lies in the visual field around the head.
-bool in_field(const YawPitch& d, const GazeState& s, const GazeParams& p) {
-  return std::abs(wrap_angle(d.yaw - s.head_yaw)) <= p.field_half_width_deg * kDeg &&
-         std::abs(d.pitch - s.head_pitch) <= p.field_half_height_deg * kDeg;
-}
-
-// Whether at least `enough` of the target's sample points can be seen (the
-// ray count stops once that is known).
-// glance: a coarse look (the periphery's, or a walker's at its
-// destination), one ray packet at an object or a body.
-bool target_visible(const GazeTarget& t, const Perception& p, const glm::vec3& eye, float enough,
-                    bool glance = false) {
-  if (!p.rays) return true;
-  switch (t.kind) {
-    case GazeTarget::Kind::Object:
-      return p.rays->visibility(eye, t.object, p.self_body, enough, glance) >= enough;
-    case GazeTarget::Kind::Body:
-      return p.rays->body_visibility(eye, t.body, p.self_body, enough, glance) >= enough;
-    case GazeTarget::Kind::Point: return true;
-  }
-  return false;
-}
-
-// Updates a percept's sampled position and smoothed velocity.
-void sample(double now, const glm::vec3& pos, float smoothing, auto& pc) {
-  if (pc.valid && now > pc.sampled) {
-    glm::vec3 v = (pos - pc.position) / static_cast<float>(now - pc.sampled);
-    pc.velocity = pc.velocity + (v - pc.velocity) * smoothing;
-  } else if (!pc.valid) {
-    pc.velocity = glm::vec3(0.0f);
-  }
-  pc.position = pos;
-  pc.sampled = now;
-  pc.valid = true;
-}
-
-}  // namespace
 
 void GazeNet::perceive(Entry& e, const Tick& k) {
   auto pos = target_point(e.request.target, k.p.world);
@@ -283,8 +203,8 @@ void GazeNet::perceive(Entry& e, const Tick& k) {
 void GazeNet::step_search(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   using Phase = Entry::Phase;
   auto dwell_done = [&](int sub, float dwell) {
-    return current_ && current_->level == Level::Deliberate && current_->entry == e.id &&
-           current_->sub == sub && eyes_.on_target_since() >= 0.0 && k.now - eyes_.on_target_since() >= dwell;
+    return served_.key && served_.key->level == Level::Deliberate && served_.key->entry == e.id &&
+           served_.key->sub == sub && eyes_.on_target_since() >= 0.0 && k.now - eyes_.on_target_since() >= dwell;
   };
   if (e.phase == Phase::Start) {
     if (e.seen.visible) {
@@ -457,8 +377,8 @@ void GazeNet::step_track(Entry& e, const Tick& k, std::vector<Bid>& bids) {
 
 void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   auto dwell_on = [&](int sub) {
-    if (!current_ || current_->level != Level::Deliberate || current_->entry != e.id ||
-        current_->sub != sub || eyes_.on_target_since() < 0.0)
+    if (!served_.key || served_.key->level != Level::Deliberate || served_.key->entry != e.id ||
+        served_.key->sub != sub || eyes_.on_target_since() < 0.0)
       return -1.0;
     return k.now - eyes_.on_target_since();
   };
@@ -566,213 +486,6 @@ void GazeNet::step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids) {
   }
 }
 
-void GazeNet::sense_periphery(const Tick& k) {
-  std::vector<CollisionThreat> previous;
-  previous.swap(threats_);
-  if (!k.p.rays) return;
-  const world::World& w = k.p.world;
-  int budget = params_.max_visibility_checks;
-  glm::vec3 gaze_dir = direction_of(k.body.heading, state_.gaze_yaw, state_.gaze_pitch);
-  const float diffuse = diffuseness();
-  const bool first = last_now_ < 0.0;
-
-  auto already_attended = [&](const GazeTarget& t) {
-    for (const Capture& c : plist_)
-      if (c.target.kind == t.kind && c.target.object == t.object && c.target.body == t.body) return true;
-    return current_ && current_target_.kind == t.kind &&
-           ((t.kind == GazeTarget::Kind::Object && current_target_.object == t.object) ||
-            (t.kind == GazeTarget::Kind::Body && current_target_.body == t.body));
-  };
-  // Rolls for capture by something moving or appearing in the periphery.
-  auto roll = [&](const GazeTarget& t, Percept& pc, float probability, bool person, bool collision) {
-    pc.rolled = k.now;
-    CaptureEvent ev;
-    ev.t = k.now;
-    ev.object = t.name;
-    ev.person = person;
-    ev.collision = collision;
-    ev.probability = probability;
-    ev.noticed = probability > 0.0f && k.rng.uniform(0.0f, 1.0f) < probability;
-    captures_.push_back(ev);
-    if (ev.noticed) plist_.push_back({next_capture_++, t, k.now});
-  };
-  auto visible_now = [&](const GazeTarget& t, Percept& pc) {
-    if (k.now - pc.checked < params_.visibility_refresh_s) return pc.visible;
-    if (budget <= 0) return false;
-    --budget;
-    pc.visible = target_visible(t, k.p, k.body.eye, params_.min_visible_fraction, true);
-    pc.checked = k.now;
-    return pc.visible;
-  };
-  auto collision_course = [&](const glm::vec3& pos, const glm::vec3& vel, float& t_closest, float& closest) {
-    glm::vec3 r = pos - k.body.eye, v = vel - k.own_velocity;
-    r.y = 0.0f;
-    v.y = 0.0f;
-    float vv = glm::dot(v, v);
-    if (vv < 1e-6f) return false;
-    t_closest = -glm::dot(r, v) / vv;
-    closest = glm::length(r + v * t_closest);
-    return t_closest > 0.0f && t_closest < params_.collision_horizon_s && closest < params_.collision_radius_m;
-  };
-
-  // A new threat is reported once, as a capture that is always noticed.
-  auto add_threat = [&](const CollisionThreat& t) {
-    bool known = std::any_of(previous.begin(), previous.end(), [&](const CollisionThreat& p) {
-      return p.body == t.body && p.id == t.id;
-    });
-    if (!known) {
-      CaptureEvent ev;
-      ev.t = k.now;
-      ev.object = t.object;
-      ev.person = t.body >= 0;
-      ev.noticed = true;
-      ev.collision = true;
-      ev.probability = 1.0f;
-      captures_.push_back(ev);
-    }
-    threats_.push_back(t);
-  };
-
-  // Objects that moved since the last update. When none did and no percept
-  // still holds a motion sample, the scan would only clear what is clear.
-  const bool any_moved = !first && k.p.tick > last_tick_ && w.last_moved_tick() > last_tick_;
-  if (any_moved || object_motion_) {
-    object_motion_ = false;
-    w.for_each([&](const world::Object& o) {
-      if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
-      Percept& pc = object_percepts_[o.id.index];
-      if (pc.generation != o.id.generation) pc = Percept{o.id.generation};
-      bool moved = !first && o.moved_tick > last_tick_ && k.p.tick > last_tick_;
-      if (!moved) {
-        pc.valid = false;
-        pc.velocity = glm::vec3(0.0f);
-        return;
-      }
-      glm::vec3 c = w.bounds(o.id).center();
-      sample(k.now, c, 1.0f, pc);
-      object_motion_ = true;
-      if (glm::length(c - k.body.eye) > params_.sense_range_m) return;
-      // Any move nearby may change the idle view (it may have left the field).
-      view_dirty_ = true;
-      if (glm::length(pc.velocity) < params_.motion_threshold_mps) return;
-      YawPitch yp = yaw_pitch_of(c, k.body);
-      if (!in_field(yp, state_, params_)) return;
-      GazeTarget t;
-      t.kind = GazeTarget::Kind::Object;
-      t.object = o.id;
-      t.name = o.desc.name;
-      float tc = 0, closest = 0;
-      bool threat = collision_course(c, pc.velocity, tc, closest);
-      if (threat && visible_now(t, pc)) {
-        add_threat({o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
-        return;
-      }
-      if (already_attended(t)) return;
-      bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
-      if (!peripheral || k.now - pc.rolled < params_.capture_refractory_s) return;
-      if (!visible_now(t, pc)) return;
-      roll(t, pc, params_.distractibility * diffuse, false, false);
-    });
-  }
-
-  // Other agents' bodies: moving in the periphery, or entering the field.
-  const auto& bodies = w.bodies();
-  if (body_percepts_.size() < bodies.size()) body_percepts_.resize(bodies.size());
-  // Who is sensed: the nearest max_sensed_people within range (squared
-  // distances and body index, so ties resolve the same way every run). The
-  // rest are not sensed, and their motion is sampled afresh when they are.
-  // Only the bodies' centres are read for everyone (the world's, shared by
-  // every observer); the percepts of those not sensed are left alone, and one
-  // not sensed on the last update starts afresh when it is: no motion from an
-  // old sample, and not in view until seen again.
-  const float range2 = params_.sense_range_m * params_.sense_range_m;
-  const auto most = static_cast<std::size_t>(std::max(1, params_.max_sensed_people));
-  // With few people everyone in range is sensed on every update. In a crowd
-  // the ranking is an O(people) scan, so it is redone only every
-  // sensed_people_refresh_s; in between, who is sensed stays the same (a
-  // walker covers well under a metre), and the range is still checked.
-  // Observers' rankings are spread over the period by body index, so a crowd
-  // does not re-rank all on one tick.
-  const bool crowd = bodies.size() > most + 1;
-  if (!crowd || sensed_bodies_ != bodies.size() ||
-      k.now - sensed_at_ >= params_.sensed_people_refresh_s - 1e-9) {
-    const double phase = std::fmod(0.6180339887 * std::max(0, k.p.self_body), 1.0);
-    sensed_at_ = sensed_bodies_ == bodies.size() ? k.now : k.now - params_.sensed_people_refresh_s * phase;
-    sensed_bodies_ = bodies.size();
-    ranking_.clear();
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      if (static_cast<int>(i) == k.p.self_body || bodies[i].capsules.empty()) continue;
-      const glm::vec3 r = bodies[i].centre - k.body.eye;
-      const float d2 = glm::dot(r, r);
-      if (d2 <= range2) ranking_.emplace_back(d2, i);
-    }
-    if (ranking_.size() > most) {
-      std::nth_element(ranking_.begin(), ranking_.begin() + static_cast<std::ptrdiff_t>(most), ranking_.end());
-      ranking_.resize(most);
-    }
-    std::sort(ranking_.begin(), ranking_.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    // Both lists are in body order: who stays keeps its percept, who drops
-    // out files it back, who comes in takes its own out.
-    resensed_.clear();
-    std::size_t j = 0;
-    for (const auto& ranked : ranking_) {
-      const std::size_t i = ranked.second;
-      for (; j < sensed_.size() && sensed_[j].body < i; ++j) body_percepts_[sensed_[j].body] = sensed_[j].pc;
-      if (j < sensed_.size() && sensed_[j].body == i) resensed_.push_back(sensed_[j++]);
-      else resensed_.push_back({i, body_percepts_[i]});
-    }
-    for (; j < sensed_.size(); ++j) body_percepts_[sensed_[j].body] = sensed_[j].pc;
-    sensed_.swap(resensed_);
-  }
-  for (Sensed& sensed : sensed_) {
-    const std::size_t i = sensed.body;
-    if (bodies[i].capsules.empty()) continue;
-    const glm::vec3 c = bodies[i].centre;
-    if (glm::dot(c - k.body.eye, c - k.body.eye) > range2) continue;
-    Percept& pc = sensed.pc;
-    if (pc.sampled != last_now_) {
-      pc.valid = false;
-      pc.in_view = false;
-    }
-    sample(k.now, c, 1.0f, pc);
-    if (!in_field(yaw_pitch_of(c, k.body), state_, params_)) {
-      pc.in_view = false;
-      continue;
-    }
-    GazeTarget t;
-    t.kind = GazeTarget::Kind::Body;
-    t.body = static_cast<int>(i);
-    t.name = bodies[i].agent;
-    bool moving = glm::length(pc.velocity) >= params_.motion_threshold_mps;
-    if (moving) view_dirty_ = true;
-    float tc = 0, closest = 0;
-    if (moving && collision_course(c, pc.velocity, tc, closest) && visible_now(t, pc)) {
-      add_threat({bodies[i].agent, {}, static_cast<int>(i), c, pc.velocity, tc, closest});
-      pc.in_view = true;
-      continue;
-    }
-    if (first) {
-      pc.in_view = visible_now(t, pc);
-      continue;
-    }
-    if (already_attended(t)) {
-      pc.in_view = true;
-      continue;
-    }
-    if (!pc.in_view) {
-      // Entering: re-check now and then until it is seen.
-      if (k.now - pc.checked < kBodyRecheckS) continue;
-      if (!visible_now(t, pc)) continue;
-      pc.in_view = true;
-      roll(t, pc, params_.person_notice_probability, true, false);
-      continue;
-    }
-    bool peripheral = angle_between(c - k.body.eye, gaze_dir) > params_.parafovea_deg;
-    if (moving && peripheral && k.now - pc.rolled >= params_.capture_refractory_s && visible_now(t, pc))
-      roll(t, pc, params_.distractibility * diffuse, true, false);
-  }
-}
-
 void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
   auto rest = [&] {
     if (k.now - idle_since_ < params_.rest_after_s ||
@@ -818,7 +531,7 @@ void GazeNet::idle_bid(const Tick& k, std::vector<Bid>& bids) {
     ++views_rendered_;
     view_dirty_ = false;
   }
-  bool serving = current_ && current_->level == Level::Idle && current_->entry == 1 && idle_point_;
+  bool serving = served_.key && served_.key->level == Level::Idle && served_.key->entry == 1 && idle_point_;
   bool done = serving && eyes_.on_target_since() >= 0.0 && k.now - eyes_.on_target_since() >= idle_dwell_;
   if (!serving || done) {
     // The most conspicuous points not looked at lately; pick among the best
@@ -882,7 +595,8 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   glm::vec3 own_velocity(0.0f);
   if (have_last_eye_ && now > last_now_)
     own_velocity = (body.eye - last_eye_) / static_cast<float>(now - last_now_);
-  Tick k{now, body, perception, perception.rng ? *perception.rng : own_rng_, own_velocity};
+  Tick k{now,    body,    perception, perception.rng ? *perception.rng : own_rng_, own_velocity,
+         params_, state_, served_,   eyes_.on_target_since()};
 
   auto aim_at = [&](const glm::vec3& p) { return EyeHeadDynamics::aim_at(p, body); };
   auto point_of = [&](const GazeTarget& t, const std::string& site) {
@@ -897,45 +611,15 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
 
   // 1. Perception: the requests' targets, then the periphery.
   for (Entry& e : intentions_) perceive(e, k);
-  sense_periphery(k);
+  if (plist_.sense(k, diffuseness(), last_now_, last_tick_)) view_dirty_ = true;
 
   // 2. Bids from every level.
   std::vector<Bid>& bids = bids_;
   bids.clear();
   for (Entry& e : intentions_) step_entry(e, k, bids);
-  for (const CollisionThreat& t : threats_) {
-    Bid b;
-    b.key = {Level::Deliberate, -1 - (t.body >= 0 ? 100000 + t.body : static_cast<int>(t.id.index)), 0};
-    b.behavior = Behavior::Collision;
-    b.target.kind = t.body >= 0 ? GazeTarget::Kind::Body : GazeTarget::Kind::Object;
-    b.target.object = t.id;
-    b.target.body = t.body;
-    b.target.name = t.object;
-    b.priority = params_.collision_priority;
-    b.posted = now;
-    bids.push_back(b);
-  }
-  std::erase_if(plist_, [&](const Capture& c) {
-    bool serving = current_ && current_->level == Level::Exogenous && current_->entry == c.key;
-    bool dwelt = serving && eyes_.on_target_since() >= 0.0 && now - eyes_.on_target_since() >= params_.capture_dwell_s;
-    bool gone = !target_point(c.target, world);
-    // Not reached in time, even while being served (beyond what eyes and head
-    // reach): the capture lapses instead of holding the gaze for ever.
-    bool reached = serving && eyes_.on_target_since() >= 0.0;
-    bool stale = !reached && now - c.since > kCaptureTimeoutS;
-    return dwelt || gone || stale;
-  });
-  for (const Capture& c : plist_) {
-    Bid b;
-    b.key = {Level::Exogenous, c.key, 0};
-    b.behavior = Behavior::Peripheral;
-    b.target = c.target;
-    b.priority = params_.capture_priority;
-    b.posted = c.since;
-    bids.push_back(b);
-  }
+  plist_.bid(k, bids);
   if (bids.empty()) {
-    if (current_ && current_->level != Level::Idle) idle_since_ = now;
+    if (served_.key && served_.key->level != Level::Idle) idle_since_ = now;
     idle_bid(k, bids);
   } else {
     idle_point_.reset();
@@ -947,54 +631,53 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
     if (!win || b.priority > win->priority || (b.priority == win->priority && b.posted >= win->posted))
       win = &b;
   state_.load = load();
-  if (win && (!current_ || !(*current_ == win->key))) {
+  if (win && (!served_.key || !(*served_.key == win->key))) {
     auto a = desired(win->target, win->site);
     if (a) {
-      current_ = win->key;
-      current_target_ = win->target;
-      current_is_target_ = win->is_target;
-      pending_level_ = win->key.level;
-      pending_behavior_ = win->behavior;
-      pending_target_ = win->target;
+      served_.key = win->key;
+      served_.target = win->target;
+      served_.is_target = win->is_target;
+      served_.level = win->key.level;
+      served_.behavior = win->behavior;
+      served_.target = win->target;
       float delay = win->key.level == Level::Exogenous ? params_.exogenous_latency_s : latency();
       // Latency runs from when the bid was asked for, not from now.
       delay = std::max(0.0f, delay - static_cast<float>(now - win->posted));
       eyes_.begin(now, win->posted, a->yaw, a->pitch, delay, params_);
-      if (win->site.empty()) pending_site_.clear();
-      else pending_site_ = win->site;
+      if (win->site.empty()) served_.site.clear();
+      else served_.site = win->site;
     }
-  } else if (win && current_) {
+  } else if (win && served_.key) {
     // Same bid: a point that moves with the body (the ground ahead) is re-aimed.
-    current_target_ = win->target;
-    pending_target_ = win->target;
-  } else if (!win && current_) {
-    current_.reset();
+    served_.target = win->target;
+  } else if (!win && served_.key) {
+    served_.key.reset();
     eyes_.lose_target();
   }
 
   // 4. Following the current target: pursuit absorbs small errors, larger ones
   // need a catch-up saccade.
-  if (current_ && !eyes_.shifting())
-    if (auto a = desired(current_target_, pending_site_)) eyes_.pursue(now, dt, *a, state_, params_);
+  if (served_.key && !eyes_.shifting())
+    if (auto a = desired(served_.target, served_.site)) eyes_.pursue(now, dt, *a, state_, params_);
 
   // 5. A pending shift whose latency is over starts now.
   if (eyes_.due(now)) {
     // The target may have moved during the latency: aim at where it is now.
-    std::optional<glm::vec3> where = point_of(pending_target_, pending_site_);
+    std::optional<glm::vec3> where = point_of(served_.target, served_.site);
     std::optional<Aim> aim;
     if (where) aim = aim_at(*where);
     GazeShift g = eyes_.launch(now, aim, where ? glm::length(*where - body.eye) : 10.0f, body, state_, params_);
-    g.level = pending_level_;
-    g.behavior = pending_behavior_;
-    g.target = pending_target_.name;
+    g.level = served_.level;
+    g.behavior = served_.behavior;
+    g.target = served_.target.name;
     shifts_.push_back(g);
-    state_.target = pending_target_.name;
+    state_.target = served_.target.name;
   }
 
-  eyes_.advance(now, current_.has_value(), state_, params_);
+  eyes_.advance(now, served_.key.has_value(), state_, params_);
 
   EyeHeadDynamics::settle(state_, body);
-  if (!current_ && !eyes_.shifting()) state_.target.clear();
+  if (!served_.key && !eyes_.shifting()) state_.target.clear();
 
   // 6. Uncertainty resets while an item is fixated.
   for (Entry& e : intentions_)

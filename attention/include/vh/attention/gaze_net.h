@@ -32,14 +32,19 @@
 
 #include <glm/vec3.hpp>
 
+#include "vh/attention/bid.h"
 #include "vh/attention/eye_head_dynamics.h"
 #include "vh/attention/gaze_params.h"
 #include "vh/attention/gaze_types.h"
+#include "vh/attention/percept.h"
+#include "vh/attention/peripheral_list.h"
 #include "vh/base/random.h"
 #include "vh/world/ray_scene.h"
 #include "vh/world/world.h"
 
 namespace vh::attention {
+
+struct Tick;  // one update's inputs (attention/src/perception.h)
 
 class GazeNet {
  public:
@@ -69,29 +74,12 @@ class GazeNet {
   // Peripheral events rolled for capture since the last call.
   std::vector<CaptureEvent> take_captures();
   // What is on a collision course now.
-  const std::vector<CollisionThreat>& collision_threats() const { return threats_; }
+  const std::vector<CollisionThreat>& collision_threats() const { return plist_.threats(); }
   // Views rendered for spontaneous looking so far (its cost signature).
   std::uint64_t views_rendered() const { return views_rendered_; }
 
 
  private:
-  // What was perceived of one thing: visibility (checked at most every
-  // visibility_refresh_s), last seen position and a smoothed velocity.
-  struct Percept {
-    std::uint32_t generation = 0;
-    bool valid = false;          // position/velocity have been sampled
-    bool visible = false;
-    double checked = -1e9;       // when visibility was last computed
-    glm::vec3 position{0.0f};    // last sampled (actual) position
-    double sampled = -1e9;
-    glm::vec3 velocity{0.0f};    // m/s
-    glm::vec3 seen_position{0.0f};  // last position while visible
-    double seen_at = -1e9;
-    bool ever_seen = false;
-    double rolled = -1e9;        // last capture roll
-    bool in_view = false;        // bodies: in the field and visible at the last check
-  };
-
   struct Entry {
     int id = 0;
     AttentionRequest request;
@@ -120,13 +108,9 @@ class GazeNet {
     glm::vec3 ground_point{0.0f};
   };
 
-  struct Bid;
-  struct Tick;  // this update's inputs
 
-  std::optional<glm::vec3> target_point(const GazeTarget& t, const world::World& w) const;
   std::optional<glm::vec3> aim_point(const Entry& e, const world::World& w) const;
   void perceive(Entry& e, const Tick& k);
-  void sense_periphery(const Tick& k);
   void step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids);
   void step_search(Entry& e, const Tick& k, std::vector<Bid>& bids);
   void step_track(Entry& e, const Tick& k, std::vector<Bid>& bids);
@@ -142,52 +126,17 @@ class GazeNet {
   Random own_rng_;
   std::vector<Entry> intentions_;
   int next_id_ = 1;
-  // The bid being served: level, entry (request id, or the PList/idle index)
-  // and a sub-key that changes for each new point a behaviour asks for.
-  struct Key {
-    Level level = Level::Idle;
-    int entry = 0;
-    int sub = 0;
-    bool operator==(const Key&) const = default;
-  };
-  // One level's claim on the eyes this update.
-  struct Bid {
-    Key key;
-    Behavior behavior = Behavior::Look;
-    GazeTarget target;
-    std::string site;        // aim at this site of an object target ("grasp")
-    double priority = 0.0;
-    double posted = 0.0;     // for latency
-    bool is_target = false;  // the request's own target (fixating() reports it)
-  };
+  PeripheralList plist_;
+  ServedBid served_;
   std::vector<Bid> bids_;  // run()'s scratch, kept so its room is reused
-  std::optional<Key> current_;
-  bool current_is_target_ = false;  // the current bid is its request's own target
-  GazeTarget current_target_;
   EyeHeadDynamics eyes_;
   double idle_since_ = 0.0;
-  Level pending_level_ = Level::Deliberate;
-  Behavior pending_behavior_ = Behavior::Look;
-  GazeTarget pending_target_;
-  std::string pending_site_;
   std::vector<GazeShift> shifts_;
-  std::vector<CaptureEvent> captures_;
-  std::vector<CollisionThreat> threats_;
-
-  // Peripheral sensing: what was seen of each object slot / body.
-  std::vector<Percept> object_percepts_;
-  std::vector<Percept> body_percepts_;
+  // The last update's world tick, time (s; negative before the first) and eye.
   std::uint64_t last_tick_ = 0;
   double last_now_ = -1.0;
   glm::vec3 last_eye_{0.0f};
   bool have_last_eye_ = false;
-  struct Capture {
-    int key;
-    GazeTarget target;
-    double since;
-  };
-  std::vector<Capture> plist_;
-  int next_capture_ = 1;
 
   // Spontaneous looking.
   struct IdlePoint {
@@ -200,20 +149,6 @@ class GazeNet {
   glm::vec3 view_eye_{0.0f};
   float view_heading_ = 0.0f;
   std::uint64_t view_layout_ = 0;
-  // The people sensed, in body order, ranked at sensed_at_ (s) among
-  // sensed_bodies_ bodies, with their percepts: kept together so the update
-  // reads a few contiguous records, not one scattered across every body's
-  // slot in body_percepts_, which holds the percepts of those not sensed.
-  struct Sensed {
-    std::size_t body;
-    Percept pc;
-  };
-  std::vector<Sensed> sensed_, resensed_;
-  std::vector<std::pair<float, std::size_t>> ranking_;  // scratch: (squared distance, body)
-  double sensed_at_ = -1e9;
-  std::size_t sensed_bodies_ = 0;
-  // Some object percept holds a motion sample (an object moved lately).
-  bool object_motion_ = false;
   std::uint64_t views_rendered_ = 0;
   bool view_dirty_ = false;  // something moved in the field since the last render
   int idle_sub_ = 0;
