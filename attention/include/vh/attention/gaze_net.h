@@ -24,10 +24,13 @@
 // (VOR) so gaze stays on target; pursuit follows targets slower than
 // pursuit_max_dps, catch-up saccades the rest.
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
+//
+// GazeNet is the façade over the parts, each its own class: IntentionList
+// (intention_list.h; its behaviours in attention/src/behaviours.h, search.cpp,
+// track.cpp), PeripheralList (peripheral_list.h), IdleLooking (idle_looking.h)
+// and EyeHeadDynamics (eye_head_dynamics.h); bids and their arbitration in bid.h.
 #include <cstdint>
 #include <optional>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -36,15 +39,14 @@
 #include "vh/attention/eye_head_dynamics.h"
 #include "vh/attention/gaze_params.h"
 #include "vh/attention/gaze_types.h"
-#include "vh/attention/percept.h"
+#include "vh/attention/idle_looking.h"
+#include "vh/attention/intention_list.h"
 #include "vh/attention/peripheral_list.h"
 #include "vh/base/random.h"
 #include "vh/world/ray_scene.h"
 #include "vh/world/world.h"
 
 namespace vh::attention {
-
-struct Tick;  // one update's inputs (attention/src/perception.h)
 
 class GazeNet {
  public:
@@ -76,84 +78,32 @@ class GazeNet {
   // What is on a collision course now.
   const std::vector<CollisionThreat>& collision_threats() const { return plist_.threats(); }
   // Views rendered for spontaneous looking so far (its cost signature).
-  std::uint64_t views_rendered() const { return views_rendered_; }
+  std::uint64_t views_rendered() const { return idle_.views_rendered(); }
 
 
  private:
-  struct Entry {
-    int id = 0;
-    AttentionRequest request;
-    double posted = 0.0;
-    Behavior mode = Behavior::Look;  // the request's behaviour
-    RequestStatus status = RequestStatus::Pending;
-    Percept seen;
-    double last_fixated = 0.0;  // uncertainty grows from here
-    bool due = false;
-    double due_since = 0.0;
-    int sub = 0;
-    // search
-    enum class Phase : std::uint8_t { Start, Approach, Sweep, Done } phase = Phase::Start;
-    std::vector<glm::vec3> sweep;  // world points, in order
-    std::size_t sweep_next = 0;
-    std::optional<glm::vec3> step_point;
-    double step_asked = 0.0;
-    std::optional<glm::vec3> known;
-    // track
-    std::optional<glm::vec3> exit_point;
-    double exit_asked = 0.0;
-    // locomotion
-    double ground_last = 0.0;
-    bool ground_due = false;
-    double ground_since = 0.0;
-    glm::vec3 ground_point{0.0f};
-  };
-
-
-  std::optional<glm::vec3> aim_point(const Entry& e, const world::World& w) const;
-  void perceive(Entry& e, const Tick& k);
-  void step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void step_search(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void step_track(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void idle_bid(const Tick& k, std::vector<Bid>& bids);
   float load() const;
   float latency() const;
   float diffuseness() const;
-  bool on_entry_target(const Entry& e) const;
   void run(double now, float dt, const BodyFrame& body, const Perception& p);
+  // Serves the winning bid (null: none): a new winner starts a gaze shift.
+  void serve(const Bid* win, double now, const BodyFrame& body, const world::World& world);
 
   GazeParams params_;
   GazeState state_;
-  Random own_rng_;
-  std::vector<Entry> intentions_;
-  int next_id_ = 1;
+  Random own_rng_;  // drawn from when the Perception brings no stream
+  IntentionList intentions_;
   PeripheralList plist_;
+  IdleLooking idle_;
+  EyeHeadDynamics eyes_;
   ServedBid served_;
   std::vector<Bid> bids_;  // run()'s scratch, kept so its room is reused
-  EyeHeadDynamics eyes_;
-  double idle_since_ = 0.0;
   std::vector<GazeShift> shifts_;
   // The last update's world tick, time (s; negative before the first) and eye.
   std::uint64_t last_tick_ = 0;
   double last_now_ = -1.0;
   glm::vec3 last_eye_{0.0f};
   bool have_last_eye_ = false;
-
-  // Spontaneous looking.
-  struct IdlePoint {
-    glm::vec3 point;
-    float score;
-  };
-  std::vector<IdlePoint> idle_points_;
-  std::vector<glm::vec3> ior_;  // recent idle fixations, newest last
-  double view_time_ = -1e9;
-  glm::vec3 view_eye_{0.0f};
-  float view_heading_ = 0.0f;
-  std::uint64_t view_layout_ = 0;
-  std::uint64_t views_rendered_ = 0;
-  bool view_dirty_ = false;  // something moved in the field since the last render
-  int idle_sub_ = 0;
-  double idle_dwell_ = 0.0;
-  std::optional<glm::vec3> idle_point_;
 };
 
 }  // namespace vh::attention
