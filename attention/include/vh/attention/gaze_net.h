@@ -24,136 +24,29 @@
 // (VOR) so gaze stays on target; pursuit follows targets slower than
 // pursuit_max_dps, catch-up saccades the rest.
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
+//
+// GazeNet is the façade over the parts, each its own class: IntentionList
+// (intention_list.h; its behaviours in attention/src/behaviours.h, search.cpp,
+// track.cpp), PeripheralList (peripheral_list.h), IdleLooking (idle_looking.h)
+// and EyeHeadDynamics (eye_head_dynamics.h); bids and their arbitration in bid.h.
 #include <cstdint>
 #include <optional>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "vh/attention/bid.h"
+#include "vh/attention/eye_head_dynamics.h"
 #include "vh/attention/gaze_params.h"
+#include "vh/attention/gaze_types.h"
+#include "vh/attention/idle_looking.h"
+#include "vh/attention/intention_list.h"
+#include "vh/attention/peripheral_list.h"
 #include "vh/base/random.h"
 #include "vh/world/ray_scene.h"
 #include "vh/world/world.h"
 
 namespace vh::attention {
-
-enum class Level : std::uint8_t { Deliberate, Exogenous, Idle };
-const char* to_string(Level l);
-
-// What to look at: an object (followed as it moves), another agent's head, or a
-// fixed world point.
-struct GazeTarget {
-  enum class Kind : std::uint8_t { Point, Object, Body };
-  Kind kind = Kind::Point;
-  world::ObjectId object;
-  int body = -1;
-  glm::vec3 point{0.0f};  // world frame, metres (for Kind::Point)
-  std::string name;       // for the trace and narration; empty for a bare point
-};
-
-// The behaviour behind a gaze: what a deliberate request asks for, and what
-// each gaze shift was for. A request's behaviour selects what runs it:
-//   Look        fixate the target and follow it;
-//   Search      visual search: intermediate saccades toward the target if it
-//               is visible, else a sweep of the field; status() says found /
-//               not found;
-//   Track       follow with pursuit and catch-up saccades; predict where a
-//               hidden target reappears and look there first;
-//   Monitor     glance whenever the item's uncertainty crosses the threshold;
-//               on an object with a signal state (green/yellow/red…) this is
-//               limit monitoring (Limit asks for it explicitly);
-//   Locomotion  the destination, with glances at the ground ahead;
-//   Reach       the object's "grasp" site (eye leads hand).
-// The rest are GazeNet's own: Rest (ahead, with nothing to do), Spontaneous
-// (idle looking), Collision and Peripheral (exogenous capture).
-enum class Behavior : std::uint8_t {
-  Look, Search, Track, Monitor, Limit, Locomotion, Reach, Rest, Spontaneous, Collision, Peripheral
-};
-// The trace's name of it ("look", "search", …).
-const char* to_string(Behavior b);
-
-// A deliberate request from a task: the IntentionList's entries.
-struct AttentionRequest {
-  Behavior behavior = Behavior::Look;
-  GazeTarget target;
-  int priority = 0;  // higher wins
-};
-
-enum class RequestStatus : std::uint8_t {
-  Unknown,    // no such request (withdrawn or never posted)
-  Pending,    // waiting for the gaze (a monitor below threshold, or outranked)
-  Fixating,   // the gaze is on the request's target
-  Searching,  // search under way
-  Found,      // search found the target: known_position() says where
-  NotFound,   // search swept the whole field without seeing it
-  Hidden,     // tracking a target that is occluded: looking where it should reappear
-};
-const char* to_string(RequestStatus s);
-
-// One gaze shift, as the trace reports it.
-struct GazeShift {
-  double t = 0.0;  // seconds, when the eyes started moving
-  Level level = Level::Deliberate;
-  Behavior behavior = Behavior::Look;
-  std::string target;  // empty: a point with no name
-  glm::vec3 point{0.0f};
-  float amplitude_deg = 0.0f;       // gaze amplitude
-  float duration_s = 0.0f;          // eye saccade duration
-  float peak_velocity_dps = 0.0f;   // eye peak velocity
-  float latency_s = 0.0f;           // from request to movement
-  float head_amplitude_deg = 0.0f;  // head's share of the shift
-  float load = 0.0f;                // cognitive load when it was issued
-};
-
-// A peripheral event and whether it captured attention (trace "capture").
-struct CaptureEvent {
-  double t = 0.0;
-  std::string object;        // object or agent name
-  bool person = false;       // another agent's body
-  bool noticed = false;
-  bool collision = false;    // a new collision threat (always noticed)
-  float probability = 0.0f;  // of capture, as rolled
-};
-
-// Something on a collision course, for locomotion to slow down or step aside.
-struct CollisionThreat {
-  std::string object;
-  world::ObjectId id;        // invalid for a body
-  int body = -1;
-  glm::vec3 position{0.0f};  // where it is now, world frame
-  glm::vec3 velocity{0.0f};  // m/s, relative to the ground
-  float time_to_closest_s = 0.0f;
-  float closest_m = 0.0f;    // predicted closest horizontal distance
-};
-
-// Where the eyes are and which way the body faces, for one tick.
-struct BodyFrame {
-  glm::vec3 eye{0.0f};  // midpoint between the eyes, world frame
-  float heading = 0.0f; // body heading, radians (0 faces +Z)
-};
-
-// What the agent can sense this tick. With rays null nothing is sensed from
-// the scene: every target counts as visible, there is no peripheral capture
-// and no spontaneous looking (the gaze rests ahead when idle).
-struct Perception {
-  const world::World& world;
-  const world::RayScene* rays = nullptr;  // what can be seen (null: everything is)
-  int self_body = -1;                     // the agent's own body (its eyes sit inside it)
-  std::uint64_t tick = 0;                 // World's tick, for Object::moved_tick
-  Random* rng = nullptr;                  // null: the GazeNet's own stream (GazeParams::seed)
-};
-
-struct GazeState {
-  float gaze_yaw = 0.0f, gaze_pitch = 0.0f;  // radians, body frame
-  float head_yaw = 0.0f, head_pitch = 0.0f;  // head relative to the body
-  float eye_yaw = 0.0f, eye_pitch = 0.0f;    // eye in head
-  glm::vec3 direction{0.0f, 0.0f, 1.0f};     // unit gaze direction, world frame
-  std::string target;                        // name of what is fixated, or empty
-  bool saccade = false;                      // eyes in flight
-  float load = 0.0f;                         // cognitive load (see GazeParams)
-};
 
 class GazeNet {
  public:
@@ -183,170 +76,34 @@ class GazeNet {
   // Peripheral events rolled for capture since the last call.
   std::vector<CaptureEvent> take_captures();
   // What is on a collision course now.
-  const std::vector<CollisionThreat>& collision_threats() const { return threats_; }
+  const std::vector<CollisionThreat>& collision_threats() const { return plist_.threats(); }
   // Views rendered for spontaneous looking so far (its cost signature).
-  std::uint64_t views_rendered() const { return views_rendered_; }
+  std::uint64_t views_rendered() const { return idle_.views_rendered(); }
 
 
  private:
-  // What was perceived of one thing: visibility (checked at most every
-  // visibility_refresh_s), last seen position and a smoothed velocity.
-  struct Percept {
-    std::uint32_t generation = 0;
-    bool valid = false;          // position/velocity have been sampled
-    bool visible = false;
-    double checked = -1e9;       // when visibility was last computed
-    glm::vec3 position{0.0f};    // last sampled (actual) position
-    double sampled = -1e9;
-    glm::vec3 velocity{0.0f};    // m/s
-    glm::vec3 seen_position{0.0f};  // last position while visible
-    double seen_at = -1e9;
-    bool ever_seen = false;
-    double rolled = -1e9;        // last capture roll
-    bool in_view = false;        // bodies: in the field and visible at the last check
-  };
-
-  struct Entry {
-    int id = 0;
-    AttentionRequest request;
-    double posted = 0.0;
-    Behavior mode = Behavior::Look;  // the request's behaviour
-    RequestStatus status = RequestStatus::Pending;
-    Percept seen;
-    double last_fixated = 0.0;  // uncertainty grows from here
-    bool due = false;
-    double due_since = 0.0;
-    int sub = 0;
-    // search
-    enum class Phase : std::uint8_t { Start, Approach, Sweep, Done } phase = Phase::Start;
-    std::vector<glm::vec3> sweep;  // world points, in order
-    std::size_t sweep_next = 0;
-    std::optional<glm::vec3> step_point;
-    double step_asked = 0.0;
-    std::optional<glm::vec3> known;
-    // track
-    std::optional<glm::vec3> exit_point;
-    double exit_asked = 0.0;
-    // locomotion
-    double ground_last = 0.0;
-    bool ground_due = false;
-    double ground_since = 0.0;
-    glm::vec3 ground_point{0.0f};
-  };
-
-  struct Bid;
-  struct Shift {
-    double start;            // when the eyes start moving
-    double posted;           // when it was asked for (latency)
-    float from_yaw, from_pitch, to_yaw, to_pitch;
-    float duration;          // eye saccade duration, s
-    float head_from_yaw, head_from_pitch, head_to_yaw, head_to_pitch;
-    float head_duration;     // s
-    bool reachable = true;   // the clamps to eye and head range did not bite
-    bool reported = false;
-  };
-  struct Tick;  // this update's inputs
-
-  std::optional<glm::vec3> target_point(const GazeTarget& t, const world::World& w) const;
-  std::optional<glm::vec3> aim_point(const Entry& e, const world::World& w) const;
-  void perceive(Entry& e, const Tick& k);
-  void sense_periphery(const Tick& k);
-  void step_entry(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void step_search(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void step_track(Entry& e, const Tick& k, std::vector<Bid>& bids);
-  void idle_bid(const Tick& k, std::vector<Bid>& bids);
   float load() const;
   float latency() const;
   float diffuseness() const;
-  bool on_entry_target(const Entry& e) const;
-  void begin_shift(double now, double posted, float yaw, float pitch, float delay);
-  void advance(double now);
   void run(double now, float dt, const BodyFrame& body, const Perception& p);
+  // Serves the winning bid (null: none): a new winner starts a gaze shift.
+  void serve(const Bid* win, double now, const BodyFrame& body, const world::World& world);
 
   GazeParams params_;
   GazeState state_;
-  Random own_rng_;
-  std::vector<Entry> intentions_;
-  int next_id_ = 1;
-  // The bid being served: level, entry (request id, or the PList/idle index)
-  // and a sub-key that changes for each new point a behaviour asks for.
-  struct Key {
-    Level level = Level::Idle;
-    int entry = 0;
-    int sub = 0;
-    bool operator==(const Key&) const = default;
-  };
-  // One level's claim on the eyes this update.
-  struct Bid {
-    Key key;
-    Behavior behavior = Behavior::Look;
-    GazeTarget target;
-    std::string site;        // aim at this site of an object target ("grasp")
-    double priority = 0.0;
-    double posted = 0.0;     // for latency
-    bool is_target = false;  // the request's own target (fixating() reports it)
-  };
+  Random own_rng_;  // drawn from when the Perception brings no stream
+  IntentionList intentions_;
+  PeripheralList plist_;
+  IdleLooking idle_;
+  EyeHeadDynamics eyes_;
+  ServedBid served_;
   std::vector<Bid> bids_;  // run()'s scratch, kept so its room is reused
-  std::optional<Key> current_;
-  bool current_is_target_ = false;  // the current bid is its request's own target
-  GazeTarget current_target_;
-  std::optional<Shift> shift_;  // the movement in progress or pending
-  double landed_at_ = -1.0;     // when the last saccade ended
-  double on_target_since_ = -1.0;
-  double idle_since_ = 0.0;
-  Level pending_level_ = Level::Deliberate;
-  Behavior pending_behavior_ = Behavior::Look;
-  GazeTarget pending_target_;
-  std::string pending_site_;
   std::vector<GazeShift> shifts_;
-  std::vector<CaptureEvent> captures_;
-  std::vector<CollisionThreat> threats_;
-
-  // Peripheral sensing: what was seen of each object slot / body.
-  std::vector<Percept> object_percepts_;
-  std::vector<Percept> body_percepts_;
+  // The last update's world tick, time (s; negative before the first) and eye.
   std::uint64_t last_tick_ = 0;
   double last_now_ = -1.0;
   glm::vec3 last_eye_{0.0f};
   bool have_last_eye_ = false;
-  struct Capture {
-    int key;
-    GazeTarget target;
-    double since;
-  };
-  std::vector<Capture> plist_;
-  int next_capture_ = 1;
-
-  // Spontaneous looking.
-  struct IdlePoint {
-    glm::vec3 point;
-    float score;
-  };
-  std::vector<IdlePoint> idle_points_;
-  std::vector<glm::vec3> ior_;  // recent idle fixations, newest last
-  double view_time_ = -1e9;
-  glm::vec3 view_eye_{0.0f};
-  float view_heading_ = 0.0f;
-  std::uint64_t view_layout_ = 0;
-  // The people sensed, in body order, ranked at sensed_at_ (s) among
-  // sensed_bodies_ bodies, with their percepts: kept together so the update
-  // reads a few contiguous records, not one scattered across every body's
-  // slot in body_percepts_, which holds the percepts of those not sensed.
-  struct Sensed {
-    std::size_t body;
-    Percept pc;
-  };
-  std::vector<Sensed> sensed_, resensed_;
-  std::vector<std::pair<float, std::size_t>> ranking_;  // scratch: (squared distance, body)
-  double sensed_at_ = -1e9;
-  std::size_t sensed_bodies_ = 0;
-  // Some object percept holds a motion sample (an object moved lately).
-  bool object_motion_ = false;
-  std::uint64_t views_rendered_ = 0;
-  bool view_dirty_ = false;  // something moved in the field since the last render
-  int idle_sub_ = 0;
-  double idle_dwell_ = 0.0;
-  std::optional<glm::vec3> idle_point_;
 };
 
 }  // namespace vh::attention
