@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "story_text.h"
 #include "vh/data/embedded.h"
 #include "vh/parser/parser.h"
+#include "vh/world/scene.h"
 
 namespace vh::runtime {
 namespace {
@@ -66,6 +68,12 @@ glm::vec3 parse_point(const std::vector<std::string_view>& w, std::size_t i, std
     if (!n)
       throw LineError(w[i + k], std::string("expected a number (x y z, metres) for ") + what +
                                     ", got '" + story_text::shown(w[i + k]) + "'");
+    // The scene's own limit: a point beyond it reaches the ray scene (Embree
+    // asserts on a ray from 1e20) and the navigation queries.
+    if (std::abs(*n) > world::kMaxCoordinate)
+      throw LineError(w[i + k], std::string("expected a number from -10000 to 10000 (x y z, metres: the "
+                                            "scene's limits) for ") +
+                                    what + ", got '" + story_text::shown(w[i + k]) + "'");
     v[k] = static_cast<float>(*n);
   }
   return {v[0], v[1], v[2]};

@@ -64,6 +64,10 @@ constexpr float kMaxCrowdRadius = 1.0f;
 // cells across, with cells at most kMaxAutoCell (m) wide.
 constexpr float kMaxCellsAcross = 1000.0f;
 constexpr float kMaxAutoCell = 0.15f;
+// Largest navigation grid a scene may need, cells: Recast holds about 27 bytes
+// per cell while building (a 1000 m box took 2.4 GB for 89 million cells), so
+// this keeps a build near 110 MB; 2000 x 2000 cells of 15 cm is 300 m square.
+constexpr int kMaxNavCells = 4'000'000;
 // How far from the walkable area a new crowd agent may stand, m.
 constexpr float kCrowdPlacement = 2.0f;
 
@@ -101,6 +105,40 @@ void check_params(const NavMeshParams& p) {
 
 float horizontal(const glm::vec3& a, const glm::vec3& b) { return std::hypot(a.x - b.x, a.z - b.z); }
 
+// Static triangles in world space, as Recast takes them: x, y, z per vertex.
+struct StaticGeometry {
+  std::vector<float> verts;
+  std::vector<int> tris;
+
+  void bounds(float bmin[3], float bmax[3]) const {
+    bmin[0] = bmin[1] = bmin[2] = std::numeric_limits<float>::max();
+    bmax[0] = bmax[1] = bmax[2] = std::numeric_limits<float>::lowest();
+    for (std::size_t i = 0; i < verts.size(); i += 3)
+      for (std::size_t k = 0; k < 3; ++k) {
+        bmin[k] = std::min(bmin[k], verts[i + k]);
+        bmax[k] = std::max(bmax[k], verts[i + k]);
+      }
+  }
+};
+
+void add_static(const ObjectDesc& d, StaticGeometry& g) {
+  const TriangleMesh m = tessellate(d.shape);
+  const float c = std::cos(d.yaw), s = std::sin(d.yaw);
+  const int base = static_cast<int>(g.verts.size() / 3);
+  for (const glm::vec3& v : m.vertices) {
+    g.verts.push_back(d.position.x + c * v.x + s * v.z);
+    g.verts.push_back(d.position.y + v.y);
+    g.verts.push_back(d.position.z - s * v.x + c * v.z);
+  }
+  for (std::uint32_t i : m.indices) g.tris.push_back(base + static_cast<int>(i));
+}
+
+std::string metres(float v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g m", static_cast<double>(v));
+  return buf;
+}
+
 }  // namespace
 
 NavMeshParams nav_mesh_params(const SceneDesc& scene) {
@@ -124,6 +162,35 @@ NavMeshParams nav_mesh_params(const SceneDesc& scene) {
     p.agent_height = std::clamp(p.agent_height, 0.5f, 3.0f);
   }
   return p;
+}
+
+void check_nav_grid(const SceneDesc& scene) {
+  StaticGeometry g;
+  const ObjectDesc* first = nullptr;
+  const ObjectDesc* widest = nullptr;
+  for (const ObjectDesc& o : scene.objects) {
+    if (o.flags & kMovable) continue;
+    add_static(o, g);
+    if (!first) first = &o;
+    if (!widest || o.shape.size.x * o.shape.size.z > widest->shape.size.x * widest->shape.size.z) widest = &o;
+  }
+  if (g.tris.empty()) return;
+  float bmin[3], bmax[3];
+  g.bounds(bmin, bmax);
+  const float cell = nav_mesh_params(scene).cell_size;
+  int width = 0, height = 0;
+  rcCalcGridSize(bmin, bmax, cell, &width, &height);
+  if (width < 1 || height < 1)
+    throw InputError(first->loc, "the static objects span " + metres(bmax[0] - bmin[0]) + " by " +
+                                     metres(bmax[2] - bmin[2]) + " across the floor (x by z); expected at least " +
+                                     metres(0.5f * cell) + " each way (half a navigation cell of " + metres(cell) +
+                                     ") for the navigation mesh, or no static object");
+  if (static_cast<double>(width) * height > kMaxNavCells)
+    throw InputError(widest->loc, "the static objects span " + metres(bmax[0] - bmin[0]) + " by " +
+                                      metres(bmax[2] - bmin[2]) + " across the floor (x by z), a navigation grid of " +
+                                      std::to_string(width) + " x " + std::to_string(height) + " cells of " +
+                                      metres(cell) + "; expected at most " + std::to_string(kMaxNavCells) +
+                                      " cells (about 300 m by 300 m)");
 }
 
 const char* to_string(PathStatus s) {
@@ -160,32 +227,17 @@ void NavMesh::Impl::build(const World& world) {
   keys = static_keys(world);
 
   // The static triangles in world space, in slot order (deterministic).
-  std::vector<float> verts;
-  std::vector<int> tris;
+  StaticGeometry g;
   world.for_each([&](const Object& o) {
-    if (!is_static(o)) return;
-    const TriangleMesh m = tessellate(o.desc.shape);
-    const float c = std::cos(o.desc.yaw), s = std::sin(o.desc.yaw);
-    const int base = static_cast<int>(verts.size() / 3);
-    for (const glm::vec3& v : m.vertices) {
-      verts.push_back(o.desc.position.x + c * v.x + s * v.z);
-      verts.push_back(o.desc.position.y + v.y);
-      verts.push_back(o.desc.position.z - s * v.x + c * v.z);
-    }
-    for (std::uint32_t i : m.indices) tris.push_back(base + static_cast<int>(i));
+    if (is_static(o)) add_static(o.desc, g);
   });
+  std::vector<float>& verts = g.verts;
+  std::vector<int>& tris = g.tris;
   const int nv = static_cast<int>(verts.size() / 3);
   const int nt = static_cast<int>(tris.size() / 3);
   if (nt == 0) return;  // nothing to stand on: every query finds no path
-
   float bmin[3], bmax[3];
-  bmin[0] = bmin[1] = bmin[2] = std::numeric_limits<float>::max();
-  bmax[0] = bmax[1] = bmax[2] = std::numeric_limits<float>::lowest();
-  for (int i = 0; i < nv; ++i)
-    for (int k = 0; k < 3; ++k) {
-      bmin[k] = std::min(bmin[k], verts[static_cast<std::size_t>(3 * i + k)]);
-      bmax[k] = std::max(bmax[k], verts[static_cast<std::size_t>(3 * i + k)]);
-    }
+  g.bounds(bmin, bmax);
   // Headroom above the highest surface, so its top is a span with clearance.
   bmax[1] += params.agent_height;
 
@@ -208,6 +260,11 @@ void NavMesh::Impl::build(const World& world) {
   rcVcopy(cfg.bmin, bmin);
   rcVcopy(cfg.bmax, bmax);
   rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &cfg.width, &cfg.height);
+  // Static geometry under half a cell across rounds to a grid 0 cells wide,
+  // which Recast does not check (it crashed): nothing there to stand on.
+  // check_nav_grid refuses such a scene at load; this is reached when a world
+  // event removes the rest of the static geometry.
+  if (cfg.width < 1 || cfg.height < 1) return;
 
   rcContext ctx(false);
   const auto fail = [](const char* step) {

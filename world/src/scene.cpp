@@ -13,6 +13,7 @@
 
 #include "json_locations.h"
 #include "mesh.h"
+#include "vh/world/nav_mesh.h"
 #include "vh/data/embedded.h"
 
 namespace vh::world {
@@ -22,7 +23,6 @@ using nlohmann::json;
 
 // Limits that catch typos (a size in millimetres, a swapped sign) long before
 // they would break the navigation mesh or the renderer. See docs/scene-format.md.
-constexpr double kMaxCoordinate = 10000.0;  // metres from the origin
 constexpr double kMaxExtent = 1000.0;       // metres, one side of an object
 constexpr double kMaxAngle = 360.0;         // degrees, either sign
 constexpr double kMinHeight = 0.5;          // metres, exclusive
@@ -561,7 +561,9 @@ const char* to_string(ShapeKind k) {
 SceneDesc parse_scene(std::string_view json_text, const std::string& filename) {
   if (json_text.size() > kMaxSceneBytes)
     throw InputError(SourceLoc{filename}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
-  return SceneReader(json_text, filename).read();
+  SceneDesc scene = SceneReader(json_text, filename).read();
+  check_nav_grid(scene);
+  return scene;
 }
 
 SceneDesc load_scene_file(const std::string& path) {

@@ -46,6 +46,12 @@ struct NavMeshParams {
 // scene over 50 m across (at most 1000 cells across, up to 15 cm).
 NavMeshParams nav_mesh_params(const SceneDesc& scene);
 
+// Throws InputError, at a static object's entry, when the scene's static
+// geometry cannot make a navigation mesh: under half a cell across in x or z
+// (Recast would get a grid 0 cells wide), or needing more than 4 000 000 cells
+// (about 300 m by 300 m; memory grows with the cells). parse_scene calls it.
+void check_nav_grid(const SceneDesc& scene);
+
 enum class PathStatus : std::uint8_t {
   Complete,  // the path ends on the goal
   Partial,   // the goal is off the walkable area (inside or against an obstacle):

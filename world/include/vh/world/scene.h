@@ -15,6 +15,12 @@
 
 namespace vh::world {
 
+// How far from the origin any point of a scene may be, metres, on each axis: a
+// scene's positions and sites, and every point a story moves an object to or
+// puts its camera at. Far below where float positions lose centimetres (about
+// 130 km) and where Embree refuses a ray (about 1.8e18).
+constexpr double kMaxCoordinate = 10000.0;
+
 enum class ShapeKind { Box, Sphere, Cylinder, Capsule, Mesh };
 const char* to_string(ShapeKind k);
 
