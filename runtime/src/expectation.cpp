@@ -401,7 +401,7 @@ ExpectationChecker::ExpectationChecker(const std::vector<Expectation>& expectati
       }
     } else {
       if (std::find(agents.begin(), agents.end(), p.subject) == agents.end())
-        error(p.subject_loc, "no agent named '" + p.subject + "' in the scene" + story_text::did_you_mean(p.subject, agents));
+        error(p.subject_loc, "no agent named '" + story_text::shown(p.subject) + "' in the scene" + story_text::did_you_mean(p.subject, agents));
       if (p.kind != K::Doing && p.kind != K::Idle && p.kind != K::Says) {
         Ref r = resolve(sim, p.object, later_agents);
         if (r.kind == Ref::Kind::None) error(p.object_loc, r.error);

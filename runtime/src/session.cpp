@@ -1,5 +1,7 @@
 #include "vh/runtime/session.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -13,7 +15,7 @@
 namespace vh::runtime {
 namespace {
 
-const char* const kCommands[] = {":help", ":quit", ":scene", ":agents", ":objects", ":wait", ":trace"};
+const char* const kCommands[] = {":help", ":quit", ":scene", ":agents", ":objects", ":wait", ":trace", ":trace!"};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -50,7 +52,8 @@ std::string Session::help() {
          "  :agents           the agents, where they are and what they do\n"
          "  :objects          the objects in the scene\n"
          "  :wait SECONDS     let time pass\n"
-         "  :trace FILE       write the trace so far to FILE\n"
+         "  :trace FILE       write the trace so far to FILE (a new file)\n"
+         "  :trace! FILE      the same, replacing FILE if it is there\n"
          "  :quit             leave (also Ctrl-D)\n";
 }
 
@@ -135,8 +138,18 @@ std::string Session::handle(std::string_view raw) {
       return "usage: :wait SECONDS (a number from 0 to 3600)\n";
     return run_for(s, false);
   }
-  if (cmd == ":trace") {
-    if (arg.empty()) return "usage: :trace FILE\n";
+  if (cmd == ":trace" || cmd == ":trace!") {
+    if (arg.empty()) return "usage: :trace FILE (a new file), :trace! FILE (replaces it)\n";
+    const std::string path(arg);
+    // Not followed: a link, a device or a pipe is not replaced by a file, and
+    // a file is replaced only when asked for (":trace!").
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) == 0) {
+      if (!S_ISREG(st.st_mode))
+        return "error: " + path + " is not a regular file (a folder, link, device or pipe); expected a new " +
+               "file, or a regular file to replace\n";
+      if (cmd == ":trace") return "error: " + path + " exists; type :trace! " + path + " to replace it\n";
+    }
     try {
       sim_.write_trace(std::string(arg));
     } catch (const std::exception& e) {

@@ -24,6 +24,8 @@ const std::vector<std::string> kStatements = {"scene", "seed", "fps", "end", "ca
 constexpr std::size_t kMaxLineBytes = 32 * 1024;
 // Errors listed in one message; reading stops at the last.
 constexpr std::size_t kMaxListed = 20;
+// Longest newcomer name, bytes: a scene's limit for agent names.
+constexpr std::size_t kMaxNameBytes = 256;
 // Largest story file, bytes: a storyboard is a script written by hand.
 constexpr std::size_t kMaxStoryBytes = 4 * 1024 * 1024;
 
@@ -156,6 +158,11 @@ WorldEvent parse_world_event(std::string_view text) {
     if (w.size() < 3) throw LineError(end_of(text), "expected the newcomer's name after 'bring in'");
     if (w.size() < 5 || story_text::lower(w[3]) != "at")
       throw LineError(w.size() < 4 ? end_of(text) : w[3], "expected 'at PLACE' after the name (like 'at the door')");
+    // Held to a scene's agent names: the name becomes the file NAME.bvh.
+    if (!is_name(w[2]) || w[2].size() > kMaxNameBytes)
+      throw LineError(w[2], "expected the newcomer's name: letters, digits and '_', a letter first, at most " +
+                                std::to_string(kMaxNameBytes) + " bytes (as a scene's agent names), got '" +
+                                story_text::shown(w[2]) + "'");
     e.kind = WorldEvent::Kind::BringIn;
     e.value = story_text::lower(w[2]);
     e.value_loc.column = static_cast<int>(w[2].data() - text.data());

@@ -71,7 +71,7 @@ Ref resolve(const Simulation& sim, std::string_view phrase, const std::vector<st
   if (found.size() > 1) {
     std::string names;
     for (const auto& id : found) names += (names.empty() ? "" : ", ") + display({Ref::Kind::Object, id, nullptr, w.get(id)->desc.name, {}});
-    r.error = "'" + std::string(phrase) + "' could be any of: " + names + "; say which";
+    r.error = "'" + story_text::shown(phrase) + "' could be any of: " + names + "; say which";
     return r;
   }
   std::vector<std::string> names = sim.agent_names();
@@ -81,7 +81,7 @@ Ref resolve(const Simulation& sim, std::string_view phrase, const std::vector<st
     std::replace(n.begin(), n.end(), '_', ' ');
     names.push_back(n);
   });
-  r.error = "nothing called '" + std::string(phrase) + "' in the scene" + story_text::did_you_mean(text, names);
+  r.error = "nothing called '" + story_text::shown(phrase) + "' in the scene" + story_text::did_you_mean(text, names);
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -16,6 +17,7 @@
 #include "vh/io/file_output.h"
 #include "vh/io/frame_renderer.h"
 #include "vh/io/gltf_writer.h"
+#include "vh/io/output_folder.h"
 #include "vh/parser/parser.h"
 
 namespace vh::runtime {
@@ -107,7 +109,7 @@ class StoryRun {
 
  private:
   world::SceneDesc prepare_scene(Problems& problems);
-  void check_names(Problems& problems);
+  void check_names(const world::SceneDesc& scene, Problems& problems);
   void check_instructions(Problems& problems);
   bool asks_a_question(const Cue& line, parser::Context ctx);
   bool answers_a_question(const Cue& line, parser::Context ctx);
@@ -151,7 +153,7 @@ world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
       if (std::find(newcomers_.begin(), newcomers_.end(), s.agent) == newcomers_.end()) {
         std::vector<std::string> names;
         for (const auto& a : scene.agents) names.push_back(a.name);
-        problems.add(s.loc, "no agent named '" + s.agent + "' in the scene" +
+        problems.add(s.loc, "no agent named '" + story_text::shown(s.agent) + "' in the scene" +
                                 story_text::did_you_mean(s.agent, names));
       }
       continue;
@@ -170,7 +172,7 @@ std::string seconds_text(double t) {
   return buf;
 }
 
-void StoryRun::check_names(Problems& problems) {
+void StoryRun::check_names(const world::SceneDesc& scene, Problems& problems) {
   // Objects removed by timed world events so far, in firing order (cues are
   // sorted by time, file order kept), with the cue that removes each.
   std::vector<std::pair<world::ObjectId, const Cue*>> removed;
@@ -179,8 +181,9 @@ void StoryRun::check_names(Problems& problems) {
   auto known_agent = [&](const std::string& name, const SourceLoc& loc) {
     if (std::find(agents.begin(), agents.end(), name) != agents.end()) return;
     std::string list;
-    for (const auto& a : agents) list += (list.empty() ? "" : ", ") + a;
-    problems.add(loc, "no agent named '" + name + "' in the scene" + story_text::did_you_mean(name, agents) +
+    for (const auto& a : agents) list += (list.empty() ? "" : ", ") + story_text::shown(a);
+    problems.add(loc, "no agent named '" + story_text::shown(name) + "' in the scene" +
+                          story_text::did_you_mean(name, agents) +
                           "; it has: " + list);
   };
   for (const auto* list : {&story_.cues, &story_.reactions}) {
@@ -202,11 +205,11 @@ void StoryRun::check_names(Problems& problems) {
       }
       if (e.kind == WorldEvent::Kind::BringIn) {
         if (std::count(agents.begin(), agents.end(), e.value) > 1 || sim_->world().find_by_name(e.value))
-          problems.add(e.value_loc, "there is already something called '" + e.value + "' in the scene");
+          problems.add(e.value_loc, "there is already something called '" + story_text::shown(e.value) + "' in the scene");
         continue;
       }
       if (r.kind != Ref::Kind::Object) {
-        problems.add(e.object_loc, "expected an object, got the agent '" + r.name + "'");
+        problems.add(e.object_loc, "expected an object, got the agent '" + story_text::shown(r.name) + "'");
         continue;
       }
       if (list == &story_.cues) {
@@ -228,13 +231,32 @@ void StoryRun::check_names(Problems& problems) {
           std::string vals;
           for (const auto& v : o->desc.state->values) vals += (vals.empty() ? "" : ", ") + v;
           problems.add(e.value_loc, "expected one of " + display(r) + "'s " + o->desc.state->name +
-                                        " values (" + vals + "), got '" + e.value + "'" +
+                                        " values (" + vals + "), got '" + story_text::shown(e.value) + "'" +
                                         story_text::did_you_mean(e.value, o->desc.state->values));
         }
       } else if (e.kind == WorldEvent::Kind::Move && !(o->desc.flags & world::kMovable)) {
         problems.add(e.object_loc, display(r) + " is fixed in place (its scene entry is not \"movable\")");
       }
     }
+  }
+  // Each agent's motion is written to AGENT.bvh: its name must be a file name
+  // in --out (io::OutputNames), checked here so a run never fails at its end.
+  io::OutputNames files;
+  for (const char* fixed : {"trace.json", "scene.glb", "sheet.png"}) files.claim(fixed);
+  auto claim_file = [&](const std::string& name, const SourceLoc& loc) {
+    if (std::string problem = files.claim(name + ".bvh"); !problem.empty())
+      problems.add(loc, "the agent '" + story_text::shown(name) + "' cannot be written to " +
+                            story_text::shown(name) + ".bvh: " + problem + "; expected a name unique in any case");
+  };
+  for (const world::AgentDesc& a : scene.agents) claim_file(a.name, a.loc);
+  std::vector<std::string> claimed;
+  for (const Cue& c : story_.cues) {
+    if (!c.world || c.world->kind != WorldEvent::Kind::BringIn) continue;
+    const std::string& name = c.world->value;
+    // The same name twice is "already something called" above.
+    if (std::find(claimed.begin(), claimed.end(), name) != claimed.end()) continue;
+    claimed.push_back(name);
+    claim_file(name, c.world->value_loc);
   }
 }
 
@@ -529,7 +551,7 @@ RunSummary StoryRun::run() {
     problems.add(e);
     problems.throw_if_any();
   }
-  check_names(problems);
+  check_names(scene, problems);
   check_instructions(problems);
   try {
     checker_ = std::make_unique<ExpectationChecker>(story_.expectations, *sim_, newcomers_);
@@ -551,16 +573,19 @@ RunSummary StoryRun::run() {
   if (out) gltf_ = std::make_unique<io::GltfRecorder>(sim_->world(), static_cast<float>(so.fps));
   io::ContactSheet sheet;
   world::ViewBuffers sheet_view;
-  const std::string frames_dir = options_.out_dir + "/frames";
+  // Made before the first tick, so a --out that cannot take the outputs is
+  // found before the story runs; the outputs go in as a set at the end.
+  std::optional<io::OutputFolder> folder;
+  if (out) folder.emplace(options_.out_dir);
   world::ViewBuffers view;
-  if (out && options_.frames_every > 0) io::ensure_directory(frames_dir);
+  if (out && options_.frames_every > 0) io::ensure_directory(folder->path("frames"));
   auto render_frame = [&] {
     float aspect = static_cast<float>(options_.frame_width) / static_cast<float>(options_.frame_height);
     sim_->rays().render(camera(aspect), options_.frame_width, options_.frame_height, view);
     char name[32];
-    std::snprintf(name, sizeof name, "/frame_%05llu.png", static_cast<unsigned long long>(sim_->tick()));
-    io::write_png(frames_dir + name, view);
-    summary.files.push_back(frames_dir + name);
+    std::snprintf(name, sizeof name, "frames/frame_%05llu.png", static_cast<unsigned long long>(sim_->tick()));
+    io::write_png(folder->path(name), view);
+    summary.files.push_back(options_.out_dir + "/" + name);
   };
   auto flush = [&] {
     for (const Narration& n : sim_->take_narration())
@@ -605,24 +630,19 @@ RunSummary StoryRun::run() {
   summary.stats = sim_->stats();
   if (!out) return summary;
 
-  io::ensure_directory(options_.out_dir);
-  std::string trace = options_.out_dir + "/trace.json";
-  sim_->write_trace(trace);
-  summary.files.push_back(trace);
+  // Names checked by check_names (io::OutputNames).
+  auto written = [&](const std::string& name) {
+    summary.files.push_back(options_.out_dir + "/" + name);
+    return folder->path(name);
+  };
+  sim_->write_trace(written("trace.json"));
   for (const auto& a : sim_->agents()) {
     const Recording& rec = recordings_.at(a->body.name);
-    std::string path = options_.out_dir + "/" + a->body.name + ".bvh";
-    io::write_bvh(path, a->body.skeleton, rec.poses, static_cast<float>(so.fps));
-    summary.files.push_back(path);
+    io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, rec.poses, static_cast<float>(so.fps));
   }
-  std::string glb = options_.out_dir + "/scene.glb";
-  gltf_->write(glb);
-  summary.files.push_back(glb);
-  if (sheet.size() > 0) {
-    std::string png = options_.out_dir + "/sheet.png";
-    sheet.write(png);
-    summary.files.push_back(png);
-  }
+  gltf_->write(written("scene.glb"));
+  if (sheet.size() > 0) sheet.write(written("sheet.png"));
+  folder->commit();
   return summary;
 }
 

@@ -166,7 +166,7 @@ bool non_finite_number(std::string_view s) {
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& options) {
   std::string s = suggest(word, options);
-  return s.empty() ? std::string() : " (did you mean '" + s + "'?)";
+  return s.empty() ? std::string() : " (did you mean '" + shown(s) + "'?)";
 }
 
 }  // namespace story_text

@@ -71,7 +71,8 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
 // Content specs (see the header of cases.jsonl): a string is its UTF-8 bytes;
 // {"bytes": S}: each character of S (U+0000..U+00FF) is one byte, for input
 // that is not UTF-8; {"repeat": SPEC, "times": N}; {"concat": [SPEC, ...]};
-// {"random": N, "seed": S}: N bytes from a fixed xorshift generator.
+// {"random": N, "seed": S}: N bytes from a fixed xorshift generator;
+// {"numbered": S, "times": N}: S N times with '#' replaced by 0 … N-1.
 std::string content(const json& spec) {
   if (spec.is_string()) return spec.get<std::string>();
   if (!spec.is_object()) throw std::runtime_error("content must be a string or an object: " + spec.dump());
@@ -88,6 +89,15 @@ std::string content(const json& spec) {
         throw std::runtime_error("\"bytes\" takes characters U+0000..U+00FF only");
       }
     }
+    return out;
+  }
+  if (spec.contains("numbered")) {
+    // {"numbered": S, "times": N}: S N times, each '#' in it replaced by the
+    // copy's number (0 to N-1), for inputs of many distinct names.
+    const std::string unit = content(spec.at("numbered"));
+    std::string out;
+    for (std::size_t i = 0, n = spec.at("times").get<std::size_t>(); i < n; ++i)
+      for (char ch : unit) out += ch == '#' ? std::to_string(i) : std::string(1, ch);
     return out;
   }
   if (spec.contains("repeat")) {
@@ -200,6 +210,16 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     std::string rel = fs::relative(e.path(), dir).string();
+    // Links and pipes are not followed or read (a pipe would block).
+    const fs::file_status st = e.symlink_status();
+    if (fs::is_symlink(st)) {
+      out[rel] = "link to " + fs::read_symlink(e.path()).string();
+      continue;
+    }
+    if (fs::is_fifo(st)) {
+      out[rel] = "pipe";
+      continue;
+    }
     if (e.is_directory()) {
       out[rel] = "folder";
       continue;
@@ -292,8 +312,17 @@ TEST_P(BadInput, AnswersClearly) {
   fs::create_directories(work);
   fs::create_directories(io);
   for (const auto& [name, spec] : c.files.items()) {
-    if (spec.is_object() && spec.contains("folder")) fs::create_directories(work / name);
-    else write_all(work / name, content(spec));
+    if (spec.is_object() && spec.contains("folder")) {
+      fs::create_directories(work / name);
+    } else if (spec.is_object() && spec.contains("link")) {
+      fs::create_directories((work / name).parent_path());
+      fs::create_symlink(spec.at("link").get<std::string>(), work / name);
+    } else if (spec.is_object() && spec.contains("fifo")) {
+      fs::create_directories((work / name).parent_path());
+      if (mkfifo((work / name).c_str(), 0644) != 0) throw std::runtime_error("cannot make a pipe " + name);
+    } else {
+      write_all(work / name, content(spec));
+    }
   }
   const auto before = snapshot(work);
 
