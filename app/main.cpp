@@ -315,7 +315,11 @@ int main(int argc, char** argv) {
     if (test_seed) tf.seed = seed_value(*test_seed);
     const std::uint64_t repl_seed = seed_value(seed);
     if (!data_dir.empty()) {
-      vh::data::set_override_dir(data_dir);
+      try {
+        vh::data::set_override_dir(data_dir);
+      } catch (const vh::data::DataFileError& e) {
+        throw vh::InputError(vh::SourceLoc{e.path}, e.what());
+      }
       check_data_overrides();
     }
     if (*run) {

@@ -4,10 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "story_text.h"
 #include "vh/data/embedded.h"
+#include "vh/data/read_file.h"
 #include "vh/parser/parser.h"
 #include "vh/world/scene.h"
 
@@ -465,18 +465,18 @@ Story parse_story(std::string_view text, const std::string& filename) {
 }
 
 Story load_story_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the story file");
-  // Read at most one byte past the limit, so /dev/zero or a runaway file ends
-  // in an error, not in all of memory.
-  std::string text(kMaxStoryBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the story file");
-  if (text.size() > kMaxStoryBytes)
-    throw InputError({path, 0, 0}, "the file is larger than 4 MiB; expected a story of at most 4 MiB "
-                                   "(a storyboard is a script, one statement a line)");
-  Story s = parse_story(text, path);
+  const data::FileBytes f = data::read_regular_file(path, kMaxStoryBytes);
+  switch (f.problem) {
+    case data::FileProblem::None: break;
+    case data::FileProblem::CannotOpen:
+    case data::FileProblem::CannotRead: throw InputError({path, 0, 0}, "cannot read the story file");
+    case data::FileProblem::NotRegular:
+      throw InputError({path, 0, 0}, "not a regular file (a folder, a device or a pipe); expected a story file");
+    case data::FileProblem::TooLarge:
+      throw InputError({path, 0, 0}, "the file is larger than 4 MiB; expected a story of at most 4 MiB "
+                                     "(a storyboard is a script, one statement a line)");
+  }
+  Story s = parse_story(f.bytes, path);
   if (s.statements == 0)
     throw InputError({path, 0, 0}, "the story file has no statements; expected lines such as "
                                    "'at 0: ava, walk to the table' (docs/storyboard.md)");

@@ -5,7 +5,6 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
 
@@ -15,6 +14,7 @@
 #include "mesh.h"
 #include "vh/world/nav_mesh.h"
 #include "vh/data/embedded.h"
+#include "vh/data/read_file.h"
 
 namespace vh::world {
 namespace {
@@ -567,16 +567,20 @@ SceneDesc parse_scene(std::string_view json_text, const std::string& filename) {
 }
 
 SceneDesc load_scene_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw InputError(SourceLoc{path}, "cannot open the scene file; expected a readable JSON file");
-  // One byte past the limit at most, so /dev/zero or a runaway file ends in an
-  // error rather than in all of memory.
-  std::string bytes(kMaxSceneBytes + 1, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(SourceLoc{path}, "cannot read the scene file; expected a readable JSON file");
-  return parse_scene(bytes, path);
+  const data::FileBytes f = data::read_regular_file(path, kMaxSceneBytes);
+  switch (f.problem) {
+    case data::FileProblem::None: break;
+    case data::FileProblem::CannotOpen:
+      throw InputError(SourceLoc{path}, "cannot open the scene file; expected a readable JSON file");
+    case data::FileProblem::NotRegular:
+      throw InputError(SourceLoc{path}, "not a regular file (a folder, a device or a pipe); expected a scene file: "
+                                        "a regular JSON file");
+    case data::FileProblem::TooLarge:
+      throw InputError(SourceLoc{path}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
+    case data::FileProblem::CannotRead:
+      throw InputError(SourceLoc{path}, "cannot read the scene file; expected a readable JSON file");
+  }
+  return parse_scene(f.bytes, path);
 }
 
 SceneDesc default_scene() {

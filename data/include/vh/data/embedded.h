@@ -2,8 +2,10 @@
 // The project's data files (default scene, lexicon, Actionary, gestures, demo
 // story), embedded in the binary at build time so vhuman runs from any folder.
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace vh::data {
@@ -16,9 +18,16 @@ std::optional<std::string_view> file(std::string_view name);
 // The embedded bytes only, ignoring overrides.
 std::optional<std::string_view> embedded_file(std::string_view name);
 
+// A replacement that cannot be used: not a regular file, unreadable, or over
+// its size limit (16 MiB for default_scene.json, 4 MiB for the others).
+struct DataFileError : std::runtime_error {
+  DataFileError(std::string path, const std::string& message) : std::runtime_error(message), path(std::move(path)) {}
+  std::string path;
+};
+
 // Files in `dir` whose names match embedded files replace them (vhuman
 // --data DIR). Call before anything reads its data. Throws std::runtime_error
-// if dir is not a folder or a matching file cannot be read.
+// if dir is not a folder, DataFileError for a matching file it cannot use.
 void set_override_dir(const std::string& dir);
 
 // Where file(name) comes from, for messages: the override's path, or the bare
