@@ -189,7 +189,9 @@ class Parser {
 
   Story run() {
     int number = 0;
-    std::size_t pos = 0;
+    // A UTF-8 byte order mark (some Windows editors write one) is skipped;
+    // columns of the first line count from after it, as an editor shows them.
+    std::size_t pos = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
     // Past kMaxListed errors the rest is not read: a message stays readable and
     // a file of garbage costs no more than its first lines.
     while (pos <= text_.size() && errors_.size() < kMaxListed) {

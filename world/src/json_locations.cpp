@@ -1,6 +1,7 @@
 #include "json_locations.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -136,6 +137,9 @@ class LocationScanner {
     char c = text_[pos_];
     if (c == '{') {
       ++pos_;
+      // Key → index in loc.members: a duplicate is found in O(1), not by a
+      // scan of the members so far (quadratic in an object of 100 000 keys).
+      std::unordered_map<std::string, std::size_t> keys;
       for (skip_space(); text_[pos_] != '}'; skip_space()) {
         if (text_[pos_] == ',') {
           ++pos_;
@@ -144,10 +148,10 @@ class LocationScanner {
         std::size_t key_start = pos_;
         skip_string();
         std::string key = key_text(key_start, pos_);
-        if (const JsonLocation* first = loc.member(key))
+        if (auto [it, added] = keys.try_emplace(key, loc.members.size()); !added)
           throw InputError(locate(file_, text_, key_start),
                            "duplicate key \"" + key + "\" (first given at " +
-                               locate(file_, text_, first->key_offset).str() +
+                               locate(file_, text_, loc.members[it->second].second.key_offset).str() +
                                "); expected each key once per object");
         skip_space();
         ++pos_;  // ':'
@@ -191,6 +195,14 @@ void parse_located_json(std::string_view text, const std::string& file, json& va
                         JsonLocation& where) {
   SyntaxChecker checker;
   json::sax_parse(text.begin(), text.end(), &checker);
+  // nlohmann's lexer takes a NUL byte outside a string for the end of the
+  // input: "{}\0anything" would be accepted, and "{\"a\":\0}" reported as
+  // ending early. Inside a string it is the control character it reports.
+  const std::size_t nul = text.find('\0');
+  const bool in_string = checker.failed && checker.what.find("control character") != std::string::npos;
+  if (nul != std::string_view::npos && !in_string && (!checker.failed || nul < checker.chars_read))
+    throw InputError(locate(file, text, nul),
+                     "invalid JSON: a NUL byte (0x00); expected JSON text, which has none outside an escape");
   if (checker.failed) throw_syntax_error(checker, text, file);
   value = json::parse(text.begin(), text.end());
   where = LocationScanner(text, file).document();

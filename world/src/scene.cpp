@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@
 #include "vh/world/nav_mesh.h"
 #include "vh/data/embedded.h"
 #include "vh/data/read_file.h"
+#include "vh/par/line_index.h"
 
 namespace vh::world {
 namespace {
@@ -178,7 +180,7 @@ class Fields {
 
 class SceneReader {
  public:
-  SceneReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  SceneReader(std::string_view text, const std::string& file) : text_(text), file_(file), lines_(text) {}
 
   SceneDesc read() {
     json doc;
@@ -205,7 +207,7 @@ class SceneReader {
     return scene;
   }
 
-  SourceLoc at(std::size_t offset) const { return locate(file_, text_, offset); }
+  SourceLoc at(std::size_t offset) const { return lines_.locate(file_, offset); }
   SourceLoc at(Node n) const { return at(n.where->offset); }
 
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
@@ -315,12 +317,10 @@ class SceneReader {
 
   // Checks names across objects and agents: instructions refer to both alike.
   void claim_name(const std::string& name, Node n) {
-    auto it = std::find_if(names_.begin(), names_.end(),
-                           [&](const auto& entry) { return entry.first == name; });
-    if (it != names_.end())
+    auto [it, added] = names_.try_emplace(name, n.where->offset);
+    if (!added)
       fail(n, "duplicate name " + in_quotes(name) + " (already used at " + at(it->second).str() +
                   "); expected a unique name for each object and agent");
-    names_.emplace_back(name, n.where->offset);
   }
 
   std::string owner_label(Node n, std::string_view kind, const std::string& fallback) const {
@@ -359,7 +359,17 @@ class SceneReader {
       Node m = f.require("mesh");
       std::string given = word(m, "\"mesh\"");
       std::filesystem::path path(given);
-      if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+      // Held inside the scene file's folder: a scene may come from someone
+      // else (a story's `scene FILE`, a --data folder), and an OBJ's lines are
+      // quoted in error messages, so it may not name any file on the machine.
+      const bool leaves = path.is_absolute() ||
+                          std::any_of(path.begin(), path.end(), [](const auto& part) { return part == ".."; });
+      const bool control = std::any_of(given.begin(), given.end(),
+                                       [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+      if (leaves || control)
+        expected(m, "an OBJ file path relative to the scene file's folder, without '..' or control characters",
+                 "\"mesh\"");
+      path = std::filesystem::path(file_).parent_path() / path;
       s.mesh = path.lexically_normal().string();
       try {
         tessellate(s);
@@ -526,7 +536,8 @@ class SceneReader {
 
   std::string_view text_;
   const std::string& file_;
-  std::vector<std::pair<std::string, std::size_t>> names_;  // name, offset of its value
+  LineIndex lines_;
+  std::unordered_map<std::string, std::size_t> names_;  // name → offset of its value
 };
 
 Fields::Fields(const SceneReader& reader, Node node, std::string owner, std::vector<std::string> allowed)
