@@ -283,6 +283,7 @@ class Parser {
       if (!v) throw LineError(rest_or_end, "expected a time in seconds after 'end' (like 20 or 20s), got '" +
                                                story_text::shown(rest) + "'");
       story_.end = *v;
+      story_.end_loc = loc(rest_or_end);
     } else if (word == "camera") {
       camera(line, w);
     } else if (word == "at") {

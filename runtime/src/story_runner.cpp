@@ -35,6 +35,24 @@ constexpr float kStoryVfov = 0.87f;
 // costs a parse (WordNet look-ups included), and a file of 4 MiB of nonsense
 // should be refused in a moment, not after a minute.
 constexpr int kMaxUnreadable = 20;
+// Per-run limits (docs/reliability.md, "Limits"), checked before the first tick.
+// Agents in one run, the scene's and those brought in: 1000 run at about real
+// time (docs/performance.md) and the crowd slows with their square; 10 000
+// brought in never finished.
+constexpr std::size_t kMaxRunAgents = 1000;
+// Instruction and world-event lines (timed and triggered): each is parsed
+// before the run, WordNet look-ups included (2000 lines: 5 s).
+constexpr std::size_t kMaxStoryLines = 10000;
+// Agent-frames (agents x ticks) a run that writes outputs may record: the BVH
+// and glTF writers keep every agent's pose of every tick in memory, about
+// 2.6 KB per agent-frame at the peak (when the glb is built), so 500 000 (two
+// agents for 69 minutes at 60 fps) is about 1.3 GB. `at 86400` ran out of
+// memory (std::bad_alloc) after simulating for minutes.
+constexpr double kMaxAgentFrames = 500000;
+// Contact-sheet tiles: 320 x 180 RGB each, all held until the sheet is
+// written; 200 make a 1624 x 7424 px sheet (35 MB of pixels). --sheet 1 on the
+// demo asked for 1624 x 59804 px (713 MB).
+constexpr std::size_t kMaxSheetTiles = 200;
 // Lines that ask a question a line may be answering, tried per such line: how
 // an answer reads hardly depends on the question, so a few are enough.
 constexpr int kMaxQuestionsTried = 8;
@@ -113,6 +131,7 @@ class StoryRun {
   void check_instructions(Problems& problems);
   bool asks_a_question(const Cue& line, parser::Context ctx);
   bool answers_a_question(const Cue& line, parser::Context ctx);
+  void check_limits(const world::SceneDesc& scene, int fps, Problems& problems);
   void fire(const Cue& cue);
   void world_event(const Cue& cue);
   void bring_in(const WorldEvent& e, const std::string& text);
@@ -257,6 +276,55 @@ void StoryRun::check_names(const world::SceneDesc& scene, Problems& problems) {
     if (std::find(claimed.begin(), claimed.end(), name) != claimed.end()) continue;
     claimed.push_back(name);
     claim_file(name, c.world->value_loc);
+  }
+}
+
+void StoryRun::check_limits(const world::SceneDesc& scene, int fps, Problems& problems) {
+  if (story_.cues.size() + story_.reactions.size() > kMaxStoryLines) {
+    const Cue& c = story_.cues.size() > kMaxStoryLines ? story_.cues[kMaxStoryLines] : story_.reactions.front();
+    problems.add(c.loc, "the story has " + std::to_string(story_.cues.size() + story_.reactions.size()) +
+                            " instruction and world-event lines; expected at most " + std::to_string(kMaxStoryLines));
+  }
+  const std::size_t agents = scene.agents.size() + newcomers_.size();
+  if (agents > kMaxRunAgents) {
+    SourceLoc at{story_.file};
+    std::size_t n = scene.agents.size();
+    for (const Cue& c : story_.cues)
+      if (c.world && c.world->kind == WorldEvent::Kind::BringIn && ++n > kMaxRunAgents) {
+        at = c.world->value_loc;
+        break;
+      }
+    problems.add(at, "the run would have " + std::to_string(agents) + " agents (" +
+                         std::to_string(scene.agents.size()) + " in the scene, " + std::to_string(newcomers_.size()) +
+                         " brought in); expected at most " + std::to_string(kMaxRunAgents));
+  }
+  // The shortest the run can be, and where the story sets it.
+  const double last_cue = story_.cues.empty() ? 0.0 : story_.cues.back().t;
+  double least = story_.end ? *story_.end : std::max(last_cue, checker_->last_time());
+  SourceLoc at = story_.end ? story_.end_loc : story_.cues.empty() ? SourceLoc{story_.file} : story_.cues.back().loc;
+  if (!options_.write_outputs) return;
+  // With no `end` the run may then wait for agents to go idle: that wait
+  // stops at the limit (run()).
+  const double frames = static_cast<double>(agents) * least * fps;
+  if (frames > kMaxAgentFrames) {
+    char what[320];
+    std::snprintf(what, sizeof what,
+                  "the run would record %.0f agent-frames (%zu agents for %g s at %d fps); expected at most %.0f, "
+                  "as the BVH and glTF outputs keep every frame in memory (a shorter story, a lower fps, or "
+                  "vhuman test, which records nothing)",
+                  frames, agents, least, fps, kMaxAgentFrames);
+    problems.add(at, what);
+  }
+  if (options_.sheet_every > 0) {
+    const double tiles = std::floor(least * fps / options_.sheet_every) + 1.0;
+    if (tiles > static_cast<double>(kMaxSheetTiles))
+      problems.add(SourceLoc{"--sheet"}, "a tile every " + std::to_string(options_.sheet_every) + " ticks makes at least " +
+                                             std::to_string(static_cast<long long>(tiles)) +
+                                             " tiles for this story; expected at most " +
+                                             std::to_string(kMaxSheetTiles) + " (use --sheet " +
+                                             std::to_string(static_cast<long long>(
+                                                 std::ceil(least * fps / (kMaxSheetTiles - 1)))) +
+                                             " or more)");
   }
 }
 
@@ -558,6 +626,7 @@ RunSummary StoryRun::run() {
   } catch (const InputError& e) {
     problems.add(e);
   }
+  if (checker_) check_limits(scene, so.fps, problems);
   problems.throw_if_any();
   for (const Cue& c : story_.reactions) {
     Reaction r{&c, {}};
@@ -605,7 +674,9 @@ RunSummary StoryRun::run() {
     if (out && options_.frames_every > 0 &&
         sim_->tick() % static_cast<std::uint64_t>(options_.frames_every) == 0)
       render_frame();
-    if (out && options_.sheet_every > 0 &&
+    // Past kMaxSheetTiles (a run waiting longer than its story for agents to
+    // go idle) frames are not tiled: the sheet keeps the first ones.
+    if (out && options_.sheet_every > 0 && sheet.size() < kMaxSheetTiles &&
         sim_->tick() % static_cast<std::uint64_t>(options_.sheet_every) == 0) {
       float aspect = static_cast<float>(options_.sheet_tile_width) / static_cast<float>(options_.sheet_tile_height);
       sim_->rays().render(camera(aspect), options_.sheet_tile_width, options_.sheet_tile_height, sheet_view);
@@ -619,6 +690,11 @@ RunSummary StoryRun::run() {
                sim_->time() + half_tick >= last_needed) {
       break;
     } else if (next == story_.cues.size() && sim_->time() > last_needed + options_.idle_limit_s) {
+      break;
+    } else if (next == story_.cues.size() && out &&
+               static_cast<double>(sim_->agents().size()) * static_cast<double>(sim_->tick() + 1) > kMaxAgentFrames) {
+      // Waiting for agents to go idle would record past the limit that
+      // check_limits holds the story itself to.
       break;
     }
     apply_moves(static_cast<double>(sim_->tick() + 1) / so.fps, sim_->tick() + 1);

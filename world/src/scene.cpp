@@ -32,6 +32,11 @@ constexpr double kMaxHeight = 2.5;          // metres, exclusive
 constexpr std::size_t kMaxShown = 40;       // bytes of a bad value quoted in a message
 constexpr std::size_t kMaxName = 256;       // bytes of a scene, object or agent name
 constexpr std::size_t kMaxSceneBytes = 16 * 1024 * 1024;  // a scene file, bytes
+// Objects and agents in one scene (docs/reliability.md, "Limits"): every tick
+// visits each object, and the crowd slows with the square of its agents (1000
+// agents run at about real time, docs/performance.md).
+constexpr std::size_t kMaxObjects = 10000;
+constexpr std::size_t kMaxAgents = 1000;
 
 // As JSON writes it, so a control character in a bad value stays visible.
 std::string in_quotes(std::string_view s) { return json(std::string(s)).dump(); }
@@ -196,11 +201,21 @@ class SceneReader {
     if (auto n = top.get("name")) scene.name = name_text(*n, "\"name\"");
     if (auto objects = top.get("objects")) {
       expect_array(*objects, "\"objects\"");
+      if (objects->where->elements.size() > kMaxObjects)
+        fail(element(*objects, kMaxObjects), "object " + std::to_string(kMaxObjects + 1) + " of " +
+                                                 std::to_string(objects->where->elements.size()) +
+                                                 "; expected at most " + std::to_string(kMaxObjects) +
+                                                 " objects in a scene");
       for (std::size_t i = 0; i < objects->where->elements.size(); ++i)
         scene.objects.push_back(object(element(*objects, i), "\"objects\"[" + std::to_string(i) + "]"));
     }
     if (auto agents = top.get("agents")) {
       expect_array(*agents, "\"agents\"");
+      if (agents->where->elements.size() > kMaxAgents)
+        fail(element(*agents, kMaxAgents), "agent " + std::to_string(kMaxAgents + 1) + " of " +
+                                               std::to_string(agents->where->elements.size()) +
+                                               "; expected at most " + std::to_string(kMaxAgents) +
+                                               " agents in a scene");
       for (std::size_t i = 0; i < agents->where->elements.size(); ++i)
         scene.agents.push_back(agent(element(*agents, i), "\"agents\"[" + std::to_string(i) + "]"));
     }

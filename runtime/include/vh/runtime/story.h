@@ -86,6 +86,7 @@ struct Story {
   std::optional<std::uint64_t> seed;
   std::optional<int> fps;
   std::optional<double> end;  // seconds; nullopt: when every agent is idle
+  SourceLoc end_loc;           // where the end line's time is
   std::optional<StoryCamera> camera;
   std::vector<Cue> cues;       // timed, sorted by time, stable
   std::vector<Cue> reactions;  // event-triggered, in file order
