@@ -158,7 +158,8 @@ class StoryRun {
 world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
   world::SceneDesc scene;
   try {
-    scene = load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
+    scene = options_.scene_desc ? *options_.scene_desc
+                                : load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
   } catch (const InputError& e) {
     // A file that cannot be read has no line of its own to point at: point at
     // the story's line that names it.
@@ -684,6 +685,7 @@ RunSummary StoryRun::run() {
     }
     const double expected_end = story_.end ? *story_.end : last_needed;
     if (options_.on_progress) options_.on_progress(sim_->time(), expected_end);
+    if (options_.max_ticks > 0 && sim_->tick() >= options_.max_ticks) break;
     if (story_.end) {
       if (sim_->time() + half_tick >= *story_.end) break;
     } else if (next == story_.cues.size() && sim_->idle() && moves_.empty() &&

@@ -7,11 +7,12 @@
 #    CMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link so the libraries carry coverage.
 option(VH_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
-set(vh_fuzz_targets parser story scene bvh)
+set(vh_fuzz_targets parser story scene bvh sim)
 set(vh_fuzz_lib_parser vh::parser)
 set(vh_fuzz_lib_story vh::runtime)
 set(vh_fuzz_lib_scene vh::world)
 set(vh_fuzz_lib_bvh vh::io)
+set(vh_fuzz_lib_sim vh::runtime)
 
 if(VH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "VH_FUZZ needs clang (libFuzzer): configure with CXX=clang++")

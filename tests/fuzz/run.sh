@@ -6,13 +6,14 @@
 # BUILD/artifacts/<target>/; copy it into tests/fuzz/regressions/<target>/ so
 # the normal test suite (fuzz.<target>) replays it from then on.
 #   VH_FUZZ_BUILD    build folder (default: build-fuzz at the top of the tree)
-#   VH_FUZZ_SECONDS  seconds per target (default: 60)
-#   VH_FUZZ_TARGETS  targets to run (default: "parser story scene bvh")
+#   VH_FUZZ_SECONDS  seconds per target (default: 48: five targets in the
+#                    four minutes CI gave four targets of 60 s)
+#   VH_FUZZ_TARGETS  targets to run (default: "parser story scene bvh sim")
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${VH_FUZZ_BUILD:-$root/build-fuzz}"
-seconds="${VH_FUZZ_SECONDS:-60}"
-targets="${VH_FUZZ_TARGETS:-parser story scene bvh}"
+seconds="${VH_FUZZ_SECONDS:-48}"
+targets="${VH_FUZZ_TARGETS:-parser story scene bvh sim}"
 
 # clang and its libFuzzer runtime come from Debian's packages.
 missing=""

@@ -15,6 +15,9 @@ namespace vh::runtime {
 
 struct RunOptions {
   std::string scene;                  // overrides the story's scene when non-empty
+  // A scene already in memory, used instead of loading one (the sim fuzz
+  // target); not owned.
+  const world::SceneDesc* scene_desc = nullptr;
   std::string out_dir = "out";        // created if missing
   std::optional<int> fps;             // override the story's
   std::optional<std::uint64_t> seed;  // override the story's
@@ -29,6 +32,9 @@ struct RunOptions {
   // After the last cue and expectation, with no `end`, run at most this long
   // for agents to go idle, seconds.
   double idle_limit_s = 120.0;
+  // Stop after this many ticks whatever the story says (the sim fuzz target
+  // runs a few); 0: no limit.
+  std::uint64_t max_ticks = 0;
   std::function<void(const Narration&)> on_narration;  // called as lines happen
   // Called every tick with the simulated time and the expected end (seconds;
   // the end may grow while the story waits for agents to go idle).

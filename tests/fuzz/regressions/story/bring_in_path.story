@@ -1,0 +1,1 @@
+at 0: world, bring in ../../victim/keep at the door

@@ -1,0 +1,1 @@
+﻿at 0: ava, wave
