@@ -306,6 +306,12 @@ GltfRecorder::~GltfRecorder() = default;
 
 std::size_t GltfRecorder::frame_count() const { return impl_->frames; }
 
+std::span<const motion::Pose> GltfRecorder::poses(const std::string& name) const {
+  for (const Impl::AgentTrack& t : impl_->agents)
+    if (t.name == name) return t.poses;
+  return {};
+}
+
 void GltfRecorder::sample(const world::World& world, std::span<const GltfAgentFrame> agents) {
   for (auto& t : impl_->objects) {
     const world::Object* o = world.get(t.id);
@@ -326,6 +332,21 @@ void GltfRecorder::sample(const world::World& world, std::span<const GltfAgentFr
 }
 
 std::vector<std::uint8_t> GltfRecorder::glb() const {
+  const std::string bytes = glb_bytes();
+  return {bytes.begin(), bytes.end()};
+}
+
+// The GLB as one string. The model (all samples as floats) is freed before
+// the bytes are taken from the stream, and they are moved out, not copied:
+// at the peak a run holds the model and the stream, not four copies of the
+// samples (a 1-hour run's are about 190 MB each).
+std::string GltfRecorder::glb_bytes() const {
+  std::ostringstream os;
+  serialise(os);
+  return std::move(os).str();
+}
+
+void GltfRecorder::serialise(std::ostream& os) const {
   const Impl& im = *impl_;
   ModelBuilder b;
   b.model.scenes.emplace_back();
@@ -430,16 +451,10 @@ std::vector<std::uint8_t> GltfRecorder::glb() const {
   if (!anim.channels.empty()) b.model.animations.push_back(anim);
 
   tinygltf::TinyGLTF gltf;
-  std::ostringstream os;
   if (!gltf.WriteGltfSceneToStream(&b.model, os, false, true))
     throw std::runtime_error("glTF: tinygltf could not serialise the scene");
-  std::string s = os.str();
-  return {s.begin(), s.end()};
 }
 
-void GltfRecorder::write(const std::string& path) const {
-  std::vector<std::uint8_t> bytes = glb();
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-}
+void GltfRecorder::write(const std::string& path) const { write_file_atomic(path, glb_bytes()); }
 
 }  // namespace vh::io

@@ -45,8 +45,8 @@ constexpr std::size_t kMaxRunAgents = 1000;
 constexpr std::size_t kMaxStoryLines = 10000;
 // Agent-frames (agents x ticks) a run that writes outputs may record: the BVH
 // and glTF writers keep every agent's pose of every tick in memory, about
-// 2.6 KB per agent-frame at the peak (when the glb is built), so 500 000 (two
-// agents for 69 minutes at 60 fps) is about 1.3 GB. `at 86400` ran out of
+// 2.1 KB per agent-frame at the peak (when the glb is built), so 500 000 (two
+// agents for 69 minutes at 60 fps) is about 1.2 GB. `at 86400` ran out of
 // memory (std::bad_alloc) after simulating for minutes.
 constexpr double kMaxAgentFrames = 500000;
 // Contact-sheet tiles: 320 x 180 RGB each, all held until the sheet is
@@ -114,11 +114,6 @@ struct Reaction {
   bool busy_seen = false;  // for finishes: the agent was busy since it was armed
 };
 
-struct Recording {
-  std::uint64_t first_tick = 0;
-  std::vector<motion::Pose> poses;
-};
-
 class StoryRun {
  public:
   StoryRun(const Story& story, const RunOptions& options) : story_(story), options_(options) {}
@@ -147,7 +142,6 @@ class StoryRun {
   std::unique_ptr<ExpectationChecker> checker_;
   std::vector<Reaction> reactions_;
   std::vector<Move> moves_;
-  std::map<std::string, Recording> recordings_;  // by agent name
   std::map<std::string, glm::vec3> colors_;      // by agent name, for glTF
   std::unique_ptr<io::GltfRecorder> gltf_;
   std::vector<std::string> newcomers_;
@@ -594,9 +588,6 @@ world::Camera StoryRun::camera(float aspect) const {
 void StoryRun::record() {
   std::vector<io::GltfAgentFrame> frames;
   for (const auto& a : sim_->agents()) {
-    auto [it, added] = recordings_.try_emplace(a->body.name);
-    if (added) it->second.first_tick = sim_->tick();
-    it->second.poses.push_back(a->body.pose);
     auto c = colors_.find(a->body.name);
     frames.push_back({a->body.name, &a->body.skeleton, &a->body.pose,
                       c == colors_.end() ? world::AgentDesc{}.color : c->second});
@@ -714,10 +705,10 @@ RunSummary StoryRun::run() {
     return folder->path(name);
   };
   sim_->write_trace(written("trace.json"));
-  for (const auto& a : sim_->agents()) {
-    const Recording& rec = recordings_.at(a->body.name);
-    io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, rec.poses, static_cast<float>(so.fps));
-  }
+  // The poses the glTF recorder keeps: a run holds each agent's once.
+  for (const auto& a : sim_->agents())
+    io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, gltf_->poses(a->body.name),
+                  static_cast<float>(so.fps));
   gltf_->write(written("scene.glb"));
   if (sheet.size() > 0) sheet.write(written("sheet.png"));
   folder->commit();

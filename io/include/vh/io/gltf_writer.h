@@ -16,6 +16,7 @@
 // appearance). Units metres, Y up, +Z forward: glTF's own conventions.
 #include <cstdint>
 #include <memory>
+#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,6 +48,9 @@ class GltfRecorder {
   // first seen now starts its track here.
   void sample(const world::World& world, std::span<const GltfAgentFrame> agents);
   std::size_t frame_count() const;
+  // The poses recorded for the agent `name`, one a tick from its first (the
+  // BVH writer's input too, so a run keeps them once); empty if never seen.
+  std::span<const motion::Pose> poses(const std::string& name) const;
 
   // The GLB bytes. Same samples ⇒ same bytes.
   std::vector<std::uint8_t> glb() const;
@@ -55,6 +59,9 @@ class GltfRecorder {
 
  private:
   struct Impl;
+  std::string glb_bytes() const;
+  // Builds the model and writes the GLB to os; the model is gone on return.
+  void serialise(std::ostream& os) const;
   std::unique_ptr<Impl> impl_;
 };
 
