@@ -16,6 +16,7 @@
 
 #include "repl.h"
 #include "vh/data/embedded.h"
+#include "vh/io/output_folder.h"
 #include "vh/motion/gesture.h"
 #include "vh/par/actionary.h"
 #include "vh/parser/parser.h"
@@ -236,6 +237,12 @@ int cmd_scene(const std::string& path) {
   // What only a running scene checks (agent parameters, owned by the modules
   // that use them) is checked too: a scene this accepts, `run` accepts.
   vh::runtime::Simulation check(scene, vh::runtime::SimOptions{});
+  // And the names `run` writes agents' motion under (AGENT.bvh).
+  vh::io::OutputNames files;
+  for (const auto& a : scene.agents)
+    if (std::string problem = files.claim(a.name + ".bvh"); !problem.empty())
+      throw vh::InputError(a.loc, "the agent cannot be written to its .bvh file: " + problem +
+                                      "; expected a name unique in any case");
   std::printf("scene '%s' (%s): %zu objects, %zu agents\n", scene.name.c_str(), scene.file.c_str(),
               scene.objects.size(), scene.agents.size());
   for (const auto& o : scene.objects)

@@ -210,6 +210,50 @@ TEST(NavMesh, MovableObjectsAreNotObstacles) {
   EXPECT_EQ(path.points.size(), 2u);
 }
 
+// Under half a cell across, the grid Recast would get is 0 cells wide (it
+// crashed): there is nothing to stand on, also once the floor is removed.
+TEST(NavMesh, GeometryUnderHalfACellHasNoPath) {
+  World thin;
+  thin.add(box("wall", {0.01f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}));
+  NavMesh nav(thin);
+  EXPECT_EQ(nav.polygon_count(), 0u);
+  EXPECT_EQ(nav.find_path({-1, 0, 0}, {1, 0, 0}).status, PathStatus::None);
+
+  World w = floor_world();
+  w.add(box("wall", {0.01f, 1.0f, 1.0f}, {2.0f, 0.0f, 2.0f}));
+  NavMesh rebuilt(w);
+  ASSERT_GT(rebuilt.polygon_count(), 0u);
+  ASSERT_TRUE(w.remove(*w.find_by_name("floor")));
+  EXPECT_TRUE(rebuilt.update(w));
+  EXPECT_EQ(rebuilt.polygon_count(), 0u);
+}
+
+TEST(NavGrid, RefusesStaticGeometryTooThinOrTooWide) {
+  SceneDesc scene;
+  scene.objects.push_back(box("wall", {0.01f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}));
+  scene.objects.back().loc = SourceLoc{"s.json", 3, 5};
+  try {
+    check_nav_grid(scene);
+    FAIL() << "accepted a wall 1 cm thick as the only static geometry";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().str(), "s.json:3:5");
+    EXPECT_NE(e.message().find("expected at least 0.025 m each way"), std::string::npos) << e.message();
+  }
+  scene.objects.push_back(box("floor", {10.0f, 0.1f, 10.0f}, {0.0f, -0.1f, 0.0f}));
+  EXPECT_NO_THROW(check_nav_grid(scene));
+  scene.objects.push_back(box("plain", {1000.0f, 0.1f, 1000.0f}, {0.0f, -0.1f, 0.0f}));
+  scene.objects.back().loc = SourceLoc{"s.json", 9, 5};
+  try {
+    check_nav_grid(scene);
+    FAIL() << "accepted a 1000 m floor";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().str(), "s.json:9:5");
+    EXPECT_NE(e.message().find("expected at most 4000000 cells"), std::string::npos) << e.message();
+  }
+  scene.objects.back().flags = kMovable;  // not part of the navigation mesh
+  EXPECT_NO_THROW(check_nav_grid(scene));
+}
+
 TEST(NavMesh, RebuildsOnlyWhenStaticGeometryChanges) {
   World w = floor_world();
   const ObjectId crate = w.add(box("crate", {0.5f, 0.5f, 0.5f}, {3.0f, 0.0f, 3.0f}, 0.0f, kMovable));
