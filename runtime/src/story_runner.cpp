@@ -126,6 +126,7 @@ class StoryRun {
   void check_instructions(Problems& problems);
   bool asks_a_question(const Cue& line, parser::Context ctx);
   bool answers_a_question(const Cue& line, parser::Context ctx);
+  void check_counts(const world::SceneDesc& scene, Problems& problems);
   void check_limits(const world::SceneDesc& scene, int fps, Problems& problems);
   void fire(const Cue& cue);
   void world_event(const Cue& cue);
@@ -274,7 +275,9 @@ void StoryRun::check_names(const world::SceneDesc& scene, Problems& problems) {
   }
 }
 
-void StoryRun::check_limits(const world::SceneDesc& scene, int fps, Problems& problems) {
+// Run before the other checks, whose cost grows with these counts (10 000
+// newcomers made check_names compare every pair of names).
+void StoryRun::check_counts(const world::SceneDesc& scene, Problems& problems) {
   if (story_.cues.size() + story_.reactions.size() > kMaxStoryLines) {
     const Cue& c = story_.cues.size() > kMaxStoryLines ? story_.cues[kMaxStoryLines] : story_.reactions.front();
     problems.add(c.loc, "the story has " + std::to_string(story_.cues.size() + story_.reactions.size()) +
@@ -293,6 +296,10 @@ void StoryRun::check_limits(const world::SceneDesc& scene, int fps, Problems& pr
                          std::to_string(scene.agents.size()) + " in the scene, " + std::to_string(newcomers_.size()) +
                          " brought in); expected at most " + std::to_string(kMaxRunAgents));
   }
+}
+
+void StoryRun::check_limits(const world::SceneDesc& scene, int fps, Problems& problems) {
+  const std::size_t agents = scene.agents.size() + newcomers_.size();
   // The shortest the run can be, and where the story sets it.
   const double last_cue = story_.cues.empty() ? 0.0 : story_.cues.back().t;
   double least = story_.end ? *story_.end : std::max(last_cue, checker_->last_time());
@@ -611,6 +618,8 @@ RunSummary StoryRun::run() {
     problems.add(e);
     problems.throw_if_any();
   }
+  check_counts(scene, problems);
+  problems.throw_if_any();
   check_names(scene, problems);
   check_instructions(problems);
   try {
