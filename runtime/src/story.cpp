@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "story_text.h"
 #include "vh/data/embedded.h"
+#include "vh/data/read_file.h"
 #include "vh/parser/parser.h"
+#include "vh/world/scene.h"
 
 namespace vh::runtime {
 namespace {
@@ -22,6 +24,8 @@ const std::vector<std::string> kStatements = {"scene", "seed", "fps", "end", "ca
 constexpr std::size_t kMaxLineBytes = 32 * 1024;
 // Errors listed in one message; reading stops at the last.
 constexpr std::size_t kMaxListed = 20;
+// Longest newcomer name, bytes: a scene's limit for agent names.
+constexpr std::size_t kMaxNameBytes = 256;
 // Largest story file, bytes: a storyboard is a script written by hand.
 constexpr std::size_t kMaxStoryBytes = 4 * 1024 * 1024;
 
@@ -66,6 +70,12 @@ glm::vec3 parse_point(const std::vector<std::string_view>& w, std::size_t i, std
     if (!n)
       throw LineError(w[i + k], std::string("expected a number (x y z, metres) for ") + what +
                                     ", got '" + story_text::shown(w[i + k]) + "'");
+    // The scene's own limit: a point beyond it reaches the ray scene (Embree
+    // asserts on a ray from 1e20) and the navigation queries.
+    if (std::abs(*n) > world::kMaxCoordinate)
+      throw LineError(w[i + k], std::string("expected a number from -10000 to 10000 (x y z, metres: the "
+                                            "scene's limits) for ") +
+                                    what + ", got '" + story_text::shown(w[i + k]) + "'");
     v[k] = static_cast<float>(*n);
   }
   return {v[0], v[1], v[2]};
@@ -148,6 +158,11 @@ WorldEvent parse_world_event(std::string_view text) {
     if (w.size() < 3) throw LineError(end_of(text), "expected the newcomer's name after 'bring in'");
     if (w.size() < 5 || story_text::lower(w[3]) != "at")
       throw LineError(w.size() < 4 ? end_of(text) : w[3], "expected 'at PLACE' after the name (like 'at the door')");
+    // Held to a scene's agent names: the name becomes the file NAME.bvh.
+    if (!is_name(w[2]) || w[2].size() > kMaxNameBytes)
+      throw LineError(w[2], "expected the newcomer's name: letters, digits and '_', a letter first, at most " +
+                                std::to_string(kMaxNameBytes) + " bytes (as a scene's agent names), got '" +
+                                story_text::shown(w[2]) + "'");
     e.kind = WorldEvent::Kind::BringIn;
     e.value = story_text::lower(w[2]);
     e.value_loc.column = static_cast<int>(w[2].data() - text.data());
@@ -174,7 +189,9 @@ class Parser {
 
   Story run() {
     int number = 0;
-    std::size_t pos = 0;
+    // A UTF-8 byte order mark (some Windows editors write one) is skipped;
+    // columns of the first line count from after it, as an editor shows them.
+    std::size_t pos = text_.starts_with("\xEF\xBB\xBF") ? 3 : 0;
     // Past kMaxListed errors the rest is not read: a message stays readable and
     // a file of garbage costs no more than its first lines.
     while (pos <= text_.size() && errors_.size() < kMaxListed) {
@@ -266,6 +283,7 @@ class Parser {
       if (!v) throw LineError(rest_or_end, "expected a time in seconds after 'end' (like 20 or 20s), got '" +
                                                story_text::shown(rest) + "'");
       story_.end = *v;
+      story_.end_loc = loc(rest_or_end);
     } else if (word == "camera") {
       camera(line, w);
     } else if (word == "at") {
@@ -450,18 +468,18 @@ Story parse_story(std::string_view text, const std::string& filename) {
 }
 
 Story load_story_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the story file");
-  // Read at most one byte past the limit, so /dev/zero or a runaway file ends
-  // in an error, not in all of memory.
-  std::string text(kMaxStoryBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the story file");
-  if (text.size() > kMaxStoryBytes)
-    throw InputError({path, 0, 0}, "the file is larger than 4 MiB; expected a story of at most 4 MiB "
-                                   "(a storyboard is a script, one statement a line)");
-  Story s = parse_story(text, path);
+  const data::FileBytes f = data::read_regular_file(path, kMaxStoryBytes);
+  switch (f.problem) {
+    case data::FileProblem::None: break;
+    case data::FileProblem::CannotOpen:
+    case data::FileProblem::CannotRead: throw InputError({path, 0, 0}, "cannot read the story file");
+    case data::FileProblem::NotRegular:
+      throw InputError({path, 0, 0}, "not a regular file (a folder, a device or a pipe); expected a story file");
+    case data::FileProblem::TooLarge:
+      throw InputError({path, 0, 0}, "the file is larger than 4 MiB; expected a story of at most 4 MiB "
+                                     "(a storyboard is a script, one statement a line)");
+  }
+  Story s = parse_story(f.bytes, path);
   if (s.statements == 0)
     throw InputError({path, 0, 0}, "the story file has no statements; expected lines such as "
                                    "'at 0: ava, walk to the table' (docs/storyboard.md)");

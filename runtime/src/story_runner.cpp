@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -17,6 +18,7 @@
 #include "vh/io/file_output.h"
 #include "vh/io/frame_renderer.h"
 #include "vh/io/gltf_writer.h"
+#include "vh/io/output_folder.h"
 #include "vh/parser/parser.h"
 
 namespace vh::runtime {
@@ -34,6 +36,24 @@ constexpr float kStoryVfov = 0.87f;
 // costs a parse (WordNet look-ups included), and a file of 4 MiB of nonsense
 // should be refused in a moment, not after a minute.
 constexpr int kMaxUnreadable = 20;
+// Per-run limits (docs/reliability.md, "Limits"), checked before the first tick.
+// Agents in one run, the scene's and those brought in: 1000 run at about real
+// time (docs/performance.md) and the crowd slows with their square; 10 000
+// brought in never finished.
+constexpr std::size_t kMaxRunAgents = 1000;
+// Instruction and world-event lines (timed and triggered): each is parsed
+// before the run, WordNet look-ups included (2000 lines: 5 s).
+constexpr std::size_t kMaxStoryLines = 10000;
+// Agent-frames (agents x ticks) a run that writes outputs may record: the BVH
+// and glTF writers keep every agent's pose of every tick in memory, about
+// 2.1 KB per agent-frame at the peak (when the glb is built), so 500 000 (two
+// agents for 69 minutes at 60 fps) is about 1.2 GB. `at 86400` ran out of
+// memory (std::bad_alloc) after simulating for minutes.
+constexpr double kMaxAgentFrames = 500000;
+// Contact-sheet tiles: 320 x 180 RGB each, all held until the sheet is
+// written; 200 make a 1624 x 7424 px sheet (35 MB of pixels). --sheet 1 on the
+// demo asked for 1624 x 59804 px (713 MB).
+constexpr std::size_t kMaxSheetTiles = 200;
 // Lines that ask a question a line may be answering, tried per such line: how
 // an answer reads hardly depends on the question, so a few are enough.
 constexpr int kMaxQuestionsTried = 8;
@@ -95,11 +115,6 @@ struct Reaction {
   bool busy_seen = false;  // for finishes: the agent was busy since it was armed
 };
 
-struct Recording {
-  std::uint64_t first_tick = 0;
-  std::vector<motion::Pose> poses;
-};
-
 class StoryRun {
  public:
   StoryRun(const Story& story, const RunOptions& options) : story_(story), options_(options) {}
@@ -108,10 +123,12 @@ class StoryRun {
 
  private:
   world::SceneDesc prepare_scene(Problems& problems);
-  void check_names(Problems& problems);
+  void check_names(const world::SceneDesc& scene, Problems& problems);
   void check_instructions(Problems& problems);
   bool asks_a_question(const Cue& line, parser::Context ctx);
   bool answers_a_question(const Cue& line, parser::Context ctx);
+  void check_counts(const world::SceneDesc& scene, Problems& problems);
+  void check_limits(const world::SceneDesc& scene, int fps, Problems& problems);
   void fire(const Cue& cue);
   void world_event(const Cue& cue);
   void bring_in(const WorldEvent& e, const std::string& text);
@@ -127,7 +144,6 @@ class StoryRun {
   std::unique_ptr<ExpectationChecker> checker_;
   std::vector<Reaction> reactions_;
   std::vector<Move> moves_;
-  std::map<std::string, Recording> recordings_;  // by agent name
   std::map<std::string, glm::vec3> colors_;      // by agent name, for glTF
   std::unique_ptr<io::GltfRecorder> gltf_;
   std::vector<std::string> newcomers_;
@@ -138,7 +154,8 @@ class StoryRun {
 world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
   world::SceneDesc scene;
   try {
-    scene = load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
+    scene = options_.scene_desc ? *options_.scene_desc
+                                : load_story_scene(options_.scene.empty() ? story_.scene : options_.scene);
   } catch (const InputError& e) {
     // A file that cannot be read has no line of its own to point at: point at
     // the story's line that names it.
@@ -152,7 +169,7 @@ world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
       if (std::find(newcomers_.begin(), newcomers_.end(), s.agent) == newcomers_.end()) {
         std::vector<std::string> names;
         for (const auto& a : scene.agents) names.push_back(a.name);
-        problems.add(s.loc, "no agent named '" + s.agent + "' in the scene" +
+        problems.add(s.loc, "no agent named '" + story_text::shown(s.agent) + "' in the scene" +
                                 story_text::did_you_mean(s.agent, names));
       }
       continue;
@@ -171,7 +188,7 @@ std::string seconds_text(double t) {
   return buf;
 }
 
-void StoryRun::check_names(Problems& problems) {
+void StoryRun::check_names(const world::SceneDesc& scene, Problems& problems) {
   // Objects removed by timed world events so far, in firing order (cues are
   // sorted by time, file order kept), with the cue that removes each.
   std::vector<std::pair<world::ObjectId, const Cue*>> removed;
@@ -180,8 +197,9 @@ void StoryRun::check_names(Problems& problems) {
   auto known_agent = [&](const std::string& name, const SourceLoc& loc) {
     if (std::find(agents.begin(), agents.end(), name) != agents.end()) return;
     std::string list;
-    for (const auto& a : agents) list += (list.empty() ? "" : ", ") + a;
-    problems.add(loc, "no agent named '" + name + "' in the scene" + story_text::did_you_mean(name, agents) +
+    for (const auto& a : agents) list += (list.empty() ? "" : ", ") + story_text::shown(a);
+    problems.add(loc, "no agent named '" + story_text::shown(name) + "' in the scene" +
+                          story_text::did_you_mean(name, agents) +
                           "; it has: " + list);
   };
   for (const auto* list : {&story_.cues, &story_.reactions}) {
@@ -203,11 +221,11 @@ void StoryRun::check_names(Problems& problems) {
       }
       if (e.kind == WorldEvent::Kind::BringIn) {
         if (std::count(agents.begin(), agents.end(), e.value) > 1 || sim_->world().find_by_name(e.value))
-          problems.add(e.value_loc, "there is already something called '" + e.value + "' in the scene");
+          problems.add(e.value_loc, "there is already something called '" + story_text::shown(e.value) + "' in the scene");
         continue;
       }
       if (r.kind != Ref::Kind::Object) {
-        problems.add(e.object_loc, "expected an object, got the agent '" + r.name + "'");
+        problems.add(e.object_loc, "expected an object, got the agent '" + story_text::shown(r.name) + "'");
         continue;
       }
       if (list == &story_.cues) {
@@ -229,13 +247,87 @@ void StoryRun::check_names(Problems& problems) {
           std::string vals;
           for (const auto& v : o->desc.state->values) vals += (vals.empty() ? "" : ", ") + v;
           problems.add(e.value_loc, "expected one of " + display(r) + "'s " + o->desc.state->name +
-                                        " values (" + vals + "), got '" + e.value + "'" +
+                                        " values (" + vals + "), got '" + story_text::shown(e.value) + "'" +
                                         story_text::did_you_mean(e.value, o->desc.state->values));
         }
       } else if (e.kind == WorldEvent::Kind::Move && !(o->desc.flags & world::kMovable)) {
         problems.add(e.object_loc, display(r) + " is fixed in place (its scene entry is not \"movable\")");
       }
     }
+  }
+  // Each agent's motion is written to AGENT.bvh: its name must be a file name
+  // in --out (io::OutputNames), checked here so a run never fails at its end.
+  io::OutputNames files;
+  for (const char* fixed : {"trace.json", "scene.glb", "sheet.png"}) files.claim(fixed);
+  auto claim_file = [&](const std::string& name, const SourceLoc& loc) {
+    if (std::string problem = files.claim(name + ".bvh"); !problem.empty())
+      problems.add(loc, "the agent '" + story_text::shown(name) + "' cannot be written to " +
+                            story_text::shown(name) + ".bvh: " + problem + "; expected a name unique in any case");
+  };
+  for (const world::AgentDesc& a : scene.agents) claim_file(a.name, a.loc);
+  std::vector<std::string> claimed;
+  for (const Cue& c : story_.cues) {
+    if (!c.world || c.world->kind != WorldEvent::Kind::BringIn) continue;
+    const std::string& name = c.world->value;
+    // The same name twice is "already something called" above.
+    if (std::find(claimed.begin(), claimed.end(), name) != claimed.end()) continue;
+    claimed.push_back(name);
+    claim_file(name, c.world->value_loc);
+  }
+}
+
+// Run before the other checks, whose cost grows with these counts (10 000
+// newcomers made check_names compare every pair of names).
+void StoryRun::check_counts(const world::SceneDesc& scene, Problems& problems) {
+  if (story_.cues.size() + story_.reactions.size() > kMaxStoryLines) {
+    const Cue& c = story_.cues.size() > kMaxStoryLines ? story_.cues[kMaxStoryLines] : story_.reactions.front();
+    problems.add(c.loc, "the story has " + std::to_string(story_.cues.size() + story_.reactions.size()) +
+                            " instruction and world-event lines; expected at most " + std::to_string(kMaxStoryLines));
+  }
+  const std::size_t agents = scene.agents.size() + newcomers_.size();
+  if (agents > kMaxRunAgents) {
+    SourceLoc at{story_.file};
+    std::size_t n = scene.agents.size();
+    for (const Cue& c : story_.cues)
+      if (c.world && c.world->kind == WorldEvent::Kind::BringIn && ++n > kMaxRunAgents) {
+        at = c.world->value_loc;
+        break;
+      }
+    problems.add(at, "the run would have " + std::to_string(agents) + " agents (" +
+                         std::to_string(scene.agents.size()) + " in the scene, " + std::to_string(newcomers_.size()) +
+                         " brought in); expected at most " + std::to_string(kMaxRunAgents));
+  }
+}
+
+void StoryRun::check_limits(const world::SceneDesc& scene, int fps, Problems& problems) {
+  const std::size_t agents = scene.agents.size() + newcomers_.size();
+  // The shortest the run can be, and where the story sets it.
+  const double last_cue = story_.cues.empty() ? 0.0 : story_.cues.back().t;
+  double least = story_.end ? *story_.end : std::max(last_cue, checker_->last_time());
+  SourceLoc at = story_.end ? story_.end_loc : story_.cues.empty() ? SourceLoc{story_.file} : story_.cues.back().loc;
+  if (!options_.write_outputs) return;
+  // With no `end` the run may then wait for agents to go idle: that wait
+  // stops at the limit (run()).
+  const double frames = static_cast<double>(agents) * least * fps;
+  if (frames > kMaxAgentFrames) {
+    char what[320];
+    std::snprintf(what, sizeof what,
+                  "the run would record %.0f agent-frames (%zu agents for %g s at %d fps); expected at most %.0f, "
+                  "as the BVH and glTF outputs keep every frame in memory (a shorter story, a lower fps, or "
+                  "vhuman test, which records nothing)",
+                  frames, agents, least, fps, kMaxAgentFrames);
+    problems.add(at, what);
+  }
+  if (options_.sheet_every > 0) {
+    const double tiles = std::floor(least * fps / options_.sheet_every) + 1.0;
+    if (tiles > static_cast<double>(kMaxSheetTiles))
+      problems.add(SourceLoc{"--sheet"}, "a tile every " + std::to_string(options_.sheet_every) + " ticks makes at least " +
+                                             std::to_string(static_cast<long long>(tiles)) +
+                                             " tiles for this story; expected at most " +
+                                             std::to_string(kMaxSheetTiles) + " (use --sheet " +
+                                             std::to_string(static_cast<long long>(
+                                                 std::ceil(least * fps / (kMaxSheetTiles - 1)))) +
+                                             " or more)");
   }
 }
 
@@ -504,9 +596,6 @@ world::Camera StoryRun::camera(float aspect) const {
 void StoryRun::record() {
   std::vector<io::GltfAgentFrame> frames;
   for (const auto& a : sim_->agents()) {
-    auto [it, added] = recordings_.try_emplace(a->body.name);
-    if (added) it->second.first_tick = sim_->tick();
-    it->second.poses.push_back(a->body.pose);
     auto c = colors_.find(a->body.name);
     frames.push_back({a->body.name, &a->body.skeleton, &a->body.pose,
                       c == colors_.end() ? world::AgentDesc{}.color : c->second});
@@ -530,13 +619,16 @@ RunSummary StoryRun::run() {
     problems.add(e);
     problems.throw_if_any();
   }
-  check_names(problems);
+  check_counts(scene, problems);
+  problems.throw_if_any();
+  check_names(scene, problems);
   check_instructions(problems);
   try {
     checker_ = std::make_unique<ExpectationChecker>(story_.expectations, *sim_, newcomers_);
   } catch (const InputError& e) {
     problems.add(e);
   }
+  if (checker_) check_limits(scene, so.fps, problems);
   problems.throw_if_any();
   for (const Cue& c : story_.reactions) {
     Reaction r{&c, {}};
@@ -552,16 +644,19 @@ RunSummary StoryRun::run() {
   if (out) gltf_ = std::make_unique<io::GltfRecorder>(sim_->world(), static_cast<float>(so.fps));
   io::ContactSheet sheet;
   world::ViewBuffers sheet_view;
-  const std::string frames_dir = options_.out_dir + "/frames";
+  // Made before the first tick, so a --out that cannot take the outputs is
+  // found before the story runs; the outputs go in as a set at the end.
+  std::optional<io::OutputFolder> folder;
+  if (out) folder.emplace(options_.out_dir);
   world::ViewBuffers view;
-  if (out && options_.frames_every > 0) io::ensure_directory(frames_dir);
+  if (out && options_.frames_every > 0) io::ensure_directory(folder->path("frames"));
   auto render_frame = [&] {
     float aspect = static_cast<float>(options_.frame_width) / static_cast<float>(options_.frame_height);
     sim_->rays().render(camera(aspect), options_.frame_width, options_.frame_height, view);
     char name[32];
-    std::snprintf(name, sizeof name, "/frame_%05llu.png", static_cast<unsigned long long>(sim_->tick()));
-    io::write_png(frames_dir + name, view);
-    summary.files.push_back(frames_dir + name);
+    std::snprintf(name, sizeof name, "frames/frame_%05llu.png", static_cast<unsigned long long>(sim_->tick()));
+    io::write_png(folder->path(name), view);
+    summary.files.push_back(options_.out_dir + "/" + name);
   };
   auto flush = [&] {
     for (const Narration& n : sim_->take_narration())
@@ -581,7 +676,9 @@ RunSummary StoryRun::run() {
     if (out && options_.frames_every > 0 &&
         sim_->tick() % static_cast<std::uint64_t>(options_.frames_every) == 0)
       render_frame();
-    if (out && options_.sheet_every > 0 &&
+    // Past kMaxSheetTiles (a run waiting longer than its story for agents to
+    // go idle) frames are not tiled: the sheet keeps the first ones.
+    if (out && options_.sheet_every > 0 && sheet.size() < kMaxSheetTiles &&
         sim_->tick() % static_cast<std::uint64_t>(options_.sheet_every) == 0) {
       float aspect = static_cast<float>(options_.sheet_tile_width) / static_cast<float>(options_.sheet_tile_height);
       sim_->rays().render(camera(aspect), options_.sheet_tile_width, options_.sheet_tile_height, sheet_view);
@@ -589,12 +686,18 @@ RunSummary StoryRun::run() {
     }
     const double expected_end = story_.end ? *story_.end : last_needed;
     if (options_.on_progress) options_.on_progress(sim_->time(), expected_end);
+    if (options_.max_ticks > 0 && sim_->tick() >= options_.max_ticks) break;
     if (story_.end) {
       if (sim_->time() + half_tick >= *story_.end) break;
     } else if (next == story_.cues.size() && sim_->idle() && moves_.empty() &&
                sim_->time() + half_tick >= last_needed) {
       break;
     } else if (next == story_.cues.size() && sim_->time() > last_needed + options_.idle_limit_s) {
+      break;
+    } else if (next == story_.cues.size() && out &&
+               static_cast<double>(sim_->agents().size()) * static_cast<double>(sim_->tick() + 1) > kMaxAgentFrames) {
+      // Waiting for agents to go idle would record past the limit that
+      // check_limits holds the story itself to.
       break;
     }
     apply_moves(static_cast<double>(sim_->tick() + 1) / so.fps, sim_->tick() + 1);
@@ -606,24 +709,19 @@ RunSummary StoryRun::run() {
   summary.stats = sim_->stats();
   if (!out) return summary;
 
-  io::ensure_directory(options_.out_dir);
-  std::string trace = options_.out_dir + "/trace.json";
-  sim_->write_trace(trace);
-  summary.files.push_back(trace);
-  for (const auto& a : sim_->agents()) {
-    const Recording& rec = recordings_.at(a->body.name);
-    std::string path = options_.out_dir + "/" + a->body.name + ".bvh";
-    io::write_bvh(path, a->body.skeleton, rec.poses, static_cast<float>(so.fps));
-    summary.files.push_back(path);
-  }
-  std::string glb = options_.out_dir + "/scene.glb";
-  gltf_->write(glb);
-  summary.files.push_back(glb);
-  if (sheet.size() > 0) {
-    std::string png = options_.out_dir + "/sheet.png";
-    sheet.write(png);
-    summary.files.push_back(png);
-  }
+  // Names checked by check_names (io::OutputNames).
+  auto written = [&](const std::string& name) {
+    summary.files.push_back(options_.out_dir + "/" + name);
+    return folder->path(name);
+  };
+  sim_->write_trace(written("trace.json"));
+  // The poses the glTF recorder keeps: a run holds each agent's once.
+  for (const auto& a : sim_->agents())
+    io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, gltf_->poses(a->body.name),
+                  static_cast<float>(so.fps));
+  gltf_->write(written("scene.glb"));
+  if (sheet.size() > 0) sheet.write(written("sheet.png"));
+  folder->commit();
   return summary;
 }
 

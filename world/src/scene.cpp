@@ -5,15 +5,18 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
 #include "json_locations.h"
 #include "mesh.h"
+#include "vh/world/nav_mesh.h"
 #include "vh/data/embedded.h"
+#include "vh/data/read_file.h"
+#include "vh/par/line_index.h"
 
 namespace vh::world {
 namespace {
@@ -22,7 +25,6 @@ using nlohmann::json;
 
 // Limits that catch typos (a size in millimetres, a swapped sign) long before
 // they would break the navigation mesh or the renderer. See docs/scene-format.md.
-constexpr double kMaxCoordinate = 10000.0;  // metres from the origin
 constexpr double kMaxExtent = 1000.0;       // metres, one side of an object
 constexpr double kMaxAngle = 360.0;         // degrees, either sign
 constexpr double kMinHeight = 0.5;          // metres, exclusive
@@ -30,6 +32,11 @@ constexpr double kMaxHeight = 2.5;          // metres, exclusive
 constexpr std::size_t kMaxShown = 40;       // bytes of a bad value quoted in a message
 constexpr std::size_t kMaxName = 256;       // bytes of a scene, object or agent name
 constexpr std::size_t kMaxSceneBytes = 16 * 1024 * 1024;  // a scene file, bytes
+// Objects and agents in one scene (docs/reliability.md, "Limits"): every tick
+// visits each object, and the crowd slows with the square of its agents (1000
+// agents run at about real time, docs/performance.md).
+constexpr std::size_t kMaxObjects = 10000;
+constexpr std::size_t kMaxAgents = 1000;
 
 // As JSON writes it, so a control character in a bad value stays visible.
 std::string in_quotes(std::string_view s) { return json(std::string(s)).dump(); }
@@ -178,7 +185,7 @@ class Fields {
 
 class SceneReader {
  public:
-  SceneReader(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  SceneReader(std::string_view text, const std::string& file) : text_(text), file_(file), lines_(text) {}
 
   SceneDesc read() {
     json doc;
@@ -194,18 +201,28 @@ class SceneReader {
     if (auto n = top.get("name")) scene.name = name_text(*n, "\"name\"");
     if (auto objects = top.get("objects")) {
       expect_array(*objects, "\"objects\"");
+      if (objects->where->elements.size() > kMaxObjects)
+        fail(element(*objects, kMaxObjects), "object " + std::to_string(kMaxObjects + 1) + " of " +
+                                                 std::to_string(objects->where->elements.size()) +
+                                                 "; expected at most " + std::to_string(kMaxObjects) +
+                                                 " objects in a scene");
       for (std::size_t i = 0; i < objects->where->elements.size(); ++i)
         scene.objects.push_back(object(element(*objects, i), "\"objects\"[" + std::to_string(i) + "]"));
     }
     if (auto agents = top.get("agents")) {
       expect_array(*agents, "\"agents\"");
+      if (agents->where->elements.size() > kMaxAgents)
+        fail(element(*agents, kMaxAgents), "agent " + std::to_string(kMaxAgents + 1) + " of " +
+                                               std::to_string(agents->where->elements.size()) +
+                                               "; expected at most " + std::to_string(kMaxAgents) +
+                                               " agents in a scene");
       for (std::size_t i = 0; i < agents->where->elements.size(); ++i)
         scene.agents.push_back(agent(element(*agents, i), "\"agents\"[" + std::to_string(i) + "]"));
     }
     return scene;
   }
 
-  SourceLoc at(std::size_t offset) const { return locate(file_, text_, offset); }
+  SourceLoc at(std::size_t offset) const { return lines_.locate(file_, offset); }
   SourceLoc at(Node n) const { return at(n.where->offset); }
 
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
@@ -315,12 +332,10 @@ class SceneReader {
 
   // Checks names across objects and agents: instructions refer to both alike.
   void claim_name(const std::string& name, Node n) {
-    auto it = std::find_if(names_.begin(), names_.end(),
-                           [&](const auto& entry) { return entry.first == name; });
-    if (it != names_.end())
+    auto [it, added] = names_.try_emplace(name, n.where->offset);
+    if (!added)
       fail(n, "duplicate name " + in_quotes(name) + " (already used at " + at(it->second).str() +
                   "); expected a unique name for each object and agent");
-    names_.emplace_back(name, n.where->offset);
   }
 
   std::string owner_label(Node n, std::string_view kind, const std::string& fallback) const {
@@ -359,7 +374,17 @@ class SceneReader {
       Node m = f.require("mesh");
       std::string given = word(m, "\"mesh\"");
       std::filesystem::path path(given);
-      if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+      // Held inside the scene file's folder: a scene may come from someone
+      // else (a story's `scene FILE`, a --data folder), and an OBJ's lines are
+      // quoted in error messages, so it may not name any file on the machine.
+      const bool leaves = path.is_absolute() ||
+                          std::any_of(path.begin(), path.end(), [](const auto& part) { return part == ".."; });
+      const bool control = std::any_of(given.begin(), given.end(),
+                                       [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+      if (leaves || control)
+        expected(m, "an OBJ file path relative to the scene file's folder, without '..' or control characters",
+                 "\"mesh\"");
+      path = std::filesystem::path(file_).parent_path() / path;
       s.mesh = path.lexically_normal().string();
       try {
         tessellate(s);
@@ -526,7 +551,8 @@ class SceneReader {
 
   std::string_view text_;
   const std::string& file_;
-  std::vector<std::pair<std::string, std::size_t>> names_;  // name, offset of its value
+  LineIndex lines_;
+  std::unordered_map<std::string, std::size_t> names_;  // name → offset of its value
 };
 
 Fields::Fields(const SceneReader& reader, Node node, std::string owner, std::vector<std::string> allowed)
@@ -561,20 +587,26 @@ const char* to_string(ShapeKind k) {
 SceneDesc parse_scene(std::string_view json_text, const std::string& filename) {
   if (json_text.size() > kMaxSceneBytes)
     throw InputError(SourceLoc{filename}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
-  return SceneReader(json_text, filename).read();
+  SceneDesc scene = SceneReader(json_text, filename).read();
+  check_nav_grid(scene);
+  return scene;
 }
 
 SceneDesc load_scene_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw InputError(SourceLoc{path}, "cannot open the scene file; expected a readable JSON file");
-  // One byte past the limit at most, so /dev/zero or a runaway file ends in an
-  // error rather than in all of memory.
-  std::string bytes(kMaxSceneBytes + 1, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw InputError(SourceLoc{path}, "cannot read the scene file; expected a readable JSON file");
-  return parse_scene(bytes, path);
+  const data::FileBytes f = data::read_regular_file(path, kMaxSceneBytes);
+  switch (f.problem) {
+    case data::FileProblem::None: break;
+    case data::FileProblem::CannotOpen:
+      throw InputError(SourceLoc{path}, "cannot open the scene file; expected a readable JSON file");
+    case data::FileProblem::NotRegular:
+      throw InputError(SourceLoc{path}, "not a regular file (a folder, a device or a pipe); expected a scene file: "
+                                        "a regular JSON file");
+    case data::FileProblem::TooLarge:
+      throw InputError(SourceLoc{path}, "the file is larger than 16 MiB; expected a scene file of at most 16 MiB");
+    case data::FileProblem::CannotRead:
+      throw InputError(SourceLoc{path}, "cannot read the scene file; expected a readable JSON file");
+  }
+  return parse_scene(f.bytes, path);
 }
 
 SceneDesc default_scene() {
