@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::io {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 #include "vh/runtime/story.h"
 #include "vh/runtime/story_runner.h"
 #include "vh/world/scene.h"

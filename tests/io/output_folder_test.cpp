@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "vh/io/file_output.h"
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh::io {
 namespace {

@@ -16,7 +16,7 @@
 #include "vh/world/nav_mesh.h"
 #include "vh/data/embedded.h"
 #include "vh/data/read_file.h"
-#include "vh/par/line_index.h"
+#include "vh/base/line_index.h"
 
 namespace vh::world {
 namespace {

@@ -1,4 +1,4 @@
-#include "vh/par/line_index.h"
+#include "vh/base/line_index.h"
 
 #include <string>
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "vh/par/diagnostic.h"
+#include "vh/base/diagnostic.h"
 
 namespace vh {
 
