@@ -7,8 +7,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
 #include <glm/geometric.hpp>
+
+#include "png_plugin.h"
 
 namespace vh::io {
 namespace {
@@ -56,19 +57,20 @@ void write_png(const std::string& path, const world::ViewBuffers& view) {
   if (view.width <= 0 || view.height <= 0 ||
       view.rgb.size() != static_cast<std::size_t>(view.width) * view.height * 3)
     throw std::runtime_error("cannot write " + path + ": empty image");
-  // OpenImageIO picks the format from the extension, so the temporary file
-  // keeps ".png" at its end.
-  std::string tmp = path + ".tmp.png";
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out) throw std::runtime_error("cannot write " + path + ": no PNG writer");
-  OIIO::ImageSpec spec(view.width, view.height, 3, OIIO::TypeDesc::UINT8);
-  bool ok = out->open(tmp, spec) && out->write_image(OIIO::TypeDesc::UINT8, view.rgb.data());
-  ok = out->close() && ok;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(tmp, path, ec);
-  if (!ok || ec) {
+  // Atomic, like every output (file_output.h): the plugin writes the
+  // temporary file, which is renamed over `path` once whole.
+  const std::string tmp = path + ".tmp";
+  try {
+    detail::plugin_write_png(tmp, view.width, view.height, view.rgb.data(), view.rgb.size());
+  } catch (const std::runtime_error& e) {
     std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path);
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + ec.message());
   }
 }
 
