@@ -75,3 +75,20 @@ add_test(NAME cli.bvh_loads_in_assimp
                  ${vh} ${work}/assimp)
 set_tests_properties(cli.bvh_loads_in_assimp PROPERTIES TIMEOUT 120
   PASS_REGULAR_EXPRESSION "Animations: +1\n.*Animation Channels: +24")
+
+# The PNG writer is a plugin (io/CMakeLists.txt), so a process that writes no
+# image never loads OpenImageIO.
+set(plugin $<TARGET_FILE:vh_image_oiio>)
+add_test(NAME cli.no_oiio_linked COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_oiio_linked.sh ${vh} ${plugin})
+set_tests_properties(cli.no_oiio_linked PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "none OpenImageIO")
+add_test(NAME cli.image_plugin_beside_binary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/image_plugin.sh ${vh} ${plugin} ${work}/plugin ${data}/gltf.story)
+set_tests_properties(cli.image_plugin_beside_binary PROPERTIES TIMEOUT 120)
+# A plugin that is missing or is not one: an error naming the path, exit 1, no crash.
+vh_cli_test(image_plugin_missing 1 "^  /nonexistent/libvh_image_oiio\\.so: cannot open shared object file"
+            env VH_IMAGE_PLUGIN=/nonexistent/libvh_image_oiio.so ${vh} run ${data}/gltf.story --out ${work}/noplugin --frames 30)
+vh_cli_test(image_plugin_not_a_library 1 "^  .*/passing\\.story: invalid ELF header"
+            env VH_IMAGE_PLUGIN=${data}/passing.story ${vh} run ${data}/gltf.story --out ${work}/badplugin --sheet 30)
+# No image asked for, no plugin needed.
+vh_cli_test(image_plugin_not_needed 0 "wrote .*/scene\\.glb"
+            env VH_IMAGE_PLUGIN=/nonexistent/libvh_image_oiio.so ${vh} run ${data}/gltf.story --out ${work}/noimages)
