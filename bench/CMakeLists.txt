@@ -1,11 +1,20 @@
-# One Google Benchmark binary per bench/<name>_bench.cpp, linked to vh::<name>.
+# One Google Benchmark binary per bench/<name>_bench.cpp, linked to vh::<name>
+# when there is such a module.
 file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src IN LISTS benches)
   get_filename_component(stem ${src} NAME_WE)
   string(REGEX REPLACE "_bench$" "" module ${stem})
   add_executable(bench_${module} ${src})
-  target_link_libraries(bench_${module} PRIVATE vh::${module} benchmark::benchmark vh::warnings)
+  target_link_libraries(bench_${module} PRIVATE benchmark::benchmark vh::warnings)
+  if(TARGET vh::${module})
+    target_link_libraries(bench_${module} PRIVATE vh::${module})
+  endif()
 endforeach()
+
+# bench_startup links no module: it runs the vhuman binary as whole processes.
+target_compile_definitions(bench_startup PRIVATE VH_VHUMAN="$<TARGET_FILE:vhuman>"
+                                                 VH_STARTUP_STORY="${CMAKE_CURRENT_SOURCE_DIR}/startup.story")
+add_dependencies(bench_startup vhuman)
 
 # vh_bench_report (bench/report/): the benchmarks' JSON output -> the generated
 # section of docs/performance.md and docs/perf/crowd_scaling.svg. It names the
