@@ -421,7 +421,23 @@ const Target kTargets[] = {
     {"whole simulation, 1000 agents, per agent-step", "bench_runtime", "BM_Crowd/1000", Source::InverseCounter,
      "agent_steps/s", 1e6, " µs", Cmp::None, 0.0},
     {"whole simulation, 1000 agents, real-time factor", "bench_runtime", "BM_Crowd/1000", Source::Counter,
+     "x_real_time", 1.0, "×", Cmp::AtLeast, 2.0},
+    {"whole simulation, 2000 agents, per agent-step", "bench_runtime", "BM_Crowd/2000", Source::InverseCounter,
+     "agent_steps/s", 1e6, " µs", Cmp::None, 0.0},
+    {"whole simulation, 2000 agents, real-time factor", "bench_runtime", "BM_Crowd/2000", Source::Counter,
      "x_real_time", 1.0, "×", Cmp::None, 0.0},
+    // The floor any crowd runtime pays (issue #13): DetourCrowd alone moving
+    // the same agents on the same nav mesh; the whole tick as a ratio of it.
+    {"bare DetourCrowd, 1000 agents, real-time factor", "bench_runtime", "BM_BareDetourCrowd/1000", Source::Counter,
+     "x_real_time", 1.0, "×", Cmp::None, 0.0},
+    {"whole simulation vs bare DetourCrowd, 100 agents (ratio of CPU times)", "bench_runtime", "BM_Crowd/100",
+     Source::CpuTime, nullptr, 1.0, "×", Cmp::None, 0.0, "BM_BareDetourCrowd/100"},
+    {"whole simulation vs bare DetourCrowd, 500 agents (ratio of CPU times)", "bench_runtime", "BM_Crowd/500",
+     Source::CpuTime, nullptr, 1.0, "×", Cmp::None, 0.0, "BM_BareDetourCrowd/500"},
+    {"whole simulation vs bare DetourCrowd, 1000 agents (ratio of CPU times)", "bench_runtime", "BM_Crowd/1000",
+     Source::CpuTime, nullptr, 1.0, "×", Cmp::None, 0.0, "BM_BareDetourCrowd/1000"},
+    {"whole simulation vs bare DetourCrowd, 2000 agents (ratio of CPU times)", "bench_runtime", "BM_Crowd/2000",
+     Source::CpuTime, nullptr, 1.0, "×", Cmp::None, 0.0, "BM_BareDetourCrowd/2000"},
     {"instruction to first motion (parse, plan, first tick)", "bench_runtime", "BM_InstructionToFirstMotion",
      Source::CpuTime, nullptr, 1e3, " ms", Cmp::AtMost, 5.0},
     // Start-up (issue #13): whole processes, timed by the wall clock since
@@ -674,7 +690,7 @@ std::string decade_label(int e) {
   return "1e" + std::to_string(e);
 }
 
-constexpr double kRealTimeTarget = 2.0;  // × real time at 500 agents (kTargets)
+constexpr double kRealTimeTarget = 2.0;  // × real time at 500 and 1000 agents (kTargets)
 
 std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
   const double w = 760, h = 460, left = 90, right = 670, top = 70, bottom = 390;
@@ -693,7 +709,8 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
   rt_hi = std::max(rt_hi, kRealTimeTarget);
   const auto [c0, c1] = decades(cost_lo, cost_hi);
   const auto [r0, r1] = decades(rt_lo, rt_hi);
-  auto x_of = [&](double agents) { return left + (right - left) * std::log10(agents) / 3.0; };
+  // 1 to 10,000 agents: four decades.
+  auto x_of = [&](double agents) { return left + (right - left) * std::log10(agents) / 4.0; };
   auto yc = [&](double v) { return bottom - (bottom - top) * (std::log10(v) - c0) / (c1 - c0); };
   auto yr = [&](double v) { return bottom - (bottom - top) * (std::log10(v) - r0) / (r1 - r0); };
 
@@ -711,11 +728,11 @@ std::string crowd_svg(const std::vector<CrowdPoint>& pts) {
     << "<text x=\"" << num(left + 250) << "\" y=\"50\" fill=\"#d62728\">× real time (right)</text>\n"
     << "<line x1=\"" << num(left + 396) << "\" y1=\"46\" x2=\"" << num(left + 420)
     << "\" y2=\"46\" stroke=\"#d62728\" stroke-dasharray=\"5,3\"/>"
-    << "<text x=\"" << num(left + 426) << "\" y=\"50\" fill=\"#d62728\">target: 500 agents ≥ 2× real time</text>\n";
+    << "<text x=\"" << num(left + 426) << "\" y=\"50\" fill=\"#d62728\">target: ≥ 2× at 500 and 1000</text>\n";
   // Frame and grid.
   s << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(right - left) << "\" height=\""
     << num(bottom - top) << "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (int e = 0; e <= 3; ++e) {
+  for (int e = 0; e <= 4; ++e) {
     const double x = x_of(std::pow(10.0, e));
     s << "<line x1=\"" << num(x) << "\" y1=\"" << num(top) << "\" x2=\"" << num(x) << "\" y2=\"" << num(bottom)
       << "\" stroke=\"#dddddd\"/>"
