@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 
-
 #include "answers.h"
 #include "vh/base/angles.h"
 #include "vh/attention/gaze_params.h"
@@ -374,8 +373,7 @@ void Simulation::move_held_objects(Agent& agent) {
     const world::Object* o = world_.get(id);
     if (!o) continue;
     // The hand holds the object at its centre, a little in front of the wrist.
-    glm::vec3 forward{std::sin(b.heading), 0.0f, std::cos(b.heading)};
-    glm::vec3 centre = b.hand(h) + forward * kPalmOffset;
+    glm::vec3 centre = b.hand(h) + forward(b.heading) * kPalmOffset;
     glm::vec3 base = centre - glm::vec3(0.0f, 0.5f * o->desc.shape.size.y, 0.0f);
     world_.set_transform(id, base, b.heading, tick_);
   }
