@@ -39,7 +39,10 @@ std::string format_narration(const Narration& n) {
 }
 
 Session::Session(const world::SceneDesc& scene, SimOptions options, double max_wait_s)
-    : scene_(scene), sim_(scene, options), max_wait_s_(max_wait_s) {}
+    : scene_(scene), owned_(std::make_unique<Simulation>(scene, options)), sim_(*owned_), max_wait_s_(max_wait_s) {}
+
+Session::Session(const world::SceneDesc& scene, Simulation& sim)
+    : scene_(scene), sim_(sim), max_wait_s_(0.0), live_(true) {}
 
 std::string Session::help() {
   return "Type an instruction in English, for example:\n"
@@ -78,7 +81,7 @@ std::string Session::scene_summary() const {
          std::to_string(sim_.agents().size()) + " agents\n";
 }
 
-std::string Session::handle(std::string_view raw) {
+std::string Session::handle(std::string_view raw, std::string_view addressee) {
   // Refused before it reaches the simulation, whose trace would keep it: a line
   // the parser would not read anyway, or bytes a JSON trace cannot hold.
   if (raw.size() > parser::kMaxInputBytes)
@@ -89,8 +92,8 @@ std::string Session::handle(std::string_view raw) {
   std::string_view line = trim(raw);
   if (line.empty()) return "";
   if (line.front() != ':') {
-    sim_.instruct(line);
-    return run_for(max_wait_s_, true);
+    sim_.instruct(line, addressee);
+    return live_ ? std::string() : run_for(max_wait_s_, true);
   }
 
   std::size_t sp = line.find(' ');
@@ -131,6 +134,7 @@ std::string Session::handle(std::string_view raw) {
     return out;
   }
   if (cmd == ":wait") {
+    if (live_) return "time passes by itself in the live view; :wait is for the REPL\n";
     double s = 0.0;
     auto [p, ec] = std::from_chars(arg.data(), arg.data() + arg.size(), s);
     if (arg.empty() || ec != std::errc() || p != arg.data() + arg.size() || !std::isfinite(s) ||

@@ -687,18 +687,21 @@ RunSummary StoryRun::run() {
     const double expected_end = story_.end ? *story_.end : last_needed;
     if (options_.on_progress) options_.on_progress(sim_->time(), expected_end);
     if (options_.max_ticks > 0 && sim_->tick() >= options_.max_ticks) break;
-    if (story_.end) {
-      if (sim_->time() + half_tick >= *story_.end) break;
-    } else if (next == story_.cues.size() && sim_->idle() && moves_.empty() &&
-               sim_->time() + half_tick >= last_needed) {
-      break;
-    } else if (next == story_.cues.size() && sim_->time() > last_needed + options_.idle_limit_s) {
-      break;
-    } else if (next == story_.cues.size() && out &&
-               static_cast<double>(sim_->agents().size()) * static_cast<double>(sim_->tick() + 1) > kMaxAgentFrames) {
-      // Waiting for agents to go idle would record past the limit that
-      // check_limits holds the story itself to.
-      break;
+    if (options_.on_tick && !options_.on_tick(*sim_)) break;
+    if (!options_.open_ended) {
+      if (story_.end) {
+        if (sim_->time() + half_tick >= *story_.end) break;
+      } else if (next == story_.cues.size() && sim_->idle() && moves_.empty() &&
+                 sim_->time() + half_tick >= last_needed) {
+        break;
+      } else if (next == story_.cues.size() && sim_->time() > last_needed + options_.idle_limit_s) {
+        break;
+      } else if (next == story_.cues.size() && out &&
+                 static_cast<double>(sim_->agents().size()) * static_cast<double>(sim_->tick() + 1) > kMaxAgentFrames) {
+        // Waiting for agents to go idle would record past the limit that
+        // check_limits holds the story itself to.
+        break;
+      }
     }
     apply_moves(static_cast<double>(sim_->tick() + 1) / so.fps, sim_->tick() + 1);
     sim_->step();

@@ -36,6 +36,14 @@ struct RunOptions {
   // runs a few); 0: no limit.
   std::uint64_t max_ticks = 0;
   std::function<void(const Narration&)> on_narration;  // called as lines happen
+  // Called once a tick, after the tick's cues and before its step, with the
+  // running simulation (vhuman serve paces the run in real time here and
+  // tells it its viewers' instructions); returning false ends the run.
+  std::function<bool(Simulation&)> on_tick;
+  // true: the run ends only when on_tick says so, not with the story's end,
+  // its last cue or its agents going idle (a live view goes on after the
+  // story). Use with write_outputs = false, whose limits bound a recording.
+  bool open_ended = false;
   // Called every tick with the simulated time and the expected end (seconds;
   // the end may grow while the story waits for agents to go idle).
   std::function<void(double t, double expected_end)> on_progress;
