@@ -12,8 +12,9 @@ VH_PACKAGES=(
   libglm-dev nlohmann-json3-dev libreadline-dev
   libembree-dev libtbb-dev libopenimageio-dev librecast-dev
   wordnet-base wordnet-dev libtinygltf-dev libtinyobjloader-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libcpp-httplib-dev
   assimp-utils
+  chromium
 )
 
 vh_missing_packages() {
@@ -43,12 +44,24 @@ vh_build() {
   cmake --build "$VH_BUILD" -j"$(nproc)"
 }
 
-# The Khronos glTF validator, which a CTest test runs on scene.glb: an npm
-# package installed into the build folder, only when missing.
-VH_GLTF_VALIDATOR_VERSION="2.0.0-dev.3.10"
+# npm packages installed into the build folder, only when missing: the Khronos
+# glTF validator (a CTest test runs it on scene.glb), three.js (the live view's
+# page, which `vhuman serve` serves from there) and playwright-core (drives
+# Debian's chromium in the browser test). Pinned, so every build serves and
+# tests the same code.
+VH_NPM_PACKAGES=(
+  "gltf-validator@2.0.0-dev.3.10"
+  "three@0.187.0"
+  "playwright-core@1.66.0"
+)
 vh_install_npm() {
-  local dir="$VH_BUILD/npm"
-  [ -f "$dir/node_modules/gltf-validator/package.json" ] && return 0
+  local dir="$VH_BUILD/npm" spec name version missing=()
+  for spec in "${VH_NPM_PACKAGES[@]}"; do
+    name="${spec%@*}"
+    version="${spec##*@}"
+    grep -qs "\"version\": \"$version\"" "$dir/node_modules/$name/package.json" || missing+=("$spec")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
   if ! command -v npm >/dev/null; then
     # Debian's Node.js and npm, unless a Node.js with its own npm is there.
     local sudo=""
@@ -58,9 +71,8 @@ vh_install_npm() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
   fi
   mkdir -p "$dir"
-  echo "vhuman: installing npm gltf-validator into $dir"
-  npm install --prefix "$dir" --no-audit --no-fund --silent \
-    "gltf-validator@$VH_GLTF_VALIDATOR_VERSION" >/dev/null
+  echo "vhuman: installing npm ${missing[*]} into $dir"
+  npm install --prefix "$dir" --no-audit --no-fund --silent "${missing[@]}" >/dev/null
 }
 
 vh_install_packages
