@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "repl.h"
+#include "live.h"
+#include "serve.h"
 #include "vh/data/embedded.h"
 #include "vh/io/output_folder.h"
 #include "vh/motion/gesture.h"
@@ -306,6 +308,27 @@ int main(int argc, char** argv) {
   parse->add_flag("--no-world", no_world, "parse without a scene; objects stay unresolved");
   parse->add_option("--scene", parse_scene, "scene to resolve objects in")->check(CLI::ExistingFile);
 
+  auto* serve = app.add_subcommand("serve", "the live 3D view: run a storyboard (or nothing scripted) in real time "
+                                           "and serve it to a browser; the REPL stays on the terminal");
+  vh::app::ServeOptions so;
+  std::optional<std::string> serve_seed;
+  std::string serve_scene;
+  auto* serve_story =
+      serve->add_option("story", so.story, "storyboard file (.story) to play; default: none")->check(CLI::ExistingFile);
+  serve->add_flag("--demo", so.demo, "play the built-in demo storyboard")->excludes(serve_story);
+  serve->add_option("--scene", serve_scene, "scene JSON file, overriding the story's")->check(CLI::ExistingFile);
+  serve->add_option("--port", so.port, "TCP port (default " + std::to_string(vh::app::kDefaultPort) + "; 0: any free one)")
+      ->check(CLI::Range(0, 65535));
+  serve->add_option("--host", so.host,
+                    "address to listen on (default 127.0.0.1, this machine only; another is warned about)");
+  serve->add_option("--fps", so.fps, "simulation rate, overriding the story's")->check(CLI::Range(1, 1000));
+  serve->add_option("--seed", serve_seed, "random seed, overriding the story's");
+  serve->add_option("--speed", so.speed, "simulated seconds per second, 0.25 to 4 (default 1)")
+      ->check(CLI::Range(vh::app::kMinSpeed, vh::app::kMaxSpeed));
+  serve->add_flag("--paused", so.paused, "start paused");
+  so.three_dir = VH_THREE_DIR;
+  serve->add_option("--three", so.three_dir, "folder of the npm package three (default: the build's, " VH_THREE_DIR ")");
+
   auto* scene_cmd = app.add_subcommand("scene", "validate a scene file and print a summary");
   std::string scene_file;
   scene_cmd->add_option("file", scene_file, "scene JSON file (default: the built-in room)");
@@ -339,6 +362,11 @@ int main(int argc, char** argv) {
     }
     if (*parse) return cmd_parse(words, json, no_world, parse_scene.empty() ? scene : parse_scene);
     if (*scene_cmd) return cmd_scene(scene_file.empty() ? scene : scene_file);
+    if (*serve) {
+      if (serve_seed) so.seed = seed_value(*serve_seed);
+      so.scene = serve_scene.empty() ? scene : serve_scene;
+      return vh::app::run_serve(so);
+    }
     return cmd_repl(scene, fps, repl_seed);
   } catch (const vh::InputError& e) {
     std::cerr << e.what() << "\n";

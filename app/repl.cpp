@@ -29,12 +29,12 @@ char** complete(const char* text, int, int) {
   return rl_completion_matches(text, next_match);
 }
 
+}  // namespace
+
 std::string history_path() {
   const char* home = std::getenv("HOME");
   return std::string(home && *home ? home : ".") + "/.vhuman_history";
 }
-
-}  // namespace
 
 int run_interactive(runtime::Session& session) {
   g_session = &session;

@@ -1,6 +1,8 @@
 #pragma once
 // The interactive front end: readline editing, persistent history, tab
 // completion, over a runtime::Session.
+#include <string>
+
 #include "vh/runtime/session.h"
 
 namespace vh::app {
@@ -9,5 +11,7 @@ namespace vh::app {
 int run_interactive(runtime::Session& session);
 // Non-terminal input: one instruction per line, same narration, no prompt.
 int run_piped(runtime::Session& session);
+// Where the REPL keeps its history: ~/.vhuman_history.
+std::string history_path();
 
 }  // namespace vh::app

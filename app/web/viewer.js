@@ -1,0 +1,269 @@
+// The live view: the scene from /scene.glb, posed by the frames streamed on
+// /api/stream (stream.js interpolates them), the gaze lines, task labels, the
+// narration log and the instruction box. window.vhState is the page's state
+// for tests and for a look from the browser's console (docs/viewer.md).
+import * as THREE from 'three';
+import {GLTFLoader} from 'three/addons/loaders/GLTFLoader.js';
+import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
+import {CSS2DRenderer, CSS2DObject} from 'three/addons/renderers/CSS2DRenderer.js';
+import {PoseBuffer} from './stream.js';
+
+// Log lines kept on the page.
+const MAX_LOG = 500;
+// Gaze lines are this long when nothing is fixated (metres).
+const GAZE_LENGTH = 2.5;
+// Label height above the root (metres, over a head).
+const LABEL_HEIGHT = 2.05;
+
+const state = {
+  ready: false,      // the scene is loaded and a streamed frame drawn
+  connected: false,
+  frames: 0,         // frames received
+  t: 0,              // simulated time drawn
+  paused: false,
+  speed: 1,
+  agents: {},        // by name: {root, tasks, target} as drawn
+  meshes: {},        // by agent name: meshes in its body
+  objects: {},       // by name: [x, y, z] of its base centre as drawn
+  log: [],           // {kind, t, agent, text}
+  errors: [],
+};
+window.vhState = state;
+
+const $ = (id) => document.getElementById(id);
+const view = $('view');
+
+const renderer = new THREE.WebGLRenderer({antialias: true});
+renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+view.appendChild(renderer.domElement);
+const labels = new CSS2DRenderer();
+labels.domElement.style.position = 'absolute';
+labels.domElement.style.top = '0';
+labels.domElement.style.pointerEvents = 'none';
+view.appendChild(labels.domElement);
+
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(0x2b3036);
+scene.add(new THREE.HemisphereLight(0xffffff, 0x445566, 2.0));
+const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+sun.position.set(3, 8, 4);
+scene.add(sun);
+
+const camera = new THREE.PerspectiveCamera(50, 1, 0.05, 200);
+camera.position.set(0, 7.5, 9);
+const controls = new OrbitControls(camera, renderer.domElement);
+controls.target.set(0, 0.8, 0);
+controls.update();
+
+function resize() {
+  const w = view.clientWidth, h = view.clientHeight;
+  renderer.setSize(w, h);
+  labels.setSize(w, h);
+  camera.aspect = w / Math.max(h, 1);
+  camera.updateProjectionMatrix();
+}
+window.addEventListener('resize', resize);
+resize();
+
+// What the page knows of each agent: its nodes in the glb, its gaze line and label.
+const bodies = new Map();
+const objects = new Map();
+const buffer = new PoseBuffer();
+let joints = [];
+
+function addLog(entry) {
+  state.log.push(entry);
+  if (state.log.length > MAX_LOG) state.log.shift();
+  const log = $('log');
+  const li = document.createElement('li');
+  const said = entry.kind === 'narration' && entry.text.startsWith('"');
+  li.className = said ? 'say' : entry.kind;
+  if (entry.t !== undefined) {
+    const t = document.createElement('span');
+    t.className = 't';
+    t.textContent = Number(entry.t).toFixed(2) + 's';
+    li.appendChild(t);
+  }
+  if (entry.agent) {
+    const a = document.createElement('span');
+    a.className = 'agent';
+    a.textContent = entry.agent + ': ';
+    li.appendChild(a);
+  }
+  li.appendChild(document.createTextNode(entry.text));
+  log.appendChild(li);
+  while (log.children.length > MAX_LOG) log.removeChild(log.firstChild);
+  log.scrollTop = log.scrollHeight;
+}
+
+// GLTFLoader makes node names unique ("Hips", "Hips_1", ...) and keeps the
+// glb's own in userData.name: nodes are found by that.
+function gltfName(node) {
+  return node.userData.name ?? node.name;
+}
+
+function byGltfName(root, name) {
+  let found = null;
+  root.traverse((node) => { if (!found && gltfName(node) === name) found = node; });
+  return found;
+}
+
+// A body's joint nodes, in the order the frames list the joints.
+function findJoints(root) {
+  const found = new Array(joints.length).fill(null);
+  root.traverse((node) => {
+    const i = joints.indexOf(gltfName(node));
+    if (i >= 0 && !found[i]) found[i] = node;
+  });
+  return found;
+}
+
+function addBody(name, node) {
+  const material = new THREE.LineBasicMaterial({color: 0xffe066});
+  const geometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
+  const gaze = new THREE.Line(geometry, material);
+  gaze.frustumCulled = false;
+  scene.add(gaze);
+  const div = document.createElement('div');
+  div.className = 'label';
+  const label = new CSS2DObject(div);
+  scene.add(label);
+  let meshes = 0;
+  node.traverse((n) => { if (n.isMesh) ++meshes; });
+  state.meshes[name] = meshes;
+  bodies.set(name, {node, joints: findJoints(node), gaze, label, div, text: ''});
+  for (const select of [$('agent'), $('camera')]) {
+    const o = document.createElement('option');
+    o.value = o.textContent = name;
+    select.appendChild(o);
+  }
+}
+
+function poseBody(body, a) {
+  const [hips] = body.joints;
+  if (hips) hips.position.set(a.hips[0], a.hips[1], a.hips[2]);
+  for (let j = 0; j < body.joints.length; ++j) {
+    const node = body.joints[j];
+    if (node && a.pose.length >= 4 * (j + 1))
+      node.quaternion.set(a.pose[4 * j], a.pose[4 * j + 1], a.pose[4 * j + 2], a.pose[4 * j + 3]);
+  }
+  const eye = new THREE.Vector3(...a.eye);
+  let end = eye.clone().addScaledVector(new THREE.Vector3(...a.gaze), GAZE_LENGTH);
+  const target = a.target && (objects.get(a.target) || bodies.get(a.target)?.node);
+  if (target) {
+    const box = new THREE.Box3().setFromObject(target);
+    if (!box.isEmpty()) end = box.getCenter(new THREE.Vector3());
+  }
+  body.gaze.geometry.setFromPoints([eye, end]);
+  body.label.position.set(a.root[0], a.root[1] + LABEL_HEIGHT, a.root[2]);
+  const text = a.name + (a.tasks.length ? ': ' + a.tasks.map((t) => t.replaceAll('_', ' ')).join(', ') : '');
+  if (text !== body.text) {
+    body.text = text;
+    body.div.textContent = text;
+  }
+  state.agents[a.name] = {root: a.root, tasks: a.tasks, target: a.target};
+}
+
+function render(now) {
+  const s = buffer.sample(now);
+  if (s) {
+    for (const a of s.agents) {
+      const body = bodies.get(a.name);
+      if (body) poseBody(body, a);
+    }
+    for (const o of s.objects) {
+      const node = objects.get(o.name);
+      if (!node) continue;
+      node.visible = !o.gone;
+      if (!o.gone) {
+        node.position.set(o.position[0], o.position[1], o.position[2]);
+        node.quaternion.setFromAxisAngle(new THREE.Vector3(0, 1, 0), o.yaw);
+        state.objects[o.name] = o.position;
+      } else {
+        delete state.objects[o.name];
+      }
+    }
+    state.t = s.t;
+    state.ready = true;
+    const follow = state.agents[$('camera').value];
+    if (follow) {
+      // The camera keeps its offset from the followed agent, a metre above its root.
+      const at = new THREE.Vector3(follow.root[0], follow.root[1] + 0.9, follow.root[2]);
+      camera.position.add(at.clone().sub(controls.target));
+      controls.target.copy(at);
+    }
+  }
+  controls.update();
+  renderer.render(scene, camera);
+  labels.render(scene, camera);
+}
+
+function showStatus() {
+  const s = state.connected ? `t ${state.t.toFixed(1)} s · ×${state.speed}${state.paused ? ' · paused' : ''}` : 'reconnecting…';
+  $('status').textContent = s;
+  $('pause').textContent = state.paused ? 'Resume' : 'Pause';
+}
+
+async function post(path, body) {
+  const res = await fetch(path, {method: 'POST', headers: {'Content-Type': 'application/json'}, body: JSON.stringify(body)});
+  const json = await res.json().catch(() => ({error: `HTTP ${res.status}`}));
+  return {ok: res.ok, json};
+}
+
+$('instruct').addEventListener('submit', async (e) => {
+  e.preventDefault();
+  const text = $('text').value.trim();
+  if (!text) return;
+  $('text').value = '';
+  const {ok, json} = await post('/api/instruct', {text, agent: $('agent').value});
+  if (!ok) addLog({kind: 'error', text: json.error});
+  else if (json.reply) addLog({kind: 'reply', text: json.reply.trimEnd()});
+});
+$('pause').addEventListener('click', () => post('/api/control', {paused: !state.paused}));
+$('speed').addEventListener('change', () => post('/api/control', {speed: Number($('speed').value)}));
+
+function connect() {
+  const source = new EventSource('/api/stream');
+  source.addEventListener('open', () => { state.connected = true; showStatus(); });
+  // The browser reconnects by itself (the server asks for a second's wait).
+  source.addEventListener('error', () => { state.connected = false; showStatus(); });
+  source.addEventListener('log', (e) => addLog(JSON.parse(e.data)));
+  source.addEventListener('frame', (e) => {
+    const frame = JSON.parse(e.data);
+    buffer.push(frame, performance.now());
+    ++state.frames;
+    if (frame.paused !== state.paused || frame.speed !== state.speed) {
+      state.paused = frame.paused;
+      state.speed = frame.speed;
+      $('speed').value = String(frame.speed);
+    }
+    showStatus();
+  });
+}
+
+async function start() {
+  const info = await (await fetch('/api/state')).json();
+  joints = info.joints;
+  const gltf = await new GLTFLoader().loadAsync('/scene.glb');
+  scene.add(gltf.scene);
+  for (const name of info.agents) {
+    const node = byGltfName(gltf.scene, name);
+    if (node) addBody(name, node);
+  }
+  for (const name of info.objects) {
+    const node = byGltfName(gltf.scene, name);
+    if (!node) continue;
+    objects.set(name, node);
+    state.objects[name] = node.position.toArray();
+  }
+  state.paused = info.paused;
+  state.speed = info.speed;
+  $('speed').value = String(info.speed);
+  connect();
+  renderer.setAnimationLoop(render);
+}
+
+start().catch((err) => {
+  state.errors.push(String(err));
+  addLog({kind: 'error', text: 'the view could not start: ' + err.message});
+});
