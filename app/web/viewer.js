@@ -50,7 +50,7 @@ sun.position.set(3, 8, 4);
 scene.add(sun);
 
 const camera = new THREE.PerspectiveCamera(50, 1, 0.05, 200);
-camera.position.set(0, 7.5, 9);
+camera.position.set(0, 9, 7.5);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.target.set(0, 0.8, 0);
 controls.update();
@@ -164,12 +164,27 @@ function poseBody(body, a) {
   state.agents[a.name] = {root: a.root, tasks: a.tasks, target: a.target};
 }
 
+// An agent the glb does not have (one a story brings in later) is drawn as
+// a capsule of its height at its root.
+function addStandIn(a) {
+  const height = Math.max(a.eye[1] + 0.1, 0.5);
+  const geometry = new THREE.CapsuleGeometry(0.2, height - 0.4, 4, 12);
+  geometry.translate(0, height / 2, 0);
+  const node = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({color: 0x8899aa}));
+  node.name = a.name;
+  scene.add(node);
+  addBody(a.name, node);
+  bodies.get(a.name).standIn = true;
+}
+
 function render(now) {
   const s = buffer.sample(now);
   if (s) {
     for (const a of s.agents) {
+      if (!bodies.has(a.name)) addStandIn(a);
       const body = bodies.get(a.name);
-      if (body) poseBody(body, a);
+      if (body.standIn) body.node.position.set(a.root[0], a.root[1], a.root[2]);
+      poseBody(body, a);
     }
     for (const o of s.objects) {
       const node = objects.get(o.name);

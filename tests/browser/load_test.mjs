@@ -27,6 +27,12 @@ function rssMB(pid) {
   return m ? Number(m[1]) / 1024 : NaN;
 }
 
+// User + system CPU seconds the process has used (clock ticks of 1/100 s).
+function cpuSeconds(pid) {
+  const fields = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+  return (Number(fields[11]) + Number(fields[12])) / 100;
+}
+
 function getJSON(url, body) {
   return new Promise((resolve, reject) => {
     const req = http.request(url, {method: body ? 'POST' : 'GET', headers: {'Content-Type': 'application/json'}}, (res) => {
@@ -76,6 +82,7 @@ for (let i = 0; i < STALLED; ++i) {
 const rss = [];
 let answered = true;
 const start = performance.now();
+const cpu0 = cpuSeconds(serve.pid);
 for (let s = 0; s < SECONDS; ++s) {
   await new Promise((r) => setTimeout(r, 1000));
   rss.push(rssMB(serve.pid));
@@ -87,21 +94,23 @@ for (let s = 0; s < SECONDS; ++s) {
   }
 }
 const wall = (performance.now() - start) / 1000;
+const cpu = cpuSeconds(serve.pid) - cpu0;
 const {json: st} = await getJSON(serve.url + '/api/state');
 for (const v of viewers) v.req.destroy();
 for (const s of stalled) s.destroy();
 const code = await serve.stop();
 
 const rates = viewers.map((v) => (v.frames > 1 ? (v.frames - 1) / ((v.last - v.first) / 1000) : 0));
-const mean = rates.reduce((a, b) => a + b, 0) / rates.length;
-const min = Math.min(...rates);
+const mean = rates.length ? rates.reduce((a, b) => a + b, 0) / rates.length : 0;
+const min = rates.length ? Math.min(...rates) : 0;
 const rt = st.running_sim / st.scheduled_sim;
 const half = rss.slice(Math.floor(rss.length / 2));
 console.log(`${CLIENTS} viewers + ${STALLED} stalled for ${wall.toFixed(1)} s (demo story, speed ${st.speed}):`);
 console.log(`  simulation: ${st.running_sim.toFixed(2)} s simulated in ${st.scheduled_sim.toFixed(2)} s scheduled ` +
             `(real-time factor ${rt.toFixed(3)}), ${st.slipped.toFixed(2)} s slipped; viewers at the end: ${st.viewers}`);
 console.log(`  frames per viewer per second: mean ${mean.toFixed(1)}, min ${min.toFixed(1)}; ` +
-            `frames published ${st.frames}; MB received per viewer ${(viewers[0].bytes / 1e6).toFixed(1)}`);
+            `frames published ${st.frames}; MB received per viewer ${((viewers[0]?.bytes ?? 0) / 1e6).toFixed(1)}`);
+console.log(`  server CPU: ${cpu.toFixed(1)} s in ${wall.toFixed(1)} s (${(100 * cpu / wall).toFixed(0)} % of a core)`);
 console.log(`  resident memory: ${rss[0].toFixed(1)} MB after 1 s, ${Math.min(...half).toFixed(1)}–${Math.max(...half).toFixed(1)} MB ` +
             `over the second half, ${rss[rss.length - 1].toFixed(1)} MB at the end`);
 
