@@ -11,7 +11,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 set(VH_NPM_DIR ${PROJECT_BINARY_DIR}/npm CACHE PATH "where scripts/setup.sh installs npm packages")
 
-add_executable(vhuman main.cpp repl.cpp serve.cpp live.cpp broadcast.cpp web_server.cpp ${vh_web_EMBEDDED_SOURCE})
+add_executable(vhuman main.cpp repl.cpp serve.cpp live.cpp broadcast.cpp web_server.cpp replay.cpp ${vh_web_EMBEDDED_SOURCE})
 target_include_directories(vhuman PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vhuman PRIVATE vh::runtime vh::io vh::data CLI11::CLI11 PkgConfig::READLINE PkgConfig::HTTPLIB Threads::Threads
                                      vh::warnings)

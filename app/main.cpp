@@ -315,7 +315,11 @@ int main(int argc, char** argv) {
   std::string serve_scene;
   auto* serve_story =
       serve->add_option("story", so.story, "storyboard file (.story) to play; default: none")->check(CLI::ExistingFile);
-  serve->add_flag("--demo", so.demo, "play the built-in demo storyboard")->excludes(serve_story);
+  auto* serve_demo = serve->add_flag("--demo", so.demo, "play the built-in demo storyboard")->excludes(serve_story);
+  serve->add_option("--replay", so.replay, "play back a finished run: the folder `vhuman run --out` wrote")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(serve_story)
+      ->excludes(serve_demo);
   serve->add_option("--scene", serve_scene, "scene JSON file, overriding the story's")->check(CLI::ExistingFile);
   serve->add_option("--port", so.port, "TCP port (default " + std::to_string(vh::app::kDefaultPort) + "; 0: any free one)")
       ->check(CLI::Range(0, 65535));

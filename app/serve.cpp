@@ -19,6 +19,7 @@
 #include <readline/readline.h>
 
 #include "live.h"
+#include "replay.h"
 #include "repl.h"
 #include "vh/parser/parser.h"
 #include "vh/runtime/story_runner.h"
@@ -155,7 +156,57 @@ bool loopback(const std::string& host) {
 
 }  // namespace
 
+namespace {
+
+// Blocks SIGINT and SIGTERM in this thread and every thread started after,
+// and returns a descriptor they arrive on as readable bytes.
+int stop_signal_fd() {
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  int fd = signalfd(-1, &stop_signals, SFD_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
+  // A viewer that goes away mid-write must not end the process.
+  signal(SIGPIPE, SIG_IGN);
+  return fd;
+}
+
+void announce(const WebServer& web, const std::string& host, int port, const char* what) {
+  for (const std::string& m : web.missing_assets())
+    std::cerr << "vhuman: warning: " << m << " is missing; the page cannot draw without three.js "
+              << "(run scripts/setup.sh, or give --three DIR)\n";
+  if (!loopback(host))
+    std::cerr << "vhuman: warning: serving on " << host << ", not only this machine: anyone who can reach "
+              << "port " << port << " can watch" << (std::strcmp(what, "replay") ? " and instruct the agents" : "")
+              << "\n";
+  const std::string shown = host.find(':') != std::string::npos ? "[" + host + "]" : host;
+  std::cout << "vhuman: " << what << " on http://" << shown << ":" << port << "/ (Ctrl-C to stop)" << std::endl;
+}
+
+int serve_replay(const ServeOptions& so) {
+  Replay replay = load_replay(so.replay);
+  int sig_fd = stop_signal_fd();
+  WebOptions wo;
+  wo.host = so.host;
+  wo.port = so.port;
+  wo.three_dir = so.three_dir;
+  WebServer web(nullptr, std::move(replay.glb), wo, std::move(replay.run));
+  announce(web, so.host, web.start(), "replay");
+  pollfd fd = {sig_fd, POLLIN, 0};
+  // Until Ctrl-C or SIGTERM.
+  while (poll(&fd, 1, -1) < 0 && errno == EINTR) continue;
+  std::cout << "vhuman: stopping" << std::endl;
+  web.stop();
+  close(sig_fd);
+  return 0;
+}
+
+}  // namespace
+
 int run_serve(const ServeOptions& so) {
+  if (!so.replay.empty()) return serve_replay(so);
   LiveOptions lo;
   if (so.demo) lo.story = runtime::demo_story();
   else if (!so.story.empty()) lo.story = runtime::load_story_file(so.story);
@@ -165,17 +216,9 @@ int run_serve(const ServeOptions& so) {
   auto terminal = std::make_shared<TerminalQueue>();
   lo.on_terminal = [terminal](const std::string& line) { terminal->push(line); };
 
-  // Ctrl-C and SIGTERM arrive as readable bytes on a descriptor the terminal
-  // loop polls, on no thread in particular (blocked before any is started).
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  int sig_fd = signalfd(-1, &stop_signals, SFD_CLOEXEC);
-  if (sig_fd < 0) throw std::runtime_error(std::string("signalfd: ") + std::strerror(errno));
-  // A viewer that goes away mid-write must not end the process.
-  signal(SIGPIPE, SIG_IGN);
+  // Ctrl-C and SIGTERM arrive on a descriptor the terminal loop polls, on no
+  // thread in particular (blocked before any is started).
+  int sig_fd = stop_signal_fd();
 
   LiveRun live(std::move(lo));
   std::vector<std::uint8_t> glb = live.start();
@@ -185,16 +228,8 @@ int run_serve(const ServeOptions& so) {
   wo.host = so.host;
   wo.port = so.port;
   wo.three_dir = so.three_dir;
-  WebServer web(live, std::move(glb), wo);
-  const int port = web.start();
-  for (const std::string& m : web.missing_assets())
-    std::cerr << "vhuman: warning: " << m << " is missing; the page cannot draw without three.js "
-              << "(run scripts/setup.sh, or give --three DIR)\n";
-  if (!loopback(so.host))
-    std::cerr << "vhuman: warning: serving on " << so.host << ", not only this machine: anyone who can reach "
-              << "port " << port << " can watch and instruct the agents\n";
-  const std::string host = so.host.find(':') != std::string::npos ? "[" + so.host + "]" : so.host;
-  std::cout << "vhuman: live view on http://" << host << ":" << port << "/ (Ctrl-C to stop)" << std::endl;
+  WebServer web(&live, std::move(glb), wo);
+  announce(web, so.host, web.start(), "live view");
 
   const bool tty = isatty(STDIN_FILENO) != 0;
   bool stdin_open = true;

@@ -3,7 +3,8 @@
 // nothing scripted) at real time on the simulation's own thread, serves the
 // page over HTTP and keeps the REPL on the terminal, both feeding the same
 // session. Runs until Ctrl-C (SIGINT or SIGTERM), or :quit / Ctrl-D on the
-// terminal.
+// terminal. With a replay folder, serves a finished run's scene.glb and
+// trace.json to a page with a timeline instead, until Ctrl-C.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@ inline constexpr int kDefaultPort = 8017;
 struct ServeOptions {
   std::string story;   // storyboard file; empty: none (or the demo)
   bool demo = false;   // play the built-in demo storyboard
+  std::string replay;  // an output folder of `vhuman run` to play back instead
   std::string scene;   // scene file overriding the story's; empty: the story's
   std::string host = "127.0.0.1";
   int port = kDefaultPort;  // 0: any free port

@@ -37,6 +37,7 @@ constexpr Asset kPageAssets[] = {
     {"/style.css", "style.css", "text/css; charset=utf-8"},
     {"/viewer.js", "viewer.js", kScript},
     {"/stream.js", "stream.js", kScript},
+    {"/replay.js", "replay.js", kScript},
 };
 constexpr Asset kThreeAssets[] = {
     {"/three/three.module.js", "build/three.module.js", kScript},
@@ -63,10 +64,15 @@ void error(httplib::Response& res, int status, const std::string& message) {
                   "application/json");
 }
 
-nlohmann::json status_json(const LiveStatus& s, int viewers) {
+nlohmann::json joint_names() {
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t j = 0; j < motion::kJointCount; ++j) joints.push_back(motion::joint_name(static_cast<motion::Joint>(j)));
-  return {{"t", s.t},
+  return joints;
+}
+
+nlohmann::json status_json(const LiveStatus& s, int viewers) {
+  return {{"mode", "live"},
+          {"t", s.t},
           {"tick", s.tick},
           {"paused", s.paused},
           {"speed", s.speed},
@@ -78,7 +84,7 @@ nlohmann::json status_json(const LiveStatus& s, int viewers) {
           {"viewers", viewers},
           {"agents", s.agents},
           {"objects", s.objects},
-          {"joints", std::move(joints)}};
+          {"joints", joint_names()}};
 }
 
 // A JSON object body, or nullopt after answering 400.
@@ -94,9 +100,10 @@ std::optional<nlohmann::json> json_body(const httplib::Request& req, httplib::Re
 }  // namespace
 
 struct WebServer::Impl {
-  LiveRun& live;
+  LiveRun* live;  // null: a replay
   WebOptions options;
   std::string glb;
+  ReplayRun replay;
   std::map<std::string, std::string> three;  // by request path; missing files absent
   std::vector<std::string> missing;
   httplib::Server server;
@@ -106,8 +113,8 @@ struct WebServer::Impl {
   double tokens = kInstructionBurst;
   std::chrono::steady_clock::time_point refilled = std::chrono::steady_clock::now();
 
-  Impl(LiveRun& l, std::vector<std::uint8_t> scene, WebOptions o)
-      : live(l), options(std::move(o)), glb(scene.begin(), scene.end()) {}
+  Impl(LiveRun* l, std::vector<std::uint8_t> scene, WebOptions o, ReplayRun r)
+      : live(l), options(std::move(o)), glb(scene.begin(), scene.end()), replay(std::move(r)) {}
 
   bool take_token() {
     std::lock_guard lock(bucket_mu);
@@ -126,8 +133,8 @@ struct WebServer::Impl {
   void control(const httplib::Request& req, httplib::Response& res);
 };
 
-WebServer::WebServer(LiveRun& live, std::vector<std::uint8_t> scene_glb, WebOptions options)
-    : impl_(std::make_unique<Impl>(live, std::move(scene_glb), std::move(options))) {
+WebServer::WebServer(LiveRun* live, std::vector<std::uint8_t> scene_glb, WebOptions options, ReplayRun replay)
+    : impl_(std::make_unique<Impl>(live, std::move(scene_glb), std::move(options), std::move(replay))) {
   for (const Asset& a : kThreeAssets) {
     std::string path = impl_->options.three_dir + "/" + a.file;
     data::FileBytes f = data::read_regular_file(path, kMaxAssetBytes);
@@ -169,12 +176,29 @@ void WebServer::Impl::routes() {
   server.Get("/scene.glb", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(glb, "model/gltf-binary");
   });
-  server.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(status_json(live.status(), viewers).dump(), "application/json");
-  });
-  server.Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) { stream(res); });
-  server.Post("/api/instruct", [this](const httplib::Request& req, httplib::Response& res) { instruct(req, res); });
-  server.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) { control(req, res); });
+  if (!live) {
+    // A replay: the page plays the glb's animation and reads the trace; there
+    // is no simulation to stream, instruct or control.
+    server.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(replay.state_json, "application/json");
+    });
+    server.Get("/api/trace", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(replay.trace, "application/json");
+    });
+    auto not_live = [](const httplib::Request&, httplib::Response& res) {
+      error(res, 409, "this is a replay of a finished run: there is nothing live to stream or instruct");
+    };
+    server.Get("/api/stream", not_live);
+    server.Post("/api/instruct", not_live);
+    server.Post("/api/control", not_live);
+  } else {
+    server.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
+      res.set_content(status_json(live->status(), viewers).dump(), "application/json");
+    });
+    server.Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) { stream(res); });
+    server.Post("/api/instruct", [this](const httplib::Request& req, httplib::Response& res) { instruct(req, res); });
+    server.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) { control(req, res); });
+  }
   // Anything else: a message, not an empty page. (413 and 400 from the
   // library itself come here too.)
   server.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -196,7 +220,7 @@ void WebServer::Impl::stream(httplib::Response& res) {
   }
   // Counts the viewer until the provider (and every copy of it) is gone.
   std::shared_ptr<void> seat(nullptr, [this](void*) { --viewers; });
-  auto cursor = std::make_shared<Broadcast::Cursor>(live.broadcast().join(kBacklog));
+  auto cursor = std::make_shared<Broadcast::Cursor>(live->broadcast().join(kBacklog));
   auto first = std::make_shared<bool>(true);
   res.set_chunked_content_provider(
       "text/event-stream", [this, seat, cursor, first](std::size_t, httplib::DataSink& sink) {
@@ -206,7 +230,7 @@ void WebServer::Impl::stream(httplib::Response& res) {
           out = "retry: 1000\n\n";
           *first = false;
         }
-        if (!live.broadcast().next(*cursor, out, kKeepAlive)) {
+        if (!live->broadcast().next(*cursor, out, kKeepAlive)) {
           sink.done();
           return true;
         }
@@ -225,14 +249,14 @@ void WebServer::Impl::instruct(const httplib::Request& req, httplib::Response& r
   if (auto a = body->find("agent"); a != body->end() && !a->is_null()) {
     if (!a->is_string()) return error(res, 400, "\"agent\" must be a name");
     agent = a->get<std::string>();
-    std::vector<std::string> names = live.status().agents;
+    std::vector<std::string> names = live->status().agents;
     if (!agent.empty() && std::find(names.begin(), names.end(), agent) == names.end())
       return error(res, 400, "no agent named '" + agent.substr(0, 100) + "' in the scene");
   }
   if (!take_token())
     return error(res, 429, "too many instructions; at most " + std::to_string(int(kInstructionsPerSecond)) +
                                " a second");
-  std::future<std::string> reply = live.post(text->get<std::string>(), agent, Origin::Page);
+  std::future<std::string> reply = live->post(text->get<std::string>(), agent, Origin::Page);
   // A line is handled at the next tick; seconds mean the simulation is stuck.
   if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
     return error(res, 503, "the simulation did not answer in time");
@@ -253,10 +277,10 @@ void WebServer::Impl::control(const httplib::Request& req, httplib::Response& re
   if (speed != body->end()) {
     if (!speed->is_number() || !(speed->get<double>() >= kMinSpeed && speed->get<double>() <= kMaxSpeed))
       return error(res, 400, "\"speed\" must be a number from 0.25 to 4");
-    live.set_speed(speed->get<double>());
+    live->set_speed(speed->get<double>());
   }
-  if (paused != body->end()) live.set_paused(paused->get<bool>());
-  res.set_content(status_json(live.status(), viewers).dump(), "application/json");
+  if (paused != body->end()) live->set_paused(paused->get<bool>());
+  res.set_content(status_json(live->status(), viewers).dump(), "application/json");
 }
 
 int WebServer::start() {
@@ -273,7 +297,7 @@ int WebServer::start() {
 }
 
 void WebServer::stop() {
-  impl_->live.broadcast().close();
+  if (impl_->live) impl_->live->broadcast().close();
   impl_->server.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
 }

@@ -35,11 +35,18 @@ struct WebOptions {
   std::string three_dir;  // the npm package's folder (node_modules/three)
 };
 
+// A finished run to play back (vhuman serve --replay OUT/): its trace.json.
+struct ReplayRun {
+  std::string trace;      // the file's text, as written
+  std::string state_json; // what /api/state answers: mode, fps, duration, agents, joints
+};
+
 class WebServer {
  public:
-  // Reads the three.js files; a missing one is reported by missing_assets()
-  // and answered with 404 naming the set-up script.
-  WebServer(LiveRun& live, std::vector<std::uint8_t> scene_glb, WebOptions options);
+  // Serves the live run, or (live null) the replay. Reads the three.js files;
+  // a missing one is reported by missing_assets() and answered with 404
+  // naming the set-up script.
+  WebServer(LiveRun* live, std::vector<std::uint8_t> scene_glb, WebOptions options, ReplayRun replay = {});
   ~WebServer();
   WebServer(const WebServer&) = delete;
   WebServer& operator=(const WebServer&) = delete;

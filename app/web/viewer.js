@@ -7,6 +7,7 @@ import {GLTFLoader} from 'three/addons/loaders/GLTFLoader.js';
 import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
 import {CSS2DRenderer, CSS2DObject} from 'three/addons/renderers/CSS2DRenderer.js';
 import {PoseBuffer} from './stream.js';
+import {describeEvent, frameAt, gazeMarks} from './replay.js';
 
 // Log lines kept on the page.
 const MAX_LOG = 500;
@@ -16,7 +17,8 @@ const GAZE_LENGTH = 2.5;
 const LABEL_HEIGHT = 2.05;
 
 const state = {
-  ready: false,      // the scene is loaded and a streamed frame drawn
+  mode: 'live',      // or 'replay': a finished run (vhuman serve --replay)
+  ready: false,      // the scene is loaded and a frame drawn
   connected: false,
   frames: 0,         // frames received
   t: 0,              // simulated time drawn
@@ -147,6 +149,13 @@ function poseBody(body, a) {
     if (node && a.pose.length >= 4 * (j + 1))
       node.quaternion.set(a.pose[4 * j], a.pose[4 * j + 1], a.pose[4 * j + 2], a.pose[4 * j + 3]);
   }
+  drawOverlay(body, a);
+}
+
+// The gaze line, the label and the page's state for an agent: a = {name,
+// root, eye, gaze, target, tasks}.
+function drawOverlay(body, a) {
+  body.gaze.visible = body.label.visible = true;
   const eye = new THREE.Vector3(...a.eye);
   let end = eye.clone().addScaledVector(new THREE.Vector3(...a.gaze), GAZE_LENGTH);
   const target = a.target && (objects.get(a.target) || bodies.get(a.target)?.node);
@@ -177,8 +186,90 @@ function addStandIn(a) {
   bodies.get(a.name).standIn = true;
 }
 
+// The replay: the glb's own animation, scrubbed; the trace's frames for the
+// gaze, tasks and roots, and its events for the log.
+let replay = null;
+let lastNow = 0;
+
+function startReplay(gltf, trace) {
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  for (const clip of gltf.animations) {
+    const action = mixer.clipAction(clip);
+    action.setLoop(THREE.LoopOnce);
+    action.clampWhenFinished = true;
+    action.play();
+  }
+  replay = {mixer, trace, time: 0, playing: false, speed: 1, shown: 0};
+  state.mode = 'replay';
+  state.duration = trace.duration;
+  state.paused = true;
+  $('instruct').hidden = true;
+  $('timeline').hidden = false;
+  const scrub = $('scrub');
+  scrub.max = String(trace.duration);
+  scrub.step = String(1 / trace.fps);
+  scrub.addEventListener('input', () => { replay.time = Number(scrub.value); });
+  const marks = $('marks');
+  for (const m of gazeMarks(trace.events, trace.duration)) {
+    const span = document.createElement('span');
+    span.className = m.level;
+    span.style.left = (100 * m.at).toFixed(3) + '%';
+    span.title = `${m.t.toFixed(2)} s ${m.agent}`;
+    marks.appendChild(span);
+  }
+  state.marks = marks.children.length;
+  showStatus();
+}
+
+function eyesOf(body) {
+  const left = body.joints[joints.indexOf('LeftEye')], right = body.joints[joints.indexOf('RightEye')];
+  if (!left || !right) return null;
+  return left.getWorldPosition(new THREE.Vector3()).add(right.getWorldPosition(new THREE.Vector3())).multiplyScalar(0.5);
+}
+
+function renderReplay(now) {
+  const dt = Math.min((now - lastNow) / 1000, 0.1);
+  if (replay.playing) {
+    replay.time = Math.min(replay.time + dt * replay.speed, replay.trace.duration);
+    if (replay.time >= replay.trace.duration) {
+      replay.playing = false;
+      state.paused = true;
+      showStatus();
+    }
+    $('scrub').value = String(replay.time);
+  }
+  replay.mixer.setTime(replay.time);
+  scene.updateMatrixWorld(true);
+  const frame = frameAt(replay.trace.frames, replay.time);
+  for (const [name, body] of bodies) {
+    const a = frame && frame.agents[name];
+    const eye = a && eyesOf(body);
+    if (!a || !eye) {
+      body.gaze.visible = body.label.visible = false;
+      continue;
+    }
+    drawOverlay(body, {name, root: a.root, eye: eye.toArray(), gaze: a.gaze_dir, target: a.gaze_target, tasks: a.tasks});
+  }
+  // The log holds the events up to the time shown; scrubbing back starts it again.
+  const events = replay.trace.events;
+  if (replay.shown > 0 && events[replay.shown - 1].t > replay.time) {
+    replay.shown = 0;
+    state.log = [];
+    $('log').replaceChildren();
+  }
+  while (replay.shown < events.length && events[replay.shown].t <= replay.time) {
+    const line = describeEvent(events[replay.shown++], [...bodies.keys()]);
+    if (line) addLog(line);
+  }
+  state.t = replay.time;
+  state.ready = true;
+  $('clock').textContent = `${replay.time.toFixed(2)} / ${replay.trace.duration.toFixed(2)} s`;
+}
+
 function render(now) {
-  const s = buffer.sample(now);
+  if (replay) renderReplay(now);
+  lastNow = now;
+  const s = replay ? null : buffer.sample(now);
   if (s) {
     for (const a of s.agents) {
       if (!bodies.has(a.name)) addStandIn(a);
@@ -214,9 +305,10 @@ function render(now) {
 }
 
 function showStatus() {
-  const s = state.connected ? `t ${state.t.toFixed(1)} s · ×${state.speed}${state.paused ? ' · paused' : ''}` : 'reconnecting…';
+  const s = state.mode === 'replay' ? `replay · ×${state.speed}${state.paused ? ' · paused' : ''}`
+      : state.connected ? `t ${state.t.toFixed(1)} s · ×${state.speed}${state.paused ? ' · paused' : ''}` : 'reconnecting…';
   $('status').textContent = s;
-  $('pause').textContent = state.paused ? 'Resume' : 'Pause';
+  $('pause').textContent = state.paused ? (state.mode === 'replay' ? 'Play' : 'Resume') : 'Pause';
 }
 
 async function post(path, body) {
@@ -234,8 +326,19 @@ $('instruct').addEventListener('submit', async (e) => {
   if (!ok) addLog({kind: 'error', text: json.error});
   else if (json.reply) addLog({kind: 'reply', text: json.reply.trimEnd()});
 });
-$('pause').addEventListener('click', () => post('/api/control', {paused: !state.paused}));
-$('speed').addEventListener('change', () => post('/api/control', {speed: Number($('speed').value)}));
+$('pause').addEventListener('click', () => {
+  if (!replay) return post('/api/control', {paused: !state.paused});
+  // At the end, play starts again from the beginning.
+  if (!replay.playing && replay.time >= replay.trace.duration) replay.time = 0;
+  replay.playing = !replay.playing;
+  state.paused = !replay.playing;
+  showStatus();
+});
+$('speed').addEventListener('change', () => {
+  if (!replay) return post('/api/control', {speed: Number($('speed').value)});
+  replay.speed = state.speed = Number($('speed').value);
+  showStatus();
+});
 
 function connect() {
   const source = new EventSource('/api/stream');
@@ -274,7 +377,8 @@ async function start() {
   state.paused = info.paused;
   state.speed = info.speed;
   $('speed').value = String(info.speed);
-  connect();
+  if (info.mode === 'replay') startReplay(gltf, await (await fetch('/api/trace')).json());
+  else connect();
   renderer.setAnimationLoop(render);
 }
 

@@ -5,7 +5,7 @@ find_program(VH_NODE node REQUIRED)
 set(vh $<TARGET_FILE:vhuman>)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The page's interpolation, without a browser.
+# The page's interpolation and trace reading, without a browser.
 add_test(NAME browser.stream_js COMMAND ${VH_NODE} --test ${here}/stream_test.mjs)
 set_tests_properties(browser.stream_js PROPERTIES TIMEOUT 60)
 
@@ -15,6 +15,13 @@ set_tests_properties(browser.stream_js PROPERTIES TIMEOUT 60)
 add_test(NAME browser.live_view
          COMMAND ${VH_NODE} ${here}/view_test.mjs ${vh} ${VH_NPM_DIR}/node_modules ${CMAKE_CURRENT_BINARY_DIR}/live-view.png)
 set_tests_properties(browser.live_view PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
+
+# A finished run played back: every agent's meshes, gaze shifts on the
+# timeline, scrubbing moves the agents and rebuilds the log, Play plays.
+add_test(NAME browser.replay
+         COMMAND ${VH_NODE} ${here}/replay_test.mjs ${vh} ${VH_NPM_DIR}/node_modules
+                 ${PROJECT_SOURCE_DIR}/tests/cli/data/gltf.story ${CMAKE_CURRENT_BINARY_DIR}/replay ${CMAKE_CURRENT_BINARY_DIR}/replay.png)
+set_tests_properties(browser.replay PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77)
 
 # Requests a page would not send get a 4xx with a message; no path reaches
 # the file system.
@@ -33,4 +40,7 @@ add_test(NAME serve.bad_speed COMMAND ${expect} 2 "--speed" ${vh} serve --speed 
 add_test(NAME serve.demo_and_story COMMAND ${expect} 2 "excludes" ${vh} serve --demo ${PROJECT_SOURCE_DIR}/tests/cli/data/passing.story)
 add_test(NAME serve.bad_story COMMAND ${expect} 2 "bad.story:3:[0-9]+: error" ${vh} serve ${PROJECT_SOURCE_DIR}/tests/cli/data/bad.story)
 add_test(NAME serve.bad_host COMMAND ${expect} 1 "cannot listen on 203.0.113.7" ${vh} serve --host 203.0.113.7 --port 0)
-set_tests_properties(serve.bad_port serve.bad_speed serve.demo_and_story serve.bad_story serve.bad_host PROPERTIES TIMEOUT 60)
+add_test(NAME serve.replay_not_a_run COMMAND ${expect} 2 "scene.glb: error: cannot open" ${vh} serve --replay ${here})
+add_test(NAME serve.replay_and_story COMMAND ${expect} 2 "excludes" ${vh} serve --replay ${here} ${PROJECT_SOURCE_DIR}/tests/cli/data/passing.story)
+set_tests_properties(serve.bad_port serve.bad_speed serve.demo_and_story serve.bad_story serve.bad_host
+                     serve.replay_not_a_run serve.replay_and_story PROPERTIES TIMEOUT 60)

@@ -10,7 +10,7 @@ export async function startServe(vhuman, args = []) {
   const port = await new Promise((resolve, reject) => {
     proc.stdout.on('data', (d) => {
       out += d;
-      const m = /live view on http:\/\/[^:]+:(\d+)\//.exec(out);
+      const m = /(?:live view|replay) on http:\/\/[^:]+:(\d+)\//.exec(out);
       if (m) resolve(Number(m[1]));
     });
     proc.on('exit', (code) => reject(new Error(`vhuman serve exited with ${code} before listening: ${err}`)));
