@@ -359,6 +359,28 @@ function connect() {
   });
 }
 
+// For tests that check the rendered image itself: where an agent's Hips are
+// on the canvas (device pixels from the top left), and the median colour of
+// the 5 × 5 pixels around a point of a frame drawn now (read straight after
+// drawing, while the drawing buffer still holds it; the median, so an edge or
+// a gaze line across the patch does not shift it).
+function screenOf(name) {
+  const body = bodies.get(name);
+  if (!body) return null;
+  const p = (body.joints[0] ?? body.node).getWorldPosition(new THREE.Vector3()).project(camera);
+  const {width, height} = renderer.domElement;
+  return [Math.round(((p.x + 1) / 2) * width), Math.round(((1 - p.y) / 2) * height)];
+}
+
+function pixelAt([x, y]) {
+  renderer.render(scene, camera);
+  const gl = renderer.getContext();
+  const px = new Uint8Array(4 * 25);
+  gl.readPixels(x - 2, gl.drawingBufferHeight - 1 - y - 2, 5, 5, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return [0, 1, 2].map((c) => Array.from({length: 25}, (_, i) => px[4 * i + c]).sort((a, b) => a - b)[12]);
+}
+window.vhProbe = {screenOf, pixelAt};
+
 async function start() {
   const info = await (await fetch('/api/state')).json();
   joints = info.joints;

@@ -48,12 +48,25 @@ try {
 
   const lamp = s.objects.lamp;
   const before = dist(s.agents.ava.root, lamp);
+  // The rendered image too: the colour at Ava's Hips on the canvas, now.
+  const spot = await page.evaluate(() => window.vhProbe.screenOf('ava'));
+  const avaColour = await page.evaluate((p) => window.vhProbe.pixelAt(p), spot);
   await page.fill('#text', 'ava, walk to the lamp');
   await page.press('#text', 'Enter');
   await until(async () => dist((await state()).agents.ava.root, lamp) < before - 1.0, 15,
               'ava to come a metre closer to the lamp');
   s = await state();
   check(true, `ava walks to the lamp (${before.toFixed(2)} m → ${dist(s.agents.ava.root, lamp).toFixed(2)} m)`);
+  const colours = await page.evaluate((p) => {
+    const now = window.vhProbe.screenOf('ava');
+    return {now, there: window.vhProbe.pixelAt(now), left: window.vhProbe.pixelAt(p)};
+  }, spot);
+  const diff = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+  // Where she is now looks like her, where she was looks like something else.
+  check(diff(colours.left, avaColour) > diff(colours.there, avaColour) + 30 &&
+        Math.hypot(colours.now[0] - spot[0], colours.now[1] - spot[1]) > 20,
+        `in the rendered image ava's colour (${avaColour}) moved from pixel ${spot} (now ${colours.left}) ` +
+        `to ${colours.now} (${colours.there})`);
   check(s.log.some((l) => l.kind === 'instruction' && l.text.includes('walk to the lamp')), 'the instruction is in the log');
   check(s.log.some((l) => l.agent === 'ava' && /walk to the lamp/.test(l.text)), "ava's narration is in the log");
 
