@@ -71,17 +71,10 @@ void LiveRun::thread_main(std::promise<std::vector<std::uint8_t>> ready) {
       if (options_.on_terminal) options_.on_terminal(runtime::format_narration(n));
     };
     runtime::run_story(options_.story, o);
+  } catch (const std::exception& e) {
+    stopped(std::current_exception(), e.what());
   } catch (...) {
-    if (ready_) {
-      ready_->set_exception(std::current_exception());
-      ready_.reset();
-    } else if (options_.on_terminal) {
-      try {
-        throw;
-      } catch (const std::exception& e) {
-        options_.on_terminal(std::string("vhuman: the simulation stopped: ") + e.what());
-      }
-    }
+    stopped(std::current_exception(), "unknown error");
   }
   session_.reset();
   {
@@ -92,6 +85,17 @@ void LiveRun::thread_main(std::promise<std::vector<std::uint8_t>> ready) {
   }
   finished_ = true;
   wake_.notify_all();
+}
+
+void LiveRun::stopped(std::exception_ptr error, const std::string& what) {
+  if (ready_) {
+    ready_->set_exception(error);
+    ready_.reset();
+    return;
+  }
+  const std::string line = "the simulation stopped: " + what;
+  log("system", "", line, status().t);
+  if (options_.on_terminal) options_.on_terminal("vhuman: " + line);
 }
 
 bool LiveRun::on_tick(runtime::Simulation& sim) {

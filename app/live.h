@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <future>
 #include <memory>
@@ -111,6 +112,9 @@ class LiveRun {
     std::function<void(runtime::Session*)> run;
   };
   void thread_main(std::promise<std::vector<std::uint8_t>> ready);
+  // What ended the run early: before the first tick, start() rethrows it;
+  // after, it is told to the terminal and the page.
+  void stopped(std::exception_ptr error, const std::string& what);
   // The story runner's per-tick hook.
   bool on_tick(runtime::Simulation& sim);
   void run_jobs(runtime::Session* session);
