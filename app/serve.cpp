@@ -154,10 +154,6 @@ bool loopback(const std::string& host) {
   return host == "127.0.0.1" || host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
-}  // namespace
-
-namespace {
-
 // Blocks SIGINT and SIGTERM in this thread and every thread started after,
 // and returns a descriptor they arrive on as readable bytes.
 int stop_signal_fd() {
