@@ -243,31 +243,65 @@ struct Reader {
 
 }  // namespace
 
-std::string bvh_text(const motion::Skeleton& skeleton, std::span<const motion::Pose> frames, float fps) {
-  if (!(fps > 0.0f) || !std::isfinite(fps)) throw std::invalid_argument("bvh_text: fps must be > 0");
+namespace {
+
+// HIERARCHY and the MOTION header; order gets the joints' column order.
+std::string bvh_head(const motion::Skeleton& skeleton, std::size_t frames, float fps, std::vector<std::size_t>& order) {
+  if (!(fps > 0.0f) || !std::isfinite(fps)) throw std::invalid_argument("bvh: fps must be > 0");
   const auto children = children_of(skeleton);
-  std::vector<std::size_t> order;
   depth_first(children, 0, order);
   std::string out = "HIERARCHY\n";
   write_joint(out, skeleton, children, 0, 0);
-  out += "MOTION\nFrames: " + std::to_string(frames.size()) + "\n";
+  out += "MOTION\nFrames: " + std::to_string(frames) + "\n";
   put(out, "Frame Time: %.9g\n", 1.0 / fps);
-  for (const motion::Pose& p : frames) {
-    put_vec(out, p.root);
-    for (std::size_t j : order) {
-      const glm::dvec3 a = zxy_angles(p.rotation[j]) * kRadToDeg;
-      put(out, " %.6f", a.z);
-      put(out, " %.6f", a.x);
-      put(out, " %.6f", a.y);
-    }
-    out += "\n";
+  return out;
+}
+
+void append_frame(std::string& out, const motion::Pose& p, const std::vector<std::size_t>& order) {
+  put_vec(out, p.root);
+  for (std::size_t j : order) {
+    const glm::dvec3 a = zxy_angles(p.rotation[j]) * kRadToDeg;
+    put(out, " %.6f", a.z);
+    put(out, " %.6f", a.x);
+    put(out, " %.6f", a.y);
   }
+  out += "\n";
+}
+
+}  // namespace
+
+std::string bvh_text(const motion::Skeleton& skeleton, std::span<const motion::Pose> frames, float fps) {
+  std::vector<std::size_t> order;
+  std::string out = bvh_head(skeleton, frames.size(), fps, order);
+  for (const motion::Pose& p : frames) append_frame(out, p, order);
   return out;
 }
 
 void write_bvh(const std::string& path, const motion::Skeleton& skeleton, std::span<const motion::Pose> frames,
                float fps) {
-  write_file_atomic(path, bvh_text(skeleton, frames, fps));
+  write_bvh(path, skeleton, frames.size(), [&](std::size_t first, std::span<motion::Pose> out) {
+    std::copy_n(frames.begin() + static_cast<std::ptrdiff_t>(first), out.size(), out.begin());
+  }, fps);
+}
+
+void write_bvh(const std::string& path, const motion::Skeleton& skeleton, std::size_t frames,
+               const PoseReader& poses, float fps) {
+  // Poses read and lines formatted a block at a time: memory stays flat in the
+  // run's length (a block is about 0.4 MB of poses and 0.7 MB of text).
+  constexpr std::size_t kBlock = 1024;
+  std::vector<std::size_t> order;
+  AtomicFile file(path);
+  file.write(bvh_head(skeleton, frames, fps, order));
+  std::vector<motion::Pose> block;
+  std::string text;
+  for (std::size_t first = 0; first < frames; first += kBlock) {
+    block.resize(std::min(kBlock, frames - first));
+    poses(first, block);
+    text.clear();
+    for (const motion::Pose& p : block) append_frame(text, p, order);
+    file.write(text);
+  }
+  file.commit();
 }
 
 BvhMotion parse_bvh(std::string_view text, const std::string& file) {

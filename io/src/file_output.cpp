@@ -11,43 +11,89 @@
 #include <system_error>
 
 namespace vh::io {
+namespace {
 
-void write_file_atomic(const std::string& path, std::string_view bytes) {
-  const std::string tmp = path + ".tmp";
+constexpr std::size_t kGather = std::size_t{1} << 20;  // bytes gathered before a write(2)
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
   // Created here or not at all: O_EXCL refuses a file or link already at the
   // temporary name (a link planted there would otherwise redirect the bytes
   // anywhere), O_NOFOLLOW a link in its last component.
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-  if (fd < 0) {
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
     if (errno == EEXIST)
-      throw std::runtime_error("cannot write " + path + ": " + tmp +
+      throw std::runtime_error("cannot write " + path_ + ": " + tmp_ +
                                " is in the way (left by a run that was killed? remove it)");
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
   }
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  int err = 0;
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      err = n < 0 ? errno : EIO;
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  std::remove(tmp_.c_str());
+}
+
+void AtomicFile::fail(int err) {
+  ::close(fd_);
+  fd_ = -1;
+  std::remove(tmp_.c_str());
+  throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(err));
+}
+
+void AtomicFile::write_at(std::uint64_t offset, const void* data, std::size_t n) {
+  if (fd_ < 0) throw std::logic_error("AtomicFile: written after commit or failure");
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::pwrite(fd_, p, n, static_cast<off_t>(offset));
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) fail(w < 0 ? errno : EIO);
+    p += w;
+    offset += static_cast<std::uint64_t>(w);
+    n -= static_cast<std::size_t>(w);
   }
-  if (::close(fd) != 0 && err == 0) err = errno;
-  if (err != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(err));
+}
+
+void AtomicFile::flush() {
+  if (pending_.empty()) return;
+  write_at(end_, pending_.data(), pending_.size());
+  end_ += pending_.size();
+  pending_.clear();
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  if (pending_.size() + bytes.size() > kGather) flush();
+  if (bytes.size() >= kGather) {
+    write_at(end_, bytes.data(), bytes.size());
+    end_ += bytes.size();
+    return;
+  }
+  pending_.append(bytes);
+}
+
+void AtomicFile::commit() {
+  flush();
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int err = errno;
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(err));
   }
   std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  std::filesystem::rename(tmp_, path_, ec);
   if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + ec.message());
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("cannot write " + path_ + ": " + ec.message());
   }
+}
+
+void write_file_atomic(const std::string& path, std::string_view bytes) {
+  AtomicFile f(path);
+  f.write(bytes);
+  f.commit();
 }
 
 void ensure_directory(const std::string& path) {

@@ -4,15 +4,19 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
+#include <type_traits>
 #include <sstream>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include "vh/base/angles.h"
 #include "vh/io/file_output.h"
+#include "spool.h"
 
 namespace vh::io {
 namespace {
@@ -168,6 +172,10 @@ MeshData segment_mesh(const glm::vec3& to, float r) {
   return m;
 }
 
+// What the glb's binary chunk holds, in order: small pieces (meshes, a few
+// keys) kept as bytes, and the per-tick channels, which only reserve their
+// place here and are filled from the recorder's spools when the file is
+// written (GltfRecorder::serialise).
 class ModelBuilder {
  public:
   ModelBuilder() {
@@ -176,38 +184,65 @@ class ModelBuilder {
     model.buffers.emplace_back();
   }
 
-  int view(const void* data, std::size_t bytes, int target) {
-    auto& buf = model.buffers[0].data;
-    while (buf.size() % 4) buf.push_back(0);
+  struct Piece {
+    std::uint64_t offset;
+    std::vector<unsigned char> bytes;
+  };
+
+  // A buffer view of `bytes` at the next 4-byte boundary; returns its index,
+  // and its offset in the binary chunk through `offset`.
+  int reserve(std::size_t bytes, int target, std::uint64_t* offset = nullptr) {
+    size = (size + 3) / 4 * 4;
     tinygltf::BufferView v;
     v.buffer = 0;
-    v.byteOffset = buf.size();
+    v.byteOffset = static_cast<std::size_t>(size);
     v.byteLength = bytes;
     v.target = target;
-    const auto* p = static_cast<const unsigned char*>(data);
-    buf.insert(buf.end(), p, p + bytes);
+    if (offset) *offset = size;
+    size += bytes;
     model.bufferViews.push_back(v);
     return static_cast<int>(model.bufferViews.size()) - 1;
   }
 
-  // Float accessor of `comps` components (1, 3 or 4); min/max when asked.
-  int floats(const std::vector<float>& data, int comps, int target, bool bounds) {
+  int view(const void* data, std::size_t bytes, int target) {
+    std::uint64_t at = 0;
+    int v = reserve(bytes, target, &at);
+    const auto* p = static_cast<const unsigned char*>(data);
+    pieces.push_back({at, {p, p + bytes}});
+    return v;
+  }
+
+  int accessor(int view, std::size_t count, int comps) {
     tinygltf::Accessor a;
-    a.bufferView = view(data.data(), data.size() * sizeof(float), target);
+    a.bufferView = view;
     a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-    a.count = data.size() / static_cast<std::size_t>(comps);
+    a.count = count;
     a.type = comps == 1 ? TINYGLTF_TYPE_SCALAR : comps == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
-    if (bounds) {
-      a.minValues.assign(static_cast<std::size_t>(comps), 1e30);
-      a.maxValues.assign(static_cast<std::size_t>(comps), -1e30);
-      for (std::size_t i = 0; i < data.size(); ++i) {
-        std::size_t c = i % static_cast<std::size_t>(comps);
-        a.minValues[c] = std::min(a.minValues[c], static_cast<double>(data[i]));
-        a.maxValues[c] = std::max(a.maxValues[c], static_cast<double>(data[i]));
-      }
-    }
     model.accessors.push_back(a);
     return static_cast<int>(model.accessors.size()) - 1;
+  }
+
+  // Float accessor of `comps` components (1, 3 or 4); min/max when asked.
+  int floats(const std::vector<float>& data, int comps, int target, bool bounds) {
+    int a = accessor(view(data.data(), data.size() * sizeof(float), target), data.size() / static_cast<std::size_t>(comps),
+                     comps);
+    if (bounds) {
+      tinygltf::Accessor& acc = model.accessors.back();
+      acc.minValues.assign(static_cast<std::size_t>(comps), 1e30);
+      acc.maxValues.assign(static_cast<std::size_t>(comps), -1e30);
+      for (std::size_t i = 0; i < data.size(); ++i) {
+        std::size_t c = i % static_cast<std::size_t>(comps);
+        acc.minValues[c] = std::min(acc.minValues[c], static_cast<double>(data[i]));
+        acc.maxValues[c] = std::max(acc.maxValues[c], static_cast<double>(data[i]));
+      }
+    }
+    return a;
+  }
+
+  // A float accessor whose `count` values of `comps` components are written
+  // later at `offset`.
+  int deferred(std::size_t count, int comps, std::uint64_t& offset) {
+    return accessor(reserve(count * static_cast<std::size_t>(comps) * sizeof(float), 0, &offset), count, comps);
   }
 
   int material(const std::string& name, const glm::vec3& color) {
@@ -265,6 +300,8 @@ class ModelBuilder {
   }
 
   tinygltf::Model model;
+  std::vector<Piece> pieces;
+  std::uint64_t size = 0;  // bytes of the binary chunk laid out so far
 };
 
 std::vector<double> vec(const glm::vec3& v) { return {v.x, v.y, v.z}; }
@@ -275,78 +312,128 @@ std::vector<double> quat(const glm::quat& q) {
 
 }  // namespace
 
+// Per-tick samples wait in spools (spool.h), a few MiB in memory and the rest
+// in temporary files, so a run's memory does not grow with its length; the glb
+// is written from them channel by channel.
 struct GltfRecorder::Impl {
+  // One object's sample at one tick: where it is (or was last, once removed).
+  struct ObjectSample {
+    glm::vec3 position;
+    float yaw;
+  };
   struct ObjectTrack {
     world::ObjectId id;
     world::ObjectDesc desc;  // as captured
-    std::vector<glm::vec3> position;
-    std::vector<float> yaw;
-    std::vector<bool> present;
+    ObjectSample first{}, last{};
+    bool moves = false;                // a sample differs from the first
+    std::optional<std::size_t> gone;  // the first tick it was absent
   };
   struct AgentTrack {
     std::string name;
     motion::Skeleton skeleton;
     glm::vec3 color;
     std::size_t first = 0;  // frame index of the first pose
-    std::vector<motion::Pose> poses;
+    motion::Pose first_pose;
+    std::vector<std::uint64_t> at;  // where each pose is in `poses`
   };
+  static_assert(std::is_trivially_copyable_v<motion::Pose> && std::is_trivially_copyable_v<ObjectSample>);
+
   float fps;
   std::size_t frames = 0;
   std::vector<ObjectTrack> objects;
   std::vector<AgentTrack> agents;
+  Spool object_samples{kSpoolMemoryBytes};  // every object each tick, in `objects` order
+  Spool poses{kSpoolMemoryBytes};
+
+  // Samples kept in memory per spool before they go to its temporary file.
+  static constexpr std::size_t kSpoolMemoryBytes = std::size_t{4} << 20;
+
+  motion::Pose pose(const AgentTrack& t, std::size_t i) const {
+    motion::Pose p;
+    poses.read(t.at[i], &p, sizeof p);
+    return p;
+  }
 };
 
 GltfRecorder::GltfRecorder(const world::World& world, float fps) : impl_(std::make_unique<Impl>()) {
   if (!(fps > 0.0f)) throw std::invalid_argument("GltfRecorder: fps must be > 0");
   impl_->fps = fps;
-  world.for_each([&](const world::Object& o) { impl_->objects.push_back({o.id, o.desc, {}, {}, {}}); });
+  world.for_each([&](const world::Object& o) {
+    Impl::ObjectSample now{o.desc.position, o.desc.yaw};
+    impl_->objects.push_back({o.id, o.desc, now, now, false, std::nullopt});
+  });
 }
 
 GltfRecorder::~GltfRecorder() = default;
 
 std::size_t GltfRecorder::frame_count() const { return impl_->frames; }
 
-std::span<const motion::Pose> GltfRecorder::poses(const std::string& name) const {
+std::size_t GltfRecorder::pose_count(const std::string& name) const {
   for (const Impl::AgentTrack& t : impl_->agents)
-    if (t.name == name) return t.poses;
-  return {};
+    if (t.name == name) return t.at.size();
+  return 0;
+}
+
+void GltfRecorder::read_poses(const std::string& name, std::size_t first, std::span<motion::Pose> out) const {
+  for (const Impl::AgentTrack& t : impl_->agents)
+    if (t.name == name) {
+      if (first + out.size() > t.at.size()) break;
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = impl_->pose(t, first + i);
+      return;
+    }
+  throw std::out_of_range("GltfRecorder::read_poses: no such poses of " + name);
 }
 
 void GltfRecorder::sample(const world::World& world, std::span<const GltfAgentFrame> agents) {
-  for (auto& t : impl_->objects) {
+  Impl& im = *impl_;
+  for (auto& t : im.objects) {
     const world::Object* o = world.get(t.id);
-    t.present.push_back(o != nullptr);
-    t.position.push_back(o ? o->desc.position : (t.position.empty() ? t.desc.position : t.position.back()));
-    t.yaw.push_back(o ? o->desc.yaw : (t.yaw.empty() ? t.desc.yaw : t.yaw.back()));
+    if (o) t.last = {o->desc.position, o->desc.yaw};
+    else if (!t.gone) t.gone = im.frames;
+    if (im.frames == 0) t.first = t.last;
+    else if (t.last.position != t.first.position || t.last.yaw != t.first.yaw) t.moves = true;
+    im.object_samples.append(&t.last, sizeof t.last);
   }
   for (const GltfAgentFrame& a : agents) {
-    auto it = std::find_if(impl_->agents.begin(), impl_->agents.end(),
+    auto it = std::find_if(im.agents.begin(), im.agents.end(),
                            [&](const Impl::AgentTrack& t) { return t.name == a.name; });
-    if (it == impl_->agents.end()) {
-      impl_->agents.push_back({a.name, *a.skeleton, a.color, impl_->frames, {}});
-      it = impl_->agents.end() - 1;
+    if (it == im.agents.end()) {
+      im.agents.push_back({a.name, *a.skeleton, a.color, im.frames, *a.pose, {}});
+      it = im.agents.end() - 1;
     }
-    it->poses.push_back(*a.pose);
+    it->at.push_back(im.poses.append(a.pose, sizeof(motion::Pose)));
   }
-  ++impl_->frames;
+  ++im.frames;
 }
 
 std::vector<std::uint8_t> GltfRecorder::glb() const {
-  const std::string bytes = glb_bytes();
-  return {bytes.begin(), bytes.end()};
+  std::vector<std::uint8_t> bytes;
+  serialise([&](std::uint64_t offset, const void* data, std::size_t n) {
+    if (bytes.size() < offset + n) bytes.resize(static_cast<std::size_t>(offset + n));
+    std::memcpy(bytes.data() + offset, data, n);
+  });
+  return bytes;
 }
 
-// The GLB as one string. The model (all samples as floats) is freed before
-// the bytes are taken from the stream, and they are moved out, not copied:
-// at the peak a run holds the model and the stream, not four copies of the
-// samples (a 1-hour run's are about 190 MB each).
-std::string GltfRecorder::glb_bytes() const {
-  std::ostringstream os;
-  serialise(os);
-  return std::move(os).str();
+void GltfRecorder::write(const std::string& path) const {
+  AtomicFile file(path);
+  serialise([&](std::uint64_t offset, const void* data, std::size_t n) { file.write_at(offset, data, n); });
+  file.commit();
 }
 
-void GltfRecorder::serialise(std::ostream& os) const {
+namespace {
+
+// Little-endian 32-bit words of the GLB header and chunk headers.
+void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+}
+
+// Per-tick channel values are produced this many ticks at a time.
+constexpr std::size_t kBlock = 2048;
+
+}  // namespace
+
+void GltfRecorder::serialise(const Output& out) const {
   const Impl& im = *impl_;
   ModelBuilder b;
   b.model.scenes.emplace_back();
@@ -355,47 +442,63 @@ void GltfRecorder::serialise(std::ostream& os) const {
   tinygltf::Animation anim;
   anim.name = "run";
 
-  // Sample times, shared by every channel that covers the whole run.
+  // Channels filled after the layout is known: where each goes in the binary
+  // chunk.
+  struct TimeFill {
+    std::uint64_t offset;
+    std::size_t first, count;
+  };
+  struct ObjectFill {
+    std::size_t object;
+    std::uint64_t translation, rotation;
+  };
+  struct AgentFill {
+    std::size_t agent;
+    std::uint64_t translation;
+    std::array<std::uint64_t, motion::kJointCount> rotation;
+  };
+  std::vector<TimeFill> time_fills;
+  std::vector<ObjectFill> object_fills;
+  std::vector<AgentFill> agent_fills;
+
+  // Sample times, shared by every channel that covers the whole run; the
+  // bounds are the first and last (the times rise).
   auto times_from = [&](std::size_t first, std::size_t count) {
-    std::vector<float> t(count);
-    for (std::size_t i = 0; i < count; ++i) t[i] = static_cast<float>(first + i) / im.fps;
-    return b.floats(t, 1, 0, true);
+    TimeFill f{0, first, count};
+    int a = b.deferred(count, 1, f.offset);
+    b.model.accessors.back().minValues = {static_cast<double>(static_cast<float>(first) / im.fps)};
+    b.model.accessors.back().maxValues = {static_cast<double>(static_cast<float>(first + count - 1) / im.fps)};
+    time_fills.push_back(f);
+    return a;
   };
   int all_times = im.frames > 0 ? times_from(0, im.frames) : -1;
 
-  for (const auto& t : im.objects) {
+  for (std::size_t k = 0; k < im.objects.size(); ++k) {
+    const auto& t = im.objects[k];
     const world::ObjectDesc& d = t.desc;
     int node = b.node(d.name, -1);
     b.model.nodes[static_cast<std::size_t>(node)].mesh = b.mesh(d.name, shape_mesh(d.shape), b.material(d.name, d.color));
-    glm::vec3 p0 = t.position.empty() ? d.position : t.position.front();
-    float y0 = t.yaw.empty() ? d.yaw : t.yaw.front();
-    b.model.nodes[static_cast<std::size_t>(node)].translation = vec(p0);
-    b.model.nodes[static_cast<std::size_t>(node)].rotation = quat(glm::angleAxis(y0, glm::vec3(0, 1, 0)));
+    b.model.nodes[static_cast<std::size_t>(node)].translation = vec(t.first.position);
+    b.model.nodes[static_cast<std::size_t>(node)].rotation = quat(glm::angleAxis(t.first.yaw, glm::vec3(0, 1, 0)));
     if (im.frames == 0) continue;
-    bool moves = std::any_of(t.position.begin(), t.position.end(), [&](const glm::vec3& p) { return p != p0; }) ||
-                 std::any_of(t.yaw.begin(), t.yaw.end(), [&](float y) { return y != y0; });
-    if (moves) {
-      std::vector<float> pos, rot;
-      for (std::size_t i = 0; i < im.frames; ++i) {
-        pos.insert(pos.end(), {t.position[i].x, t.position[i].y, t.position[i].z});
-        glm::quat q = glm::angleAxis(t.yaw[i], glm::vec3(0, 1, 0));
-        rot.insert(rot.end(), {q.x, q.y, q.z, q.w});
-      }
-      b.channel(anim, node, "translation", all_times, b.floats(pos, 3, 0, false), "LINEAR");
-      b.channel(anim, node, "rotation", all_times, b.floats(rot, 4, 0, false), "LINEAR");
+    if (t.moves) {
+      ObjectFill f{k, 0, 0};
+      b.channel(anim, node, "translation", all_times, b.deferred(im.frames, 3, f.translation), "LINEAR");
+      b.channel(anim, node, "rotation", all_times, b.deferred(im.frames, 4, f.rotation), "LINEAR");
+      object_fills.push_back(f);
     }
-    auto gone = std::find(t.present.begin(), t.present.end(), false);
-    if (gone != t.present.end()) {
+    if (t.gone) {
       // Shown until removed, then at scale 0 (a STEP key at the removal).
-      std::size_t k = static_cast<std::size_t>(gone - t.present.begin());
-      std::vector<float> times = {0.0f, static_cast<float>(k) / im.fps};
-      if (k == 0) times = {0.0f};
-      std::vector<float> scale = k == 0 ? std::vector<float>{0, 0, 0} : std::vector<float>{1, 1, 1, 0, 0, 0};
+      std::size_t g = *t.gone;
+      std::vector<float> times = {0.0f, static_cast<float>(g) / im.fps};
+      if (g == 0) times = {0.0f};
+      std::vector<float> scale = g == 0 ? std::vector<float>{0, 0, 0} : std::vector<float>{1, 1, 1, 0, 0, 0};
       b.channel(anim, node, "scale", b.floats(times, 1, 0, true), b.floats(scale, 3, 0, false), "STEP");
     }
   }
 
-  for (const auto& a : im.agents) {
+  for (std::size_t k = 0; k < im.agents.size(); ++k) {
+    const auto& a = im.agents[k];
     int root = b.node(a.name, -1);
     int mat = b.material(a.name, a.color);
     const float s = a.skeleton.height / 1.75f;
@@ -404,7 +507,7 @@ void GltfRecorder::serialise(std::ostream& os) const {
       int parent = a.skeleton.parent[j] < 0 ? root : nodes[static_cast<std::size_t>(a.skeleton.parent[j])];
       nodes[j] = b.node(motion::joint_name(static_cast<Joint>(j)), parent);
       b.model.nodes[static_cast<std::size_t>(nodes[j])].translation =
-          vec(j == index(Joint::Hips) ? a.poses.front().root : a.skeleton.offset[j]);
+          vec(j == index(Joint::Hips) ? a.first_pose.root : a.skeleton.offset[j]);
     }
     // One segment per bone, to each child (leaves: to the end of the hand,
     // head and toe).
@@ -429,19 +532,13 @@ void GltfRecorder::serialise(std::ostream& os) const {
         b.model.nodes[static_cast<std::size_t>(seg)].mesh = b.mesh(name, segment_mesh(ends[e], r), mat);
       }
     }
-    if (a.poses.empty()) continue;
-    int times = a.first == 0 && a.poses.size() == im.frames ? all_times : times_from(a.first, a.poses.size());
-    std::vector<float> root_pos;
-    for (const auto& p : a.poses) root_pos.insert(root_pos.end(), {p.root.x, p.root.y, p.root.z});
-    b.channel(anim, nodes[index(Joint::Hips)], "translation", times, b.floats(root_pos, 3, 0, false), "LINEAR");
-    for (std::size_t j = 0; j < motion::kJointCount; ++j) {
-      std::vector<float> rot;
-      for (const auto& p : a.poses) {
-        glm::quat q = glm::normalize(p.rotation[j]);
-        rot.insert(rot.end(), {q.x, q.y, q.z, q.w});
-      }
-      b.channel(anim, nodes[j], "rotation", times, b.floats(rot, 4, 0, false), "LINEAR");
-    }
+    const std::size_t n = a.at.size();
+    int times = a.first == 0 && n == im.frames ? all_times : times_from(a.first, n);
+    AgentFill f{k, 0, {}};
+    b.channel(anim, nodes[index(Joint::Hips)], "translation", times, b.deferred(n, 3, f.translation), "LINEAR");
+    for (std::size_t j = 0; j < motion::kJointCount; ++j)
+      b.channel(anim, nodes[j], "rotation", times, b.deferred(n, 4, f.rotation[j]), "LINEAR");
+    agent_fills.push_back(f);
     if (a.first > 0) {
       // Not there until entering.
       std::vector<float> t = {0.0f, static_cast<float>(a.first) / im.fps};
@@ -450,11 +547,96 @@ void GltfRecorder::serialise(std::ostream& os) const {
   }
   if (!anim.channels.empty()) b.model.animations.push_back(anim);
 
+  // tinygltf writes the JSON (the buffer left empty); the buffer's length is
+  // then set to the laid-out size, since the bytes are written here.
+  std::ostringstream json_text;
   tinygltf::TinyGLTF gltf;
-  if (!gltf.WriteGltfSceneToStream(&b.model, os, false, true))
+  if (!gltf.WriteGltfSceneToStream(&b.model, json_text, false, false))
     throw std::runtime_error("glTF: tinygltf could not serialise the scene");
-}
+  nlohmann::json doc = nlohmann::json::parse(json_text.str());
+  const std::uint64_t bin = (b.size + 3) / 4 * 4;
+  doc["buffers"][0] = {{"byteLength", b.size}};
+  std::string content = doc.dump();
+  content.resize((content.size() + 3) / 4 * 4, ' ');
+  if (bin + content.size() + 28 > UINT32_MAX)
+    throw std::runtime_error("glTF: the scene is past the 4 GiB a glb can hold");
 
-void GltfRecorder::write(const std::string& path) const { write_file_atomic(path, glb_bytes()); }
+  std::vector<unsigned char> head;
+  put_u32(head, 0x46546C67);  // "glTF"
+  put_u32(head, 2);
+  put_u32(head, static_cast<std::uint32_t>(12 + 8 + content.size() + (bin ? 8 + bin : 0)));
+  put_u32(head, static_cast<std::uint32_t>(content.size()));
+  put_u32(head, 0x4E4F534A);  // "JSON"
+  head.insert(head.end(), content.begin(), content.end());
+  if (bin) {
+    put_u32(head, static_cast<std::uint32_t>(bin));
+    put_u32(head, 0x004E4942);  // "BIN"
+  }
+  out(0, head.data(), head.size());
+  if (!bin) return;
+  const std::uint64_t base = head.size();
+  if (bin > b.size) {
+    const std::uint32_t zero = 0;
+    out(base + b.size, &zero, static_cast<std::size_t>(bin - b.size));
+  }
+  for (const ModelBuilder::Piece& p : b.pieces) out(base + p.offset, p.bytes.data(), p.bytes.size());
+
+  std::vector<float> values;
+  auto put_floats = [&](std::uint64_t offset, std::size_t first, std::size_t comps) {
+    out(base + offset + first * comps * sizeof(float), values.data(), values.size() * sizeof(float));
+  };
+  for (const TimeFill& f : time_fills)
+    for (std::size_t i = 0; i < f.count; i += kBlock) {
+      values.clear();
+      for (std::size_t k = i; k < std::min(f.count, i + kBlock); ++k)
+        values.push_back(static_cast<float>(f.first + k) / im.fps);
+      put_floats(f.offset, i, 1);
+    }
+
+  if (!object_fills.empty()) {
+    std::vector<Impl::ObjectSample> block;
+    const std::size_t per_tick = im.objects.size();
+    for (std::size_t i = 0; i < im.frames; i += kBlock) {
+      const std::size_t n = std::min(kBlock, im.frames - i);
+      block.resize(n * per_tick);
+      im.object_samples.read(i * per_tick * sizeof(Impl::ObjectSample), block.data(),
+                             block.size() * sizeof(Impl::ObjectSample));
+      for (const ObjectFill& f : object_fills) {
+        values.clear();
+        for (std::size_t t = 0; t < n; ++t) {
+          const glm::vec3& p = block[t * per_tick + f.object].position;
+          values.insert(values.end(), {p.x, p.y, p.z});
+        }
+        put_floats(f.translation, i, 3);
+        values.clear();
+        for (std::size_t t = 0; t < n; ++t) {
+          glm::quat q = glm::angleAxis(block[t * per_tick + f.object].yaw, glm::vec3(0, 1, 0));
+          values.insert(values.end(), {q.x, q.y, q.z, q.w});
+        }
+        put_floats(f.rotation, i, 4);
+      }
+    }
+  }
+
+  std::vector<motion::Pose> block;
+  for (const AgentFill& f : agent_fills) {
+    const Impl::AgentTrack& a = im.agents[f.agent];
+    for (std::size_t i = 0; i < a.at.size(); i += kBlock) {
+      block.resize(std::min(kBlock, a.at.size() - i));
+      for (std::size_t t = 0; t < block.size(); ++t) block[t] = im.pose(a, i + t);
+      values.clear();
+      for (const motion::Pose& p : block) values.insert(values.end(), {p.root.x, p.root.y, p.root.z});
+      put_floats(f.translation, i, 3);
+      for (std::size_t j = 0; j < motion::kJointCount; ++j) {
+        values.clear();
+        for (const motion::Pose& p : block) {
+          glm::quat q = glm::normalize(p.rotation[j]);
+          values.insert(values.end(), {q.x, q.y, q.z, q.w});
+        }
+        put_floats(f.rotation[j], i, 4);
+      }
+    }
+  }
+}
 
 }  // namespace vh::io

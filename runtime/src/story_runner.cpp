@@ -715,10 +715,14 @@ RunSummary StoryRun::run() {
     return folder->path(name);
   };
   sim_->write_trace(written("trace.json"));
-  // The poses the glTF recorder keeps: a run holds each agent's once.
-  for (const auto& a : sim_->agents())
-    io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, gltf_->poses(a->body.name),
+  // The poses the glTF recorder keeps: a run holds each agent's once, and
+  // the BVH and glb are streamed from them.
+  for (const auto& a : sim_->agents()) {
+    const std::string& name = a->body.name;
+    io::write_bvh(written(name + ".bvh"), a->body.skeleton, gltf_->pose_count(name),
+                  [&](std::size_t first, std::span<motion::Pose> poses) { gltf_->read_poses(name, first, poses); },
                   static_cast<float>(so.fps));
+  }
   gltf_->write(written("scene.glb"));
   if (sheet.size() > 0) sheet.write(written("sheet.png"));
   folder->commit();

@@ -92,3 +92,15 @@ vh_cli_test(image_plugin_not_a_library 1 "^  .*/passing\\.story: invalid ELF hea
 # No image asked for, no plugin needed.
 vh_cli_test(image_plugin_not_needed 0 "wrote .*/scene\\.glb"
             env VH_IMAGE_PLUGIN=/nonexistent/libvh_image_oiio.so ${vh} run ${data}/gltf.story --out ${work}/noimages)
+
+# Memory flat in simulated time (issue #19, docs/reliability.md): a 15-minute
+# run of two agents with all its outputs peaks within 15 MB of a 1-minute one
+# (were the poses kept, they alone would add about 75 MB). Not under
+# AddressSanitizer, whose quarantine makes RSS meaningless.
+if(NOT ASAN)
+  add_executable(peak_rss peak_rss.cpp)
+  target_link_libraries(peak_rss PRIVATE vh::warnings)
+  add_test(NAME cli.long_run_memory_flat
+           COMMAND peak_rss 15 ${data}/memory/minute.story ${data}/memory/quarter_hour.story -- ${vh} ${work}/memory)
+  set_tests_properties(cli.long_run_memory_flat PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "peak_rss: flat")
+endif()

@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <span>
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
@@ -239,6 +243,81 @@ TEST(ContactSheet, TilesFramesInRowsWithLabels) {
   other.height = 10;
   other.rgb.assign(300, 0);
   EXPECT_THROW(sheet.add(other, 2.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vh::io
+
+namespace vh::io {
+namespace {
+
+// A run long enough that the samples go to the recorder's temporary files
+// (past 4 MiB of poses): the file written by streaming is the glb() bytes, the
+// animation carries every tick's pose, and the poses read back are the ones
+// recorded (the BVH's input).
+TEST(GltfLongRun, StreamedSamplesComeBackExactly) {
+  world::World w;
+  world::ObjectDesc ball;
+  ball.name = "ball";
+  ball.category = "ball";
+  ball.shape = {world::ShapeKind::Sphere, glm::vec3(0.22f), {}};
+  ball.flags = world::kMovable;
+  const world::ObjectId id = w.add(ball);
+  const motion::Skeleton skeleton = motion::Skeleton::humanoid(1.7f);
+  const std::size_t frames = 12000;  // 12000 poses of ~400 B: past the 4 MiB kept in memory
+  auto pose_at = [&](std::size_t f) {
+    motion::Pose p = motion::rest_pose(skeleton);
+    p.root.z += 0.001f * static_cast<float>(f);
+    p.rotation[index(Joint::LeftArm)] = glm::angleAxis(1e-4f * static_cast<float>(f), glm::vec3(0, 0, 1));
+    return p;
+  };
+  GltfRecorder rec(w, 60.0f);
+  for (std::size_t f = 0; f < frames; ++f) {
+    w.set_transform(id, {0.0f, 0.0f, 0.0005f * static_cast<float>(f)}, 0.0f, f);
+    const motion::Pose p = pose_at(f);
+    const GltfAgentFrame a{"ava", &skeleton, &p, {0.5f, 0.1f, 0.3f}};
+    rec.sample(w, std::span<const GltfAgentFrame>(&a, 1));
+  }
+  ASSERT_EQ(rec.pose_count("ava"), frames);
+  EXPECT_EQ(rec.pose_count("nobody"), 0u);
+  std::vector<motion::Pose> back(3);
+  rec.read_poses("ava", 11000, back);
+  EXPECT_EQ(back[2].root, pose_at(11002).root);
+  EXPECT_EQ(back[0].rotation[index(Joint::LeftArm)], pose_at(11000).rotation[index(Joint::LeftArm)]);
+  EXPECT_THROW(rec.read_poses("ava", frames - 1, back), std::out_of_range);
+
+  const std::vector<std::uint8_t> glb = rec.glb();
+  const auto dir = std::filesystem::temp_directory_path() / "vh_io_gltf_long";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "scene.glb").string();
+  rec.write(path);
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(file == glb);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&m, &err, &warn, glb.data(), static_cast<unsigned>(glb.size()))) << err;
+  int hips = -1, arm = -1, ball_node = -1;
+  node(m, "Hips", &hips);
+  node(m, "LeftArm", &arm);
+  node(m, "ball", &ball_node);
+  std::vector<float> times;
+  const std::vector<float> root = channel(m, hips, "translation", nullptr, &times);
+  ASSERT_EQ(root.size(), 3 * frames);
+  ASSERT_EQ(times.size(), frames);
+  EXPECT_FLOAT_EQ(times[9000], 9000.0f / 60.0f);
+  for (std::size_t f : {std::size_t{0}, std::size_t{2047}, std::size_t{2048}, std::size_t{9999}, frames - 1})
+    EXPECT_EQ(root[3 * f + 2], pose_at(f).root.z) << f;
+  const std::vector<float> rot = channel(m, arm, "rotation");
+  ASSERT_EQ(rot.size(), 4 * frames);
+  EXPECT_NEAR(rot[4 * 11999 + 2], glm::normalize(pose_at(11999).rotation[index(Joint::LeftArm)]).z, 1e-7);
+  const std::vector<float> ball_at = channel(m, ball_node, "translation");
+  ASSERT_EQ(ball_at.size(), 3 * frames);
+  EXPECT_EQ(ball_at[3 * 7000 + 2], 0.0005f * 7000.0f);
 }
 
 }  // namespace

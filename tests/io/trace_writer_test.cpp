@@ -28,6 +28,43 @@ TEST(FileOutput, UnwritablePathThrowsAndLeavesNothing) {
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
 
+// A file written in pieces: appended text gathered past the 1 MiB buffer,
+// bytes placed at offsets past the end and over appended ones; until commit
+// the old file stays, and an AtomicFile dropped uncommitted leaves nothing.
+TEST(FileOutput, PiecewiseFileCommitsOrLeavesTheOldOne) {
+  auto dir = temp_dir("pieces");
+  std::string path = (dir / "p.bin").string();
+  write_file_atomic(path, "old");
+  const std::string big(std::size_t{3} << 19, 'x');  // 1.5 MiB
+  {
+    AtomicFile f(path);
+    f.write("head:");
+    f.write(big);
+    f.write_at(big.size() + 10, "end", 3);
+    f.write_at(0, "H", 1);
+    std::ifstream still(path);
+    std::stringstream ss;
+    ss << still.rdbuf();
+    EXPECT_EQ(ss.str(), "old");
+    f.commit();
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string got = ss.str();
+  ASSERT_EQ(got.size(), big.size() + 13);
+  EXPECT_EQ(got.substr(0, 6), "Head:x");
+  EXPECT_EQ(got.substr(got.size() - 3), "end");
+  EXPECT_EQ(got[big.size() + 4], 'x');   // the last appended byte
+  EXPECT_EQ(got[big.size() + 7], '\0');  // never written: zero
+  { AtomicFile dropped(path); dropped.write("never"); }
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  std::ifstream again(path, std::ios::binary);
+  std::stringstream s2;
+  s2 << again.rdbuf();
+  EXPECT_EQ(s2.str(), got);
+}
+
 TEST(FileOutput, WritesAndReplacesAtomically) {
   auto dir = temp_dir("atomic");
   std::string path = (dir / "a.txt").string();

@@ -11,6 +11,7 @@
 // the rest (T-) pose. The root OFFSET is the rest root position and the root's
 // position channels are the absolute world position (as Blender reads them).
 // MOTION then gives "Frames:", "Frame Time:" and one line of numbers per frame.
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -27,6 +28,13 @@ std::string bvh_text(const motion::Skeleton& skeleton, std::span<const motion::P
 // std::runtime_error naming the path if it cannot be written.
 void write_bvh(const std::string& path, const motion::Skeleton& skeleton,
                std::span<const motion::Pose> frames, float fps);
+
+// Fills out with the poses [first, first + out.size()) of a track.
+using PoseReader = std::function<void(std::size_t first, std::span<motion::Pose> out)>;
+// The same file from `frames` poses read a block at a time and streamed to
+// the file, so a long run's BVH is never whole in memory.
+void write_bvh(const std::string& path, const motion::Skeleton& skeleton, std::size_t frames,
+               const PoseReader& poses, float fps);
 
 struct BvhMotion {
   motion::Skeleton skeleton;  // offsets and parents from the file; height and

@@ -14,9 +14,13 @@
 //   is at scale 0 until then.
 // One animation, "run", samples every recorded tick (LINEAR; STEP for
 // appearance). Units metres, Y up, +Z forward: glTF's own conventions.
+//
+// Memory: the samples wait in temporary files past a few MiB (a 1-hour
+// 2-agent run's are about 180 MB), and write() streams them into the glb, so
+// what a run holds does not grow with its length.
 #include <cstdint>
+#include <functional>
 #include <memory>
-#include <iosfwd>
 #include <span>
 #include <string>
 #include <vector>
@@ -49,19 +53,25 @@ class GltfRecorder {
   void sample(const world::World& world, std::span<const GltfAgentFrame> agents);
   std::size_t frame_count() const;
   // The poses recorded for the agent `name`, one a tick from its first (the
-  // BVH writer's input too, so a run keeps them once); empty if never seen.
-  std::span<const motion::Pose> poses(const std::string& name) const;
+  // BVH writer's input too, so a run keeps them once): how many (0 if never
+  // seen), and [first, first + out.size()) of them. read_poses throws
+  // std::out_of_range past the end.
+  std::size_t pose_count(const std::string& name) const;
+  void read_poses(const std::string& name, std::size_t first, std::span<motion::Pose> out) const;
 
   // The GLB bytes. Same samples ⇒ same bytes.
   std::vector<std::uint8_t> glb() const;
-  // Writes glb() atomically; throws std::runtime_error naming the path.
+  // Writes the same bytes atomically, streamed: the per-tick channels go from
+  // the samples to the file a block at a time. Throws std::runtime_error
+  // naming the path (also for a scene past the glb format's 4 GiB).
   void write(const std::string& path) const;
 
  private:
   struct Impl;
-  std::string glb_bytes() const;
-  // Builds the model and writes the GLB to os; the model is gone on return.
-  void serialise(std::ostream& os) const;
+  // Receives the GLB as pieces: n bytes at offset. Every byte up to the end
+  // is given once.
+  using Output = std::function<void(std::uint64_t offset, const void* data, std::size_t n)>;
+  void serialise(const Output& out) const;
   std::unique_ptr<Impl> impl_;
 };
 

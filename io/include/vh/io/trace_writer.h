@@ -8,7 +8,8 @@
 // object. Once the lines held in memory pass `memory_bytes`, they are moved to
 // an anonymous temporary file (std::tmpfile, deleted when the writer goes), so
 // a long run holds at most about `memory_bytes` plus one line of trace text;
-// str() and write() read the file back, and the bytes are the same either way.
+// write() streams the lists to the output a MiB at a time (the trace is never
+// whole in memory), str() builds it; the bytes are the same either way.
 // If no temporary file can be made or written, the lines stay in memory.
 #include <cstddef>
 #include <cstdint>
