@@ -312,6 +312,10 @@ std::vector<double> quat(const glm::quat& q) {
 
 }  // namespace
 
+namespace {
+struct Layout;
+}  // namespace
+
 // Per-tick samples wait in spools (spool.h), a few MiB in memory and the rest
 // in temporary files, so a run's memory does not grow with its length; the glb
 // is written from them channel by channel.
@@ -347,6 +351,10 @@ struct GltfRecorder::Impl {
 
   // Samples kept in memory per spool before they go to its temporary file.
   static constexpr std::size_t kSpoolMemoryBytes = std::size_t{4} << 20;
+
+  void lay_out_objects(Layout& l) const;
+  void lay_out_agents(Layout& l) const;
+  void fill_channels(const Layout& l, std::uint64_t base, const Output& out) const;
 
   motion::Pose pose(const AgentTrack& t, std::size_t i) const {
     motion::Pose p;
@@ -423,6 +431,51 @@ void GltfRecorder::write(const std::string& path) const {
 
 namespace {
 
+// Channels filled after the layout is known: where each goes in the binary
+// chunk.
+struct TimeFill {
+  std::uint64_t offset;
+  std::size_t first, count;
+};
+struct ObjectFill {
+  std::size_t object;
+  std::uint64_t translation, rotation;
+};
+struct AgentFill {
+  std::size_t agent;
+  std::uint64_t translation;
+  std::array<std::uint64_t, motion::kJointCount> rotation;
+};
+
+// The model with every view placed, and what the per-tick views await.
+struct Layout {
+  explicit Layout(float fps_) : fps(fps_) {
+    b.model.scenes.emplace_back();
+    b.model.scenes[0].name = "vhuman";
+    b.model.defaultScene = 0;
+    anim.name = "run";
+  }
+
+  // Sample times of `count` ticks from `first`; the bounds are the first and
+  // last (the times rise).
+  int times_from(std::size_t first, std::size_t count) {
+    TimeFill f{0, first, count};
+    int a = b.deferred(count, 1, f.offset);
+    b.model.accessors.back().minValues = {static_cast<double>(static_cast<float>(first) / fps)};
+    b.model.accessors.back().maxValues = {static_cast<double>(static_cast<float>(first + count - 1) / fps)};
+    times.push_back(f);
+    return a;
+  }
+
+  float fps;
+  ModelBuilder b;
+  tinygltf::Animation anim;
+  int all_times = -1;  // shared by every channel that covers the whole run
+  std::vector<TimeFill> times;
+  std::vector<ObjectFill> objects;
+  std::vector<AgentFill> agents;
+};
+
 // Little-endian 32-bit words of the GLB header and chunk headers.
 void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
@@ -433,46 +486,11 @@ constexpr std::size_t kBlock = 2048;
 
 }  // namespace
 
-void GltfRecorder::serialise(const Output& out) const {
-  const Impl& im = *impl_;
-  ModelBuilder b;
-  b.model.scenes.emplace_back();
-  b.model.scenes[0].name = "vhuman";
-  b.model.defaultScene = 0;
-  tinygltf::Animation anim;
-  anim.name = "run";
-
-  // Channels filled after the layout is known: where each goes in the binary
-  // chunk.
-  struct TimeFill {
-    std::uint64_t offset;
-    std::size_t first, count;
-  };
-  struct ObjectFill {
-    std::size_t object;
-    std::uint64_t translation, rotation;
-  };
-  struct AgentFill {
-    std::size_t agent;
-    std::uint64_t translation;
-    std::array<std::uint64_t, motion::kJointCount> rotation;
-  };
-  std::vector<TimeFill> time_fills;
-  std::vector<ObjectFill> object_fills;
-  std::vector<AgentFill> agent_fills;
-
-  // Sample times, shared by every channel that covers the whole run; the
-  // bounds are the first and last (the times rise).
-  auto times_from = [&](std::size_t first, std::size_t count) {
-    TimeFill f{0, first, count};
-    int a = b.deferred(count, 1, f.offset);
-    b.model.accessors.back().minValues = {static_cast<double>(static_cast<float>(first) / im.fps)};
-    b.model.accessors.back().maxValues = {static_cast<double>(static_cast<float>(first + count - 1) / im.fps)};
-    time_fills.push_back(f);
-    return a;
-  };
-  int all_times = im.frames > 0 ? times_from(0, im.frames) : -1;
-
+void GltfRecorder::Impl::lay_out_objects(Layout& l) const {
+  ModelBuilder& b = l.b;
+  tinygltf::Animation& anim = l.anim;
+  const Impl& im = *this;
+  const int all_times = l.all_times;
   for (std::size_t k = 0; k < im.objects.size(); ++k) {
     const auto& t = im.objects[k];
     const world::ObjectDesc& d = t.desc;
@@ -485,7 +503,7 @@ void GltfRecorder::serialise(const Output& out) const {
       ObjectFill f{k, 0, 0};
       b.channel(anim, node, "translation", all_times, b.deferred(im.frames, 3, f.translation), "LINEAR");
       b.channel(anim, node, "rotation", all_times, b.deferred(im.frames, 4, f.rotation), "LINEAR");
-      object_fills.push_back(f);
+      l.objects.push_back(f);
     }
     if (t.gone) {
       // Shown until removed, then at scale 0 (a STEP key at the removal).
@@ -497,6 +515,12 @@ void GltfRecorder::serialise(const Output& out) const {
     }
   }
 
+}
+
+void GltfRecorder::Impl::lay_out_agents(Layout& l) const {
+  ModelBuilder& b = l.b;
+  tinygltf::Animation& anim = l.anim;
+  const Impl& im = *this;
   for (std::size_t k = 0; k < im.agents.size(); ++k) {
     const auto& a = im.agents[k];
     int root = b.node(a.name, -1);
@@ -533,20 +557,90 @@ void GltfRecorder::serialise(const Output& out) const {
       }
     }
     const std::size_t n = a.at.size();
-    int times = a.first == 0 && n == im.frames ? all_times : times_from(a.first, n);
+    int times = a.first == 0 && n == im.frames ? l.all_times : l.times_from(a.first, n);
     AgentFill f{k, 0, {}};
     b.channel(anim, nodes[index(Joint::Hips)], "translation", times, b.deferred(n, 3, f.translation), "LINEAR");
     for (std::size_t j = 0; j < motion::kJointCount; ++j)
       b.channel(anim, nodes[j], "rotation", times, b.deferred(n, 4, f.rotation[j]), "LINEAR");
-    agent_fills.push_back(f);
+    l.agents.push_back(f);
     if (a.first > 0) {
       // Not there until entering.
       std::vector<float> t = {0.0f, static_cast<float>(a.first) / im.fps};
       b.channel(anim, root, "scale", b.floats(t, 1, 0, true), b.floats({0, 0, 0, 1, 1, 1}, 3, 0, false), "STEP");
     }
   }
-  if (!anim.channels.empty()) b.model.animations.push_back(anim);
+}
 
+// The per-tick channels, from the spools a block of ticks at a time; `base`
+// is where the binary chunk's bytes start.
+void GltfRecorder::Impl::fill_channels(const Layout& l, std::uint64_t base, const Output& out) const {
+  const Impl& im = *this;
+  std::vector<float> values;
+  auto put_floats = [&](std::uint64_t offset, std::size_t first, std::size_t comps) {
+    out(base + offset + first * comps * sizeof(float), values.data(), values.size() * sizeof(float));
+  };
+  for (const TimeFill& f : l.times)
+    for (std::size_t i = 0; i < f.count; i += kBlock) {
+      values.clear();
+      for (std::size_t k = i; k < std::min(f.count, i + kBlock); ++k)
+        values.push_back(static_cast<float>(f.first + k) / im.fps);
+      put_floats(f.offset, i, 1);
+    }
+
+  if (!l.objects.empty()) {
+    std::vector<Impl::ObjectSample> block;
+    const std::size_t per_tick = im.objects.size();
+    for (std::size_t i = 0; i < im.frames; i += kBlock) {
+      const std::size_t n = std::min(kBlock, im.frames - i);
+      block.resize(n * per_tick);
+      im.object_samples.read(i * per_tick * sizeof(Impl::ObjectSample), block.data(),
+                             block.size() * sizeof(Impl::ObjectSample));
+      for (const ObjectFill& f : l.objects) {
+        values.clear();
+        for (std::size_t t = 0; t < n; ++t) {
+          const glm::vec3& p = block[t * per_tick + f.object].position;
+          values.insert(values.end(), {p.x, p.y, p.z});
+        }
+        put_floats(f.translation, i, 3);
+        values.clear();
+        for (std::size_t t = 0; t < n; ++t) {
+          glm::quat q = glm::angleAxis(block[t * per_tick + f.object].yaw, glm::vec3(0, 1, 0));
+          values.insert(values.end(), {q.x, q.y, q.z, q.w});
+        }
+        put_floats(f.rotation, i, 4);
+      }
+    }
+  }
+
+  std::vector<motion::Pose> block;
+  for (const AgentFill& f : l.agents) {
+    const Impl::AgentTrack& a = im.agents[f.agent];
+    for (std::size_t i = 0; i < a.at.size(); i += kBlock) {
+      block.resize(std::min(kBlock, a.at.size() - i));
+      for (std::size_t t = 0; t < block.size(); ++t) block[t] = im.pose(a, i + t);
+      values.clear();
+      for (const motion::Pose& p : block) values.insert(values.end(), {p.root.x, p.root.y, p.root.z});
+      put_floats(f.translation, i, 3);
+      for (std::size_t j = 0; j < motion::kJointCount; ++j) {
+        values.clear();
+        for (const motion::Pose& p : block) {
+          glm::quat q = glm::normalize(p.rotation[j]);
+          values.insert(values.end(), {q.x, q.y, q.z, q.w});
+        }
+        put_floats(f.rotation[j], i, 4);
+      }
+    }
+  }
+}
+
+void GltfRecorder::serialise(const Output& out) const {
+  const Impl& im = *impl_;
+  Layout l(im.fps);
+  if (im.frames > 0) l.all_times = l.times_from(0, im.frames);
+  im.lay_out_objects(l);
+  im.lay_out_agents(l);
+  ModelBuilder& b = l.b;
+  if (!l.anim.channels.empty()) b.model.animations.push_back(l.anim);
   // tinygltf writes the JSON (the buffer left empty); the buffer's length is
   // then set to the laid-out size, since the bytes are written here.
   std::ostringstream json_text;
@@ -580,63 +674,7 @@ void GltfRecorder::serialise(const Output& out) const {
     out(base + b.size, &zero, static_cast<std::size_t>(bin - b.size));
   }
   for (const ModelBuilder::Piece& p : b.pieces) out(base + p.offset, p.bytes.data(), p.bytes.size());
-
-  std::vector<float> values;
-  auto put_floats = [&](std::uint64_t offset, std::size_t first, std::size_t comps) {
-    out(base + offset + first * comps * sizeof(float), values.data(), values.size() * sizeof(float));
-  };
-  for (const TimeFill& f : time_fills)
-    for (std::size_t i = 0; i < f.count; i += kBlock) {
-      values.clear();
-      for (std::size_t k = i; k < std::min(f.count, i + kBlock); ++k)
-        values.push_back(static_cast<float>(f.first + k) / im.fps);
-      put_floats(f.offset, i, 1);
-    }
-
-  if (!object_fills.empty()) {
-    std::vector<Impl::ObjectSample> block;
-    const std::size_t per_tick = im.objects.size();
-    for (std::size_t i = 0; i < im.frames; i += kBlock) {
-      const std::size_t n = std::min(kBlock, im.frames - i);
-      block.resize(n * per_tick);
-      im.object_samples.read(i * per_tick * sizeof(Impl::ObjectSample), block.data(),
-                             block.size() * sizeof(Impl::ObjectSample));
-      for (const ObjectFill& f : object_fills) {
-        values.clear();
-        for (std::size_t t = 0; t < n; ++t) {
-          const glm::vec3& p = block[t * per_tick + f.object].position;
-          values.insert(values.end(), {p.x, p.y, p.z});
-        }
-        put_floats(f.translation, i, 3);
-        values.clear();
-        for (std::size_t t = 0; t < n; ++t) {
-          glm::quat q = glm::angleAxis(block[t * per_tick + f.object].yaw, glm::vec3(0, 1, 0));
-          values.insert(values.end(), {q.x, q.y, q.z, q.w});
-        }
-        put_floats(f.rotation, i, 4);
-      }
-    }
-  }
-
-  std::vector<motion::Pose> block;
-  for (const AgentFill& f : agent_fills) {
-    const Impl::AgentTrack& a = im.agents[f.agent];
-    for (std::size_t i = 0; i < a.at.size(); i += kBlock) {
-      block.resize(std::min(kBlock, a.at.size() - i));
-      for (std::size_t t = 0; t < block.size(); ++t) block[t] = im.pose(a, i + t);
-      values.clear();
-      for (const motion::Pose& p : block) values.insert(values.end(), {p.root.x, p.root.y, p.root.z});
-      put_floats(f.translation, i, 3);
-      for (std::size_t j = 0; j < motion::kJointCount; ++j) {
-        values.clear();
-        for (const motion::Pose& p : block) {
-          glm::quat q = glm::normalize(p.rotation[j]);
-          values.insert(values.end(), {q.x, q.y, q.z, q.w});
-        }
-        put_floats(f.rotation[j], i, 4);
-      }
-    }
-  }
+  im.fill_channels(l, base, out);
 }
 
 }  // namespace vh::io
