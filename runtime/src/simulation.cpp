@@ -276,7 +276,7 @@ void Simulation::report() {
     } else if (const auto* shift = std::get_if<attention::GazeShift>(&e.data)) {
       ++stats_.gaze_shifts[static_cast<int>(shift->level)];
     }
-    recorder_.record(e);
+    if (options_.record_trace) recorder_.record(e);
     narrator_.narrate(e, narration_);
   }
 }
@@ -405,7 +405,7 @@ void Simulation::step() {
   split(profile_.world);
   rays_->update(world_);
   split(profile_.rays);
-  if (tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) stage_record();
+  if (options_.record_trace && tick_ % static_cast<std::uint64_t>(options_.trace_every) == 0) stage_record();
   report();
   split(profile_.trace);
 }

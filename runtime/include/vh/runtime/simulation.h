@@ -39,6 +39,9 @@ struct SimOptions {
   int fps = 60;             // ticks per second, [1, 1000]
   std::uint64_t seed = 1;   // seeds every agent's random stream
   int trace_every = 1;      // record a trace frame every N ticks, >= 1
+  // false: no trace at all (trace() stays empty). `vhuman test` writes none,
+  // and recording one was ~7 % of its instructions.
+  bool record_trace = true;
   // said() keeps what was said over the last this many seconds (> 0): a
   // story keeps it all (its expectations may look back over any span); a
   // run of hours bounds it so memory stays flat.
