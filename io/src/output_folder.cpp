@@ -132,6 +132,11 @@ OutputFolder::OutputFolder(const std::string& out) {
                                       "earlier run wrote (a run replaces all of it)");
     }
     if (ec) throw std::runtime_error("cannot read --out " + out + ": " + ec.message());
+    // Replacing it needs it writable: a read-only, immutable or read-only-
+    // mounted folder is refused now, not after the story has run.
+    if (::faccessat(AT_FDCWD, abs.c_str(), W_OK, AT_EACCESS) != 0)
+      throw InputError({"--out"}, "'" + shown(out) + "' cannot be replaced (" + std::strerror(errno) +
+                                      "); expected a folder that can be written");
   } else {
     abs = fs::absolute(given, ec).lexically_normal();
     if (!abs.has_filename()) abs = abs.parent_path();  // "out/"

@@ -36,6 +36,8 @@ set_tests_properties(cli.deterministic PROPERTIES TIMEOUT 300)
 add_test(NAME cli.no_partial_output
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_partial_output.sh ${vh} ${work}/partial ${data}/bad.story)
 set_tests_properties(cli.no_partial_output PROPERTIES TIMEOUT 60)
+add_test(NAME cli.readonly_out COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readonly_out.sh ${vh} ${work}/readonly)
+set_tests_properties(cli.readonly_out PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "^refused: ")
 
 # `vhuman test`: the closing line, the exit codes, and a failure report that
 # names the line, what was expected and what happened.
