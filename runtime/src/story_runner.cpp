@@ -612,7 +612,8 @@ RunSummary StoryRun::run() {
   so.fps = options_.fps.value_or(story_.fps.value_or(60));
   so.seed = options_.seed.value_or(story_.seed.value_or(1));
   so.trace_every = options_.trace_every;
-  so.record_trace = options_.write_outputs;
+  // A live run keeps one for the REPL's :trace.
+  so.record_trace = options_.write_outputs || options_.open_ended;
   try {
     sim_ = std::make_unique<Simulation>(scene, so);
   } catch (const InputError& e) {

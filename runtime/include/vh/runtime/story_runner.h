@@ -42,7 +42,9 @@ struct RunOptions {
   std::function<bool(Simulation&)> on_tick;
   // true: the run ends only when on_tick says so, not with the story's end,
   // its last cue or its agents going idle (a live view goes on after the
-  // story). Use with write_outputs = false, whose limits bound a recording.
+  // story). Use with write_outputs = false, whose limits bound a recording;
+  // the trace is still recorded (spilling to a temporary file past 4 MiB),
+  // for the REPL's :trace.
   bool open_ended = false;
   // Called every tick with the simulated time and the expected end (seconds;
   // the end may grow while the story waits for agents to go idle).
