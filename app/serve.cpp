@@ -103,6 +103,8 @@ std::string ask(LiveRun& live, const std::string& line) {
 
 void on_line(char* raw) {
   if (!raw) {
+    // Ctrl-D: no new prompt after this one.
+    rl_callback_handler_remove();
     g_eof = true;
     return;
   }
@@ -264,7 +266,7 @@ int run_serve(const ServeOptions& so) {
     }
   }
   if (tty) {
-    rl_callback_handler_remove();
+    if (!g_eof) rl_callback_handler_remove();
     std::cout << "\n";
   }
   g_live = nullptr;
