@@ -58,17 +58,39 @@ void bid_monitor(Intention& e, const Tick& k, std::vector<Bid>& bids) {
       else if (limit && one_of(v, kCritical)) rate *= params.limit_critical_gain;
     }
   }
+  // Beyond what eyes and head reach the item cannot be checked: its
+  // uncertainty stops growing at the threshold (it stays due, without the
+  // overdue boost that would starve every other request) and it does not bid
+  // until the body's turn or walk brings it within reach.
+  bool reachable = true;
+  if (auto at = target_point(e.request.target, k.p.world))
+    reachable = std::abs(yaw_pitch_of(*at, k.body).yaw) <= kGazeYawReachDeg * kDeg;
+  if (!reachable && rate > 0.0f)
+    e.last_fixated = std::max(e.last_fixated, k.now - static_cast<double>(thr / rate));
   float u = rate * static_cast<float>(k.now - e.last_fixated);
   if (!e.due && u >= thr) {
     e.due = true;
     e.due_since = k.now;
+    e.dwell = 0.0;
+    e.stretch = 0.0;
     ++e.sub;
   }
-  if (e.due && dwell_on(e, k, e.sub) >= params.monitor_dwell_s) {
+  // Each landing on the item counts: the time on it is summed across the
+  // catch-up saccades a moving observer needs, until it makes a check.
+  if (e.due) {
+    double on = dwell_on(e, k, e.sub);
+    if (on >= 0.0) {
+      e.stretch = on;
+    } else {
+      e.dwell += e.stretch;
+      e.stretch = 0.0;
+    }
+  }
+  if (e.due && e.dwell + e.stretch >= params.monitor_dwell_s) {
     e.due = false;
     e.last_fixated = k.now;
   }
-  if (!e.due) return;
+  if (!e.due || !reachable) return;
   Bid b;
   b.key = {Level::Deliberate, e.id, e.sub};
   b.behavior = limit ? Behavior::Limit : Behavior::Monitor;

@@ -30,6 +30,42 @@ float saccade_progress(float tau, float mix) {
   return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
 }
 
+// The head's angle along shift s, t seconds after the eyes started.
+float head_yaw_at(const Shift& s, float t, const GazeParams& p) {
+  float head_t = t - p.head_lag_s;
+  float f = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
+  return s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * f;
+}
+float head_pitch_at(const Shift& s, float t, const GazeParams& p) {
+  float head_t = t - p.head_lag_s;
+  float f = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
+  return s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * f;
+}
+
+// The gaze along shift s at t: the eye's saccade, held within the eye's
+// mechanical range of where the head is.
+void gaze_at(const Shift& s, float t, float mix, const GazeParams& p, float& yaw, float& pitch) {
+  float eye = saccade_progress(t / s.duration, mix);
+  float lim = kEyeMechanicalDeg * kDeg;
+  float hy = head_yaw_at(s, t, p), hp = head_pitch_at(s, t, p);
+  yaw = std::clamp(s.from_yaw + (s.to_yaw - s.from_yaw) * eye, hy - lim, hy + lim);
+  pitch = std::clamp(s.from_pitch + (s.to_pitch - s.from_pitch) * eye, hp - lim, hp + lim);
+}
+
+// When the gaze of shift s reaches its goal, s after the eyes started: the
+// eye's duration, or later when the eye waits at its limit for the head.
+// Sampled every millisecond up to the head's arrival.
+float gaze_duration(const Shift& s, float mix, const GazeParams& p) {
+  constexpr float kStep = 0.001f;
+  float end = std::max(s.duration, p.head_lag_s + s.head_duration);
+  for (float t = s.duration; t < end; t += kStep) {
+    float y, pt;
+    gaze_at(s, t, mix, p, y, pt);
+    if (std::abs(y - s.to_yaw) < 1e-4f && std::abs(pt - s.to_pitch) < 1e-4f) return t;
+  }
+  return end;
+}
+
 }  // namespace
 
 std::optional<Aim> EyeHeadDynamics::aim_at(const glm::vec3& p, const BodyFrame& body) {
@@ -96,11 +132,12 @@ GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, flo
   s.reported = true;
 
   float mix = saccade_mix(amp, s.duration, p);
+  s.gaze_duration = gaze_duration(s, mix, p);
   GazeShift g;
   g.t = now;
   g.point = body.eye + direction_of(body.heading, s.to_yaw, s.to_pitch) * distance;
   g.amplitude_deg = amp;
-  g.duration_s = s.duration;
+  g.duration_s = s.gaze_duration;
   g.peak_velocity_dps = amp / s.duration * (mix * 1.875f + (1.0f - mix));
   g.latency_s = static_cast<float>(now - s.posted);
   g.head_amplitude_deg = head_amp;
@@ -129,14 +166,11 @@ void EyeHeadDynamics::advance(double now, bool serving, GazeState& state, const 
   Shift& s = *shift_;
   float t = static_cast<float>(now - s.start);
   float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
-  float eye = saccade_progress(t / s.duration, saccade_mix(amp, s.duration, p));
-  state.gaze_yaw = s.from_yaw + (s.to_yaw - s.from_yaw) * eye;
-  state.gaze_pitch = s.from_pitch + (s.to_pitch - s.from_pitch) * eye;
+  gaze_at(s, t, saccade_mix(amp, s.duration, p), p, state.gaze_yaw, state.gaze_pitch);
   float head_t = t - p.head_lag_s;
-  float head = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
-  state.head_yaw = s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * head;
-  state.head_pitch = s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * head;
-  if (t >= s.duration && state.saccade) {
+  state.head_yaw = head_yaw_at(s, t, p);
+  state.head_pitch = head_pitch_at(s, t, p);
+  if (t >= s.gaze_duration && state.saccade) {
     state.saccade = false;
     landed_at_ = now;
     // Fixation begins when the eyes land; the head may still be moving (VOR).
@@ -146,11 +180,26 @@ void EyeHeadDynamics::advance(double now, bool serving, GazeState& state, const 
   if (t >= s.duration && head_t >= s.head_duration) shift_.reset();
 }
 
+void EyeHeadDynamics::body_turned(float dyaw, GazeState& state) {
+  if (dyaw == 0.0f) return;
+  float head_lim = kHeadYawLimitDeg * kDeg, eye_lim = kEyeMechanicalDeg * kDeg;
+  state.head_yaw = std::clamp(state.head_yaw - dyaw, -head_lim, head_lim);
+  state.gaze_yaw = std::clamp(wrap_angle(state.gaze_yaw - dyaw), state.head_yaw - eye_lim, state.head_yaw + eye_lim);
+  if (!shift_) return;
+  Shift& s = *shift_;
+  s.from_yaw -= dyaw;
+  s.to_yaw -= dyaw;
+  s.head_from_yaw = std::clamp(s.head_from_yaw - dyaw, -head_lim, head_lim);
+  s.head_to_yaw = std::clamp(s.head_to_yaw - dyaw, -head_lim, head_lim);
+}
+
 void EyeHeadDynamics::settle(GazeState& state, const BodyFrame& body) {
   state.eye_yaw = std::clamp(state.gaze_yaw - state.head_yaw, -kEyeMechanicalDeg * kDeg,
                              kEyeMechanicalDeg * kDeg);
   state.eye_pitch = std::clamp(state.gaze_pitch - state.head_pitch, -kEyeMechanicalDeg * kDeg,
                                kEyeMechanicalDeg * kDeg);
+  state.gaze_yaw = state.head_yaw + state.eye_yaw;
+  state.gaze_pitch = state.head_pitch + state.eye_pitch;
   state.direction = direction_of(body.heading, state.gaze_yaw, state.gaze_pitch);
 }
 

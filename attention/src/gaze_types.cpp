@@ -20,10 +20,13 @@ const char* to_string(Behavior b) {
     case Behavior::Limit: return "limit";
     case Behavior::Locomotion: return "locomotion";
     case Behavior::Reach: return "reach";
+    case Behavior::Speak: return "speak";
+    case Behavior::Listen: return "listen";
     case Behavior::Rest: return "rest";
     case Behavior::Spontaneous: return "spontaneous";
     case Behavior::Collision: return "collision";
     case Behavior::Peripheral: return "peripheral";
+    case Behavior::Avert: return "avert";
   }
   return "look";
 }

@@ -16,6 +16,15 @@ namespace {
 // it a view is blank (Lambert-shaded flat walls differ by 0 between neighbours).
 constexpr float kMinConspicuity = 24.0f;
 
+// An idle fixation's length: log-normal about the median (Box–Muller from two
+// uniform draws), kept within [min, max].
+double fixation_time(const GazeParams& p, Random& rng) {
+  float u1 = std::max(1e-6f, rng.uniform(0.0f, 1.0f)), u2 = rng.uniform(0.0f, 1.0f);
+  float z = std::sqrt(-2.0f * std::log(u1)) * std::cos(2.0f * kPi * u2);
+  float t = p.idle_fixation_median_s * std::exp(p.idle_fixation_sigma * z);
+  return std::clamp(t, p.idle_fixation_min_s, std::max(p.idle_fixation_min_s, p.idle_fixation_max_s));
+}
+
 }  // namespace
 
 void IdleLooking::bid(const Tick& k, std::vector<Bid>& bids) {
@@ -27,7 +36,10 @@ void IdleLooking::bid(const Tick& k, std::vector<Bid>& bids) {
   if (view_stale(k)) render(k);
   bool serving = k.served.key && k.served.key->level == Level::Idle && k.served.key->entry == 1 && point_;
   bool done = serving && k.on_target_since >= 0.0 && k.now - k.on_target_since >= dwell_;
-  if ((!serving || done) && !pick(k)) {
+  // Between larger shifts, small saccades look about the point just reached.
+  bool small = done && k.rng.uniform(0.0f, 1.0f) < k.params.idle_small_saccade_probability;
+  if (small) refixate(k);
+  else if ((!serving || done) && !pick(k)) {
     point_.reset();
     rest(k, bids);
     return;
@@ -89,9 +101,36 @@ void IdleLooking::render(const Tick& k) {
   view_dirty_ = false;
 }
 
-// The most conspicuous points not looked at lately; picks among the best
-// three, weighted by conspicuity, and how long to hold it. When every point
-// is inhibited, the oldest inhibition lapses first. False: no point to pick.
+// A small saccade about the point looked at: to a conspicuous point within
+// idle_small_saccade_deg of it when there is one, else to a spot a random
+// 30–100 % of that angle away in a random direction, at the same distance.
+void IdleLooking::refixate(const Tick& k) {
+  const GazeParams& params = k.params;
+  glm::vec3 from = *point_;
+  std::vector<const Point*> near;
+  for (const Point& p : points_) {
+    float a = angle_between(p.point - k.body.eye, from - k.body.eye);
+    if (a > 1.0f && a <= params.idle_small_saccade_deg) near.push_back(&p);
+  }
+  if (!near.empty()) {
+    std::size_t i = std::min(near.size() - 1, static_cast<std::size_t>(k.rng.uniform(0.0f, 1.0f) * near.size()));
+    point_ = near[i]->point;
+  } else {
+    YawPitch yp = yaw_pitch_of(from, k.body);
+    float r = params.idle_small_saccade_deg * kDeg * k.rng.uniform(0.3f, 1.0f);
+    float theta = k.rng.uniform(0.0f, 2.0f * kPi);
+    float dist = glm::length(from - k.body.eye);
+    point_ = k.body.eye + direction_of(k.body.heading, yp.yaw + r * std::cos(theta), yp.pitch + r * std::sin(theta)) * dist;
+  }
+  dwell_ = fixation_time(params, k.rng);
+  ++sub_;
+}
+
+// A conspicuous point not looked at lately, drawn from all of them with
+// probability proportional to conspicuity (drawing from a few best ones made
+// the gaze cycle through the same places), and how long to hold it. When
+// every point is inhibited, the oldest inhibition lapses first. False: no
+// point to pick.
 bool IdleLooking::pick(const Tick& k) {
   const GazeParams& params = k.params;
   std::vector<const Point*> options;
@@ -102,7 +141,6 @@ bool IdleLooking::pick(const Tick& k) {
       });
       YawPitch yp = yaw_pitch_of(p.point, k.body);
       if (!inhibited && std::abs(yp.yaw) < kGazeYawReachDeg * kDeg) options.push_back(&p);
-      if (options.size() == 3) break;
     }
     if (!options.empty() || ior_.size() <= 1) break;
     ior_.erase(ior_.begin());
@@ -122,8 +160,7 @@ bool IdleLooking::pick(const Tick& k) {
   point_ = chosen->point;
   ior_.push_back(chosen->point);
   while (static_cast<int>(ior_.size()) > std::max(1, params.ior_memory)) ior_.erase(ior_.begin());
-  float lo = params.idle_fixation_min_s, hi = std::max(lo, params.idle_fixation_max_s);
-  dwell_ = k.rng.uniform(lo, hi);
+  dwell_ = fixation_time(params, k.rng);
   ++sub_;
   return true;
 }

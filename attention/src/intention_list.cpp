@@ -16,7 +16,7 @@ int IntentionList::post(const AttentionRequest& request, double now) {
   e.posted = now;
   // Only the task behaviours run a request; GazeNet's own (rest, idle,
   // capture) asked for by a task mean "look".
-  e.mode = request.behavior <= Behavior::Reach ? request.behavior : Behavior::Look;
+  e.mode = request.behavior <= Behavior::Listen ? request.behavior : Behavior::Look;
   if (e.mode == Behavior::Search) e.status = RequestStatus::Searching;
   // What a task asks to monitor is looked at first: it starts due.
   e.due = true;
@@ -84,12 +84,15 @@ void IntentionList::bid(const Tick& k, std::vector<Bid>& bids) {
       case Behavior::Monitor:
       case Behavior::Limit: bid_monitor(e, k, bids); break;
       case Behavior::Locomotion: bid_locomotion(e, k, bids); break;
+      case Behavior::Speak:
+      case Behavior::Listen: bid_converse(e, k, bids); break;
       case Behavior::Look:
       case Behavior::Reach:
       case Behavior::Rest:
       case Behavior::Spontaneous:
       case Behavior::Collision:
-      case Behavior::Peripheral: bid_look(e, bids); break;
+      case Behavior::Peripheral:
+      case Behavior::Avert: bid_look(e, bids); break;
     }
   }
 }
@@ -141,10 +144,13 @@ float IntentionList::diffuseness(int id, const GazeParams& p) const {
       case Behavior::Reach: return p.diffuse_reach;
       // A request's mode is one of the task behaviours (post() makes the rest Look).
       case Behavior::Look:
+      case Behavior::Speak:
+      case Behavior::Listen:
       case Behavior::Rest:
       case Behavior::Spontaneous:
       case Behavior::Collision:
-      case Behavior::Peripheral: return p.diffuse_look;
+      case Behavior::Peripheral:
+      case Behavior::Avert: return p.diffuse_look;
     }
   }
   // A collision threat is being tracked: attention is focused.

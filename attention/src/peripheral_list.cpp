@@ -13,6 +13,10 @@ namespace {
 
 // A captured event is dropped if the gaze has not reached it within this, s.
 constexpr double kCaptureTimeoutS = 1.5;
+// A person seen again within this distance (m) of where it was last seen is
+// someone already known, back in view because the observer moved: not a new
+// arrival (people remember who is around).
+constexpr float kSamePlaceM = 1.0f;
 // Bodies are re-checked for visibility (entering the field) at most this often, s.
 constexpr double kBodyRecheckS = 0.2;
 
@@ -87,6 +91,11 @@ bool PeripheralList::visible_now(Pass& pass, const GazeTarget& t, Percept& pc) c
   --pass.budget;
   pc.visible = target_visible(t, k.p, k.body.eye, k.params.min_visible_fraction, true);
   pc.checked = k.now;
+  if (pc.visible) {
+    pc.seen_position = pc.position;
+    pc.seen_at = k.now;
+    pc.ever_seen = true;
+  }
   return pc.visible;
 }
 
@@ -244,6 +253,9 @@ void PeripheralList::sense_people(Pass& pass) {
       pc.in_view = visible_now(pass, t, pc);
       continue;
     }
+    // Where it was last seen, before this check: someone met again there has
+    // not arrived, the observer's own motion brought it back into view.
+    const bool known = pc.ever_seen && glm::length(c - pc.seen_position) < kSamePlaceM;
     if (attended(k, t)) {
       pc.in_view = true;
       continue;
@@ -253,7 +265,7 @@ void PeripheralList::sense_people(Pass& pass) {
       if (k.now - pc.checked < kBodyRecheckS) continue;
       if (!visible_now(pass, t, pc)) continue;
       pc.in_view = true;
-      roll(pass, t, pc, params.person_notice_probability, true);
+      if (!known) roll(pass, t, pc, params.person_notice_probability, true);
       continue;
     }
     bool peripheral = angle_between(c - k.body.eye, pass.gaze_dir) > params.parafovea_deg;

@@ -549,6 +549,33 @@ TEST(Capture, PersonEnteringIsNoticed) {
   EXPECT_TRUE(looked);
 }
 
+// Someone already seen, back in view because the observer turned (ben
+// stands still), is not a new arrival: no roll, no capture (issue 16).
+TEST(Capture, PersonBackInViewByOwnTurnIsNotANewArrival) {
+  GazeParams p;
+  p.distractibility = 0.0f;
+  world::World w;
+  w.add(box("cup", {0.1f, 0.1f, 0.1f}, {0.0f, 1.0f, 2.0f}, {0.8f, 0.1f, 0.1f}));
+  int ben = w.add_body("ben");
+  w.set_body(ben, standing({2.0f, 0.0f, 2.0f}), 0);  // ahead on the left, known from the start
+  Rig rig{std::move(w), p};
+  rig.build();
+  rig.post(Behavior::Look, rig.object("cup"));
+  rig.run(1.0);
+  // Turn round (ben goes out of the field), then back.
+  for (int i = 0; i < 120; ++i) {
+    rig.body.heading += kPi / 120.0f;
+    rig.step();
+  }
+  rig.run(0.5);
+  for (int i = 0; i < 120; ++i) {
+    rig.body.heading -= kPi / 120.0f;
+    rig.step();
+  }
+  rig.run(1.0);
+  for (const CaptureEvent& c : rig.captures) EXPECT_NE(c.object, "ben") << c.t;
+}
+
 // In a crowd only the nearest max_sensed_people are sensed: a person coming
 // in far off, behind a ring of nearer people (standing aside, not in the
 // way), is noticed only when the limit admits them.
@@ -632,10 +659,19 @@ TEST(Idle, LooksLandOnConspicuousFeaturesNotBlankWallsAndDoNotRepeat) {
   ASSERT_GE(rig.shifts.size(), 10u);
   // Standing still in a still scene, one view serves throughout.
   EXPECT_EQ(rig.net.views_rendered(), 1u);
+  // The larger shifts go from feature to feature, never back to the last;
+  // between them, small saccades (≤ idle_small_saccade_deg) look about the
+  // feature reached.
   const GazeShift* prev = nullptr;
+  int small = 0, large = 0;
   for (const GazeShift& s : rig.shifts) {
     EXPECT_EQ(s.level, Level::Idle);
     EXPECT_EQ(s.behavior, Behavior::Spontaneous);
+    if (s.amplitude_deg <= rig.net.params().idle_small_saccade_deg + 0.5f) {
+      ++small;
+      continue;
+    }
+    ++large;
     float nearest = 1e9f;
     for (world::ObjectId f : features) {
       world::Aabb b = rig.world.bounds(f);
@@ -649,6 +685,8 @@ TEST(Idle, LooksLandOnConspicuousFeaturesNotBlankWallsAndDoNotRepeat) {
     }
     prev = &s;
   }
+  EXPECT_GE(large, 5);
+  EXPECT_GE(small, 5);
 }
 
 TEST(Idle, ViewIsRenderedAgainAfterSomethingMovedInIt) {

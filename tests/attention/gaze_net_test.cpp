@@ -57,23 +57,33 @@ TEST(GazeNet, ShiftStartsAfterLatency) {
 }
 
 TEST(GazeNet, MainSequenceDurationAndSaturatingPeakVelocity) {
+  // The main sequence is the eye's: fitted over shifts the eye makes alone
+  // within its range. Larger ones (60°, 80° from the centre) last longer, as
+  // the eye waits at its limit for the head to carry the gaze on.
   std::vector<float> amps = {5, 10, 20, 30, 45, 60, 80};
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   float last_peak = 0.0f;
+  int fitted = 0;
   for (float a : amps) {
     GazeRun run = look_at_angle(a, 1.5);
     ASSERT_EQ(run.shifts.size(), 1u) << a;
     const GazeShift& s = run.shifts[0];
     EXPECT_NEAR(s.amplitude_deg, a, 0.5f);
+    EXPECT_LT(s.peak_velocity_dps, 800.0f);
+    EXPECT_GE(s.peak_velocity_dps, last_peak);  // grows with amplitude...
+    last_peak = s.peak_velocity_dps;
+    if (a > 45.0f) {
+      EXPECT_GE(s.duration_s, 0.021f + 0.0022f * a - 1e-4f) << a;
+      EXPECT_LE(s.duration_s, 0.5f) << a;
+      continue;
+    }
+    ++fitted;
     sx += s.amplitude_deg;
     sy += s.duration_s;
     sxx += s.amplitude_deg * s.amplitude_deg;
     sxy += s.amplitude_deg * s.duration_s;
-    EXPECT_LT(s.peak_velocity_dps, 800.0f);
-    EXPECT_GE(s.peak_velocity_dps, last_peak);  // grows with amplitude...
-    last_peak = s.peak_velocity_dps;
   }
-  double n = static_cast<double>(amps.size());
+  double n = static_cast<double>(fitted);
   double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   double intercept = (sy - slope * sx) / n;
   EXPECT_NEAR(slope, 0.0022, 0.0022 * 0.2);

@@ -30,6 +30,7 @@ struct Bid {
   double priority = 0.0;
   double posted = 0.0;     // s, when it was asked for (latency runs from here)
   bool is_target = false;  // the request's own target (fixating() reports it)
+  std::string averted_from = {};  // a look away (Behavior::Avert): from whom
 };
 
 // The winner among `bids`, null when there are none.
@@ -50,6 +51,7 @@ struct ServedBid {
   Behavior behavior = Behavior::Look;
   GazeTarget target;
   std::string site;
+  std::string averted_from = {};
 };
 
 }  // namespace vh::attention

@@ -10,7 +10,12 @@
 // the eye within eye_range_deg of straight ahead, starts head_lag_s after the
 // eyes and moves with a minimum-jerk profile; the eyes counter-rotate (VOR), so
 // the gaze stays where the saccade put it. Limits: eye in head ±45°, head yaw
-// ±75°, pitch ±40°, gaze pitch ±60°.
+// ±75°, pitch ±40°, gaze pitch ±60°. The gaze is always eye plus head: in a
+// shift too large for the eye alone the eye waits at its mechanical limit and
+// the head carries the gaze the rest of the way, so such a gaze shift lasts
+// longer than the eye's main-sequence duration (Freedman and Sparks 1997).
+// A fixation is held in the world: when the body turns, eyes and head
+// counter-rotate (VOR) within their limits (body_turned).
 // Angles are radians in the body frame (yaw positive to the left, pitch up).
 #include <optional>
 
@@ -33,7 +38,8 @@ struct Shift {
   double start;            // s, when the eyes start moving
   double posted;           // s, when it was asked for (latency)
   float from_yaw, from_pitch, to_yaw, to_pitch;
-  float duration;          // eye saccade duration, s
+  float duration;          // eye saccade duration (main sequence), s
+  float gaze_duration;     // until eye plus head reach the target, s (≥ duration)
   float head_from_yaw, head_from_pitch, head_to_yaw, head_to_pitch;
   float head_duration;     // s
   bool reachable = true;   // the clamps to eye and head range did not bite
@@ -66,8 +72,14 @@ class EyeHeadDynamics {
   // Moves eyes and head along the shift to `now`. `serving`: a bid holds the
   // gaze, so landing on a reachable point starts a fixation.
   void advance(double now, bool serving, GazeState& s, const GazeParams& p);
-  // Eye in head (gaze minus head, within the eye's mechanical range) and the
-  // world-frame gaze direction, from the state's gaze and head angles.
+  // The body turned by `dyaw` radians (left positive) since the angles were
+  // last set: eyes and head counter-rotate so the gaze keeps its world
+  // direction, the head within ±kHeadYawLimitDeg and the eye within its
+  // mechanical range of it (beyond that the body carries the gaze along). A
+  // shift in progress keeps its world-frame start and goal.
+  void body_turned(float dyaw, GazeState& s);
+  // Eye in head (gaze minus head, within the eye's mechanical range), the
+  // gaze as eye plus head, and the world-frame gaze direction.
   static void settle(GazeState& s, const BodyFrame& body);
 
   // When the gaze landed on the current target, s; negative: not on target.

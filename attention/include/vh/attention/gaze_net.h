@@ -67,6 +67,11 @@ class GazeNet {
   void update(double now, float dt, const BodyFrame& body, const Perception& perception);
   // Without scene sensing (Perception with rays null).
   void update(double now, float dt, const BodyFrame& body, const world::World& world);
+  // The body now faces `heading` (radians), turned since the last update: eyes
+  // and head counter-rotate (VOR) so what is fixated stays fixated in the
+  // world. update() does this itself; call it when the body turns between
+  // updates, before the pose is composed from state().
+  void follow_body(float heading);
 
   const GazeState& state() const { return state_; }
   const GazeParams& params() const { return params_; }
@@ -75,6 +80,8 @@ class GazeNet {
   std::vector<GazeShift> take_shifts();
   // Peripheral events rolled for capture since the last call.
   std::vector<CaptureEvent> take_captures();
+  // Blinks begun since the last call (state().eyelid follows them).
+  std::vector<Blink> take_blinks();
   // What is on a collision course now.
   const std::vector<CollisionThreat>& collision_threats() const { return plist_.threats(); }
   // Views rendered for spontaneous looking so far (its cost signature).
@@ -88,6 +95,10 @@ class GazeNet {
   void run(double now, float dt, const BodyFrame& body, const Perception& p);
   // Serves the winning bid (null: none): a new winner starts a gaze shift.
   void serve(const Bid* win, double now, const BodyFrame& body, const world::World& world);
+  // Blinks: spontaneous ones at blink_rate_per_min (fewer during a demanding
+  // visual task), others with the large gaze shifts launched this update
+  // (from shifts_[first_shift]); moves the eyelid.
+  void blink(double now, float dt, Random& rng, std::size_t first_shift);
 
   GazeParams params_;
   GazeState state_;
@@ -99,11 +110,19 @@ class GazeNet {
   ServedBid served_;
   std::vector<Bid> bids_;  // run()'s scratch, kept so its room is reused
   std::vector<GazeShift> shifts_;
+  std::optional<Blink> blink_;  // the blink under way
+  double blink_ended_ = -1e9;   // s
+  double blink_progress_ = 0.0; // mean intervals since the last blink, at the rates that held
+  double blink_due_ = 0.0;      // the next spontaneous blink at this progress (0: not drawn)
+  std::vector<Blink> blinks_;
   // The last update's world tick, time (s; negative before the first) and eye.
   std::uint64_t last_tick_ = 0;
   double last_now_ = -1.0;
   glm::vec3 last_eye_{0.0f};
   bool have_last_eye_ = false;
+  // The body heading the state's angles are relative to (radians); unset
+  // before the first update.
+  std::optional<float> heading_;
 };
 
 }  // namespace vh::attention

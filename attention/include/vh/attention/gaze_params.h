@@ -86,19 +86,57 @@ struct GazeParams {
   // distractibility × diffuseness (idle 1).
   float diffuse_search = 0.9f, diffuse_monitor = 0.6f, diffuse_locomotion = 0.6f,
         diffuse_look = 0.4f, diffuse_track = 0.3f, diffuse_reach = 0.2f;
+  // --- gaze in conversation (Argyle and Cook 1976; Kendon 1967; human-data.md)
+  // Phases alternate between looking at the other and looking away, each
+  // drawn uniformly in [min, max]; the means set the share of time at the other.
+  float speaker_look_min_s = 1.0f;      // a speaker's glance at the listener, s [0.1, 30]
+  float speaker_look_max_s = 2.2f;
+  float speaker_away_min_s = 1.6f;      // a speaker's look away, s [0.1, 30]
+  float speaker_away_max_s = 3.0f;
+  float listener_look_min_s = 4.0f;     // a listener's glance at the speaker (≈ 7 s), s [0.1, 30]
+  float listener_look_max_s = 9.0f;
+  float listener_away_min_s = 2.0f;     // a listener's look away, s [0.1, 30]
+  float listener_away_max_s = 3.4f;
+  float long_utterance_s = 2.5f;        // from this long, a speaker starts by looking away, s [0, 60]
+  float speech_end_look_s = 1.0f;       // a speaker looks back at the listener this long before the end, s [0, 10]
+  float pause_look_s = 0.8f;            // a speaker looking away looks up at a pause for this, s [0, 10]
+  float aversion_yaw_deg = 22.0f;       // a look away goes this far aside (± 40 %), ° [0, 90]
+  float aversion_pitch_deg = 8.0f;      // and this far down, ° [0, 60]
   // --- spontaneous looking (Kahneman 1973; ava.md)
   int idle_view_width = 1000;           // rendered view, pixels [8, 4096]
   int idle_view_height = 400;           // pixels [8, 4096]
   float idle_view_vfov_deg = 40.0f;     // vertical field of the rendered view, ° [5, 150]
   int idle_points = 12;                 // conspicuous points kept per view [1, 256]
   int idle_separation_px = 40;          // between kept points, pixels [1, 1000]
-  float idle_fixation_min_s = 0.4f;     // idle fixations last uniformly in [min, max], s
-  float idle_fixation_max_s = 1.2f;
+  // Idle points are held a log-normal time (median idle_fixation_median_s,
+  // spread idle_fixation_sigma in ln s) kept within [min, max]; the next
+  // shift's latency (latency_s) follows, so fixations as measured run
+  // ≈ 0.4 s median: Rayner 1998's 200–350 ms typical, with a long tail.
+  float idle_fixation_median_s = 0.2f;  // s [0.05, 10]
+  float idle_fixation_sigma = 0.45f;    // ln s [0, 2]
+  float idle_fixation_min_s = 0.05f;    // s [0.05, 10]
+  float idle_fixation_max_s = 1.5f;     // s [0.05, 10], ≥ min
+  // Between the larger shifts from one conspicuous point to another, small
+  // saccades (≤ idle_small_saccade_deg) look about the point just reached.
+  float idle_small_saccade_probability = 0.5f;  // after each idle fixation [0, 1]
+  float idle_small_saccade_deg = 8.0f;  // the largest small saccade, ° [0.5, 20]
   float idle_refresh_s = 5.0f;          // re-render after this when something moved in view, s [0.1, 600]
   float idle_moved_m = 0.25f;           // re-render when the eyes moved this far, m
   float idle_turned_deg = 10.0f;        // or the body turned this much, °
   float ior_radius_deg = 6.0f;          // inhibition of return: no look within this of …, °
   int ior_memory = 4;                   // … the last this many idle fixations [0, 64]
+  // --- blinks (Bentivoglio et al. 1997; Evinger et al. 1994; human-data.md)
+  float blink_rate_per_min = 14.0f;     // spontaneous blinks at rest (gaze-evoked ones add), 1/min [0, 60]
+  float blink_rate_busy_per_min = 7.0f; // during a demanding visual task (search, track, reach), 1/min [0, 60]
+  float blink_refractory_s = 0.6f;      // no blink sooner than this after the last ended, s [0, 10]
+  float blink_interval_sigma = 0.5f;    // log spread of spontaneous inter-blink intervals [0, 2]
+  float blink_close_min_s = 0.05f;      // the lid closes in [min, max], s [0.01, 0.5]
+  float blink_close_max_s = 0.09f;
+  float blink_closed_s = 0.03f;         // fully shut, s [0, 0.5]
+  float blink_open_ratio = 2.5f;        // opening lasts this many times the closing [1, 5]
+  float blink_shift_min_deg = 25.0f;    // gaze shifts from this amplitude may bring a blink, ° [0, 180]
+  float blink_shift_full_deg = 70.0f;   // … with blink_shift_probability from this one, ° [0, 180]
+  float blink_shift_probability = 0.85f;  // [0, 1]
   // --- cognitive load: latency = latency_s + load_latency_s × max(0, load − 1),
   // at most latency_max_s; load sums weights over distinct attended items.
   float load_latency_s = 0.06f;         // s per unit of load [0, 1]

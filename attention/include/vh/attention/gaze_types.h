@@ -4,6 +4,7 @@
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -40,19 +41,36 @@ struct GazeTarget {
 //               limit monitoring (Limit asks for it explicitly);
 //   Locomotion  the destination, with glances at the ground ahead;
 //   Reach       the object's "grasp" site (eye leads hand).
+//   Speak       speaking to the target (another agent): looks away at the
+//               start of a long utterance, at the listener about 40 % of the
+//               time, back at it at pauses and towards the end (Kendon 1967;
+//               Argyle and Cook 1976);
+//   Listen      listening to the target (the speaker): at it about 70–75 % of
+//               the time in long glances, with short looks away.
 // The rest are GazeNet's own: Rest (ahead, with nothing to do), Spontaneous
-// (idle looking), Collision and Peripheral (exogenous capture).
+// (idle looking), Collision and Peripheral (exogenous capture), Avert (a
+// speaker's or listener's look away from the other).
 enum class Behavior : std::uint8_t {
-  Look, Search, Track, Monitor, Limit, Locomotion, Reach, Rest, Spontaneous, Collision, Peripheral
+  Look, Search, Track, Monitor, Limit, Locomotion, Reach, Speak, Listen,
+  Rest, Spontaneous, Collision, Peripheral, Avert
 };
 // The trace's name of it ("look", "search", …).
 const char* to_string(Behavior b);
+
+// When an utterance is spoken (Speak and Listen requests): simulation
+// seconds. Speech runs from start to end; pauses are the moments between its
+// phrases (after a comma or a sentence), where a speaker looks up.
+struct Speech {
+  double start = 0.0, end = 0.0;
+  std::vector<double> pauses;
+};
 
 // A deliberate request from a task: the IntentionList's entries.
 struct AttentionRequest {
   Behavior behavior = Behavior::Look;
   GazeTarget target;
   int priority = 0;  // higher wins
+  Speech speech = {};  // Speak and Listen: the utterance's timing
 };
 
 enum class RequestStatus : std::uint8_t {
@@ -79,6 +97,17 @@ struct GazeShift {
   float latency_s = 0.0f;           // from request to movement
   float head_amplitude_deg = 0.0f;  // head's share of the shift
   float load = 0.0f;                // cognitive load when it was issued
+  std::string averted_from = {};    // Avert: whom the gaze turns away from
+};
+
+// One blink (trace "blink"): the lid closes, stays shut a moment and opens,
+// the opening slower than the closing (Bentivoglio et al. 1997).
+struct Blink {
+  double t = 0.0;          // s, when the lid starts to close
+  float close_s = 0.0f;    // closing, ≈ 50–100 ms
+  float closed_s = 0.0f;   // fully shut
+  float open_s = 0.0f;     // opening, ≈ 2–3 × the closing
+  bool gaze_evoked = false;  // it came with a large gaze shift (Evinger et al. 1994)
 };
 
 // A peripheral event and whether it captured attention (trace "capture").
@@ -125,8 +154,10 @@ struct GazeState {
   float eye_yaw = 0.0f, eye_pitch = 0.0f;    // eye in head
   glm::vec3 direction{0.0f, 0.0f, 1.0f};     // unit gaze direction, world frame
   std::string target;                        // name of what is fixated, or empty
+  int target_body = -1;                      // the body fixated (World::bodies() index), or -1
   bool saccade = false;                      // eyes in flight
   float load = 0.0f;                         // cognitive load (see GazeParams)
+  float eyelid = 0.0f;                       // 0 open … 1 shut (blinks), for the body's lids
 };
 
 }  // namespace vh::attention

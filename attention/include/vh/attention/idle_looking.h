@@ -1,9 +1,11 @@
 #pragma once
 // Idle looking (AVA, after Kahneman 1973): when neither the IntentionList nor
 // the PList bids, the gaze goes to the most conspicuous points of a rendered
-// view of what the agent faces (spontaneous_looking.h), picked among the best
-// three by conspicuity, with inhibition of return (ior_radius_deg, the last
-// ior_memory points), each held idle_fixation_min_s..max_s. The view is
+// view of what the agent faces (spontaneous_looking.h), drawn from all of them
+// by conspicuity, with inhibition of return (ior_radius_deg, the last
+// ior_memory points), each held a log-normal time (idle_fixation_median_s);
+// between these larger shifts, small saccades (≤ idle_small_saccade_deg) look
+// about the point reached. The view is
 // re-rendered only when it no longer shows what the agent faces (moved
 // idle_moved_m, turned idle_turned_deg, the layout changed) or, once
 // idle_refresh_s old, when something moved in the field. Without a scene, or
@@ -41,6 +43,7 @@ class IdleLooking {
   bool view_stale(const Tick& k) const;
   void render(const Tick& k);
   bool pick(const Tick& k);
+  void refixate(const Tick& k);
 
   double idle_since_ = 0.0;      // s, when the gaze last served something else
   std::vector<Point> points_;    // of the last view, best first

@@ -30,6 +30,10 @@ struct Intention {
   double last_fixated = 0.0;  // uncertainty grows from here
   bool due = false;           // monitor: uncertainty crossed the threshold
   double due_since = 0.0;
+  // monitor: time on the item while due, summed across the catch-up saccades
+  // that break it: the stretches that ended, and the one under way (s)
+  double dwell = 0.0;
+  double stretch = 0.0;
   int sub = 0;                // the bid's sub-key: a new one for each new point asked for
   // search
   enum class Phase : std::uint8_t { Start, Approach, Sweep, Done } phase = Phase::Start;
@@ -46,6 +50,15 @@ struct Intention {
   bool ground_due = false;
   double ground_since = 0.0;
   glm::vec3 ground_point{0.0f};
+  // speak / listen: the gaze is on the other (or away from it) until phase_until
+  bool away = false;
+  bool started = false;           // the first phase has been chosen
+  double phase_until = 0.0;
+  glm::vec3 away_point{0.0f};
+  std::size_t pause_next = 0;     // the next of the speech's pauses
+  std::vector<int> company;       // bodies near the conversation (a newcomer draws a glance)
+  int newcomer = -1;              // the body glanced at, until newcomer_until
+  double newcomer_until = 0.0;
 };
 
 class IntentionList {
