@@ -33,6 +33,9 @@ const char* type_of(const EventData& d) {
     const char* operator()(const planner::TaskEvent&) const { return "task"; }
     const char* operator()(const attention::CaptureEvent&) const { return "capture"; }
     const char* operator()(const attention::GazeShift&) const { return "gaze_shift"; }
+    const char* operator()(const attention::Blink&) const { return "blink"; }
+    const char* operator()(const MutualGazeEvent&) const { return "mutual_gaze"; }
+    const char* operator()(const GazeAversionEvent&) const { return "gaze_aversion"; }
   };
   return std::visit(Visitor{}, d);
 }
@@ -42,9 +45,24 @@ void add_fields(ordered_json& e, const EventData& d) {
   std::visit(
       [&e](const auto& v) {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, InstructionEvent> || std::is_same_v<T, SayEvent> ||
-                      std::is_same_v<T, WorldEvent>) {
+        if constexpr (std::is_same_v<T, InstructionEvent> || std::is_same_v<T, WorldEvent>) {
           e["text"] = v.text;
+        } else if constexpr (std::is_same_v<T, SayEvent>) {
+          e["text"] = v.text;
+          if (!v.to.empty()) e["to"] = v.to;
+          if (v.duration_s > 0.0) e["duration_s"] = round4(v.duration_s);
+        } else if constexpr (std::is_same_v<T, attention::Blink>) {
+          e["close_s"] = round4(v.close_s);
+          e["closed_s"] = round4(v.closed_s);
+          e["open_s"] = round4(v.open_s);
+          e["duration_s"] = round4(v.close_s + v.closed_s + v.open_s);
+          e["gaze_evoked"] = v.gaze_evoked;
+        } else if constexpr (std::is_same_v<T, MutualGazeEvent>) {
+          e["with"] = v.with;
+          e["status"] = v.start ? "start" : "end";
+          if (!v.start) e["duration_s"] = round4(v.duration_s);
+        } else if constexpr (std::is_same_v<T, GazeAversionEvent>) {
+          e["from"] = v.from;
         } else if constexpr (std::is_same_v<T, ParEvent>) {
           nlohmann::json pj;
           par::to_json(pj, v.par);
@@ -103,12 +121,14 @@ void TraceRecorder::record(const FrameSample& frame) {
     for (const std::string& t : a.tasks) tasks.push_back(t);
     agents[a.name] = {{"root", vec(a.root)},
                       {"heading_deg", round4(a.heading * kRadToDeg)},
+                      {"eye", vec(a.eye)},
                       {"gaze_target", name_or_null(a.gaze_target)},
                       {"gaze_dir", vec(a.gaze_dir)},
                       {"eye_yaw_deg", round4(a.eye_yaw * kRadToDeg)},
                       {"eye_pitch_deg", round4(a.eye_pitch * kRadToDeg)},
                       {"head_yaw_deg", round4(a.head_yaw * kRadToDeg)},
                       {"head_pitch_deg", round4(a.head_pitch * kRadToDeg)},
+                      {"eyelid", round4(a.eyelid)},
                       {"left_hand", vec(a.left_hand)},
                       {"right_hand", vec(a.right_hand)},
                       {"holding", holding},

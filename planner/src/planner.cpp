@@ -324,8 +324,16 @@ bool expand_wait(const par::Par& par, Planning& p) {
 
 bool expand_say(const par::Par& par, Planning& p) {
   const auto* ref = par.object(par::Role::Theme);
+  const auto* to = par.object(par::Role::Recipient);
+  std::optional<Place> listener = to ? place_of(*to, p.world) : std::nullopt;
+  if (listener && listener->target.kind != attention::GazeTarget::Kind::Body) listener.reset();
+  // "greet ben" names whom to speak to and no words: a greeting.
+  if ((!ref || ref->text.empty()) && listener) {
+    p.plan.steps.push_back(std::make_unique<SayTask>("Hello, " + listener->name() + "!", listener));
+    return true;
+  }
   if (!ref || ref->text.empty()) return fail(p, "What should I say?");
-  p.plan.steps.push_back(std::make_unique<SayTask>(ref->text));
+  p.plan.steps.push_back(std::make_unique<SayTask>(ref->text, listener));
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "tasks.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -34,8 +35,19 @@ constexpr double kLookPatience = 5.0;
 // about 100°: eyes and head reach about 110°), until it is within kTurnedToLook.
 constexpr float kTurnToLook = 1.75f;
 constexpr float kTurnedToLook = 0.5f;
-// Speaking rate for how long the voice is busy, seconds per word.
-constexpr double kSecondsPerWord = 0.35;
+// Speaking rate within a phrase, seconds per word (170 words a minute), and
+// the breaks after a comma-like mark and after a sentence, s: a line of
+// several phrases comes out at 150–170 words a minute.
+constexpr double kSecondsPerWord = 60.0 / 170.0;
+constexpr double kPhraseBreak = 0.2;
+constexpr double kSentenceBreak = 0.35;
+// A line this long (s) is a talk: the two turn to face each other.
+constexpr double kLongTalk = 4.0;
+// Speak and listen requests outrank a walk's looks and tie with a look task's
+// (the newer wins: an agent addressed looks at the speaker).
+constexpr int kConversePriority = 5;
+// Facing the other within this bearing (radians, about 15°) is enough.
+constexpr float kFacingEnough = 0.25f;
 
 
 
@@ -318,14 +330,90 @@ TaskStatus WaitTask::step(TaskContext& ctx) {
   return ctx.now + 1e-9 >= until_ ? TaskStatus::Done : TaskStatus::Running;
 }
 
-SayTask::SayTask(std::string text) : Task("say", par::kVoice), text_(std::move(text)) {}
-void SayTask::start(TaskContext& ctx) {
-  ctx.says.push_back(text_);
-  auto words = std::count(text_.begin(), text_.end(), ' ') + 1;
-  until_ = ctx.now + kSecondsPerWord * static_cast<double>(words);
+attention::Speech speech_timing(const std::string& text, double start) {
+  attention::Speech s;
+  s.start = start;
+  double t = start;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i == text.size()) break;
+    std::size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    t += kSecondsPerWord;
+    // A break after a phrase comes before the next word, not at the end of the line.
+    char last = text[j - 1];
+    std::size_t k = j;
+    while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+    bool more = k < text.size();
+    if (more && (last == '.' || last == '!' || last == '?')) {
+      s.pauses.push_back(t);
+      t += kSentenceBreak;
+    } else if (more && (last == ',' || last == ';' || last == ':')) {
+      s.pauses.push_back(t);
+      t += kPhraseBreak;
+    }
+    i = j;
+  }
+  s.end = std::max(t, start + kSecondsPerWord);
+  return s;
 }
+
+SayTask::SayTask(std::string text, std::optional<Place> listener)
+    : Task("say", par::kVoice), text_(std::move(text)), listener_(std::move(listener)) {
+  if (listener_) object_ = listener_->name();
+}
+
+AgentBody* SayTask::listener(const TaskContext& ctx) const {
+  if (!listener_ || listener_->target.kind != attention::GazeTarget::Kind::Body) return nullptr;
+  for (AgentBody* a : ctx.agents)
+    if (a && a != &ctx.agent && a->body == listener_->target.body) return a;
+  return nullptr;
+}
+
+void SayTask::start(TaskContext& ctx) {
+  speech_ = speech_timing(text_, ctx.now);
+  AgentBody* to = listener(ctx);
+  ctx.says.push_back({text_, to ? to->name : std::string(), speech_.end - speech_.start});
+  if (!to) return;
+  attention::AttentionRequest speak;
+  speak.behavior = attention::Behavior::Speak;
+  speak.target = listener_->target;
+  speak.priority = kConversePriority;
+  speak.speech = speech_;
+  speak_request_ = ctx.agent.gaze.post(speak, ctx.now);
+  attention::AttentionRequest listen;
+  listen.behavior = attention::Behavior::Listen;
+  listen.target.kind = attention::GazeTarget::Kind::Body;
+  listen.target.body = ctx.agent.body;
+  listen.target.name = ctx.agent.name;
+  listen.priority = kConversePriority;
+  listen.speech = speech_;
+  listen_request_ = to->gaze.post(listen, ctx.now);
+}
+
 TaskStatus SayTask::step(TaskContext& ctx) {
-  return ctx.now + 1e-9 >= until_ ? TaskStatus::Done : TaskStatus::Running;
+  if (AgentBody* to = listener(ctx); to && speech_.end - speech_.start >= kLongTalk) {
+    // A talk: whoever of the two stands idle turns to face the other.
+    auto face = [&](AgentBody& who, const AgentBody& other) {
+      if (who.locomotion.active()) return;
+      float want = std::atan2(other.root.x - who.root.x, other.root.z - who.root.z);
+      float err = wrap_angle(want - who.heading);
+      if (std::abs(err) < kFacingEnough) return;
+      float rate = who.locomotion.params().spot_turn_rate;
+      who.heading = wrap_angle(who.heading + std::clamp(err, -rate * ctx.dt, rate * ctx.dt));
+    };
+    face(ctx.agent, *to);
+    face(*to, ctx.agent);
+  }
+  return ctx.now + 1e-9 >= speech_.end ? TaskStatus::Done : TaskStatus::Running;
+}
+
+void SayTask::finish(TaskContext& ctx, TaskStatus) {
+  if (speak_request_) ctx.agent.gaze.withdraw(speak_request_);
+  if (listen_request_)
+    if (AgentBody* to = listener(ctx)) to->gaze.withdraw(listen_request_);
+  speak_request_ = listen_request_ = 0;
 }
 
 

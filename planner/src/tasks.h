@@ -107,17 +107,34 @@ class WaitTask : public Task {
   double until_ = 0.0;
 };
 
-// Speaks a line; holds the voice for about as long as saying it takes.
+// When each word of a line is said, spoken from `start` (s): speech.end is
+// when the line is over, speech.pauses the breaks after its phrases. The rate
+// is about 170 words a minute within phrases, with breaks after commas and
+// sentences (conversational speech runs 150–180 words a minute).
+attention::Speech speech_timing(const std::string& text, double start);
+
+// Speaks a line, to another agent when one is named (listener), and holds the
+// voice for as long as saying it takes (speech_timing). Spoken to someone,
+// the speaker's gaze follows the speech (attention Speak: looks away and back,
+// at the listener at pauses and at the end) and the listener's gaze turns to
+// the speaker (Listen) until the line is over; in a long line (from
+// kLongTalk s) each of the two that is not walking turns its body to face the
+// other. Someone named but not in the scene is spoken to as no one.
 class SayTask : public Task {
  public:
-  explicit SayTask(std::string text);
+  explicit SayTask(std::string text, std::optional<Place> listener = std::nullopt);
   void start(TaskContext& ctx) override;
   TaskStatus step(TaskContext& ctx) override;
-  void finish(TaskContext&, TaskStatus) override {}
+  void finish(TaskContext& ctx, TaskStatus how) override;
 
  private:
+  AgentBody* listener(const TaskContext& ctx) const;
+
   std::string text_;
-  double until_ = 0.0;
+  std::optional<Place> listener_;
+  attention::Speech speech_;
+  int speak_request_ = 0;
+  int listen_request_ = 0;
 };
 
 }  // namespace vh::planner

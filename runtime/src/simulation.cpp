@@ -255,7 +255,7 @@ std::vector<Narration> Simulation::take_narration() {
 void Simulation::write_trace(const std::string& path) const { recorder_.writer().write(path, time()); }
 
 void Simulation::say(Agent& agent, const std::string& text) {
-  emit(agent.body.name, io::SayEvent{text, {}, {}});
+  emit(agent.body.name, io::SayEvent{text, {}, {}, {}, 0.0});
   report();
 }
 
@@ -322,7 +322,7 @@ void Simulation::act(Agent& agent, const par::Par& par) {
   if (par.action == "stop") {
     // "don't …" asks for nothing to start; there is nothing running to stop.
     if (par.purpose == "avoid") return;
-    std::vector<std::string> says;
+    std::vector<planner::SpokenLine> says;
     planner::TaskContext ctx = task_context(agent, says);
     auto named = [&](const planner::Task& t) {
       if (par.subactions.empty()) return true;
@@ -340,7 +340,7 @@ void Simulation::act(Agent& agent, const par::Par& par) {
   agent.tasks.submit(std::move(plan.steps), par.queued);
 }
 
-planner::TaskContext Simulation::task_context(Agent& agent, std::vector<std::string>& says) {
+planner::TaskContext Simulation::task_context(Agent& agent, std::vector<planner::SpokenLine>& says) {
   return planner::TaskContext{agent.body, world_, time(), 1.0f / static_cast<float>(options_.fps),
                               says, agent.intent, nav_.get(), bodies_, rays_.get(), tick_};
 }
@@ -414,16 +414,17 @@ void Simulation::step() {
 // they say and how they end are the stage's events.
 void Simulation::stage_tasks() {
   for (auto& a : agents_) {
-    std::vector<std::string> says;
+    std::vector<planner::SpokenLine> says;
     a->intent = {};
     planner::TaskContext ctx = task_context(*a, says);
     a->tasks.step(ctx);
     std::vector<io::SayEvent> lines;
-    for (std::string& s : says) lines.push_back({std::move(s), {}, {}});
+    for (planner::SpokenLine& s : says) lines.push_back({std::move(s.text), {}, {}, std::move(s.to), s.seconds});
     for (planner::TaskEvent& e : a->tasks.take_events()) {
       if (e.status == planner::TaskStatus::Failed)
-        lines.push_back(e.reason.empty() ? io::SayEvent{{}, e.task, e.object} : io::SayEvent{e.reason, {}, {}});
-      if (e.announce && !e.reason.empty()) lines.push_back({e.reason, {}, {}});
+        lines.push_back(e.reason.empty() ? io::SayEvent{{}, e.task, e.object, {}, 0.0}
+                                         : io::SayEvent{e.reason, {}, {}, {}, 0.0});
+      if (e.announce && !e.reason.empty()) lines.push_back({e.reason, {}, {}, {}, 0.0});
       emit(a->body.name, std::move(e));
     }
     for (io::SayEvent& l : lines) emit(a->body.name, std::move(l));
@@ -437,7 +438,44 @@ void Simulation::stage_attention(double now, float dt) {
     attention::Perception perception{world_, rays_.get(), a->body.body, tick_, &a->rng};
     a->body.gaze.update(now, dt, frame, perception);
     for (attention::CaptureEvent& c : a->body.gaze.take_captures()) emit(a->body.name, std::move(c));
-    for (attention::GazeShift& s : a->body.gaze.take_shifts()) emit(a->body.name, std::move(s));
+    for (attention::GazeShift& s : a->body.gaze.take_shifts()) {
+      std::string from = s.averted_from;
+      emit(a->body.name, std::move(s));
+      if (!from.empty()) emit(a->body.name, io::GazeAversionEvent{std::move(from)});
+    }
+    for (attention::Blink& b : a->body.gaze.take_blinks()) emit(a->body.name, b);
+  }
+  mutual_gaze(now);
+}
+
+// Two agents whose gazes rest on each other (neither in a saccade) are in
+// mutual gaze; its start and end are events of the first of the two.
+void Simulation::mutual_gaze(double now) {
+  // Which agent each body is (bodies that are no agent's: null).
+  std::vector<const Agent*> of_body(world_.bodies().size(), nullptr);
+  for (const auto& a : agents_)
+    if (a->body.body >= 0 && static_cast<std::size_t>(a->body.body) < of_body.size()) of_body[a->body.body] = a.get();
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    Agent& a = *agents_[i];
+    const attention::GazeState& g = a.body.gaze.state();
+    std::string with;
+    if (g.target_body >= 0 && static_cast<std::size_t>(g.target_body) < of_body.size() && !g.saccade)
+      if (const Agent* b = of_body[g.target_body]; b && b != &a) {
+        const attention::GazeState& h = b->body.gaze.state();
+        if (h.target_body == a.body.body && !h.saccade) with = b->body.name;
+      }
+    if (with == a.mutual_with) continue;
+    // The pair is reported under whichever of the two comes first.
+    auto first = [&](const std::string& other) {
+      for (std::size_t j = 0; j < i; ++j)
+        if (agents_[j]->body.name == other) return false;
+      return true;
+    };
+    if (!a.mutual_with.empty() && first(a.mutual_with))
+      emit(a.body.name, io::MutualGazeEvent{a.mutual_with, false, now - a.mutual_since});
+    if (!with.empty() && first(with)) emit(a.body.name, io::MutualGazeEvent{with, true, 0.0});
+    a.mutual_with = with;
+    a.mutual_since = now;
   }
 }
 
@@ -454,6 +492,9 @@ void Simulation::stage_pose(float dt) {
     const planner::AgentBody::Posture& want = a->intent.posture;
     b.lean += std::clamp(want.lean - b.lean, -kLeanRate * dt, kLeanRate * dt);
     b.crouch += std::clamp(want.crouch - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);
+    // The walk turned the body after attention ran: eyes and head take the
+    // turn up before the pose is built, so the fixation holds in the world.
+    b.gaze.follow_body(b.heading);
     compose_pose(*a);
     move_held_objects(*a);
   }
@@ -480,12 +521,14 @@ void Simulation::stage_record() {
     s.name = b.name;
     s.root = b.root;
     s.heading = b.heading;
+    s.eye = b.eye();
     s.gaze_target = g.target;
     s.gaze_dir = g.direction;
     s.eye_yaw = g.eye_yaw;
     s.eye_pitch = g.eye_pitch;
     s.head_yaw = g.head_yaw;
     s.head_pitch = g.head_pitch;
+    s.eyelid = g.eyelid;
     s.left_hand = b.world_pose.position[motion::index(motion::Joint::LeftHand)];
     s.right_hand = b.world_pose.position[motion::index(motion::Joint::RightHand)];
     for (const world::ObjectId& h : b.held)

@@ -32,7 +32,8 @@ class TickTask : public Task {
 struct TaskManagerTest : ::testing::Test {
   world::World world;
   AgentBody body{"ava", 1.7f};
-  std::vector<std::string> says, log;
+  std::vector<SpokenLine> says;
+  std::vector<std::string> log;
   Intent intent;
   TaskManager tm;
   TaskContext ctx{body, world, 0.0, 1.0f / 60, says, intent, nullptr, {}, nullptr, 0};

@@ -33,6 +33,19 @@ struct SayEvent {
   std::string text;
   std::string failed_task;
   std::string failed_object;
+  std::string to = {};      // the agent spoken to; empty: no one in particular
+  double duration_s = 0.0;  // how long saying it takes (0: not timed, a reply)
+};
+// Two agents look each other in the eye, or stop (trace "mutual_gaze"),
+// reported once for the pair under the first of them in the scene.
+struct MutualGazeEvent {
+  std::string with;
+  bool start = true;
+  double duration_s = 0.0;  // at the end: how long it lasted
+};
+// A speaker or listener looks away from the other (trace "gaze_aversion").
+struct GazeAversionEvent {
+  std::string from;
 };
 // A scripted world event (trace "world").
 struct WorldEvent {
@@ -45,7 +58,8 @@ struct NoticeEvent {
 };
 
 using EventData = std::variant<InstructionEvent, ParEvent, SayEvent, WorldEvent, NoticeEvent, planner::TaskEvent,
-                               attention::CaptureEvent, attention::GazeShift>;
+                               attention::CaptureEvent, attention::GazeShift, attention::Blink, MutualGazeEvent,
+                               GazeAversionEvent>;
 
 struct SimEvent {
   double t = 0.0;     // simulated seconds
@@ -58,9 +72,11 @@ struct AgentSample {
   std::string name;
   glm::vec3 root{0.0f};
   float heading = 0.0f;  // radians
+  glm::vec3 eye{0.0f};   // midpoint between the eyes, world frame
   std::string gaze_target;
   glm::vec3 gaze_dir{0.0f};
   float eye_yaw = 0.0f, eye_pitch = 0.0f, head_yaw = 0.0f, head_pitch = 0.0f;  // radians
+  float eyelid = 0.0f;  // 0 open … 1 shut
   glm::vec3 left_hand{0.0f}, right_hand{0.0f};
   std::vector<std::string> holding;
   std::vector<std::string> tasks;

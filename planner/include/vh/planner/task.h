@@ -29,13 +29,21 @@ struct Intent {
   AgentBody::Posture posture;
 };
 
+// A line an agent speaks: the words, to whom (an agent's name; empty: to no
+// one in particular) and how long saying them takes (s).
+struct SpokenLine {
+  std::string text;
+  std::string to;
+  double seconds = 0.0;
+};
+
 // What a task sees each tick.
 struct TaskContext {
   AgentBody& agent;
   world::World& world;
   double now = 0.0;  // seconds
   float dt = 0.0f;   // seconds, > 0
-  std::vector<std::string>& says;  // lines the agent speaks this tick
+  std::vector<SpokenLine>& says;   // lines the agent speaks this tick
   Intent& intent;                  // filled by the tasks that run this tick
   const world::NavMesh* nav = nullptr;  // walkable area; null: walk straight lines
   std::span<AgentBody* const> agents;   // everyone, this agent included (giving, following)

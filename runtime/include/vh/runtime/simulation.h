@@ -78,6 +78,9 @@ struct Agent {
   // closed while walking).
   int crowd = -1;
   glm::vec3 crowd_offset{0.0f};
+  // The agent it is in mutual gaze with (empty: none) and since when, s.
+  std::string mutual_with;
+  double mutual_since = 0.0;
 };
 
 class Simulation {
@@ -139,7 +142,9 @@ class Simulation {
   void track_obstacles(float dt);
   void compose_pose(Agent& agent);
   void move_held_objects(Agent& agent);
-  planner::TaskContext task_context(Agent& agent, std::vector<std::string>& says);
+  planner::TaskContext task_context(Agent& agent, std::vector<planner::SpokenLine>& says);
+  // Mutual gaze begun or ended between agents this tick (trace "mutual_gaze").
+  void mutual_gaze(double now);
 
   // The step's stages, in order.
   void stage_tasks();
