@@ -1,0 +1,279 @@
+// Gaze measured from the traces of the stories in scripts/tests/, against the
+// human figures of human-data.md: a fixation held through a body turn, the
+// trace's gaze direction as eye plus head, the listener's and speaker's shares
+// of gaze in a conversation, blinks, and idle fixations. The same figures are
+// printed by scripts/gaze_figures (docs/attention.md).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "vh/base/angles.h"
+#include "vh/runtime/story.h"
+#include "vh/runtime/story_runner.h"
+
+namespace vh::runtime {
+namespace {
+
+using nlohmann::json;
+
+// Runs scripts/tests/NAME.story, writing its outputs to a folder of the
+// build, and returns its trace.
+json run_trace(const std::string& name) {
+  std::string path = std::string(VH_SOURCE_DIR) + "/scripts/tests/" + name + ".story";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  Story story = parse_story(text.str(), path);
+  RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / ("vh_gaze_figures_" + name)).string();
+  RunSummary r = run_story(story, o);
+  EXPECT_EQ(r.failed(), 0) << name;
+  std::ifstream t(o.out_dir + "/trace.json");
+  return json::parse(t);
+}
+
+glm::vec3 vec(const json& v) { return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()}; }
+
+float angle_deg(const glm::vec3& a, const glm::vec3& b) {
+  float d = glm::dot(glm::normalize(a), glm::normalize(b));
+  return std::acos(std::clamp(d, -1.0f, 1.0f)) * kRadToDeg;
+}
+
+glm::vec3 direction(float yaw_deg, float pitch_deg) {
+  float y = yaw_deg * kDegToRad, p = pitch_deg * kDegToRad;
+  return {std::cos(p) * std::sin(y), std::sin(p), std::cos(p) * std::cos(y)};
+}
+
+std::vector<json> events(const json& trace, const std::string& type, const std::string& agent = "") {
+  std::vector<json> out;
+  for (const json& e : trace["events"])
+    if (e["type"] == type && (agent.empty() || e["agent"] == agent)) out.push_back(e);
+  return out;
+}
+
+// The largest angle between a frame's gaze_dir and the direction of heading +
+// head + eye, over every agent of every frame, degrees.
+float gaze_dir_lag(const json& trace) {
+  float worst = 0.0f;
+  for (const json& f : trace["frames"])
+    for (const auto& [name, a] : f["agents"].items()) {
+      glm::vec3 d = direction(a["heading_deg"].get<float>() + a["head_yaw_deg"].get<float>() + a["eye_yaw_deg"].get<float>(),
+                              a["head_pitch_deg"].get<float>() + a["eye_pitch_deg"].get<float>());
+      worst = std::max(worst, angle_deg(d, vec(a["gaze_dir"])));
+    }
+  return worst;
+}
+
+// Watching the red cup (centre 0.8 m up at (−0.3, 0.95)) while the body turns
+// 60° left: people hold the fixation (VOR; a few °/s of slip), so the error
+// stays under 2° on every tick of the turn and no catch-up saccade is needed.
+TEST(GazeFigures, FixationHoldsThroughASixtyDegreeTurn) {
+  json t = run_trace("fixation_turn");
+  const glm::vec3 cup(-0.3f, 0.8f, 0.95f);
+  const json& frames = t["frames"];
+  float worst = 0.0f, turned = 0.0f;
+  double first = -1.0, last = -1.0;
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    const json& a = frames[i]["agents"]["ava"];
+    float dh = a["heading_deg"].get<float>() - frames[i - 1]["agents"]["ava"]["heading_deg"].get<float>();
+    if (std::abs(dh) < 1e-3f) continue;
+    turned += dh;
+    if (first < 0.0) first = frames[i]["t"].get<double>();
+    last = frames[i]["t"].get<double>();
+    worst = std::max(worst, angle_deg(vec(a["gaze_dir"]), cup - vec(a["eye"])));
+  }
+  EXPECT_NEAR(turned, 60.0f, 1.0f);
+  EXPECT_LT(worst, 2.0f) << "fixation error during the turn";
+  int during = 0;
+  for (const json& g : events(t, "gaze_shift", "ava"))
+    if (g["t"].get<double>() >= first && g["t"].get<double>() <= last) ++during;
+  EXPECT_EQ(during, 0) << "catch-up saccades during the turn";
+  EXPECT_LT(gaze_dir_lag(t), 0.5f);
+}
+
+// Shifts of about 125° between the shelf and the rug: the trace's gaze
+// direction is eye plus head on every tick (it ran up to 45° ahead before).
+TEST(GazeFigures, GazeDirIsEyePlusHeadInLargeShifts) {
+  json t = run_trace("large_shift");
+  float largest = 0.0f;
+  for (const json& g : events(t, "gaze_shift", "ava")) largest = std::max(largest, g["amplitude_deg"].get<float>());
+  EXPECT_GT(largest, 100.0f);
+  EXPECT_LT(gaze_dir_lag(t), 0.5f);
+}
+
+// A long line said to someone: the listener looks at the speaker ≈ 70–75 %
+// of the time, the speaker at the listener ≈ 40 % (Argyle and Cook 1976); the
+// speaker looks away as it begins and is on the listener at the end (Kendon
+// 1967); speech runs at 150–180 words a minute.
+TEST(GazeFigures, ListenerAndSpeakerShareGazeAsInDyads) {
+  json t = run_trace("conversation");
+  std::vector<json> says = events(t, "say", "ava");
+  ASSERT_EQ(says.size(), 1u);
+  const json& s = says[0];
+  ASSERT_EQ(s["to"], "ben");
+  double t0 = s["t"].get<double>(), t1 = t0 + s["duration_s"].get<double>();
+  std::istringstream words(s["text"].get<std::string>());
+  int n = 0;
+  for (std::string w; words >> w;) ++n;
+  double wpm = n / (t1 - t0) * 60.0;
+  EXPECT_GE(wpm, 150.0);
+  EXPECT_LE(wpm, 180.0);
+
+  int ticks = 0, listener = 0, speaker = 0, mutual = 0;
+  for (const json& f : t["frames"]) {
+    double ft = f["t"].get<double>();
+    if (ft < t0 || ft >= t1) continue;
+    ++ticks;
+    bool l = f["agents"]["ben"]["gaze_target"] == "ava", sp = f["agents"]["ava"]["gaze_target"] == "ben";
+    listener += l;
+    speaker += sp;
+    mutual += l && sp;
+  }
+  ASSERT_GT(ticks, 0);
+  double lf = static_cast<double>(listener) / ticks, sf = static_cast<double>(speaker) / ticks;
+  EXPECT_GE(lf, 0.62) << "listener at speaker";
+  EXPECT_LE(lf, 0.85) << "listener at speaker";
+  EXPECT_GE(sf, 0.30) << "speaker at listener";
+  EXPECT_LE(sf, 0.50) << "speaker at listener";
+  EXPECT_GT(mutual, 0);
+
+  // The speaker's first shift of the line is a look away; at the end it is on the listener.
+  std::vector<json> aversions = events(t, "gaze_aversion", "ava");
+  ASSERT_FALSE(aversions.empty());
+  EXPECT_LT(aversions.front()["t"].get<double>(), t0 + 0.6);
+  EXPECT_EQ(aversions.front()["from"], "ben");
+  for (const json& f : t["frames"]) {
+    double ft = f["t"].get<double>();
+    if (ft >= t1 - 0.4 && ft < t1) {
+      EXPECT_EQ(f["agents"]["ava"]["gaze_target"], "ben") << ft;
+    }
+  }
+  // Mutual gaze is reported in bouts, each with its length.
+  std::vector<json> bouts = events(t, "mutual_gaze");
+  ASSERT_FALSE(bouts.empty());
+  int ends = 0;
+  for (const json& b : bouts)
+    if (b["status"] == "end") {
+      ++ends;
+      EXPECT_GT(b["duration_s"].get<double>(), 0.0);
+    }
+  EXPECT_GT(ends, 0);
+  // ben, spoken to at length, turned to face ava.
+  const json& last = t["frames"].back()["agents"];
+  glm::vec3 to_ava = vec(last["ava"]["root"]) - vec(last["ben"]["root"]);
+  float bearing = std::atan2(to_ava.x, to_ava.z) * kRadToDeg;
+  EXPECT_LT(std::abs(wrap_angle((bearing - last["ben"]["heading_deg"].get<float>()) * kDegToRad)) * kRadToDeg, 20.0f);
+  EXPECT_LT(gaze_dir_lag(t), 0.5f);
+}
+
+// A minute of idling: 10–20 blinks a minute, closing in 50–100 ms and
+// opening slower, 100–400 ms in all, the eyelid shut in the frames; idle
+// fixations of 0.2–0.6 s median with small saccades (≤ 10°) among the larger
+// shifts, and no cycle through the same places.
+TEST(GazeFigures, IdleBlinksAndFixationsAtHumanRates) {
+  json t = run_trace("idle_blinks");
+  double duration = t["duration"].get<double>();
+  std::vector<json> blinks = events(t, "blink", "ava");
+  double rate = blinks.size() / duration * 60.0;
+  EXPECT_GE(rate, 10.0);
+  EXPECT_LE(rate, 20.0);
+  for (const json& b : blinks) {
+    EXPECT_GE(b["close_s"].get<double>(), 0.05 - 1e-6);
+    EXPECT_LE(b["close_s"].get<double>(), 0.1 + 1e-6);
+    EXPECT_GT(b["open_s"].get<double>(), b["close_s"].get<double>());
+    EXPECT_GE(b["duration_s"].get<double>(), 0.1);
+    EXPECT_LE(b["duration_s"].get<double>(), 0.4);
+  }
+  float lid = 0.0f;
+  for (const json& f : t["frames"]) lid = std::max(lid, f["agents"]["ava"]["eyelid"].get<float>());
+  EXPECT_GT(lid, 0.95f);
+
+  std::vector<json> idle;
+  for (const json& g : events(t, "gaze_shift", "ava"))
+    if (g["behavior"] == "spontaneous") idle.push_back(g);
+  ASSERT_GT(idle.size(), 40u);
+  std::vector<double> fix;
+  int small = 0;
+  for (std::size_t i = 0; i < idle.size(); ++i) {
+    if (idle[i]["amplitude_deg"].get<double>() <= 10.0) ++small;
+    if (i + 1 < idle.size())
+      fix.push_back(idle[i + 1]["t"].get<double>() - idle[i]["t"].get<double>() - idle[i]["duration_s"].get<double>());
+  }
+  std::sort(fix.begin(), fix.end());
+  double median = fix[fix.size() / 2];
+  EXPECT_GE(median, 0.2);
+  EXPECT_LE(median, 0.6);
+  EXPECT_GE(small, static_cast<int>(idle.size() / 4)) << "small saccades";
+  EXPECT_LT(small, static_cast<int>(idle.size())) << "larger shifts";
+  // No cycle: sequences of four landing points (to 10 cm) hardly ever repeat.
+  std::vector<std::string> places;
+  for (const json& g : idle) {
+    glm::vec3 p = vec(g["point"]);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f,%.1f,%.1f", p.x, p.y, p.z);
+    places.emplace_back(buf);
+  }
+  std::set<std::string> grams;
+  std::size_t total = 0;
+  for (std::size_t i = 0; i + 4 <= places.size(); ++i, ++total)
+    grams.insert(places[i] + ";" + places[i + 1] + ";" + places[i + 2] + ";" + places[i + 3]);
+  EXPECT_GE(static_cast<double>(grams.size()) / total, 0.9) << "repeated sequences of idle looks";
+}
+
+// Glances at `target` while `agent` walks: gaze shifts onto it from
+// something else (catch-up saccades on it are the same glance).
+int glances_while_walking(const json& trace, const std::string& agent, const std::string& target) {
+  double from = -1.0, to = -1.0;
+  for (const json& e : events(trace, "task", agent)) {
+    if (e["task"] != "walk") continue;
+    if (e["status"] == "started") from = e["t"].get<double>();
+    if (e["status"] == "done") to = e["t"].get<double>();
+  }
+  EXPECT_GT(to, from);
+  int n = 0;
+  std::string last;
+  for (const json& g : events(trace, "gaze_shift", agent)) {
+    std::string what = g["target"].is_null() ? "" : g["target"].get<std::string>();
+    double t = g["t"].get<double>();
+    if (t >= from && t <= to && what == target && last != target) ++n;
+    last = what;
+  }
+  return n;
+}
+
+// Limit monitoring while walking past the light: on yellow it is checked at
+// least twice as often as on green (ava.md: uncertainty raises the rate).
+TEST(GazeFigures, YellowLightIsGlancedAtTwiceAsOftenAsGreenWhileWalking) {
+  int green = glances_while_walking(run_trace("crossing_walk_green"), "ava", "crossing_light");
+  int yellow = glances_while_walking(run_trace("crossing_walk_yellow"), "ava", "crossing_light");
+  EXPECT_GE(green, 1);
+  EXPECT_GE(yellow, 2 * green) << "yellow " << yellow << ", green " << green;
+}
+
+// A third person joining two who talk draws a glance from each.
+TEST(GazeFigures, ThirdPersonJoiningDrawsGlances) {
+  json t = run_trace("third_joins");
+  double joined = -1.0;
+  for (const json& e : events(t, "task", "cleo"))
+    if (e["task"] == "walk" && e["status"] == "started") joined = e["t"].get<double>();
+  ASSERT_GT(joined, 0.0);
+  for (const char* who : {"ava", "ben"}) {
+    bool glanced = false;
+    for (const json& g : events(t, "gaze_shift", who))
+      glanced = glanced || (g["target"] == "cleo" && g["t"].get<double>() > joined);
+    EXPECT_TRUE(glanced) << who;
+  }
+}
+
+}  // namespace
+}  // namespace vh::runtime
