@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "normalize.h"
 #include "wordnet_lookup.h"
 
 #include "vh/base/angles.h"
@@ -27,6 +28,28 @@ constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (Word
 
 constexpr int kWordNetVerb = 2;
 constexpr int kWordNetNoun = 1;
+
+// The closest word of several classes: the fewest edits first, then a word
+// that keeps the first letter ("trun" → turn rather than run), then the class
+// listed first. Empty when none is within nearest_word's bound.
+std::string closest(const std::string& word, std::initializer_list<const std::vector<std::string>*> classes) {
+  const int bound = word.size() <= 4 ? 1 : word.size() <= 8 ? 2 : 3;
+  std::string best;
+  int best_score = 1 << 20;
+  for (const std::vector<std::string>* c : classes) {
+    for (const std::string& w : *c) {
+      if (w == word) continue;
+      const int d = edit_distance(word, w);
+      if (d > bound) continue;
+      const int score = d * 2 + (w.empty() || word.empty() || w[0] != word[0] ? 1 : 0);
+      if (score < best_score) {
+        best_score = score;
+        best = w;
+      }
+    }
+  }
+  return best;
+}
 
 bool is_possessive(const std::string& w) {
   return w == "your" || w == "his" || w == "her" || w == "my" || w == "their" || w == "its" || w == "one's" ||
@@ -106,6 +129,7 @@ struct Grammar::Clause {
   std::optional<NounPhrase> last_np;  // for a modifier that comes after an argument
   std::optional<std::size_t> last_binding;
   std::string verb_lemma;
+  std::optional<VerbMatch> verb;  // for a verbless continuation ("… and down the hall")
   std::size_t bind_diag_begin = 0, bind_diag_end = 0;  // diagnostics of the last argument bound
 };
 
@@ -142,6 +166,31 @@ std::string Grammar::span_text(std::size_t first_tok, std::size_t last_tok) cons
 std::string Grammar::suggestion_for(const std::string& word) const {
   if (speculative_) return {};
   std::string s = nearest_word(word, scene_words_);
+  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+}
+
+std::string Grammar::noun_suggestion_for(const std::string& word) const {
+  if (speculative_) return {};
+  // A word where a noun may stand may be a misspelt manner word or direction ("slowwly").
+  const std::string s = closest(word, {&state_.nouns, &modifier_words()});
+  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+}
+
+const std::vector<std::string>& Grammar::modifier_words() const {
+  static const std::vector<std::string> kWords = [&] {
+    std::set<std::string> w;
+    for (const std::string& m : lex_.manner.phrases())
+      if (m.find(' ') == std::string::npos) w.insert(m);
+    for (const auto& [d, angle] : lex_.directions) w.insert(d);
+    for (const char* p : {"up", "down", "on", "off", "away", "out"}) w.insert(p);
+    return std::vector<std::string>(w.begin(), w.end());
+  }();
+  return kWords;
+}
+
+std::string Grammar::word_suggestion(std::size_t i) const {
+  if (speculative_ || i >= words_.size()) return {};
+  const std::string s = closest(words_[i], {&modifier_words(), &state_.nouns});
   return s.empty() ? std::string() : " Did you mean '" + s + "'?";
 }
 
@@ -266,6 +315,11 @@ std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& 
       for (const std::string& t : tries) {
         const par::UPar* u = actionary_.find_verb(t);
         if (!u) continue;
+        // Only a sense of the action's own kind maps: "stroll" (motion) walks,
+        // "generate" (creation) does not give, "relax" (change) does not turn.
+        if (auto dm = lex_.wordnet_domains.find(u->parent);
+            dm != lex_.wordnet_domains.end() && !dm->second.count(s.lexfile))
+          continue;
         VerbMatch m;
         m.action = u;
         m.length = 1;
@@ -354,9 +408,44 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
       if (best) break;
     }
   }
+  // Verbs the Actionary lacks that name one of its actions with a fixed role
+  // or direction: "exit the room", "enter the kitchen", "back up".
+  for (const std::string& lemma : verb_lemmas(word)) {
+    std::vector<std::string> ws(words_.begin() + static_cast<long>(i), words_.begin() + static_cast<long>(e));
+    ws[0] = lemma;
+    auto f = lex_.verb_frames.match(ws, 0);
+    if (!f || (best && best->length >= f->second)) continue;
+    // "walk out of the room": "out of" is the preposition, "walk" the verb.
+    if (f->second > 1 && i + f->second < e) {
+      const std::vector<std::string> pair{ws[f->second - 1], words_[i + f->second]};
+      if (auto pp = lex_.prepositions.match(pair, 0); pp && pp->second == 2) continue;
+    }
+    const par::UPar* u = actionary_.find(f->first->action);
+    if (!u) continue;
+    VerbMatch m;
+    m.action = u;
+    m.length = f->second;
+    m.mapping = "lexicon";
+    m.lemma = lemma;
+    m.frame_role = f->first->role;
+    m.frame_relation = f->first->relation;
+    m.frame_direction = f->first->direction;
+    best = m;
+    break;
+  }
   if (best) {
     if (auto vm = lex_.verb_manner.find(best->lemma); vm != lex_.verb_manner.end()) best->manner = vm->second;
     return best;
+  }
+  if (unsupported_verb(i, e)) {
+    if (report) {
+      std::string lemma = word;
+      for (const std::string& l : verb_lemmas(word))
+        if (lex_.unsupported_verbs.count(l)) lemma = l;
+      const_cast<Grammar*>(this)->diag(Severity::Error, DiagnosticCode::Unsupported,
+                                       "I know how to say '" + lemma + "' but I can't do it yet.", i, i + 1);
+    }
+    return std::nullopt;
   }
   // Words the scene or the grammar already knows are not verbs in disguise.
   const bool known = lex_.determiners.count(word) || lex_.prepositions.match(words_, i) || !find_agent(word).empty() ||
@@ -379,7 +468,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
     std::vector<std::string> firsts;
     for (const auto& [v, idx] : verbs) firsts.push_back(v.substr(0, v.find(' ')));
     firsts.erase(std::unique(firsts.begin(), firsts.end()), firsts.end());
-    std::string s = nearest_word(word, firsts);
+    std::string s = closest(word, {&firsts});
     auto* self = const_cast<Grammar*>(this);
     if (is_known_word(i) || !find_agent(word).empty())
       self->diag(Severity::Error, DiagnosticCode::Syntax,
@@ -390,6 +479,98 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
                  i + 1);
   }
   return std::nullopt;
+}
+
+bool Grammar::unsupported_verb(std::size_t i, std::size_t e) const {
+  if (i >= e || toks_[i].kind != Token::Kind::Word) return false;
+  for (const std::string& l : verb_lemmas(words_[i]))
+    if (lex_.unsupported_verbs.count(l)) return true;
+  return false;
+}
+
+std::size_t Grammar::third_person_subject(std::size_t i, std::size_t e) const {
+  std::size_t k = i;
+  if (k < e && lex_.subject_pronouns.count(words_[k])) {
+    ++k;
+  } else {
+    if (k < e && lex_.determiners.count(words_[k])) ++k;
+    // "an old man", "a young woman": up to two words before the noun.
+    std::size_t n = k;
+    while (n < e && n < k + 3 && !lex_.subject_nouns.count(words_[n]) && toks_[n].kind == Token::Kind::Word) ++n;
+    if (n >= e || !lex_.subject_nouns.count(words_[n])) return 0;
+    k = n + 1;
+  }
+  if (k < e && is_copula(words_[k])) ++k;
+  if (k >= e) return 0;
+  for (int guard = 0; guard < 3 && k < e; ++guard) {
+    MannerMatch mm = match_manner(lex_, words_, k);
+    if (!mm.length) break;
+    k += mm.length;
+  }
+  if (match_verb(k, e, false) || unsupported_verb(k, e) || motion_idiom(k, e)) return k - i;
+  return 0;
+}
+
+std::size_t Grammar::purpose_at(std::size_t i, std::size_t e) const {
+  auto p = lex_.purpose.match(words_, i);
+  if (!p) return 0;
+  const std::size_t k = i + p->second;
+  if (k >= e || lex_.determiners.count(words_[k]) || lex_.directions.count(words_[k])) return 0;
+  // "walk to door": a scene noun after "to" is the destination, not a verb.
+  if (std::binary_search(state_.nouns.begin(), state_.nouns.end(), words_[k]) && !unsupported_verb(k, e)) return 0;
+  if (unsupported_verb(k, e) || starts_clause(k, e)) return p->second;
+  return 0;
+}
+
+std::optional<Grammar::VerbMatch> Grammar::motion_idiom(std::size_t i, std::size_t e) const {
+  if (i + 1 >= e || toks_[i].kind != Token::Kind::Word) return std::nullopt;
+  const TurnIdioms& t = lex_.turn_idioms;
+  std::string lemma;
+  for (const std::string& l : verb_lemmas(words_[i]))
+    if (t.verbs.count(l)) lemma = l;
+  if (lemma.empty()) return std::nullopt;
+  std::size_t k = i + 1;
+  // "take three steps back", "take a step forward", "take a few steps".
+  {
+    std::size_t q = k;
+    float n = 1.0f;
+    if (auto num = number_at(q, e)) {
+      n = num->first;
+      q += num->second;
+    } else if (q < e && toks_[q].kind == Token::Kind::Number) {
+      n = static_cast<float>(toks_[q].number);
+      ++q;
+    } else if (q + 1 < e && words_[q] == "a" && words_[q + 1] == "few") {
+      n = 3.0f;
+      q += 2;
+    } else if (q < e && (words_[q] == "a" || words_[q] == "an" || words_[q] == "one")) {
+      ++q;
+    } else if (q < e && (words_[q] == "several" || words_[q] == "some" || words_[q] == "few")) {
+      n = 4.0f;
+      ++q;
+    }
+    if (q < e && (words_[q] == "step" || words_[q] == "steps") && lemma == "take") {
+      VerbMatch m;
+      m.action = actionary_.find("walk");
+      if (!m.action) return std::nullopt;
+      m.length = q + 1 - i;
+      m.mapping = "lexicon";
+      m.lemma = "step";
+      if (auto u = lex_.units.find("steps"); u != lex_.units.end()) m.frame_distance = n * u->second.scale;
+      return m;
+    }
+  }
+  if (k < e && t.determiners.count(words_[k])) ++k;
+  while (k < e && t.modifiers.count(words_[k])) ++k;
+  if (k >= e || !t.heads.count(words_[k])) return std::nullopt;
+  VerbMatch m;
+  m.action = actionary_.find("turn");
+  if (!m.action) return std::nullopt;
+  m.length = k + 1 - i;
+  m.mapping = "lexicon";
+  m.lemma = "turn";
+  if (words_[k] == "left" || words_[k] == "right") m.frame_direction = words_[k];
+  return m;
 }
 
 bool Grammar::is_known_word(std::size_t i) const {
@@ -429,6 +610,8 @@ bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
   }
   if (i >= e) return false;
   if (lex_.cancel.match(words_, i)) return true;
+  if (unsupported_verb(i, e) || motion_idiom(i, e)) return true;
+  if (third_person_subject(i, e)) return true;
   return match_verb(i, e, false).has_value();
 }
 
@@ -443,7 +626,8 @@ bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
     return true;
   if (lex_.determiners.count(w)) return true;
   if (is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
-      w == "which" || w == "who" || w == "up" || w == "down" || w == "away")
+      w == "which" || w == "who" || w == "up" || w == "down" || w == "away" || w == "of" || w == "here" ||
+      lex_.purpose.match(words_, i))
     return true;
   if (match_manner(lex_, words_, i).length) return true;
   if (number_at(i, e)) return true;
@@ -470,13 +654,20 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       return np.last;
     }
   }
-  for (int d = 0; d < 3 && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this");
+  for (std::size_t d = 0; d < kMaxNpWords && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this");
        ++d)
     ++i;
   std::vector<std::string> words;
   while (i < e && words.size() < kMaxNpWords) {
     const std::string& w = words_[i];
     if (toks_[i].kind != Token::Kind::Word) break;
+    // "the next room": an ordinal here, not the connective "next".
+    if (w == "next" && words.empty() && i + 1 < e && toks_[i + 1].kind == Token::Kind::Word &&
+        !is_np_stop(i + 1, e)) {
+      np.selector = "next";
+      ++i;
+      continue;
+    }
     if (is_selector(w)) {
       np.selector = w == "closest" ? "nearest" : (w == "furthest" ? "farthest" : w);
       ++i;
@@ -503,11 +694,21 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
   // Post-modifiers: "on the table", "that is on the shelf", "which is red".
   for (int guard = 0; guard < 4 && i < e && depth < kMaxNpDepth; ++guard) {
     std::size_t j = i;
+    if (purpose_at(j, e)) break;  // "the sofa in order to sit down"
     bool relative = false;
     if (words_[j] == "that" || words_[j] == "which" || words_[j] == "who") {
       ++j;
       if (j < e && (words_[j] == "is" || words_[j] == "are")) ++j;
       relative = true;
+    }
+    // "the top shelf of the fridge", "the end of the hall", "a loaf of bread".
+    if (!relative && words_[j] == "of" && j + 1 < e) {
+      NounPhrase inner;
+      const std::size_t k = noun_phrase(j + 1, e, true, inner, depth + 1);
+      if (k == j + 1 || (inner.head.empty() && inner.pronoun.empty())) break;
+      np.modifiers.push_back({"of", {inner}});
+      i = k;
+      continue;
     }
     auto rel = lex_.relations.match(words_, j);
     const bool locative = rel && (*rel->first == "on" || *rel->first == "in" || *rel->first == "near" ||
@@ -648,13 +849,15 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       r.message = "I don't see " +
                   std::string(np.plural ? "any "
                                         : (std::string("aeiou").find(np.head[0]) != std::string::npos ? "an " : "a ")) +
-                  np.head + " here." + suggestion_for(np.head);
+                  np.head + " here." + noun_suggestion_for(np.head);
       return {};
     }
     r.category = w.get(ids.front())->desc.category;
   }
   // Adjectives: the object's own, its state value ("the green light"), or part of its name.
   for (const std::string& adj : adjectives) {
+    // "the bathroom door": a room word says where, which the scene does not record.
+    if (lex_.places.count(adj) && !lex_.part_nouns.count(adj)) continue;
     std::vector<world::ObjectId> kept;
     for (world::ObjectId id : ids) {
       const world::ObjectDesc& d = w.get(id)->desc;
@@ -663,6 +866,13 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       if (contains(d.adjectives, adj) || name_part || state) kept.push_back(id);
     }
     if (kept.empty()) {
+      // "the microwave door": a part named by its whole, which is the object meant.
+      if (std::vector<world::ObjectId> whole = w.find(world::ObjectQuery{adj, {}}); whole.size() == 1) {
+        ids = std::move(whole);
+        r.category = w.get(ids.front())->desc.category;
+        noun = r.category;
+        break;
+      }
       std::vector<std::string> seen;
       for (world::ObjectId id : ids) seen.push_back(describe_candidate(id, ids));
       r.kind = Resolution::Kind::Missing;
@@ -684,6 +894,10 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     Resolution inner_r;
     std::vector<world::ObjectId> inner;
     const NounPhrase& inp = m.np.front();
+    // "the lamp in the living room": rooms are not in the scene, so they do not filter.
+    if (inp.pronoun.empty() && (lex_.places.count(inp.head) || lex_.places.count(singular(inp.head))) &&
+        inp.modifiers.empty())
+      continue;
     if (!inp.pronoun.empty()) {
       Resolution pr = resolve(inp, agent);
       if (pr.kind == Resolution::Kind::Resolved)
@@ -707,6 +921,8 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
           holds = w.is_in(id, o);
         else if (m.relation == "near" || m.relation == "at")
           holds = w.distance(id, o) <= kNearM;
+        else if (m.relation == "of")
+          holds = w.is_in(id, o) || w.is_on(id, o) || w.distance(id, o) <= kNearM;
         else if (m.relation == "under")
           holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
         else
@@ -866,7 +1082,14 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
     r.message = "Expected the name of an object here.";
     return r;
   }
-  if (lex_.places.count(np.head)) {
+  const bool of_phrase = !np.modifiers.empty() && np.modifiers.front().relation == "of" &&
+                         !np.modifiers.front().np.empty();
+  // "the edge of the tub", "the end of the hall": the part is found by its whole.
+  if (of_phrase && lex_.part_nouns.count(np.head)) {
+    Resolution whole = resolve(np.modifiers.front().np.front(), agent);
+    if (whole.kind != Resolution::Kind::Missing || !ctx_.world) return whole;
+  }
+  if (lex_.places.count(np.head) || lex_.places.count(singular(np.head))) {
     r.category = "place";
     return r;
   }
@@ -875,6 +1098,13 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
     return r;
   }
   std::vector<world::ObjectId> ids = candidates_for(np, agent, r, 0);
+  // "a loaf of bread", "a glass of water": a measure of the thing the scene holds.
+  if (r.kind == Resolution::Kind::Missing && of_phrase) {
+    const bool was = speculative_;
+    Resolution inner = resolve(np.modifiers.front().np.front(), agent);
+    speculative_ = was;
+    if (inner.kind != Resolution::Kind::Missing) return inner;
+  }
   if (r.kind == Resolution::Kind::Missing) return r;
   ids = filter_by_selector(std::move(ids), np, agent);
   if (ids.size() == 1) {
@@ -957,6 +1187,56 @@ std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& t
   return i;
 }
 
+void Grammar::remember_subject(const par::Condition& c) {
+  if (c.subject.empty() || !ctx_.world) return;
+  if (auto id = ctx_.world->find_by_name(c.subject)) remember({c.subject, ctx_.world->get(*id)->desc.category, true});
+}
+
+bool Grammar::comparative(std::size_t b, std::size_t e, const std::vector<std::string>& agents) {
+  std::size_t i = b;
+  std::vector<MannerMatch> said;
+  while (i < e) {
+    if (toks_[i].kind == Token::Kind::Punct || words_[i] == "and") {
+      ++i;
+      continue;
+    }
+    if (auto p = lex_.politeness.match(words_, i)) {
+      i += p->second;
+      continue;
+    }
+    MannerMatch mm = match_manner(lex_, words_, i);
+    if (!mm.length) return false;
+    said.push_back(mm);
+    i += mm.length;
+  }
+  if (said.empty()) return false;
+  // "faster", "a bit slower", "more gently": the last instruction again, so.
+  std::vector<par::Par> again;
+  for (const par::Par& p : state_.last)
+    if (std::find(agents.begin(), agents.end(), p.agent) != agents.end() && p.action != "answer" &&
+        p.action != "stop")
+      again.push_back(p);
+  if (again.empty()) {
+    diag(Severity::Error, DiagnosticCode::Syntax,
+         "'" + span_text(b, e) + "' than what? Nothing I was asked to do is under way; say, for example, 'walk " +
+             said.front().phrase + "'.",
+         b, e);
+    return true;
+  }
+  for (par::Par p : again) {
+    for (const MannerMatch& mm : said) {
+      p.manner.words.push_back(mm.phrase);
+      p.manner.effort = par::shifted(p.manner.effort, mm.shift);
+      p.manner.speed = std::clamp(p.manner.speed * mm.speed, 0.2f, 3.0f);
+    }
+    p.instead = true;
+    p.queued = false;
+    p.text = span_text(b, e);
+    out_.pars.push_back(std::move(p));
+  }
+  return true;
+}
+
 void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation,
                    const std::string& agent) {
   c.bind_diag_begin = out_.diagnostics.size();
@@ -1019,11 +1299,19 @@ bool Grammar::elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause
   return true;
 }
 
-std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
+std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbMatch* implicit) {
   std::size_t i = b;
   c.par.action.clear();
-  // Subject: "ben waves", "you walk".
+  // Subject: "ben waves", "you walk", and the third person of motion
+  // descriptions ("a person walks forward", "the old man sits down", "she
+  // waves"), which is how text-to-motion users address the agent.
   for (int guard = 0; guard < 4 && i < e; ++guard) {
+    if (const std::size_t n = third_person_subject(i, e)) {
+      std::size_t k = i + n;
+      while (k > i && !(lex_.subject_nouns.count(words_[k - 1]) || lex_.subject_pronouns.count(words_[k - 1]))) --k;
+      i = k;
+      continue;
+    }
     if (auto p = lex_.politeness.match(words_, i)) {
       i += p->second;
       continue;
@@ -1040,7 +1328,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       continue;
     }
     // "ava is walking to the table", "you are looking at the ball"
-    if (is_copula(words_[i]) && i + 1 < e && match_verb(i + 1, e, false)) {
+    if (is_copula(words_[i]) && i + 1 < e && (match_verb(i + 1, e, false) || unsupported_verb(i + 1, e))) {
       ++i;
       continue;
     }
@@ -1077,12 +1365,18 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
+    // "slowly and carefully walk …": coordinated manner before the verb.
+    if (!c.par.manner.words.empty() && (words_[i] == "and" || words_[i] == "but") &&
+        match_manner(lex_, words_, i + 1).length) {
+      ++i;
+      continue;
+    }
     MannerMatch mm = match_manner(lex_, words_, i);
     if (!mm.length) break;
     add_manner(mm);
     i += mm.length;
   }
-  if (i < e && toks_[i].kind != Token::Kind::Word) {
+  if (i < e && toks_[i].kind != Token::Kind::Word && !implicit) {
     diag(Severity::Error, DiagnosticCode::Syntax, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i,
          i + 1);
     c.ok = false;
@@ -1096,7 +1390,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     std::optional<VerbMatch> here = match_verb(i, e, false);
     if ((!here || here->length == 1) && match_verb(i + 1, e, false)) ++i;
   }
-  std::optional<VerbMatch> verb = match_verb(i, e, true);
+  std::optional<VerbMatch> verb = motion_idiom(i, e);
+  if (!verb && implicit && !match_verb(i, e, false) && !unsupported_verb(i, e)) {
+    verb = *implicit;
+    verb->length = 0;
+  }
+  if (!verb) verb = match_verb(i, e, true);
   if (!verb) {
     c.ok = false;
     // Skip to the next clause boundary.
@@ -1109,6 +1408,14 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   c.par.action = verb->action->name;
   c.par.mapping = verb->mapping;
   c.verb_lemma = verb->lemma;
+  c.verb = verb;
+  if (!verb->frame_direction.empty()) {
+    c.par.direction = verb->frame_direction;
+    if (c.par.action == "turn") c.par.angle_rad = std::fabs(lex_.directions.count(verb->frame_direction)
+                                                                ? lex_.directions.at(verb->frame_direction)
+                                                                : 0.0f);
+  }
+  if (verb->frame_distance) c.par.distance_m = *verb->frame_distance;
   for (const std::string& phrase : verb->manner) {
     std::vector<std::string> pw;
     for (const Token& t : tokenize(phrase).tokens) pw.push_back(t.text);
@@ -1125,7 +1432,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     c.manner_speeds.pop_back();
   }
   i += verb->length;
-  const bool turn_around = c.par.action == "turn" && span_text(i - verb->length, i).find("around") != std::string::npos;
+  const bool turn_around = c.par.action == "turn" && verb->length > 0 &&
+                           span_text(i - verb->length, i).find("around") != std::string::npos;
 
   // "stop walking", "stop looking at the ball": what to stop.
   if (c.par.action == "stop" && i < e && words_[i].size() > 4 &&
@@ -1179,7 +1487,22 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       if (u_ptr->takes(r) && !bound(r)) return r;
     return std::nullopt;
   };
-  float angle_sign = 1.0f;
+  float angle_sign = c.par.direction == "right" ? -1.0f : 1.0f;
+  // "stop by the fridge", "wait next to the sofa", "stand in front of the tv":
+  // a place phrase after a verb of staying means going there first.
+  const bool staying = c.par.action == "stop" || c.par.action == "wait" || c.par.action == "stand_up";
+  auto go_there_first = [&]() {
+    const par::UPar* go = actionary_.find("go");
+    if (!go) return;
+    if (c.par.action == "wait") {
+      par::Par wait = c.par;
+      wait.text = span_text(text_begin, verb_begin + verb->length);
+      wait.objects.clear();
+      c.coordinated.push_back(std::move(wait));
+    }
+    c.par.action = "go";
+    u_ptr = go;
+  };
 
   int guard = 0;
   while (i < e && ++guard < 256) {
@@ -1191,6 +1514,38 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
+    // "walk to the table to pick up the cup": a purpose clause is the next step.
+    if (purpose_at(i, e) && !(c.par.action == "say" && bound(par::Role::Recipient))) break;
+    // "come here": the speaker's place; "wait here", "stop there": where the agent is.
+    if ((w == "here" || w == "closer") && (i + 1 >= e || is_np_stop(i + 1, e))) {
+      if (u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination) && u_ptr->parent == "locomote") {
+        par::ObjectRef ref;
+        ref.text = t.text;
+        ref.category = "speaker";
+        c.par.objects.push_back({par::Role::Destination, ref});
+      }
+      ++i;
+      continue;
+    }
+    if (w == "there" && staying && c.par.objects.empty() && (i + 1 >= e || is_np_stop(i + 1, e))) {
+      ++i;
+      continue;
+    }
+    // "turn slightly to the left", "move forward a little": a degree word on its own.
+    if (auto in = lex_.intensifiers.match(words_, i); in && !match_manner(lex_, words_, i).length) {
+      const std::size_t k = i + in->second;
+      if (k >= e || toks_[k].kind == Token::Kind::Punct || lex_.directions.count(words_[k]) ||
+          lex_.prepositions.match(words_, k)) {
+        i = k;
+        continue;
+      }
+    }
+    // "walk to the door turn left": a new verb after a complete phrase starts the next step.
+    if (t.kind == Token::Kind::Word && (c.last_binding || !c.par.direction.empty()) && i > verb_begin + verb->length &&
+        !lex_.prepositions.match(words_, i) && !is_particle(w) && !lex_.directions.count(w) &&
+        !std::binary_search(state_.nouns.begin(), state_.nouns.end(), w) && actionary_.verbs().count(w) &&
+        starts_clause(i, e))
+      break;
     // A final "once" is one time, not "as soon as".
     if (w == "once" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct)) {
       ++i;
@@ -1275,8 +1630,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       }
       continue;
     }
-    if (w == "please" || w == "again" || w == "now" || w == "too" || w == "also" || w == "here" || w == "once" ||
-        w == "more") {
+    if (w == "please" || w == "again" || w == "now" || w == "also" || w == "once" || w == "more" ||
+        (w == "too" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct))) {
       ++i;
       continue;
     }
@@ -1350,7 +1705,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i = k;
       continue;
     }
-    if (auto d = lex_.directions.find(w); d != lex_.directions.end() && (i + 1 >= e || is_np_stop(i + 1, e))) {
+    if (auto d = lex_.directions.find(w);
+        d != lex_.directions.end() && (i + 1 >= e || is_np_stop(i + 1, e) || lex_.directions.count(words_[i + 1]))) {
       std::string dir = w;
       if (dir == "backward" || dir == "backwards") dir = "back";
       if (dir == "forwards" || dir == "ahead" || dir == "straight") dir = "forward";
@@ -1407,6 +1763,11 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         i = j;
         continue;
       }
+      // "come over here": the preposition only colours "here".
+      if (j < e && (words_[j] == "here" || words_[j] == "there") && (p == "over" || p == "around" || p == "in")) {
+        i = j;
+        continue;
+      }
       // "to the left", "to your right"
       {
         std::size_t k = j;
@@ -1429,8 +1790,41 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           role = par::Role::Theme;
       }
       if (p == "for" && !(a == "look_for" || a == "wait")) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
+        diag(Severity::Error, DiagnosticCode::Syntax,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + pw +
+                 " …': I only understand 'for' with a duration here ('for 5 seconds').",
+             i, j);
+        c.ok = false;
         role = par::Role::Theme;
+      }
+      // "look in the fridge", "look under the bed": what is looked at.
+      if (u_ptr->parent == "attend" && u_ptr->takes(par::Role::Theme) && !bound(par::Role::Theme) &&
+          (p == "in" || p == "into" || p == "inside" || p == "under" || p == "behind" || p == "through"))
+        role = par::Role::Theme;
+      if (staying && role == par::Role::Destination && !relation.empty() && c.par.objects.empty()) {
+        go_there_first();
+      }
+      // "drop the sponge in the bin": dropping somewhere is putting it there.
+      if (role == par::Role::Destination && c.par.action == "drop" && c.par.object(par::Role::Theme)) {
+        if (const par::UPar* put = actionary_.find("put")) {
+          u_ptr = put;
+          c.par.action = "put";
+        }
+      }
+      // "bring the cup to the table": given to a thing, not a person, it is carried there.
+      if (role == par::Role::Recipient && c.par.action == "give" && (p == "to" || p == "into" || p == "onto")) {
+        NounPhrase peek;
+        noun_phrase(j, e, true, peek, 0);
+        const auto pro = lex_.pronouns.match(words_, j);
+        const bool person = !find_agent(peek.head).empty() || (pro && (*pro->first == "speaker" || *pro->first == "agent"));
+        if (!person && peek.pronoun.empty() && !peek.head.empty()) {
+          if (const par::UPar* carry = actionary_.find("carry")) {
+            u_ptr = carry;
+            c.par.action = "carry";
+            role = par::Role::Destination;
+            if (auto rel = lex_.relations.match(words_, i); rel && rel->second == prep->second) relation = *rel->first;
+          }
+        }
       }
       if (role == par::Role::Theme || role == par::Role::Recipient) relation.clear();
       NounPhrase np;
@@ -1467,16 +1861,37 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           rb.role = par::Role::Theme;
         }
       }
-      const bool fits = u_ptr->takes(role) && !bound(role);
+      // "stand up from the chair": a posture names what it leaves.
+      const bool fits = (u_ptr->takes(role) || (role == par::Role::Source && u_ptr->parent == "posture")) && !bound(role);
+      // "with his right hand": the body part that does it, not a scene object.
+      if (role == par::Role::Instrument && lex_.body_parts.count(np.head)) {
+        par::ObjectRef ref;
+        ref.text = span_text(np.first, np.last);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
+        i = k;
+        continue;
+      }
       if (!fits && !relation.empty() && refine_last(relation, np)) {
         i = k;
         continue;
       }
       if (!fits) {
-        if (u_ptr->takes(role) || role == par::Role::Instrument) {
+        if (role == par::Role::Instrument) {
           bind(role, np, relation);
+        } else if (u_ptr->takes(role)) {
+          diag(Severity::Error, DiagnosticCode::Syntax,
+               "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': it already has a " +
+                   par::to_string(role) + "; one at a time.",
+               i, k);
+          c.ok = false;
         } else {
-          diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + a + "': ignored.", i, k);
+          // Never act on a misreading: the words name something the action has no place for.
+          diag(Severity::Error, DiagnosticCode::Syntax,
+               "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': '" +
+                   spaced(c.par.action) + "' has no place for it.",
+               i, k);
+          c.ok = false;
         }
         i = k;
         continue;
@@ -1504,6 +1919,19 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i = k;
       continue;
     }
+    // "waves her left hand", "nods his head": the body part that moves.
+    if (is_possessive(w)) {
+      std::size_t k = i + 1;
+      while (k < e && k < i + 4 && toks_[k].kind == Token::Kind::Word && !lex_.body_parts.count(words_[k])) ++k;
+      if (k < e && lex_.body_parts.count(words_[k])) {
+        par::ObjectRef ref;
+        ref.text = span_text(i, k + 1);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
+        i = k + 1;
+        continue;
+      }
+    }
     // A bare noun phrase fills the action's next open role.
     if (!is_np_stop(i, e) || lex_.pronouns.match(words_, i) || lex_.determiners.count(w)) {
       NounPhrase np;
@@ -1523,22 +1951,44 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       else if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && person && i + 1 < e &&
                lex_.determiners.count(words_[i + 1]))
         role = par::Role::Recipient;
+      std::string frame_relation;
+      if (verb->frame_role && u_ptr == verb->action && !bound(*verb->frame_role) && !person) {
+        role = verb->frame_role;
+        frame_relation = verb->frame_relation;
+      }
       const std::size_t k = noun_phrase(i, e, !open_dest || role == par::Role::Destination, np, 0);
       if (k == i) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        diag(Severity::Error, DiagnosticCode::UnknownWord,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        c.ok = false;
         ++i;
         continue;
       }
-      if (!role) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + c.par.action + "': ignored.", i, k);
+      // "waves his right hand", "nods his head": the body part that moves.
+      if (lex_.body_parts.count(np.head) && np.first < np.last && is_possessive(words_[np.first])) {
+        par::ObjectRef ref;
+        ref.text = span_text(np.first, np.last);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
         i = k;
         continue;
       }
-      bind(*role, np, "");
+      if (!role) {
+        diag(Severity::Error, DiagnosticCode::Syntax,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': '" +
+                 spaced(c.par.action) + "' takes no more objects.",
+             i, k);
+        c.ok = false;
+        i = k;
+        continue;
+      }
+      bind(*role, np, frame_relation);
       i = k;
       continue;
     }
-    diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+    diag(Severity::Error, DiagnosticCode::UnknownWord,
+         "I understood '" + span_text(text_begin, i) + "' but not '" + t.text + "'." + word_suggestion(i), i, i + 1);
+    c.ok = false;
     ++i;
   }
   if (c.par.angle_rad) {
@@ -1554,8 +2004,14 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       !is_particle(words_[verb_begin + verb->length - 1]) && !u_ptr->roles.empty())
     required.push_back(u_ptr->roles.front());
   for (par::Role r : required) {
+    // "point to the left", "reach forward": a direction is what is aimed at.
+    if (!bound(r) && r == par::Role::Theme && !c.par.direction.empty() &&
+        (u_ptr->parent == "gesture" || u_ptr->parent == "attend" || c.par.action == "reach_for"))
+      continue;
     if (!bound(r)) {
-      const std::string words = span_text(verb_begin, verb_begin + verb->length);
+      std::string words = span_text(verb_begin, verb_begin + verb->length);
+      if (verb->length > 0 && !c.verb_lemma.empty())
+        words = c.verb_lemma + words.substr(std::min(words.size(), toks_[verb_begin].end - toks_[verb_begin].begin));
       diag(Severity::Error, DiagnosticCode::Syntax,
            "What should I " + words + "? Say, for example, '" + words + " the " +
                (r == par::Role::Recipient ? std::string("ben") : std::string("table")) + "'.",
@@ -1762,7 +2218,31 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
   bool link_and = false;
   std::size_t i = b;
   auto comma = [&](std::size_t k) { return k < e && toks_[k].kind == Token::Kind::Punct && toks_[k].text == ","; };
+  if (comparative(b, e, agents)) return;
+  // "At the bottom, turn right": a place phrase before the clause it locates.
+  struct LeadingPlace {
+    NounPhrase np;
+    std::string relation;
+  };
+  std::optional<LeadingPlace> leading;
   while (i < e && clauses_ < kMaxClauses) {
+    // "… to pick up the keys", "in order to …": the purpose is the next step.
+    if (const std::size_t n = purpose_at(i, e); n && !clauses.empty()) {
+      next_queued = true;
+      i += n;
+      continue;
+    }
+    if (auto prep = lex_.prepositions.match(words_, i); prep && clauses.empty() && !leading) {
+      auto rel = lex_.relations.match(words_, i);
+      NounPhrase np;
+      const std::size_t k = noun_phrase(i + prep->second, e, true, np, 0);
+      if (rel && rel->second == prep->second && k > i + prep->second && !np.head.empty() &&
+          (comma(k) || (k < e && starts_clause(k, e)))) {
+        leading = LeadingPlace{np, *rel->first};
+        i = comma(k) ? k + 1 : k;
+        continue;
+      }
+    }
     // Leading subordinate clause.
     if (auto cj = lex_.conjunctions.match(words_, i)) {
       const std::string& kind = *cj->first;
@@ -1786,6 +2266,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
                i + cj->second);
         } else if (clauses.empty()) {
           carried = make_condition(ck, i + cj->second, k);
+          remember_subject(*carried);
         } else {
           clauses.back().par.conditions.push_back(make_condition(ck, i + cj->second, k));
         }
@@ -1816,13 +2297,36 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       ++i;
       continue;
     }
+    // Two steps run together without a connective are steps all the same.
+    if (!clauses.empty() && !next_queued) link_and = true;
     Clause c;
     ++clauses_;
     std::size_t k = i;
-    if (!clauses.empty() && !starts_clause(i, e) && elliptic(clauses.back(), k, e, c)) {
+    const bool continuation = !clauses.empty() && !starts_clause(i, e);
+    // "go around the corner and down the hallway", "step forward and then back":
+    // a phrase without a verb reuses the one before.
+    const bool verbless = continuation && clauses.back().ok && clauses.back().verb &&
+                          toks_[i].kind == Token::Kind::Word &&
+                          (lex_.prepositions.match(words_, i) || lex_.directions.count(words_[i]) ||
+                           words_[i] == "down" || words_[i] == "up");
+    if (verbless) {
+      const VerbMatch prev = *clauses.back().verb;
+      c.agents = clauses.back().agents;
+      k = clause(i, e, c, &prev);
+    } else if (continuation && elliptic(clauses.back(), k, e, c)) {
       // c is the previous action on a new object.
     } else {
       k = clause(i, e, c);
+    }
+    if (leading) {
+      // It names where the action happens when the action has a place for
+      // one ("turn right at the bottom"); otherwise it only sets the scene.
+      const par::UPar* u = actionary_.find(c.par.action);
+      if (c.ok && u && u->takes(par::Role::Destination) && !c.par.object(par::Role::Destination)) {
+        bind(c, par::Role::Destination, leading->np, leading->relation,
+             !c.agents.empty() ? c.agents.front() : current_agent_);
+      }
+      leading.reset();
     }
     if (k == i) {
       ++i;
@@ -1928,6 +2432,15 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
   auto punct = [&](std::size_t k) {
     return k < e && toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == ":");
   };
+  // "Generate a motion of …", "a video of …": a text-to-motion prompt, not an instruction.
+  if (auto pw = lex_.prompt_wrappers.match(words_, i); pw && find_agent(words_[i]).empty()) {
+    diag(Severity::Error, DiagnosticCode::Unsupported,
+         "'" + span_text(i, i + pw->second) +
+             "' reads like a prompt for a motion generator. I act out instructions: say what to do, for example "
+             "'walk forward and wave'.",
+         i, i + pw->second);
+    return;
+  }
   // Vocatives: "ava,", "ava and ben:", "both of you,", "everyone,".
   if (auto g = lex_.vocative_groups.match(words_, i); g && (punct(i + g->second) || starts_clause(i + g->second, e))) {
     agents = ctx_.agents;
@@ -1968,10 +2481,18 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
          i, i + 1);
     return;
   }
-  // Trailing vocative: "walk to the table, ava".
+  // Trailing vocative: "walk to the table, ava", and without the comma after a
+  // noun ("walk to the table ava"), where a name cannot be an object.
   if (agents.empty() && e >= i + 2 && punct(e - 2) && !find_agent(words_[e - 1]).empty()) {
     agents = {find_agent(words_[e - 1])};
     e -= 2;
+  } else if (agents.empty() && e >= i + 3 && !find_agent(words_[e - 1]).empty() &&
+             toks_[e - 2].kind == Token::Kind::Word &&
+             std::binary_search(state_.nouns.begin(), state_.nouns.end(), words_[e - 2]) &&
+             find_agent(words_[e - 2]).empty() && !match_verb(e - 2, e - 1, false) &&
+             !lex_.determiners.count(words_[e - 2]) && !lex_.prepositions.match(words_, e - 2)) {
+    agents = {find_agent(words_[e - 1])};
+    e -= 1;
   } else if (agents.empty() && e >= i + 2 && punct(e - 2) && lex_.vocative_groups.match(words_, e - 1)) {
     agents = ctx_.agents;
     e -= 2;
@@ -2131,7 +2652,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
 
 void Grammar::run(const std::vector<Token>& tokens) {
   ++state_.turn;
-  toks_ = tokens;
+  toks_ = normalize(tokens, lex_);
   words_.clear();
   for (const Token& t : toks_) words_.push_back(t.kind == Token::Kind::Word ? t.text : std::string());
   // Words for "did you mean": verbs, manner words, scene names and agents.
@@ -2173,6 +2694,29 @@ void Grammar::run(const std::vector<Token>& tokens) {
       });
     }
     state_.vocabulary.assign(vocab.begin(), vocab.end());
+    std::set<std::string> nouns(lex_.places.begin(), lex_.places.end()), adjectives;
+    for (const std::string& a : ctx_.agents) {
+      std::string l = a;
+      for (char& ch : l)
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+      nouns.insert(l);
+    }
+    if (ctx_.world) {
+      ctx_.world->for_each([&](const world::Object& o) {
+        for (const std::string& n : {o.desc.name, o.desc.category}) {
+          for (std::size_t p = 0; p < n.size();) {
+            const std::size_t q = n.find_first_of("_ ", p);
+            nouns.insert(n.substr(p, q == std::string::npos ? std::string::npos : q - p));
+            if (q == std::string::npos) break;
+            p = q + 1;
+          }
+        }
+        for (const std::string& syn : o.desc.synonyms) nouns.insert(syn);
+        for (const std::string& adj : o.desc.adjectives) adjectives.insert(adj);
+      });
+    }
+    state_.nouns.assign(nouns.begin(), nouns.end());
+    state_.adjectives.assign(adjectives.begin(), adjectives.end());
     state_.vocabulary_world = ctx_.world;
     state_.vocabulary_layout = layout;
     state_.vocabulary_agents = ctx_.agents;

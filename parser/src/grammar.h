@@ -45,6 +45,12 @@ struct DialogueState {
   const world::World* vocabulary_world = nullptr;
   std::uint64_t vocabulary_layout = UINT64_MAX;
   std::vector<std::string> vocabulary_agents;
+  // The scene's nouns (names' words, categories, synonyms) and places, sorted:
+  // suggestions for a noun come from these only, never from verbs.
+  std::vector<std::string> nouns;
+  std::vector<std::string> adjectives;  // the scene's adjectives, sorted
+  // The Pars of the last instruction carried out, for "faster", "a bit slower".
+  std::vector<par::Par> last;
 };
 inline constexpr std::size_t kMaxReferents = 16;
 
@@ -86,6 +92,10 @@ class Grammar {
     std::string mapping;        // "lexicon" or "wordnet:…"
     std::vector<std::string> manner;  // manner phrases the verb itself carries
     std::string lemma;          // the verb's base form, for a particle after the object ("pick … up")
+    std::optional<par::Role> frame_role;  // "exit the room": the bare object's role (data/lexicon.json verb_frames)
+    std::string frame_relation;
+    std::string frame_direction;          // "back up": the direction the verb carries
+    std::optional<float> frame_distance;  // "take three steps": metres
   };
 
   // Sentences and clauses.
@@ -93,7 +103,20 @@ class Grammar {
   bool answer_pending(std::size_t b, std::size_t e);
   bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
   void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
-  std::size_t clause(std::size_t b, std::size_t e, Clause& c);
+  // One clause from b; with `implicit`, a clause without a verb of its own
+  // ("… and down the hallway") takes that one.
+  std::size_t clause(std::size_t b, std::size_t e, Clause& c, const VerbMatch* implicit = nullptr);
+  // "take a sharp left", "make a right", "take three steps back": a verb
+  // phrase whose noun names the motion.
+  std::optional<VerbMatch> motion_idiom(std::size_t i, std::size_t e) const;
+  // A known verb the runtime cannot act out ("slice"), at i.
+  bool unsupported_verb(std::size_t i, std::size_t e) const;
+  // "a person", "the old man", "she": a third-person subject before a verb; its length.
+  std::size_t third_person_subject(std::size_t i, std::size_t e) const;
+  // A purpose connective ("to", "in order to") at i that starts a clause; its length.
+  std::size_t purpose_at(std::size_t i, std::size_t e) const;
+  // An input of manner words only ("faster", "a bit slower"): the last instruction again, so.
+  bool comparative(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
   std::size_t condition_text(std::size_t b, std::size_t e, std::string& text) const;
   // The condition over tokens [b, e) with its subject and state value, if found.
   par::Condition make_condition(par::ConditionKind kind, std::size_t b, std::size_t e) const;
@@ -123,6 +146,11 @@ class Grammar {
             std::size_t last_tok);
   std::string span_text(std::size_t first_tok, std::size_t last_tok) const;
   std::string suggestion_for(const std::string& word) const;
+  // A suggestion among the scene's nouns only ("tabel" → table).
+  std::string noun_suggestion_for(const std::string& word) const;
+  // A suggestion for the word at i where a manner word, a direction or a noun may stand.
+  std::string word_suggestion(std::size_t i) const;
+  const std::vector<std::string>& modifier_words() const;
   void remember(Referent r);
   par::Effort base_effort(const std::string& agent) const;
   bool overlaps(const std::string& a, const std::string& b) const;
@@ -145,6 +173,8 @@ class Grammar {
   std::string current_agent_;  // the addressed agent of the sentence being parsed
   bool is_known_word(std::size_t i) const;
   bool elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out);
+  // Makes a condition's subject the latest referent: "if the lamp is off, turn it on".
+  void remember_subject(const par::Condition& c);
   void bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation, const std::string& agent);
 };
 

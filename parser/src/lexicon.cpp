@@ -84,6 +84,7 @@ template class PhraseTable<int>;
 template class PhraseTable<float>;
 template class PhraseTable<par::Role>;
 template class PhraseTable<MannerEntry>;
+template class PhraseTable<VerbFrame>;
 
 Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
   json doc;
@@ -154,17 +155,104 @@ Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
       if (!(e.speed > 0.0f)) fail(phrase, "speed must be > 0");
       lex.manner.add(phrase, e);
     }
+    // Sections a replacement lexicon from before them may lack.
+    auto optional = [&](const char* key, json::value_t type) -> const json* {
+      current = key;
+      if (!doc.contains(key)) return nullptr;
+      if (doc[key].type() != type) fail(key, type == json::value_t::array ? "expected an array" : "expected an object");
+      return &doc[key];
+    };
+    auto words = [&](const char* key, std::set<std::string, std::less<>>& out) {
+      if (const json* a = optional(key, json::value_t::array))
+        for (const json& w : *a) out.insert(w.get<std::string>());
+    };
+    auto phrases = [&](const char* key, PhraseTable<int>& out) {
+      if (const json* a = optional(key, json::value_t::array))
+        for (const json& w : *a) out.add(w.get<std::string>(), 0);
+    };
+    phrases("fillers", lex.fillers);
+    if (const json* c = optional("compounds", json::value_t::object))
+      for (auto& [k, v] : c->items()) lex.compounds[k] = split_words(v.get<std::string>());
+    words("part_nouns", lex.part_nouns);
+    words("unsupported_verbs", lex.unsupported_verbs);
+    words("subject_nouns", lex.subject_nouns);
+    words("subject_pronouns", lex.subject_pronouns);
+    phrases("prompt_wrappers", lex.prompt_wrappers);
+    phrases("purpose", lex.purpose);
+    words("body_parts", lex.body_parts);
+    if (const json* t = optional("turn_idioms", json::value_t::object)) {
+      for (const char* k : {"verbs", "determiners", "modifiers", "heads"}) {
+        auto& set = std::string(k) == "verbs"         ? lex.turn_idioms.verbs
+                    : std::string(k) == "determiners" ? lex.turn_idioms.determiners
+                    : std::string(k) == "modifiers"   ? lex.turn_idioms.modifiers
+                                                      : lex.turn_idioms.heads;
+        for (const json& w : t->value(k, json::array())) set.insert(w.get<std::string>());
+      }
+    }
+    if (const json* dm = optional("wordnet_domains", json::value_t::object))
+      for (auto& [k, v] : dm->items())
+        if (v.is_array())
+          for (const json& w : v) lex.wordnet_domains[k].insert(w.get<std::string>());
+    if (const json* f = optional("verb_frames", json::value_t::object)) {
+      for (auto& [k, v] : f->items()) {
+        VerbFrame vf;
+        vf.action = v.at("action").get<std::string>();
+        if (v.contains("role")) {
+          vf.role = par::role_from_string(v["role"].get<std::string>());
+          if (!vf.role) fail(k, "unknown role \"" + v["role"].get<std::string>() + "\"");
+        }
+        vf.relation = v.value("relation", std::string());
+        vf.direction = v.value("direction", std::string());
+        lex.verb_frames.add(k, vf);
+      }
+    }
   } catch (const json::exception& e) {
     fail(current, std::string("unexpected value type (") + e.what() + ")");
   }
   return lex;
 }
 
+void Lexicon::add_manner_templates(std::string_view text, const std::string& filename) {
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    throw InputError(locate(filename, text, e.byte > 0 ? e.byte - 1 : 0), std::string("invalid JSON: ") + e.what());
+  }
+  if (!doc.is_object() || !doc.contains("templates") || !doc["templates"].is_array())
+    throw InputError(locate(filename, text, 0), "\"templates\": expected an array");
+  try {
+    for (const json& t : doc["templates"]) {
+      MannerEntry e;
+      const json& ef = t.at("effort");
+      e.shift = {ef.value("space", 0.0f), ef.value("weight", 0.0f), ef.value("time", 0.0f), ef.value("flow", 0.0f)};
+      e.speed = t.value("speed", 1.0f);
+      if (!(e.speed > 0.0f)) throw InputError(locate(filename, text, 0), "speed must be > 0");
+      for (const json& w : t.at("like")) {
+        const std::string who = w.get<std::string>();
+        const bool vowel = !who.empty() && std::string("aeiou").find(who[0]) != std::string::npos;
+        for (const std::string& phrase :
+             {"like " + who, std::string("like ") + (vowel ? "an " : "a ") + who, "like the " + who}) {
+          if (manner.match(split_words(phrase), 0) && manner.contains(phrase)) continue;
+          MannerEntry m = e;
+          m.words = split_words(phrase);
+          manner.add(phrase, m);
+        }
+      }
+    }
+  } catch (const json::exception& e) {
+    throw InputError(locate(filename, text, 0), std::string("\"templates\": unexpected value (") + e.what() + ")");
+  }
+}
+
 const Lexicon& Lexicon::builtin() {
   static const Lexicon instance = [] {
     auto text = data::file("lexicon.json");
     if (!text) throw InputError(SourceLoc{"lexicon.json"}, "the embedded lexicon is missing");
-    return from_json(*text, data::origin("lexicon.json"));
+    Lexicon lex = from_json(*text, data::origin("lexicon.json"));
+    if (auto templates = data::file("manner_templates.json"))
+      lex.add_manner_templates(*templates, data::origin("manner_templates.json"));
+    return lex;
   }();
   return instance;
 }

@@ -20,6 +20,21 @@ struct MannerEntry {
   float speed = 1.0f;              // multiplier, > 0
 };
 
+// A verb that is not in the Actionary but names one of its actions with a
+// fixed role for its object ("exit the room": go, source) or a direction
+// ("back up": walk, back).
+struct VerbFrame {
+  std::string action;     // Actionary name
+  std::optional<par::Role> role;  // the role a bare noun phrase after it fills
+  std::string relation;   // that role's relation ("in" for "enter")
+  std::string direction;  // a direction the verb itself carries
+};
+
+// "take a sharp left", "make a right", "hang a U-turn": a turn named as a noun.
+struct TurnIdioms {
+  std::set<std::string, std::less<>> verbs, determiners, modifiers, heads;
+};
+
 enum class UnitKind { Distance, Duration, Angle };
 struct Unit {
   UnitKind kind = UnitKind::Distance;
@@ -60,11 +75,27 @@ struct Lexicon {
   PhraseTable<int> vocative_groups;
   PhraseTable<std::string> conjunctions;   // → "and", "then", "before", "after", "while", "until", "when", "or", "but"
   PhraseTable<int> cancel;
-  PhraseTable<MannerEntry> manner;
+  PhraseTable<MannerEntry> manner;     // with data/manner_templates.json's "like a …" phrases
+  PhraseTable<int> fillers;            // "um", "thank you": skipped wherever they stand
+  std::map<std::string, std::vector<std::string>, std::less<>> compounds;  // "pickup" → pick up
+  std::set<std::string, std::less<>> part_nouns;       // "edge" in "the edge of the tub"
+  std::set<std::string, std::less<>> unsupported_verbs;  // known verbs the runtime cannot act out
+  std::set<std::string, std::less<>> subject_nouns;    // "a person walks …"
+  std::set<std::string, std::less<>> subject_pronouns; // "he walks …"
+  PhraseTable<int> prompt_wrappers;    // "generate", "a video of": text-to-motion prompts
+  PhraseTable<int> purpose;            // "to", "in order to": a purpose clause follows
+  std::set<std::string, std::less<>> body_parts;       // "his right hand"
+  TurnIdioms turn_idioms;
+  PhraseTable<VerbFrame> verb_frames;
+  // Action group (Actionary parent) → WordNet lexicographer files a verb sense
+  // must come from to map to an action of that group.
+  std::map<std::string, std::set<std::string, std::less<>>, std::less<>> wordnet_domains;
 
   // The embedded data/lexicon.json, loaded once.
   static const Lexicon& builtin();
   static Lexicon from_json(std::string_view text, const std::string& filename);
+  // Adds the manner templates of data/manner_templates.json ("like an old man").
+  void add_manner_templates(std::string_view text, const std::string& filename);
 };
 
 // Manner phrases and intensifiers found in words[i…]; returns words used (0: none).

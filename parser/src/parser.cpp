@@ -75,6 +75,8 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
   }
   Grammar grammar(Lexicon::builtin(), par::Actionary::builtin(), ctx, *state_, text, result);
   grammar.run(tok.tokens);
+  // "faster" and "a bit slower" refer to the last instruction carried out.
+  if (result.ok() && !result.pars.empty()) state_->last = result.pars;
   if (result.diagnostics.size() > kMaxDiagnostics) {
     const std::size_t dropped = result.diagnostics.size() - kMaxDiagnostics;
     result.diagnostics.resize(kMaxDiagnostics);

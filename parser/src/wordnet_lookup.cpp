@@ -43,6 +43,8 @@ std::string clean_gloss(const char* defn) {
 
 // WordNet words are at most a few dozen bytes; longer input cannot be a lemma.
 constexpr std::size_t kMaxWordBytes = 64;
+// WordNet 3.0 has 45 lexicographer files (lexnames(5WN)); wn.h gives no bound.
+constexpr int kLexFiles = 45;
 
 }  // namespace
 
@@ -95,6 +97,7 @@ const std::vector<WordSense>& WordNet::senses(const std::string& lemma, int pos,
     WordSense sense;
     sense.words = synset_words(s);
     sense.gloss = clean_gloss(s->defn);
+    if (s->fnum >= 0 && s->fnum < kLexFiles && lexfiles[s->fnum]) sense.lexfile = lexfiles[s->fnum];
     for (SynsetPtr h = s->ptrlist; h; h = h->nextss) {
       sense.hypernyms.push_back(synset_words(h));
       // The search gives the first level; one more level is read directly.

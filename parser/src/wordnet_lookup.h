@@ -12,6 +12,7 @@ namespace vh::parser {
 struct WordSense {
   std::vector<std::string> words;      // the synset's lemmas, '_' replaced by ' '
   std::string gloss;                   // definition without the examples
+  std::string lexfile;                 // the lexicographer file: "verb.motion", "verb.contact", …
   std::vector<std::vector<std::string>> hypernyms;   // lemmas of each direct hypernym
   std::vector<std::vector<std::string>> hypernyms2;  // lemmas of the hypernyms' hypernyms
 };

@@ -13,8 +13,8 @@ namespace {
 
 // Floors: the figures this parser reaches, less a little, so a change that
 // loses ground fails here. Raise them as the parser improves.
-constexpr double kMinCoverage = 0.0;
-constexpr double kMinPrecision = 0.0;
+constexpr double kMinCoverage = 95.0;
+constexpr double kMinPrecision = 97.0;
 
 TEST(CorpusEval, Figures) {
   const corpus::Report rep = corpus::run_corpus(std::string(VH_SOURCE_DIR) + "/tests/parser/corpus");
