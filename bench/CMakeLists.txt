@@ -11,6 +11,10 @@ foreach(src IN LISTS benches)
   endif()
 endforeach()
 
+# bench_parser reads the development corpus and its scene from the source tree.
+target_compile_definitions(bench_parser PRIVATE VH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_parser PRIVATE ${PROJECT_SOURCE_DIR}/tests/parser)
+
 # bench_startup links no module: it runs the vhuman binary as whole processes.
 target_compile_definitions(bench_startup PRIVATE VH_VHUMAN="$<TARGET_FILE:vhuman>"
                                                  VH_STARTUP_STORY="${CMAKE_CURRENT_SOURCE_DIR}/startup.story")

@@ -1,8 +1,12 @@
-// Parser throughput on the default scene, and the cost of opening WordNet.
-// Targets: >= 50,000 instructions/s; WordNet load (first use) < 300 ms.
+// Parser throughput on the default scene and on the development corpus
+// (tests/parser/corpus, in its household scene), and the cost of opening
+// WordNet. Targets: >= 50,000 instructions/s; WordNet first use <= 5 ms.
 #include <chrono>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include "corpus/scene.h"
 
 #include <benchmark/benchmark.h>
 
@@ -101,6 +105,50 @@ void BM_ParseCachedWordNet(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_ParseCachedWordNet);
+
+// Every instruction of the development corpus, in file order, as one
+// conversation (so follow-ups and answers to questions are read as such).
+const std::vector<std::string>& corpus_texts() {
+  static const std::vector<std::string> kTexts = [] {
+    std::vector<std::string> out;
+    for (const char* f : {"household.txt", "navigation.txt", "motion.txt", "repl.txt", "adversarial.txt"}) {
+      std::ifstream in(std::string(VH_SOURCE_DIR) + "/tests/parser/corpus/" + f);
+      std::string line;
+      while (std::getline(in, line)) {
+        const auto arrow = line.rfind("=>");
+        if (line.empty() || line[0] == '#' || arrow == std::string::npos) continue;
+        std::string text = line.substr(0, arrow);
+        if (text.rfind("+ ", 0) == 0) text = text.substr(2);
+        out.push_back(text);
+      }
+    }
+    return out;
+  }();
+  return kTexts;
+}
+
+void BM_ParseCorpus(benchmark::State& state) {
+  vh::world::World world(vh::parser::corpus::scene());
+  vh::parser::Context ctx;
+  ctx.world = &world;
+  ctx.agents = {"ava", "ben"};
+  ctx.addressee = "ava";
+  vh::parser::Parser p;
+  const auto& texts = corpus_texts();
+  if (texts.empty()) {
+    state.SkipWithError("no corpus");
+    return;
+  }
+  for (const std::string& t : texts) p.parse(t, ctx);  // warm the caches (WordNet included)
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(p.parse(texts[i % texts.size()], ctx));
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+  state.counters["lines"] = static_cast<double>(texts.size());
+}
+BENCHMARK(BM_ParseCorpus);
 
 }  // namespace
 

@@ -677,6 +677,13 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
     if (words.empty() && is_np_stop(i, e) && !lex_.directions.count(w)) break;
     // A direction word is an adjective only when a noun follows ("the left door").
     if (lex_.directions.count(w) && (i + 1 >= e || is_np_stop(i + 1, e))) break;
+    // "walk to the door turn left", "pick up the apple put it …": a verb that
+    // is no scene word, before a direction or an object, starts the next step.
+    if (!words.empty() && actionary_.verbs().count(w) && i + 1 < e &&
+        !std::binary_search(state_.nouns.begin(), state_.nouns.end(), w) &&
+        (lex_.directions.count(words_[i + 1]) || lex_.determiners.count(words_[i + 1]) ||
+         lex_.pronouns.match(words_, i + 1)))
+      break;
     words.push_back(w);
     ++i;
     // Stop before a verb that starts a new clause without a conjunction.
@@ -846,6 +853,7 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     }
     if (ids.empty()) {
       r.kind = Resolution::Kind::Missing;
+      r.absent = true;
       r.message = "I don't see " +
                   std::string(np.plural ? "any "
                                         : (std::string("aeiou").find(np.head[0]) != std::string::npos ? "an " : "a ")) +
@@ -867,7 +875,8 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
     }
     if (kept.empty()) {
       // "the microwave door": a part named by its whole, which is the object meant.
-      if (std::vector<world::ObjectId> whole = w.find(world::ObjectQuery{adj, {}}); whole.size() == 1) {
+      if (std::vector<world::ObjectId> whole = w.find(world::ObjectQuery{adj, {}});
+          whole.size() == 1 && std::find(ids.begin(), ids.end(), whole.front()) == ids.end()) {
         ids = std::move(whole);
         r.category = w.get(ids.front())->desc.category;
         noun = r.category;
@@ -963,10 +972,17 @@ std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::Obje
     const world::Body* body = nullptr;
     for (const world::Body& b : w.bodies())
       if (lower_equal(b.agent, agent)) body = &b;
-    if (!body || body->capsules.empty()) return ids;
     glm::vec3 p{0.0f};
-    for (const world::Capsule& c : body->capsules) p += (c.a + c.b) * 0.5f;
-    p /= static_cast<float>(body->capsules.size());
+    if (body && !body->capsules.empty()) {
+      for (const world::Capsule& c : body->capsules) p += (c.a + c.b) * 0.5f;
+      p /= static_cast<float>(body->capsules.size());
+    } else if (auto start = w.agent_start(agent)) {
+      // No body yet (`vhuman parse`): where the scene puts the agent, which is
+      // where the REPL's agent stands before it moves.
+      p = *start;
+    } else {
+      return ids;
+    }
     auto dist = [&](world::ObjectId id) {
       const glm::vec3 c = w.bounds(id).center();
       return (c.x - p.x) * (c.x - p.x) + (c.z - p.z) * (c.z - p.z);
@@ -1023,6 +1039,20 @@ Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) cons
     if (pk == "thing" || pk == "place") {
       // "it" prefers what was acted on, "there" a place something went to.
       const bool want_theme = pk == "thing";
+      // "put the bowl in the cabinet, then close it": what opens and closes
+      // is a container, so "it" is the latest container named in this input.
+      if (want_theme && ctx_.world && (current_action_ == "open" || current_action_ == "close")) {
+        for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
+          if (it->turn != state_.turn || it->name.empty()) continue;
+          const auto id = ctx_.world->find_by_name(it->name);
+          if (id && (ctx_.world->get(*id)->desc.flags & world::kContainer)) {
+            r.kind = Resolution::Kind::Resolved;
+            r.name = it->name;
+            r.category = it->category;
+            return r;
+          }
+        }
+      }
       // Within this input first ("pick up the cup, walk to the shelf and put it
       // there"; "walk to the door, open it"), then the latest of the wanted
       // kind, then anything.
@@ -1253,6 +1283,7 @@ void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::s
       remember({r.name, r.category, role == par::Role::Theme});
       break;
     case Resolution::Kind::Missing:
+      if (r.absent) out_.absent.push_back(out_.diagnostics.size());
       diag(Severity::Error, DiagnosticCode::Reference, r.message, np.first, np.last);
       break;
     case Resolution::Kind::Ambiguous: {
@@ -1306,6 +1337,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
   // descriptions ("a person walks forward", "the old man sits down", "she
   // waves"), which is how text-to-motion users address the agent.
   for (int guard = 0; guard < 4 && i < e; ++guard) {
+    // "… and right": in a verbless continuation a direction is not "right, …".
+    if (implicit && lex_.directions.count(words_[i])) break;
     if (const std::size_t n = third_person_subject(i, e)) {
       std::size_t k = i + n;
       while (k > i && !(lex_.subject_nouns.count(words_[k - 1]) || lex_.subject_pronouns.count(words_[k - 1]))) --k;
@@ -1406,6 +1439,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
   }
   const std::size_t verb_begin = i;
   c.par.action = verb->action->name;
+  current_action_ = c.par.action;
   c.par.mapping = verb->mapping;
   c.verb_lemma = verb->lemma;
   c.verb = verb;
@@ -1935,7 +1969,9 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
     // A bare noun phrase fills the action's next open role.
     if (!is_np_stop(i, e) || lex_.pronouns.match(words_, i) || lex_.determiners.count(w)) {
       NounPhrase np;
-      const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
+      // "drop the lettuce on the counter" puts it there (see the prepositions).
+      const bool open_dest =
+          (u_ptr->takes(par::Role::Destination) || c.par.action == "drop") && !bound(par::Role::Destination);
       std::optional<par::Role> role = first_open_role();
       if (auto pr = lex_.pronouns.match(words_, i);
           pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination))
@@ -2315,6 +2351,21 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       k = clause(i, e, c, &prev);
     } else if (continuation && elliptic(clauses.back(), k, e, c)) {
       // c is the previous action on a new object.
+    } else if (clauses.empty() && (next_queued || link_and) && !starts_clause(i, e) && [&] {
+                 // "then the sofa" after "walk to the table": the last instruction's action.
+                 for (auto it = state_.last.rbegin(); it != state_.last.rend(); ++it) {
+                   if (std::find(agents.begin(), agents.end(), it->agent) == agents.end()) continue;
+                   Clause prev;
+                   prev.par = *it;
+                   prev.par.conditions.clear();
+                   prev.agents = {it->agent};
+                   for (std::size_t o = 0; o < prev.par.objects.size(); ++o)
+                     if (prev.par.objects[o].role != par::Role::Instrument) prev.last_binding = o;
+                   return prev.last_binding.has_value() && elliptic(prev, k, e, c);
+                 }
+                 return false;
+               }()) {
+      c.par.queued = true;
     } else {
       k = clause(i, e, c);
     }

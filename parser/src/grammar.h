@@ -76,6 +76,7 @@ struct Resolution {
   std::vector<world::ObjectId> candidates;  // Ambiguous: the matching objects
   std::string message;   // Missing: what is wrong, with a suggestion
   std::string mapping;   // "wordnet:beaker→cup" when WordNet found the category
+  bool absent = false;   // Missing because the head noun names nothing in the scene
 };
 
 class Grammar {
@@ -171,6 +172,7 @@ class Grammar {
   mutable int wordnet_budget_ = 48;
   mutable bool speculative_ = false;  // resolving a guess: skip suggestions
   std::string current_agent_;  // the addressed agent of the sentence being parsed
+  std::string current_action_;  // the action of the clause being bound ("open it" prefers a container)
   bool is_known_word(std::size_t i) const;
   bool elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause& out);
   // Makes a condition's subject the latest referent: "if the lamp is off, turn it on".

@@ -284,7 +284,7 @@ MannerMatch match_manner(const Lexicon& lex, const std::vector<std::string>& wor
       k *= 0.7f;
     }
   }
-  if (!entry && j + 2 < words.size() && (words[j] == "in" || words[j] == "with")) {
+  if (!entry && j + 2 < words.size() && (words[j] == "in" || words[j] == "with" || words[j] == "at")) {
     // "in a careful way", "in a relaxed manner": the adjective's adverb; and
     // "with strong weight", "with a light touch": Effort words.
     std::size_t q = j + 1;
@@ -292,7 +292,10 @@ MannerMatch match_manner(const Lexicon& lex, const std::vector<std::string>& wor
     if (q + 1 < words.size()) {
       const std::string& adj = words[q];
       const std::string& noun = words[q + 1];
-      const bool frame = noun == "way" || noun == "manner" || noun == "fashion" || lex.effort_nouns.count(noun);
+      // "at a slow pace": only a pace follows "at".
+      const bool frame = words[j] == "at" ? (noun == "pace" || noun == "speed" || noun == "tempo")
+                                          : noun == "way" || noun == "manner" || noun == "fashion" ||
+                                                lex.effort_nouns.count(noun);
       if (frame) {
         std::vector<std::string> forms{adj + "ly", adj};
         if (adj.size() > 2 && adj.back() == 'y') forms.push_back(adj.substr(0, adj.size() - 1) + "ily");

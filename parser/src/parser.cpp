@@ -77,6 +77,7 @@ ParseResult Parser::parse(std::string_view text, const Context& ctx) {
   grammar.run(tok.tokens);
   // "faster" and "a bit slower" refer to the last instruction carried out.
   if (result.ok() && !result.pars.empty()) state_->last = result.pars;
+  std::erase_if(result.absent, [&](std::size_t k) { return k >= std::min(result.diagnostics.size(), kMaxDiagnostics); });
   if (result.diagnostics.size() > kMaxDiagnostics) {
     const std::size_t dropped = result.diagnostics.size() - kMaxDiagnostics;
     result.diagnostics.resize(kMaxDiagnostics);

@@ -243,11 +243,21 @@ TEST(Nearest, UsesTheAgentsBody) {
   ParseResult far = p.parse("walk to the farthest chair", ctx);
   ASSERT_TRUE(far.ok());
   EXPECT_EQ(far.pars[0].object(par::Role::Destination)->resolved, "chair");
-  // Without a body to measure from, "nearest" cannot decide: ask.
+  // Without a body, from where the scene puts the agent (as `vhuman parse`
+  // reads a scene the REPL's agents have not moved in yet): ben starts at
+  // (2, 0, 0), nearer the armchair once it is moved closer.
+  scene.objects.back().position = {3.0f, 0.0f, 1.0f};
+  world::World w2(scene);
+  ctx.world = &w2;
   ParseResult ben = p.parse("ben, walk to the closest chair", ctx);
-  EXPECT_FALSE(ben.ok());
-  EXPECT_EQ(ben.diagnostics.back().severity, Severity::Question);
-  EXPECT_NE(ben.diagnostics.back().message.find("Which chair"), std::string::npos);
+  ASSERT_TRUE(ben.ok());
+  EXPECT_EQ(ben.pars[0].object(par::Role::Destination)->resolved, "armchair");
+  // With neither a body nor a place in the scene, "nearest" cannot decide: ask.
+  ctx.agents.push_back("cleo");
+  ParseResult cleo = p.parse("cleo, walk to the closest chair", ctx);
+  ASSERT_FALSE(cleo.ok());
+  EXPECT_EQ(cleo.diagnostics.back().severity, Severity::Question);
+  EXPECT_NE(cleo.diagnostics.back().message.find("Which chair"), std::string::npos);
 }
 
 TEST_F(ParserTest, StatesActAsAdjectives) {

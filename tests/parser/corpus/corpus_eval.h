@@ -105,9 +105,12 @@ inline std::string text_head(const std::string& text) {
                                                   "that",  "which",  "who",  "under",  "behind", "beside", "from",
                                                   "to",    "with",   "closest", "for", "above", "below", "inside"};
   std::string head;
-  for (const std::string& w : words_of(text)) {
-    if (std::find(kStops.begin(), kStops.end(), w) != kStops.end() && !head.empty()) break;
-    head = w;
+  const std::vector<std::string> ws = words_of(text);
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const bool stop = std::find(kStops.begin(), kStops.end(), ws[i]) != kStops.end() &&
+                      (ws[i] != "next" || (i + 1 < ws.size() && ws[i + 1] == "to"));
+    if (stop && !head.empty()) break;
+    head = ws[i];
   }
   return head;
 }

@@ -84,6 +84,11 @@ struct Context {
 struct ParseResult {
   std::vector<par::Par> pars;
   std::vector<Diagnostic> diagnostics;
+  // Indices into `diagnostics` of the Reference errors whose noun names
+  // nothing in the scene at all (no object's name, category or synonym, nor
+  // a WordNet relative of one): "walk to the tabel". Unlike an object that is
+  // elsewhere or gone, no later state of the same objects can resolve it.
+  std::vector<std::size_t> absent;
   bool ok() const;  // no Error and no Question
 };
 
