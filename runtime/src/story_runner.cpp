@@ -367,7 +367,19 @@ void StoryRun::check_instructions(Problems& problems) {
     std::vector<const parser::Diagnostic*> errors;
     for (const parser::Diagnostic& d : r.diagnostics)
       if (d.severity == parser::Diagnostic::Severity::Error && !depends_on_world(d.code)) errors.push_back(&d);
-    if (errors.empty() || answers_a_question(*c, ctx)) continue;
+    // A noun that names nothing in the scene ("walk to the tabel") can never
+    // resolve: stories bring in agents, not objects. Read against the scene
+    // as it starts, it is a typo to report now, so that no test passes on it.
+    std::vector<parser::Diagnostic> absent;
+    if (errors.empty()) {
+      parser::Context with_world = ctx;
+      with_world.world = &sim_->world();
+      parser::Parser scene_parser;
+      const parser::ParseResult s = scene_parser.parse(c->instruction, with_world);
+      for (std::size_t k : s.absent) absent.push_back(s.diagnostics[k]);
+      for (const parser::Diagnostic& d : absent) errors.push_back(&d);
+    }
+    if (errors.empty() || (absent.empty() && answers_a_question(*c, ctx))) continue;
     ++unreadable;
     for (const parser::Diagnostic* d : errors) {
       SourceLoc at = c->text_loc;

@@ -52,6 +52,18 @@ TEST(StoryCheck, AnUnknownVerbIsAnErrorAtItsLineAndColumn) {
   EXPECT_TRUE(contains(e.what(), "'florb'")) << e.what();
 }
 
+TEST(StoryCheck, ANounThatNamesNothingInTheSceneIsAnErrorWithASuggestion) {
+  // No object is called anything like "tabel" and stories bring in agents,
+  // not objects: the line can never be carried out, so the story must not load.
+  //                           12345678901234567890
+  InputError e = error_of("at 1: ava, walk to the tabel\n");
+  EXPECT_EQ(e.loc().line, 1);
+  EXPECT_EQ(e.loc().column, 20) << e.what();  // "the tabel"
+  EXPECT_TRUE(contains(e.what(), "'table'")) << e.what();
+  // An object that is there, even if removed before the line runs, loads.
+  EXPECT_NO_THROW(run("end 0.5\nat 0.1: world, remove the ball\nat 0.2: ava, pick up the ball\n"));
+}
+
 TEST(StoryCheck, TheColumnIsTheWordAtFaultInsideTheInstruction) {
   // "or" is 5 bytes into "walk or run to the door", which starts at column 16
   // (after "at 0.5:  ava,  ", spaces kept as written).

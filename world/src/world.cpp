@@ -27,6 +27,13 @@ constexpr float kContactTolerance = 0.02f;
 
 World::World(const SceneDesc& scene) {
   for (const ObjectDesc& d : scene.objects) add(d);
+  for (const AgentDesc& a : scene.agents) agent_starts_.emplace_back(a.name, a.position);
+}
+
+std::optional<glm::vec3> World::agent_start(std::string_view agent) const {
+  for (const auto& [name, position] : agent_starts_)
+    if (name == agent) return position;
+  return std::nullopt;
 }
 
 ObjectId World::add(ObjectDesc desc) {

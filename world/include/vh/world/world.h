@@ -95,6 +95,9 @@ class World {
   int add_body(std::string agent);
   void set_body(int body, std::span<const Capsule> capsules, std::uint64_t tick);
   const std::vector<Body>& bodies() const { return bodies_; }
+  // Where the scene places an agent (AgentDesc::position), for readers of the
+  // scene that have no bodies yet ("the nearest cup" in `vhuman parse`).
+  std::optional<glm::vec3> agent_start(std::string_view agent) const;
 
   // Bumped whenever an object is added or removed, so caches (the Embree scene)
   // know to rebuild.
@@ -110,6 +113,7 @@ class World {
   std::vector<Slot> slots_;
   std::vector<std::uint32_t> free_;
   std::vector<Body> bodies_;
+  std::vector<std::pair<std::string, glm::vec3>> agent_starts_;
   std::size_t live_ = 0;
   std::uint64_t last_moved_tick_ = 0;
   std::uint64_t layout_version_ = 0;
