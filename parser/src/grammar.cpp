@@ -4,85 +4,16 @@
 #include <cmath>
 #include <set>
 
+#include "grammar_detail.h"
+#include "normalize.h"
 #include "wordnet_lookup.h"
 
 #include "vh/base/angles.h"
 #include "vh/base/spelling.h"
 
 namespace vh::parser {
-namespace {
 
-using Severity = Diagnostic::Severity;
-
-// Bounds on work per input, whatever its shape.
-constexpr int kMaxClauses = 64;
-constexpr int kMaxNpDepth = 8;          // "the cup on the table near the shelf …"
-constexpr std::size_t kMaxNpWords = 6;  // adjectives + head
-constexpr float kMaxDistanceM = 1000.0f;
-constexpr float kMaxDurationS = 3600.0f;
-constexpr float kMaxAngleRad = 62.8318531f;  // ten turns
-constexpr float kNearM = 1.0f;               // "near", "by", "next to": within this of the bounds
-constexpr int kMaxRepeat = 10;             // "wave 10 times" at most
-constexpr float kVerbMannerWeight = 0.5f;  // share of a verb's own manner (WordNet gloss, lexicon)
-
-constexpr int kWordNetVerb = 2;
-constexpr int kWordNetNoun = 1;
-
-bool is_possessive(const std::string& w) {
-  return w == "your" || w == "his" || w == "her" || w == "my" || w == "their" || w == "its" || w == "one's" ||
-         w == "our";
-}
-
-bool is_copula(const std::string& w) {
-  return w == "is" || w == "are" || w == "am" || w == "was" || w == "were" || w == "be";
-}
-
-bool is_particle(const std::string& w) {
-  return w == "up" || w == "down" || w == "on" || w == "off" || w == "around" || w == "back" || w == "over" ||
-         w == "away" || w == "in" || w == "out";
-}
-
-bool is_selector(const std::string& w) {
-  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" || w == "first" ||
-         w == "second" || w == "third" || w == "last" || w == "same";
-}
-
-std::string spaced(std::string name) {
-  std::replace(name.begin(), name.end(), '_', ' ');
-  return name;
-}
-
-std::string join(const std::vector<std::string>& words, const char* sep) {
-  std::string s;
-  for (const std::string& w : words) s += (s.empty() ? "" : sep) + w;
-  return s;
-}
-
-bool contains(const std::vector<std::string>& v, std::string_view w) {
-  return std::find(v.begin(), v.end(), w) != v.end();
-}
-
-bool lower_equal(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
-  return true;
-}
-
-// Actions whose "at"/"to" object is what they are about rather than a place.
-bool at_is_theme(const std::string& a) {
-  return a == "look_at" || a == "glance_at" || a == "point_at" || a == "face" || a == "watch" || a == "monitor" ||
-         a == "look_for" || a == "reach_for";
-}
-bool to_is_recipient(const std::string& a) {
-  return a == "give" || a == "say" || a == "answer" || a == "wave" || a == "nod" || a == "shake_head";
-}
-
-}  // namespace
+using namespace detail;
 
 struct Grammar::Clause {
   par::Par par;
@@ -106,6 +37,7 @@ struct Grammar::Clause {
   std::optional<NounPhrase> last_np;  // for a modifier that comes after an argument
   std::optional<std::size_t> last_binding;
   std::string verb_lemma;
+  std::optional<VerbMatch> verb;  // for a verbless continuation ("… and down the hall")
   std::size_t bind_diag_begin = 0, bind_diag_end = 0;  // diagnostics of the last argument bound
 };
 
@@ -142,6 +74,31 @@ std::string Grammar::span_text(std::size_t first_tok, std::size_t last_tok) cons
 std::string Grammar::suggestion_for(const std::string& word) const {
   if (speculative_) return {};
   std::string s = nearest_word(word, scene_words_);
+  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+}
+
+std::string Grammar::noun_suggestion_for(const std::string& word) const {
+  if (speculative_) return {};
+  // A word where a noun may stand may be a misspelt manner word or direction ("slowwly").
+  const std::string s = closest(word, {&state_.nouns, &modifier_words()});
+  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+}
+
+const std::vector<std::string>& Grammar::modifier_words() const {
+  static const std::vector<std::string> kWords = [&] {
+    std::set<std::string> w;
+    for (const std::string& m : lex_.manner.phrases())
+      if (m.find(' ') == std::string::npos) w.insert(m);
+    for (const auto& [d, angle] : lex_.directions) w.insert(d);
+    for (const char* p : {"up", "down", "on", "off", "away", "out"}) w.insert(p);
+    return std::vector<std::string>(w.begin(), w.end());
+  }();
+  return kWords;
+}
+
+std::string Grammar::word_suggestion(std::size_t i) const {
+  if (speculative_ || i >= words_.size()) return {};
+  const std::string s = closest(words_[i], {&modifier_words(), &state_.nouns});
   return s.empty() ? std::string() : " Did you mean '" + s + "'?";
 }
 
@@ -200,692 +157,6 @@ std::optional<std::pair<float, std::size_t>> Grammar::number_at(std::size_t i, s
   // A number word counts only before a unit: "one" alone is the anaphor ("the red one").
   if (!lex_.units.count(words_[i + m->second])) return std::nullopt;
   return std::make_pair(*m->first, m->second);
-}
-
-// ---------------------------------------------------------------- verbs
-
-std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
-  std::vector<std::string> out{w};
-  if (auto it = lex_.irregular_verbs.find(w); it != lex_.irregular_verbs.end()) out.push_back(it->second);
-  auto ends = [&](const char* s) {
-    const std::size_t k = std::char_traits<char>::length(s);
-    return w.size() > k + 1 && w.compare(w.size() - k, k, s) == 0;
-  };
-  auto stem = [&](std::size_t k) { return w.substr(0, w.size() - k); };
-  if (ends("ies")) out.push_back(stem(3) + "y");
-  if (ends("es")) out.push_back(stem(2));
-  if (ends("s")) out.push_back(stem(1));
-  if (ends("ing")) {
-    const std::string s = stem(3);
-    out.push_back(s);
-    out.push_back(s + "e");
-    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2]) out.push_back(s.substr(0, s.size() - 1));
-  }
-  if (ends("ied")) out.push_back(stem(3) + "y");
-  if (ends("ed")) {
-    const std::string s = stem(2);
-    out.push_back(s);
-    out.push_back(s + "e");
-    if (s.size() > 2 && s[s.size() - 1] == s[s.size() - 2]) out.push_back(s.substr(0, s.size() - 1));
-  }
-  return out;
-}
-
-std::optional<Grammar::VerbMatch> Grammar::verb_from_wordnet(const std::string& lemma) const {
-  if (wordnet_budget_ <= 0) return std::nullopt;
-  --wordnet_budget_;
-  WordNet& wn = WordNet::instance();
-  const std::vector<WordSense>& senses = wn.senses(lemma, kWordNetVerb, 4);
-  // First pass: synonyms and the gloss's genus verb in any sense; second pass:
-  // hypernyms. A sense that names the action outright beats a distant one.
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t si = 0; si < senses.size(); ++si) {
-      const WordSense& s = senses[si];
-      // Hypernyms of rarer senses reach too far ("touch" → affect → move).
-      if (pass == 1 && si >= 2) break;
-      std::vector<std::string> tries;
-      if (pass == 0)
-        for (const std::string& w : s.words)
-          if (w != lemma) tries.push_back(w);
-      // The gloss usually starts with its genus verb: "walk leisurely", "run or move…".
-      if (pass == 0) {
-        std::vector<std::string> gw;
-        for (const Token& t : tokenize(s.gloss).tokens)
-          if (t.kind == Token::Kind::Word) gw.push_back(t.text);
-        std::size_t g = 0;
-        if (g < gw.size() && gw[g] == "to") ++g;
-        if (g < gw.size()) {
-          if (g + 1 < gw.size()) tries.push_back(gw[g] + " " + gw[g + 1]);
-          tries.push_back(gw[g]);
-        }
-      } else {
-        // Direct hypernyms only: two levels up, most verbs become "move".
-        for (const auto& h : s.hypernyms)
-          for (const std::string& w : h) tries.push_back(w);
-      }
-      for (const std::string& t : tries) {
-        const par::UPar* u = actionary_.find_verb(t);
-        if (!u) continue;
-        VerbMatch m;
-        m.action = u;
-        m.length = 1;
-        m.lemma = lemma;
-        m.mapping = "wordnet:" + lemma + "→" + t;
-        // The gloss's own adverbs carry the verb's manner ("walk leisurely").
-        std::vector<std::string> gw;
-        for (const Token& tk : tokenize(s.gloss).tokens)
-          if (tk.kind == Token::Kind::Word) gw.push_back(tk.text);
-        for (std::size_t g = 0; g < gw.size();) {
-          MannerMatch mm = match_manner(lex_, gw, g);
-          if (mm.length == 0) {
-            ++g;
-            continue;
-          }
-          m.manner.push_back(mm.phrase);
-          g += mm.length;
-        }
-        return m;
-      }
-    }
-  return std::nullopt;
-}
-
-std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t e, bool report) const {
-  if (i >= e || toks_[i].kind != Token::Kind::Word) return std::nullopt;
-  const std::string& word = words_[i];
-  const auto& verbs = actionary_.verbs();
-  std::optional<VerbMatch> best;
-  for (const std::string& lemma : verb_lemmas(word)) {
-    for (auto it = verbs.lower_bound(lemma); it != verbs.end(); ++it) {
-      const std::string& v = it->first;
-      if (v.compare(0, lemma.size(), lemma) != 0) break;
-      if (v.size() > lemma.size() && v[lemma.size()] != ' ') continue;
-      // Match the verb's remaining words, allowing a possessive before them
-      // ("shake your head" against "shake head").
-      std::vector<std::string> rest;
-      for (std::size_t p = lemma.size() + 1; p <= v.size();) {
-        const std::size_t q = v.find(' ', p);
-        rest.push_back(v.substr(p, q == std::string::npos ? std::string::npos : q - p));
-        if (q == std::string::npos) break;
-        p = q + 1;
-      }
-      std::size_t k = i + 1;
-      bool ok = true;
-      for (const std::string& r : rest) {
-        if (k < e && words_[k] != r && is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
-        if (k >= e || toks_[k].kind != Token::Kind::Word || words_[k] != r) {
-          ok = false;
-          break;
-        }
-        ++k;
-      }
-      if (!ok) continue;
-      // "turn to the right" is turn + direction, not "turn to" (face).
-      if (!rest.empty() && lex_.prepositions.contains(rest.back())) {
-        std::size_t q = k;
-        if (q < e && (words_[q] == "the" || is_possessive(words_[q]))) ++q;
-        if (q < e && lex_.directions.count(words_[q])) continue;
-      }
-      if (!best || k - i > best->length) {
-        VerbMatch m;
-        m.action = actionary_.find(actionary_.actions()[it->second].name);
-        m.length = k - i;
-        m.mapping = "lexicon";
-        m.lemma = lemma;
-        best = m;
-      }
-    }
-    if (best) break;
-  }
-  if (!best) {
-    // "pick the ball up": a phrasal verb whose particle comes after the object.
-    for (const std::string& lemma : verb_lemmas(word)) {
-      for (std::size_t k = i + 2; k < e && k < i + 2 + kMaxNpWords + 2 && !best; ++k) {
-        if (toks_[k].kind != Token::Kind::Word || !is_particle(words_[k])) continue;
-        if (const par::UPar* up = actionary_.find_verb(lemma + " " + words_[k])) {
-          VerbMatch m;
-          m.action = up;
-          m.length = 1;
-          m.mapping = "lexicon";
-          m.lemma = lemma;
-          best = m;
-        }
-      }
-      if (best) break;
-    }
-  }
-  if (best) {
-    if (auto vm = lex_.verb_manner.find(best->lemma); vm != lex_.verb_manner.end()) best->manner = vm->second;
-    return best;
-  }
-  // Words the scene or the grammar already knows are not verbs in disguise.
-  const bool known = lex_.determiners.count(word) || lex_.prepositions.match(words_, i) || !find_agent(word).empty() ||
-                     lex_.places.count(word) || std::binary_search(scene_words_.begin(), scene_words_.end(), word) ||
-                     lex_.conjunctions.match(words_, i) || lex_.pronouns.match(words_, i) ||
-                     lex_.directions.count(word) || word == "you" || word == "i";
-  if (!known) {
-    std::vector<std::string> lemmas = verb_lemmas(word);
-    if (auto b = WordNet::instance().base_form(word, kWordNetVerb)) lemmas.insert(lemmas.begin() + 1, *b);
-    for (const std::string& l : lemmas) {
-      if (auto m = verb_from_wordnet(l)) {
-        if (auto vm = lex_.verb_manner.find(l); vm != lex_.verb_manner.end())
-          for (const std::string& p : vm->second)
-            if (!contains(m->manner, p)) m->manner.push_back(p);
-        return m;
-      }
-    }
-  }
-  if (report) {
-    std::vector<std::string> firsts;
-    for (const auto& [v, idx] : verbs) firsts.push_back(v.substr(0, v.find(' ')));
-    firsts.erase(std::unique(firsts.begin(), firsts.end()), firsts.end());
-    std::string s = nearest_word(word, firsts);
-    auto* self = const_cast<Grammar*>(this);
-    if (is_known_word(i) || !find_agent(word).empty())
-      self->diag(Severity::Error, DiagnosticCode::Syntax,
-                 "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i, i + 1);
-    else
-      self->diag(Severity::Error, DiagnosticCode::UnknownWord,
-                 "I don't know how to '" + word + "'." + (s.empty() ? std::string() : " Did you mean '" + s + "'?"), i,
-                 i + 1);
-  }
-  return std::nullopt;
-}
-
-bool Grammar::is_known_word(std::size_t i) const {
-  const std::string& w = words_[i];
-  return lex_.determiners.count(w) || lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) ||
-         lex_.pronouns.match(words_, i) || lex_.politeness.match(words_, i) || lex_.directions.count(w) ||
-         lex_.places.count(w) || lex_.cancel.match(words_, i) || lex_.intensifiers.match(words_, i) ||
-         match_manner(lex_, words_, i).length || w == "instead" || w == "you" || w == "i" ||
-         std::binary_search(scene_words_.begin(), scene_words_.end(), w);
-}
-
-bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
-  if (i < e && toks_[i].kind == Token::Kind::Punct && toks_[i].text == ",") ++i;
-  for (int guard = 0; guard < 6 && i < e; ++guard) {
-    if (auto p = lex_.politeness.match(words_, i)) {
-      i += p->second;
-      continue;
-    }
-    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") {
-      ++i;
-      continue;
-    }
-    if (words_[i] == "do" && i + 1 < e && words_[i + 1] == "not") {
-      i += 2;
-      continue;
-    }
-    if (words_[i] == "never" || words_[i] == "then") {
-      ++i;
-      continue;
-    }
-    MannerMatch mm = match_manner(lex_, words_, i);
-    if (mm.length) {
-      i += mm.length;
-      continue;
-    }
-    break;
-  }
-  if (i >= e) return false;
-  if (lex_.cancel.match(words_, i)) return true;
-  return match_verb(i, e, false).has_value();
-}
-
-// ---------------------------------------------------------------- noun phrases
-
-bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
-  if (i >= e) return true;
-  const Token& t = toks_[i];
-  if (t.kind != Token::Kind::Word) return true;
-  const std::string& w = words_[i];
-  if (lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) || lex_.relations.match(words_, i))
-    return true;
-  if (lex_.determiners.count(w)) return true;
-  if (is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
-      w == "which" || w == "who" || w == "up" || w == "down" || w == "away")
-    return true;
-  if (match_manner(lex_, words_, i).length) return true;
-  if (number_at(i, e)) return true;
-  return false;
-}
-
-std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np, int depth) const {
-  np = NounPhrase{};
-  np.first = b;
-  std::size_t i = b;
-  if (i >= e) {
-    np.last = i;
-    return i;
-  }
-  // "it", "that one", "him", "there"
-  if (auto p = lex_.pronouns.match(words_, i)) {
-    const bool det_use =
-        (words_[i] == "that" || words_[i] == "this") && p->second == 1 && i + 1 < e && !is_np_stop(i + 1, e);
-    if (!det_use) {
-      np.pronoun = join(std::vector<std::string>(words_.begin() + static_cast<long>(i),
-                                                 words_.begin() + static_cast<long>(i + p->second)),
-                        " ");
-      np.last = i + p->second;
-      return np.last;
-    }
-  }
-  for (int d = 0; d < 3 && i < e && (lex_.determiners.count(words_[i]) || words_[i] == "that" || words_[i] == "this");
-       ++d)
-    ++i;
-  std::vector<std::string> words;
-  while (i < e && words.size() < kMaxNpWords) {
-    const std::string& w = words_[i];
-    if (toks_[i].kind != Token::Kind::Word) break;
-    if (is_selector(w)) {
-      np.selector = w == "closest" ? "nearest" : (w == "furthest" ? "farthest" : w);
-      ++i;
-      continue;
-    }
-    if (!words.empty() && is_np_stop(i, e)) break;
-    if (words.empty() && is_np_stop(i, e) && !lex_.directions.count(w)) break;
-    // A direction word is an adjective only when a noun follows ("the left door").
-    if (lex_.directions.count(w) && (i + 1 >= e || is_np_stop(i + 1, e))) break;
-    words.push_back(w);
-    ++i;
-    // Stop before a verb that starts a new clause without a conjunction.
-    if (!find_agent(w).empty()) break;
-  }
-  if (!words.empty()) {
-    np.head = words.back();
-    words.pop_back();
-    np.adjectives = std::move(words);
-  }
-  if (np.head == "ones") {
-    np.head = "one";
-    np.plural = true;
-  }
-  // Post-modifiers: "on the table", "that is on the shelf", "which is red".
-  for (int guard = 0; guard < 4 && i < e && depth < kMaxNpDepth; ++guard) {
-    std::size_t j = i;
-    bool relative = false;
-    if (words_[j] == "that" || words_[j] == "which" || words_[j] == "who") {
-      ++j;
-      if (j < e && (words_[j] == "is" || words_[j] == "are")) ++j;
-      relative = true;
-    }
-    auto rel = lex_.relations.match(words_, j);
-    const bool locative = rel && (*rel->first == "on" || *rel->first == "in" || *rel->first == "near" ||
-                                  *rel->first == "under" || *rel->first == "behind" || *rel->first == "in_front_of");
-    if (locative && match_manner(lex_, words_, j).length) break;  // "in a hurry"
-    if (locative && (attach_relations || relative)) {
-      NounPhrase inner;
-      const std::size_t k = noun_phrase(j + rel->second, e, true, inner, depth + 1);
-      if (k == j + rel->second) break;
-      np.modifiers.push_back({*rel->first, {inner}});
-      i = k;
-      continue;
-    }
-    if (relative && j < e && toks_[j].kind == Token::Kind::Word && !is_np_stop(j, e)) {
-      // "the cup that is red"
-      while (j < e && toks_[j].kind == Token::Kind::Word && !is_np_stop(j, e) && np.adjectives.size() < kMaxNpWords) {
-        np.adjectives.push_back(words_[j]);
-        ++j;
-      }
-      i = j;
-      continue;
-    }
-    break;
-  }
-  np.last = i;
-  return i;
-}
-
-std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
-  if (!ctx_.world || wordnet_budget_ <= 0) return std::nullopt;
-  --wordnet_budget_;
-  std::set<std::string> cats;
-  ctx_.world->for_each([&](const world::Object& o) {
-    cats.insert(o.desc.category);
-    for (const std::string& s : o.desc.synonyms) cats.insert(s);
-  });
-  auto category_of = [&](const std::string& w) -> std::optional<std::string> {
-    if (!cats.count(w)) return std::nullopt;
-    std::optional<std::string> out;
-    ctx_.world->for_each([&](const world::Object& o) {
-      if (!out && (o.desc.category == w || contains(o.desc.synonyms, w))) out = o.desc.category;
-    });
-    return out;
-  };
-  std::vector<std::string> lemmas{noun};
-  if (auto b = WordNet::instance().base_form(noun, kWordNetNoun)) lemmas.push_back(*b);
-  for (const std::string& l : lemmas) {
-    for (const WordSense& s : WordNet::instance().senses(l, kWordNetNoun, 3)) {
-      for (const std::string& w : s.words)
-        if (auto c = category_of(w)) return c;
-      // "a cup (usually without a handle)": the gloss's head noun.
-      std::vector<std::string> gw;
-      for (const Token& t : tokenize(s.gloss).tokens)
-        if (t.kind == Token::Kind::Word) gw.push_back(t.text);
-      for (std::size_t g = 0; g < gw.size() && g < 4; ++g)
-        if (auto c = category_of(gw[g])) return c;
-      for (const auto* level : {&s.hypernyms, &s.hypernyms2})
-        for (const auto& h : *level)
-          for (const std::string& w : h)
-            if (auto c = category_of(w)) return c;
-    }
-  }
-  return std::nullopt;
-}
-
-std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const std::string& agent, Resolution& r,
-                                                     int depth) const {
-  const world::World& w = *ctx_.world;
-  std::vector<world::ObjectId> ids;
-  std::string noun = np.head;
-  if (noun == "one") {
-    // The most recent referent's category that has an object fitting the
-    // adjectives ("the red one") or another object ("the other one").
-    noun.clear();
-    for (auto it = state_.referents.rbegin(); it != state_.referents.rend() && noun.empty(); ++it) {
-      if (it->category == "agent" || it->category.empty()) continue;
-      std::size_t fitting = 0;
-      for (world::ObjectId id : w.find(world::ObjectQuery{it->category, {}})) {
-        const world::ObjectDesc& d = w.get(id)->desc;
-        bool ok = !(np.selector == "other" && d.name == it->name);
-        for (const std::string& adj : np.adjectives)
-          ok = ok && (contains(d.adjectives, adj) || (d.state && d.state->value == adj));
-        fitting += ok;
-      }
-      if (fitting > 0) noun = it->category;
-    }
-    if (noun.empty()) {
-      r.kind = Resolution::Kind::Missing;
-      r.message = "I don't know what 'one' refers to here; name the object.";
-      return {};
-    }
-  }
-  // Exact object names first: "red cup" → red_cup, "keys", "crossing light".
-  {
-    std::vector<std::string> parts = np.adjectives;
-    parts.push_back(noun);
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      std::vector<std::string> tail(parts.begin() + static_cast<long>(k), parts.end());
-      // A one-word name is found with the category below, so that "the chair"
-      // also meets the armchair whose category is chair.
-      if (parts.size() < 2) break;
-      if (auto id = w.find_by_name(join(tail, "_")); id && k == 0) {
-        r.category = w.get(*id)->desc.category;
-        ids = {*id};
-      }
-    }
-  }
-  std::vector<std::string> adjectives = np.adjectives;
-  if (!ids.empty()) {
-    adjectives.clear();
-  } else {
-    // Multi-word categories and synonyms: "traffic light".
-    for (std::size_t k = 0; k < adjectives.size(); ++k) {
-      std::vector<std::string> parts(adjectives.begin() + static_cast<long>(k), adjectives.end());
-      parts.push_back(noun);
-      std::vector<world::ObjectId> found = w.find(world::ObjectQuery{join(parts, " "), {}});
-      if (!found.empty()) {
-        ids = std::move(found);
-        noun = join(parts, " ");
-        adjectives.resize(k);
-        break;
-      }
-    }
-    if (ids.empty()) ids = w.find(world::ObjectQuery{noun, {}});
-    if (ids.empty() && singular(noun) != noun) {
-      noun = singular(noun);
-      ids = w.find(world::ObjectQuery{noun, {}});
-    }
-    if (ids.empty()) {
-      if (auto c = noun_category_wordnet(np.head)) {
-        r.mapping = "wordnet:" + np.head + "→" + *c;
-        noun = *c;
-        ids = w.find(world::ObjectQuery{noun, {}});
-      }
-    }
-    if (ids.empty()) {
-      r.kind = Resolution::Kind::Missing;
-      r.message = "I don't see " +
-                  std::string(np.plural ? "any "
-                                        : (std::string("aeiou").find(np.head[0]) != std::string::npos ? "an " : "a ")) +
-                  np.head + " here." + suggestion_for(np.head);
-      return {};
-    }
-    r.category = w.get(ids.front())->desc.category;
-  }
-  // Adjectives: the object's own, its state value ("the green light"), or part of its name.
-  for (const std::string& adj : adjectives) {
-    std::vector<world::ObjectId> kept;
-    for (world::ObjectId id : ids) {
-      const world::ObjectDesc& d = w.get(id)->desc;
-      const bool name_part = ("_" + d.name + "_").find("_" + adj + "_") != std::string::npos;
-      const bool state = d.state && d.state->value == adj;
-      if (contains(d.adjectives, adj) || name_part || state) kept.push_back(id);
-    }
-    if (kept.empty()) {
-      std::vector<std::string> seen;
-      for (world::ObjectId id : ids) seen.push_back(describe_candidate(id, ids));
-      r.kind = Resolution::Kind::Missing;
-      r.message = "There is no " + adj + " " + noun + " here; I see " + join(seen, ", ") + "." + [&] {
-        if (speculative_) return std::string();
-        std::vector<std::string> adjs;
-        for (world::ObjectId id : ids)
-          for (const std::string& a : w.get(id)->desc.adjectives) adjs.push_back(a);
-        const std::string s = nearest_word(adj, adjs);
-        return s.empty() ? std::string() : " Did you mean '" + s + " " + noun + "'?";
-      }();
-      return {};
-    }
-    ids = std::move(kept);
-  }
-  // Post-modifiers filter by spatial relation.
-  for (const NounPhrase::Modifier& m : np.modifiers) {
-    if (depth >= kMaxNpDepth || m.np.empty()) break;
-    Resolution inner_r;
-    std::vector<world::ObjectId> inner;
-    const NounPhrase& inp = m.np.front();
-    if (!inp.pronoun.empty()) {
-      Resolution pr = resolve(inp, agent);
-      if (pr.kind == Resolution::Kind::Resolved)
-        if (auto id = w.find_by_name(pr.name)) inner.push_back(*id);
-    } else {
-      inner = candidates_for(inp, agent, inner_r, depth + 1);
-      inner = filter_by_selector(inner, inp, agent);
-    }
-    if (inner_r.kind == Resolution::Kind::Missing) {
-      r = inner_r;
-      return {};
-    }
-    std::vector<world::ObjectId> kept;
-    for (world::ObjectId id : ids) {
-      for (world::ObjectId o : inner) {
-        if (o == id) continue;
-        bool holds = false;
-        if (m.relation == "on")
-          holds = w.is_on(id, o);
-        else if (m.relation == "in")
-          holds = w.is_in(id, o);
-        else if (m.relation == "near" || m.relation == "at")
-          holds = w.distance(id, o) <= kNearM;
-        else if (m.relation == "under")
-          holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
-        else
-          holds = true;  // behind / in front of depend on the viewer: not filtered
-        if (holds) {
-          kept.push_back(id);
-          break;
-        }
-      }
-    }
-    if (kept.empty()) {
-      r.kind = Resolution::Kind::Missing;
-      r.message = "There is no " + noun + " " + m.relation + " the " + inp.head + ".";
-      return {};
-    }
-    ids = std::move(kept);
-  }
-  return ids;
-}
-
-std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::ObjectId> ids, const NounPhrase& np,
-                                                         const std::string& agent) const {
-  if (ids.size() < 2 || np.selector.empty() || !ctx_.world) return ids;
-  const world::World& w = *ctx_.world;
-  if (np.selector == "other") {
-    // Drop the most recently mentioned of these.
-    for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
-      auto found =
-          std::find_if(ids.begin(), ids.end(), [&](world::ObjectId id) { return w.get(id)->desc.name == it->name; });
-      if (found != ids.end()) {
-        ids.erase(found);
-        break;
-      }
-    }
-    return ids;
-  }
-  if (np.selector == "nearest" || np.selector == "farthest") {
-    const world::Body* body = nullptr;
-    for (const world::Body& b : w.bodies())
-      if (lower_equal(b.agent, agent)) body = &b;
-    if (!body || body->capsules.empty()) return ids;
-    glm::vec3 p{0.0f};
-    for (const world::Capsule& c : body->capsules) p += (c.a + c.b) * 0.5f;
-    p /= static_cast<float>(body->capsules.size());
-    auto dist = [&](world::ObjectId id) {
-      const glm::vec3 c = w.bounds(id).center();
-      return (c.x - p.x) * (c.x - p.x) + (c.z - p.z) * (c.z - p.z);
-    };
-    auto it = np.selector == "nearest"
-                  ? std::min_element(ids.begin(), ids.end(), [&](auto a, auto b) { return dist(a) < dist(b); })
-                  : std::max_element(ids.begin(), ids.end(), [&](auto a, auto b) { return dist(a) < dist(b); });
-    return {*it};
-  }
-  std::size_t k = 0;
-  if (np.selector == "first")
-    k = 0;
-  else if (np.selector == "second")
-    k = 1;
-  else if (np.selector == "third")
-    k = 2;
-  else if (np.selector == "last")
-    k = ids.size() - 1;
-  else
-    return ids;
-  if (k >= ids.size()) return ids;
-  return {ids[k]};
-}
-
-std::string Grammar::describe_candidate(world::ObjectId id, const std::vector<world::ObjectId>& all) const {
-  const world::World& w = *ctx_.world;
-  const world::ObjectDesc& d = w.get(id)->desc;
-  for (const std::string& a : d.adjectives) {
-    bool unique = true;
-    for (world::ObjectId o : all)
-      if (!(o == id) && contains(w.get(o)->desc.adjectives, a)) unique = false;
-    if (unique) return "the " + a + " " + d.category;
-  }
-  return "the " + spaced(d.name);
-}
-
-std::string Grammar::which_question(const std::string& noun, const std::vector<world::ObjectId>& ids) const {
-  std::vector<std::string> descs;
-  for (world::ObjectId id : ids) descs.push_back(describe_candidate(id, ids));
-  std::string list;
-  for (std::size_t k = 0; k < descs.size(); ++k) {
-    if (k > 0) list += (k + 1 == descs.size()) ? " or " : ", ";
-    list += descs[k];
-  }
-  return "Which " + noun + ": " + list + "?";
-}
-
-Resolution Grammar::resolve(const NounPhrase& np, const std::string& agent) const {
-  Resolution r;
-  if (!np.pronoun.empty()) {
-    const std::string& p = np.pronoun;
-    std::string pk = "thing";
-    if (auto m = lex_.pronouns.match(words_, np.first)) pk = *m->first;
-    if (pk == "thing" || pk == "place") {
-      // "it" prefers what was acted on, "there" a place something went to.
-      const bool want_theme = pk == "thing";
-      // Within this input first ("pick up the cup, walk to the shelf and put it
-      // there"; "walk to the door, open it"), then the latest of the wanted
-      // kind, then anything.
-      for (int pass = 0; pass < 4; ++pass)
-        for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
-          if (it->category == "agent") continue;
-          if (pass < 2 && it->turn != state_.turn) continue;
-          if ((pass == 0 || pass == 2) && it->theme != want_theme) continue;
-          r.kind = it->name.empty() ? Resolution::Kind::Unchecked : Resolution::Kind::Resolved;
-          r.name = it->name;
-          r.category = it->category;
-          return r;
-        }
-      if (!ctx_.world) return r;
-      r.kind = Resolution::Kind::Missing;
-      r.message = "I don't know what '" + p + "' refers to; name the object.";
-      return r;
-    }
-    if (pk == "agent") {
-      for (auto it = state_.referents.rbegin(); it != state_.referents.rend(); ++it) {
-        if (it->category == "agent" && !lower_equal(it->name, agent)) {
-          r.kind = Resolution::Kind::Resolved;
-          r.name = it->name;
-          r.category = "agent";
-          return r;
-        }
-      }
-      std::vector<std::string> others;
-      for (const std::string& a : ctx_.agents)
-        if (!lower_equal(a, agent)) others.push_back(a);
-      if (others.size() == 1) {
-        r.kind = Resolution::Kind::Resolved;
-        r.name = others.front();
-        r.category = "agent";
-        return r;
-      }
-      r.category = "agent";
-      return r;
-    }
-    if (pk == "self") {
-      r.kind = Resolution::Kind::Resolved;
-      r.name = agent;
-      r.category = "agent";
-      return r;
-    }
-    r.category = pk;  // speaker
-    return r;
-  }
-  if (const std::string a = find_agent(np.head); !a.empty()) {
-    r.kind = Resolution::Kind::Resolved;
-    r.name = a;
-    r.category = "agent";
-    return r;
-  }
-  if (np.head.empty()) {
-    r.kind = Resolution::Kind::Missing;
-    r.message = "Expected the name of an object here.";
-    return r;
-  }
-  if (lex_.places.count(np.head)) {
-    r.category = "place";
-    return r;
-  }
-  if (!ctx_.world) {
-    r.category = np.head == "one" ? std::string() : singular(np.head);
-    return r;
-  }
-  std::vector<world::ObjectId> ids = candidates_for(np, agent, r, 0);
-  if (r.kind == Resolution::Kind::Missing) return r;
-  ids = filter_by_selector(std::move(ids), np, agent);
-  if (ids.size() == 1) {
-    r.kind = Resolution::Kind::Resolved;
-    r.name = ctx_.world->get(ids.front())->desc.name;
-    r.category = ctx_.world->get(ids.front())->desc.category;
-    return r;
-  }
-  r.kind = Resolution::Kind::Ambiguous;
-  r.candidates = std::move(ids);
-  return r;
 }
 
 // ---------------------------------------------------------------- clauses
@@ -957,6 +228,56 @@ std::size_t Grammar::condition_text(std::size_t b, std::size_t e, std::string& t
   return i;
 }
 
+void Grammar::remember_subject(const par::Condition& c) {
+  if (c.subject.empty() || !ctx_.world) return;
+  if (auto id = ctx_.world->find_by_name(c.subject)) remember({c.subject, ctx_.world->get(*id)->desc.category, true});
+}
+
+bool Grammar::comparative(std::size_t b, std::size_t e, const std::vector<std::string>& agents) {
+  std::size_t i = b;
+  std::vector<MannerMatch> said;
+  while (i < e) {
+    if (toks_[i].kind == Token::Kind::Punct || words_[i] == "and") {
+      ++i;
+      continue;
+    }
+    if (auto p = lex_.politeness.match(words_, i)) {
+      i += p->second;
+      continue;
+    }
+    MannerMatch mm = match_manner(lex_, words_, i);
+    if (!mm.length) return false;
+    said.push_back(mm);
+    i += mm.length;
+  }
+  if (said.empty()) return false;
+  // "faster", "a bit slower", "more gently": the last instruction again, so.
+  std::vector<par::Par> again;
+  for (const par::Par& p : state_.last)
+    if (std::find(agents.begin(), agents.end(), p.agent) != agents.end() && p.action != "answer" &&
+        p.action != "stop")
+      again.push_back(p);
+  if (again.empty()) {
+    diag(Severity::Error, DiagnosticCode::Syntax,
+         "'" + span_text(b, e) + "' than what? Nothing I was asked to do is under way; say, for example, 'walk " +
+             said.front().phrase + "'.",
+         b, e);
+    return true;
+  }
+  for (par::Par p : again) {
+    for (const MannerMatch& mm : said) {
+      p.manner.words.push_back(mm.phrase);
+      p.manner.effort = par::shifted(p.manner.effort, mm.shift);
+      p.manner.speed = std::clamp(p.manner.speed * mm.speed, 0.2f, 3.0f);
+    }
+    p.instead = true;
+    p.queued = false;
+    p.text = span_text(b, e);
+    out_.pars.push_back(std::move(p));
+  }
+  return true;
+}
+
 void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::string& relation,
                    const std::string& agent) {
   c.bind_diag_begin = out_.diagnostics.size();
@@ -973,6 +294,7 @@ void Grammar::bind(Clause& c, par::Role role, const NounPhrase& np, const std::s
       remember({r.name, r.category, role == par::Role::Theme});
       break;
     case Resolution::Kind::Missing:
+      if (r.absent) out_.absent.push_back(out_.diagnostics.size());
       diag(Severity::Error, DiagnosticCode::Reference, r.message, np.first, np.last);
       break;
     case Resolution::Kind::Ambiguous: {
@@ -1019,11 +341,21 @@ bool Grammar::elliptic(const Clause& prev, std::size_t& i, std::size_t e, Clause
   return true;
 }
 
-std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
+std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbMatch* implicit) {
   std::size_t i = b;
   c.par.action.clear();
-  // Subject: "ben waves", "you walk".
+  // Subject: "ben waves", "you walk", and the third person of motion
+  // descriptions ("a person walks forward", "the old man sits down", "she
+  // waves"), which is how text-to-motion users address the agent.
   for (int guard = 0; guard < 4 && i < e; ++guard) {
+    // "… and right": in a verbless continuation a direction is not "right, …".
+    if (implicit && lex_.directions.count(words_[i])) break;
+    if (const std::size_t n = third_person_subject(i, e)) {
+      std::size_t k = i + n;
+      while (k > i && !(lex_.subject_nouns.count(words_[k - 1]) || lex_.subject_pronouns.count(words_[k - 1]))) --k;
+      i = k;
+      continue;
+    }
     if (auto p = lex_.politeness.match(words_, i)) {
       i += p->second;
       continue;
@@ -1040,7 +372,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       continue;
     }
     // "ava is walking to the table", "you are looking at the ball"
-    if (is_copula(words_[i]) && i + 1 < e && match_verb(i + 1, e, false)) {
+    if (is_copula(words_[i]) && i + 1 < e && (match_verb(i + 1, e, false) || unsupported_verb(i + 1, e))) {
       ++i;
       continue;
     }
@@ -1077,12 +409,18 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
+    // "slowly and carefully walk …": coordinated manner before the verb.
+    if (!c.par.manner.words.empty() && (words_[i] == "and" || words_[i] == "but") &&
+        match_manner(lex_, words_, i + 1).length) {
+      ++i;
+      continue;
+    }
     MannerMatch mm = match_manner(lex_, words_, i);
     if (!mm.length) break;
     add_manner(mm);
     i += mm.length;
   }
-  if (i < e && toks_[i].kind != Token::Kind::Word) {
+  if (i < e && toks_[i].kind != Token::Kind::Word && !implicit) {
     diag(Severity::Error, DiagnosticCode::Syntax, "Expected an action (a verb such as 'walk' or 'look at') before '" + toks_[i].text + "'.", i,
          i + 1);
     c.ok = false;
@@ -1096,7 +434,12 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     std::optional<VerbMatch> here = match_verb(i, e, false);
     if ((!here || here->length == 1) && match_verb(i + 1, e, false)) ++i;
   }
-  std::optional<VerbMatch> verb = match_verb(i, e, true);
+  std::optional<VerbMatch> verb = motion_idiom(i, e);
+  if (!verb && implicit && !match_verb(i, e, false) && !unsupported_verb(i, e)) {
+    verb = *implicit;
+    verb->length = 0;
+  }
+  if (!verb) verb = match_verb(i, e, true);
   if (!verb) {
     c.ok = false;
     // Skip to the next clause boundary.
@@ -1107,8 +450,17 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
   }
   const std::size_t verb_begin = i;
   c.par.action = verb->action->name;
+  current_action_ = c.par.action;
   c.par.mapping = verb->mapping;
   c.verb_lemma = verb->lemma;
+  c.verb = verb;
+  if (!verb->frame_direction.empty()) {
+    c.par.direction = verb->frame_direction;
+    if (c.par.action == "turn") c.par.angle_rad = std::fabs(lex_.directions.count(verb->frame_direction)
+                                                                ? lex_.directions.at(verb->frame_direction)
+                                                                : 0.0f);
+  }
+  if (verb->frame_distance) c.par.distance_m = *verb->frame_distance;
   for (const std::string& phrase : verb->manner) {
     std::vector<std::string> pw;
     for (const Token& t : tokenize(phrase).tokens) pw.push_back(t.text);
@@ -1125,7 +477,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
     c.manner_speeds.pop_back();
   }
   i += verb->length;
-  const bool turn_around = c.par.action == "turn" && span_text(i - verb->length, i).find("around") != std::string::npos;
+  const bool turn_around = c.par.action == "turn" && verb->length > 0 &&
+                           span_text(i - verb->length, i).find("around") != std::string::npos;
 
   // "stop walking", "stop looking at the ball": what to stop.
   if (c.par.action == "stop" && i < e && words_[i].size() > 4 &&
@@ -1179,7 +532,22 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       if (u_ptr->takes(r) && !bound(r)) return r;
     return std::nullopt;
   };
-  float angle_sign = 1.0f;
+  float angle_sign = c.par.direction == "right" ? -1.0f : 1.0f;
+  // "stop by the fridge", "wait next to the sofa", "stand in front of the tv":
+  // a place phrase after a verb of staying means going there first.
+  const bool staying = c.par.action == "stop" || c.par.action == "wait" || c.par.action == "stand_up";
+  auto go_there_first = [&]() {
+    const par::UPar* go = actionary_.find("go");
+    if (!go) return;
+    if (c.par.action == "wait") {
+      par::Par wait = c.par;
+      wait.text = span_text(text_begin, verb_begin + verb->length);
+      wait.objects.clear();
+      c.coordinated.push_back(std::move(wait));
+    }
+    c.par.action = "go";
+    u_ptr = go;
+  };
 
   int guard = 0;
   while (i < e && ++guard < 256) {
@@ -1191,6 +559,38 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       ++i;
       continue;
     }
+    // "walk to the table to pick up the cup": a purpose clause is the next step.
+    if (purpose_at(i, e) && !(c.par.action == "say" && bound(par::Role::Recipient))) break;
+    // "come here": the speaker's place; "wait here", "stop there": where the agent is.
+    if ((w == "here" || w == "closer") && (i + 1 >= e || is_np_stop(i + 1, e))) {
+      if (u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination) && u_ptr->parent == "locomote") {
+        par::ObjectRef ref;
+        ref.text = t.text;
+        ref.category = "speaker";
+        c.par.objects.push_back({par::Role::Destination, ref});
+      }
+      ++i;
+      continue;
+    }
+    if (w == "there" && staying && c.par.objects.empty() && (i + 1 >= e || is_np_stop(i + 1, e))) {
+      ++i;
+      continue;
+    }
+    // "turn slightly to the left", "move forward a little": a degree word on its own.
+    if (auto in = lex_.intensifiers.match(words_, i); in && !match_manner(lex_, words_, i).length) {
+      const std::size_t k = i + in->second;
+      if (k >= e || toks_[k].kind == Token::Kind::Punct || lex_.directions.count(words_[k]) ||
+          lex_.prepositions.match(words_, k)) {
+        i = k;
+        continue;
+      }
+    }
+    // "walk to the door turn left": a new verb after a complete phrase starts the next step.
+    if (t.kind == Token::Kind::Word && (c.last_binding || !c.par.direction.empty()) && i > verb_begin + verb->length &&
+        !lex_.prepositions.match(words_, i) && !is_particle(w) && !lex_.directions.count(w) &&
+        !std::binary_search(state_.nouns.begin(), state_.nouns.end(), w) && actionary_.verbs().count(w) &&
+        starts_clause(i, e))
+      break;
     // A final "once" is one time, not "as soon as".
     if (w == "once" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct)) {
       ++i;
@@ -1275,8 +675,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       }
       continue;
     }
-    if (w == "please" || w == "again" || w == "now" || w == "too" || w == "also" || w == "here" || w == "once" ||
-        w == "more") {
+    if (w == "please" || w == "again" || w == "now" || w == "also" || w == "once" || w == "more" ||
+        (w == "too" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct))) {
       ++i;
       continue;
     }
@@ -1350,7 +750,8 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i = k;
       continue;
     }
-    if (auto d = lex_.directions.find(w); d != lex_.directions.end() && (i + 1 >= e || is_np_stop(i + 1, e))) {
+    if (auto d = lex_.directions.find(w);
+        d != lex_.directions.end() && (i + 1 >= e || is_np_stop(i + 1, e) || lex_.directions.count(words_[i + 1]))) {
       std::string dir = w;
       if (dir == "backward" || dir == "backwards") dir = "back";
       if (dir == "forwards" || dir == "ahead" || dir == "straight") dir = "forward";
@@ -1407,6 +808,11 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
         i = j;
         continue;
       }
+      // "come over here": the preposition only colours "here".
+      if (j < e && (words_[j] == "here" || words_[j] == "there") && (p == "over" || p == "around" || p == "in")) {
+        i = j;
+        continue;
+      }
       // "to the left", "to your right"
       {
         std::size_t k = j;
@@ -1429,8 +835,41 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           role = par::Role::Theme;
       }
       if (p == "for" && !(a == "look_for" || a == "wait")) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + pw + " …': I only understand 'for' with a duration here.", i, j);
+        diag(Severity::Error, DiagnosticCode::Syntax,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + pw +
+                 " …': I only understand 'for' with a duration here ('for 5 seconds').",
+             i, j);
+        c.ok = false;
         role = par::Role::Theme;
+      }
+      // "look in the fridge", "look under the bed": what is looked at.
+      if (u_ptr->parent == "attend" && u_ptr->takes(par::Role::Theme) && !bound(par::Role::Theme) &&
+          (p == "in" || p == "into" || p == "inside" || p == "under" || p == "behind" || p == "through"))
+        role = par::Role::Theme;
+      if (staying && role == par::Role::Destination && !relation.empty() && c.par.objects.empty()) {
+        go_there_first();
+      }
+      // "drop the sponge in the bin": dropping somewhere is putting it there.
+      if (role == par::Role::Destination && c.par.action == "drop" && c.par.object(par::Role::Theme)) {
+        if (const par::UPar* put = actionary_.find("put")) {
+          u_ptr = put;
+          c.par.action = "put";
+        }
+      }
+      // "bring the cup to the table": given to a thing, not a person, it is carried there.
+      if (role == par::Role::Recipient && c.par.action == "give" && (p == "to" || p == "into" || p == "onto")) {
+        NounPhrase peek;
+        noun_phrase(j, e, true, peek, 0);
+        const auto pro = lex_.pronouns.match(words_, j);
+        const bool person = !find_agent(peek.head).empty() || (pro && (*pro->first == "speaker" || *pro->first == "agent"));
+        if (!person && peek.pronoun.empty() && !peek.head.empty()) {
+          if (const par::UPar* carry = actionary_.find("carry")) {
+            u_ptr = carry;
+            c.par.action = "carry";
+            role = par::Role::Destination;
+            if (auto rel = lex_.relations.match(words_, i); rel && rel->second == prep->second) relation = *rel->first;
+          }
+        }
       }
       if (role == par::Role::Theme || role == par::Role::Recipient) relation.clear();
       NounPhrase np;
@@ -1467,16 +906,37 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
           rb.role = par::Role::Theme;
         }
       }
-      const bool fits = u_ptr->takes(role) && !bound(role);
+      // "stand up from the chair": a posture names what it leaves.
+      const bool fits = (u_ptr->takes(role) || (role == par::Role::Source && u_ptr->parent == "posture")) && !bound(role);
+      // "with his right hand": the body part that does it, not a scene object.
+      if (role == par::Role::Instrument && lex_.body_parts.count(np.head)) {
+        par::ObjectRef ref;
+        ref.text = span_text(np.first, np.last);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
+        i = k;
+        continue;
+      }
       if (!fits && !relation.empty() && refine_last(relation, np)) {
         i = k;
         continue;
       }
       if (!fits) {
-        if (u_ptr->takes(role) || role == par::Role::Instrument) {
+        if (role == par::Role::Instrument) {
           bind(role, np, relation);
+        } else if (u_ptr->takes(role)) {
+          diag(Severity::Error, DiagnosticCode::Syntax,
+               "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': it already has a " +
+                   par::to_string(role) + "; one at a time.",
+               i, k);
+          c.ok = false;
         } else {
-          diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + a + "': ignored.", i, k);
+          // Never act on a misreading: the words name something the action has no place for.
+          diag(Severity::Error, DiagnosticCode::Syntax,
+               "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': '" +
+                   spaced(c.par.action) + "' has no place for it.",
+               i, k);
+          c.ok = false;
         }
         i = k;
         continue;
@@ -1504,10 +964,25 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       i = k;
       continue;
     }
+    // "waves her left hand", "nods his head": the body part that moves.
+    if (is_possessive(w)) {
+      std::size_t k = i + 1;
+      while (k < e && k < i + 4 && toks_[k].kind == Token::Kind::Word && !lex_.body_parts.count(words_[k])) ++k;
+      if (k < e && lex_.body_parts.count(words_[k])) {
+        par::ObjectRef ref;
+        ref.text = span_text(i, k + 1);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
+        i = k + 1;
+        continue;
+      }
+    }
     // A bare noun phrase fills the action's next open role.
     if (!is_np_stop(i, e) || lex_.pronouns.match(words_, i) || lex_.determiners.count(w)) {
       NounPhrase np;
-      const bool open_dest = u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination);
+      // "drop the lettuce on the counter" puts it there (see the prepositions).
+      const bool open_dest =
+          (u_ptr->takes(par::Role::Destination) || c.par.action == "drop") && !bound(par::Role::Destination);
       std::optional<par::Role> role = first_open_role();
       if (auto pr = lex_.pronouns.match(words_, i);
           pr && *pr->first == "place" && u_ptr->takes(par::Role::Destination) && !bound(par::Role::Destination))
@@ -1523,22 +998,44 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       else if (u_ptr->takes(par::Role::Recipient) && !bound(par::Role::Recipient) && person && i + 1 < e &&
                lex_.determiners.count(words_[i + 1]))
         role = par::Role::Recipient;
+      std::string frame_relation;
+      if (verb->frame_role && u_ptr == verb->action && !bound(*verb->frame_role) && !person) {
+        role = verb->frame_role;
+        frame_relation = verb->frame_relation;
+      }
       const std::size_t k = noun_phrase(i, e, !open_dest || role == par::Role::Destination, np, 0);
       if (k == i) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        diag(Severity::Error, DiagnosticCode::UnknownWord,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + t.text + "'." + suggestion_for(w), i, i + 1);
+        c.ok = false;
         ++i;
         continue;
       }
-      if (!role) {
-        diag(Severity::Warning, DiagnosticCode::Ignored, "'" + span_text(i, k) + "' does not fit '" + c.par.action + "': ignored.", i, k);
+      // "waves his right hand", "nods his head": the body part that moves.
+      if (lex_.body_parts.count(np.head) && np.first < np.last && is_possessive(words_[np.first])) {
+        par::ObjectRef ref;
+        ref.text = span_text(np.first, np.last);
+        ref.category = "body_part";
+        c.par.objects.push_back({par::Role::Instrument, ref});
         i = k;
         continue;
       }
-      bind(*role, np, "");
+      if (!role) {
+        diag(Severity::Error, DiagnosticCode::Syntax,
+             "I understood '" + span_text(text_begin, i) + "' but not '" + span_text(i, k) + "': '" +
+                 spaced(c.par.action) + "' takes no more objects.",
+             i, k);
+        c.ok = false;
+        i = k;
+        continue;
+      }
+      bind(*role, np, frame_relation);
       i = k;
       continue;
     }
-    diag(Severity::Warning, DiagnosticCode::Ignored, "Ignored '" + t.text + "'." + suggestion_for(w), i, i + 1);
+    diag(Severity::Error, DiagnosticCode::UnknownWord,
+         "I understood '" + span_text(text_begin, i) + "' but not '" + t.text + "'." + word_suggestion(i), i, i + 1);
+    c.ok = false;
     ++i;
   }
   if (c.par.angle_rad) {
@@ -1554,8 +1051,14 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c) {
       !is_particle(words_[verb_begin + verb->length - 1]) && !u_ptr->roles.empty())
     required.push_back(u_ptr->roles.front());
   for (par::Role r : required) {
+    // "point to the left", "reach forward": a direction is what is aimed at.
+    if (!bound(r) && r == par::Role::Theme && !c.par.direction.empty() &&
+        (u_ptr->parent == "gesture" || u_ptr->parent == "attend" || c.par.action == "reach_for"))
+      continue;
     if (!bound(r)) {
-      const std::string words = span_text(verb_begin, verb_begin + verb->length);
+      std::string words = span_text(verb_begin, verb_begin + verb->length);
+      if (verb->length > 0 && !c.verb_lemma.empty())
+        words = c.verb_lemma + words.substr(std::min(words.size(), toks_[verb_begin].end - toks_[verb_begin].begin));
       diag(Severity::Error, DiagnosticCode::Syntax,
            "What should I " + words + "? Say, for example, '" + words + " the " +
                (r == par::Role::Recipient ? std::string("ben") : std::string("table")) + "'.",
@@ -1762,7 +1265,31 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
   bool link_and = false;
   std::size_t i = b;
   auto comma = [&](std::size_t k) { return k < e && toks_[k].kind == Token::Kind::Punct && toks_[k].text == ","; };
+  if (comparative(b, e, agents)) return;
+  // "At the bottom, turn right": a place phrase before the clause it locates.
+  struct LeadingPlace {
+    NounPhrase np;
+    std::string relation;
+  };
+  std::optional<LeadingPlace> leading;
   while (i < e && clauses_ < kMaxClauses) {
+    // "… to pick up the keys", "in order to …": the purpose is the next step.
+    if (const std::size_t n = purpose_at(i, e); n && !clauses.empty()) {
+      next_queued = true;
+      i += n;
+      continue;
+    }
+    if (auto prep = lex_.prepositions.match(words_, i); prep && clauses.empty() && !leading) {
+      auto rel = lex_.relations.match(words_, i);
+      NounPhrase np;
+      const std::size_t k = noun_phrase(i + prep->second, e, true, np, 0);
+      if (rel && rel->second == prep->second && k > i + prep->second && !np.head.empty() &&
+          (comma(k) || (k < e && starts_clause(k, e)))) {
+        leading = LeadingPlace{np, *rel->first};
+        i = comma(k) ? k + 1 : k;
+        continue;
+      }
+    }
     // Leading subordinate clause.
     if (auto cj = lex_.conjunctions.match(words_, i)) {
       const std::string& kind = *cj->first;
@@ -1786,6 +1313,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
                i + cj->second);
         } else if (clauses.empty()) {
           carried = make_condition(ck, i + cj->second, k);
+          remember_subject(*carried);
         } else {
           clauses.back().par.conditions.push_back(make_condition(ck, i + cj->second, k));
         }
@@ -1816,13 +1344,51 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       ++i;
       continue;
     }
+    // Two steps run together without a connective are steps all the same.
+    if (!clauses.empty() && !next_queued) link_and = true;
     Clause c;
     ++clauses_;
     std::size_t k = i;
-    if (!clauses.empty() && !starts_clause(i, e) && elliptic(clauses.back(), k, e, c)) {
+    const bool continuation = !clauses.empty() && !starts_clause(i, e);
+    // "go around the corner and down the hallway", "step forward and then back":
+    // a phrase without a verb reuses the one before.
+    const bool verbless = continuation && clauses.back().ok && clauses.back().verb &&
+                          toks_[i].kind == Token::Kind::Word &&
+                          (lex_.prepositions.match(words_, i) || lex_.directions.count(words_[i]) ||
+                           words_[i] == "down" || words_[i] == "up");
+    if (verbless) {
+      const VerbMatch prev = *clauses.back().verb;
+      c.agents = clauses.back().agents;
+      k = clause(i, e, c, &prev);
+    } else if (continuation && elliptic(clauses.back(), k, e, c)) {
       // c is the previous action on a new object.
+    } else if (clauses.empty() && (next_queued || link_and) && !starts_clause(i, e) && [&] {
+                 // "then the sofa" after "walk to the table": the last instruction's action.
+                 for (auto it = state_.last.rbegin(); it != state_.last.rend(); ++it) {
+                   if (std::find(agents.begin(), agents.end(), it->agent) == agents.end()) continue;
+                   Clause prev;
+                   prev.par = *it;
+                   prev.par.conditions.clear();
+                   prev.agents = {it->agent};
+                   for (std::size_t o = 0; o < prev.par.objects.size(); ++o)
+                     if (prev.par.objects[o].role != par::Role::Instrument) prev.last_binding = o;
+                   return prev.last_binding.has_value() && elliptic(prev, k, e, c);
+                 }
+                 return false;
+               }()) {
+      c.par.queued = true;
     } else {
       k = clause(i, e, c);
+    }
+    if (leading) {
+      // It names where the action happens when the action has a place for
+      // one ("turn right at the bottom"); otherwise it only sets the scene.
+      const par::UPar* u = actionary_.find(c.par.action);
+      if (c.ok && u && u->takes(par::Role::Destination) && !c.par.object(par::Role::Destination)) {
+        bind(c, par::Role::Destination, leading->np, leading->relation,
+             !c.agents.empty() ? c.agents.front() : current_agent_);
+      }
+      leading.reset();
     }
     if (k == i) {
       ++i;
@@ -1928,6 +1494,15 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
   auto punct = [&](std::size_t k) {
     return k < e && toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == ":");
   };
+  // "Generate a motion of …", "a video of …": a text-to-motion prompt, not an instruction.
+  if (auto pw = lex_.prompt_wrappers.match(words_, i); pw && find_agent(words_[i]).empty()) {
+    diag(Severity::Error, DiagnosticCode::Unsupported,
+         "'" + span_text(i, i + pw->second) +
+             "' reads like a prompt for a motion generator. I act out instructions: say what to do, for example "
+             "'walk forward and wave'.",
+         i, i + pw->second);
+    return;
+  }
   // Vocatives: "ava,", "ava and ben:", "both of you,", "everyone,".
   if (auto g = lex_.vocative_groups.match(words_, i); g && (punct(i + g->second) || starts_clause(i + g->second, e))) {
     agents = ctx_.agents;
@@ -1968,10 +1543,18 @@ void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
          i, i + 1);
     return;
   }
-  // Trailing vocative: "walk to the table, ava".
+  // Trailing vocative: "walk to the table, ava", and without the comma after a
+  // noun ("walk to the table ava"), where a name cannot be an object.
   if (agents.empty() && e >= i + 2 && punct(e - 2) && !find_agent(words_[e - 1]).empty()) {
     agents = {find_agent(words_[e - 1])};
     e -= 2;
+  } else if (agents.empty() && e >= i + 3 && !find_agent(words_[e - 1]).empty() &&
+             toks_[e - 2].kind == Token::Kind::Word &&
+             std::binary_search(state_.nouns.begin(), state_.nouns.end(), words_[e - 2]) &&
+             find_agent(words_[e - 2]).empty() && !match_verb(e - 2, e - 1, false) &&
+             !lex_.determiners.count(words_[e - 2]) && !lex_.prepositions.match(words_, e - 2)) {
+    agents = {find_agent(words_[e - 1])};
+    e -= 1;
   } else if (agents.empty() && e >= i + 2 && punct(e - 2) && lex_.vocative_groups.match(words_, e - 1)) {
     agents = ctx_.agents;
     e -= 2;
@@ -2131,7 +1714,7 @@ bool Grammar::answer_pending(std::size_t b, std::size_t e) {
 
 void Grammar::run(const std::vector<Token>& tokens) {
   ++state_.turn;
-  toks_ = tokens;
+  toks_ = normalize(tokens, lex_);
   words_.clear();
   for (const Token& t : toks_) words_.push_back(t.kind == Token::Kind::Word ? t.text : std::string());
   // Words for "did you mean": verbs, manner words, scene names and agents.
@@ -2173,6 +1756,29 @@ void Grammar::run(const std::vector<Token>& tokens) {
       });
     }
     state_.vocabulary.assign(vocab.begin(), vocab.end());
+    std::set<std::string> nouns(lex_.places.begin(), lex_.places.end()), adjectives;
+    for (const std::string& a : ctx_.agents) {
+      std::string l = a;
+      for (char& ch : l)
+        if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+      nouns.insert(l);
+    }
+    if (ctx_.world) {
+      ctx_.world->for_each([&](const world::Object& o) {
+        for (const std::string& n : {o.desc.name, o.desc.category}) {
+          for (std::size_t p = 0; p < n.size();) {
+            const std::size_t q = n.find_first_of("_ ", p);
+            nouns.insert(n.substr(p, q == std::string::npos ? std::string::npos : q - p));
+            if (q == std::string::npos) break;
+            p = q + 1;
+          }
+        }
+        for (const std::string& syn : o.desc.synonyms) nouns.insert(syn);
+        for (const std::string& adj : o.desc.adjectives) adjectives.insert(adj);
+      });
+    }
+    state_.nouns.assign(nouns.begin(), nouns.end());
+    state_.adjectives.assign(adjectives.begin(), adjectives.end());
     state_.vocabulary_world = ctx_.world;
     state_.vocabulary_layout = layout;
     state_.vocabulary_agents = ctx_.agents;
