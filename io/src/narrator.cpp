@@ -76,6 +76,8 @@ void Narrator::narrate(const SimEvent& event, std::vector<Narration>& out) {
           std::snprintf(buf, sizeof buf, " (%s %s, %.0f deg, head %.0f deg)", attention::to_string(v.level),
                         attention::to_string(v.behavior), v.amplitude_deg, v.head_amplitude_deg);
           line(event.agent, "looks at " + noun_phrase(v.target) + buf);
+        } else if constexpr (std::is_same_v<T, BmlFeedback>) {
+          line(event.agent, to_xml(v));
         }
       },
       event.data);

@@ -33,6 +33,7 @@ const char* type_of(const EventData& d) {
     const char* operator()(const planner::TaskEvent&) const { return "task"; }
     const char* operator()(const attention::CaptureEvent&) const { return "capture"; }
     const char* operator()(const attention::GazeShift&) const { return "gaze_shift"; }
+    const char* operator()(const BmlFeedback&) const { return "bml"; }
   };
   return std::visit(Visitor{}, d);
 }
@@ -72,6 +73,13 @@ void add_fields(ordered_json& e, const EventData& d) {
           e["latency_s"] = round4(v.latency_s);
           e["head_amplitude_deg"] = round4(v.head_amplitude_deg);
           e["load"] = round4(v.load);
+        } else if constexpr (std::is_same_v<T, BmlFeedback>) {
+          e["feedback"] = to_string(v.kind);
+          e["id"] = v.id;
+          e["time"] = round4(v.time);
+          e["global_time"] = round4(v.global_time);
+          e["warning"] = name_or_null(v.type);
+          e["text"] = name_or_null(v.text);
         }
       },
       d);

@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "vh/attention/gaze_net.h"
+#include "vh/io/bml_feedback.h"
 #include "vh/par/effort.h"
 #include "vh/par/par.h"
 #include "vh/planner/task_manager.h"
@@ -45,7 +46,7 @@ struct NoticeEvent {
 };
 
 using EventData = std::variant<InstructionEvent, ParEvent, SayEvent, WorldEvent, NoticeEvent, planner::TaskEvent,
-                               attention::CaptureEvent, attention::GazeShift>;
+                               attention::CaptureEvent, attention::GazeShift, BmlFeedback>;
 
 struct SimEvent {
   double t = 0.0;     // simulated seconds
