@@ -9,6 +9,7 @@
 #include "vh/attention/gaze_params.h"
 #include "vh/motion/pose_job.h"
 #include "vh/planner/planner.h"
+#include "vh/runtime/bml.h"
 
 namespace vh::runtime {
 namespace {
@@ -226,6 +227,11 @@ void Simulation::world_event(const std::string& text) {
 
 Simulation::~Simulation() = default;
 
+BmlRealizer& Simulation::bml() {
+  if (!bml_) bml_ = std::make_unique<BmlRealizer>(*this);
+  return *bml_;
+}
+
 const world::RayScene& Simulation::rays() const { return *rays_; }
 
 Agent* Simulation::agent(std::string_view name) {
@@ -243,7 +249,7 @@ std::vector<std::string> Simulation::agent_names() const {
 bool Simulation::idle() const {
   return std::all_of(agents_.begin(), agents_.end(), [](const auto& a) {
     return a->tasks.idle() && !a->body.locomotion.active();
-  });
+  }) && (!bml_ || bml_->idle());
 }
 
 std::vector<Narration> Simulation::take_narration() {
@@ -393,7 +399,9 @@ void Simulation::step() {
     total += std::chrono::duration<double>(t - lap).count();
     lap = t;
   };
+  if (bml_) bml_->before_tasks();
   stage_tasks();
+  if (bml_) bml_->after_tasks();
   split(profile_.tasks);
   stage_attention(now, dt);
   split(profile_.gaze);

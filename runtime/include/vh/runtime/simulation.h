@@ -35,6 +35,8 @@
 
 namespace vh::runtime {
 
+class BmlRealizer;
+
 struct SimOptions {
   int fps = 60;             // ticks per second, [1, 1000]
   std::uint64_t seed = 1;   // seeds every agent's random stream
@@ -130,7 +132,13 @@ class Simulation {
   // Records a scripted world event in the trace and narrates it.
   void world_event(const std::string& text);
 
+  // The BML realizer (bml.h), made on first use; blocks posted to it run on
+  // the agents' task managers from the next step.
+  BmlRealizer& bml();
+  const BmlRealizer* bml_realizer() const { return bml_.get(); }
+
  private:
+  friend class BmlRealizer;  // emits feedback records and stops its blocks' tasks
   void act(Agent& agent, const par::Par& par);
   void join_crowd(Agent& agent);
   bool crowd_has_room();
@@ -178,6 +186,7 @@ class Simulation {
   std::uint64_t tick_ = 0;
   SimStats stats_;
   SimProfile profile_;
+  std::unique_ptr<BmlRealizer> bml_;
 };
 
 }  // namespace vh::runtime

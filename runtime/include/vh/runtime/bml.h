@@ -1,0 +1,174 @@
+#pragma once
+// A BML 1.0 realizer (docs/bml.md): Behavior Markup Language blocks, read with
+// pugixml, scheduled before they start, and performed by the agents' own
+// tasks — each behaviour becomes a PAR the planner expands (or, for head
+// movements and gaze shifts, a small task over the motion and attention
+// APIs) on the same per-agent task manager as English instructions, so a BML
+// gaze and a walk told in English arbitrate as any two requests do. The
+// realizer reports BML feedback (io::BmlFeedback): blockProgress,
+// syncPointProgress with the global time each sync point was reached, and
+// warningFeedback for what it could not do.
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vh/base/diagnostic.h"
+#include "vh/io/bml_feedback.h"
+
+namespace vh::runtime {
+
+class Simulation;
+struct Agent;
+
+// Bounds on a BML input, so that a wrong file cannot flood memory or the
+// terminal: a block's text (file or inline) up to 1 MiB, at most 256
+// behaviours and 256 constraint references in a block, a speech text up to
+// 4096 words.
+inline constexpr std::size_t kMaxBmlBytes = 1u << 20;
+inline constexpr std::size_t kMaxBmlBehaviours = 256;
+inline constexpr std::size_t kMaxBmlConstraintRefs = 256;
+inline constexpr std::size_t kMaxBmlWords = 4096;
+// Speech timing without a synthesiser: seconds per word, the rate (≈ 171
+// words a minute) at which the agents' say task holds the voice.
+inline constexpr double kBmlSecondsPerWord = 0.35;
+// The XML namespace of vhuman's extension attributes (vh:manner, vh:effort).
+inline constexpr std::string_view kVhBmlNamespace = "http://vhuman.org/bml";
+inline constexpr std::string_view kBmlNamespace = "http://www.bml-initiative.org/bml/bml-1.0";
+
+// The standard sync points, in the order they occur in a behaviour (BML 1.0
+// spelling; the reader also takes stroke_start / stroke-start and the like).
+inline constexpr std::string_view kBmlSyncs[] = {"start", "ready", "strokeStart", "stroke",
+                                                 "strokeEnd", "relax", "end"};
+
+// A time in a block: "beh1:stroke+0.5" (a behaviour's sync point plus an
+// offset in seconds) or "2.5" (seconds after the block starts).
+struct BmlRef {
+  std::string behaviour;  // empty: an absolute block time
+  std::string sync;       // a standard sync ("stroke") or a speech's <sync id>
+  double offset = 0.0;    // seconds
+  SourceLoc loc;
+  std::string text;       // as written, for messages
+};
+
+struct BmlBehaviour {
+  enum class Kind : std::uint8_t { Gaze, GazeShift, Locomotion, Gesture, Pointing, Head, Speech, Wait };
+  Kind kind = Kind::Wait;
+  std::string id;
+  std::string element;    // the XML name as written ("gazeShift")
+  std::string target;     // gaze, gazeShift, locomotion, pointing: a scene object or agent
+  std::string lexeme;     // gesture: BEAT, WAVE, …; head: NOD, SHAKE; locomotion: manner (WALK, RUN)
+  std::string mode;       // gesture, pointing: LEFT_HAND, RIGHT_HAND, BOTH_HANDS
+  std::string influence;  // gaze: EYES, HEAD, NECK, SHOULDER, WAIST, WHOLE
+  std::string manner;     // vh:manner words ("slowly and carefully"); vh:effort the same
+  int repetition = 1;     // head: how many nods, [1, 10]
+  double amount = 0.5;    // head: [0, 1]
+  std::optional<double> duration;  // wait: seconds
+  std::vector<std::string> words;  // speech: the text's words
+  // speech: each <sync id> and the number of words before it
+  std::vector<std::pair<std::string, std::size_t>> text_syncs;
+  // Sync attributes: which of this behaviour's syncs is tied to what.
+  std::vector<std::pair<std::string, BmlRef>> syncs;
+  bool required = false;  // inside <required>: the block fails without it
+  SourceLoc loc;
+};
+
+struct BmlConstraint {
+  enum class Kind : std::uint8_t { Synchronize, Before, After };
+  Kind kind = Kind::Synchronize;
+  std::optional<BmlRef> ref;  // synchronize: optional (then the first sync is the anchor)
+  std::vector<BmlRef> syncs;  // the <sync ref> children
+  SourceLoc loc;
+};
+
+struct BmlBlock {
+  enum class Composition : std::uint8_t { Merge, Append, Replace };
+  std::string id;
+  std::string character;  // characterId; empty: the addressee
+  Composition composition = Composition::Merge;
+  std::vector<BmlBehaviour> behaviours;
+  std::vector<BmlConstraint> constraints;
+  std::vector<std::string> interrupts;  // <interrupt target="BLOCK"/>: blocks to stop first
+  // What the reader skipped (unknown behaviours, namespaces, attributes):
+  // warningFeedback when the block is posted. type + text.
+  std::vector<std::pair<std::string, std::string>> warnings;
+  SourceLoc loc;
+};
+
+// Reads one <bml> block. Throws InputError at file:line:column for malformed
+// XML, a root that is not <bml>, a block or behaviour without an id, a
+// duplicate id, a bad sync reference or attribute value, or a text over
+// kMaxBmlBytes; `first` is where the text starts in its file (an inline block
+// in a story line), for the messages' lines and columns.
+BmlBlock parse_bml(std::string_view text, const std::string& file, SourceLoc first = {});
+// Reads a file (at most kMaxBmlBytes) and parses it.
+BmlBlock load_bml_file(const std::string& path);
+
+// A behaviour's timing: each sync point's offset from the behaviour's start,
+// seconds, in the order they occur (speech adds its <sync id> points).
+struct BmlTiming {
+  std::vector<std::pair<std::string, double>> syncs;
+  bool stretchable = false;  // gaze and wait: the hold between ready and relax may change
+  std::optional<double> offset(std::string_view sync) const;
+};
+
+// The solved block: each behaviour's start in block time (seconds, >= 0) and
+// its timing after stretching.
+struct BmlSchedule {
+  std::vector<double> start;
+  std::vector<BmlTiming> timing;
+  std::vector<std::string> warnings;  // constraints met only approximately
+};
+
+// Solves the sync references and constraints. Each behaviour is placed by its
+// first tied sync (a behaviour tied to nothing starts with the block); gaze
+// and wait stretch to meet a second tie; before/after delay a behaviour that
+// is free to move. If a behaviour would start before the block, the whole
+// block shifts later. Throws InputError naming the behaviours for a
+// reference to an unknown behaviour or sync, a cycle, or a constraint that
+// cannot hold.
+BmlSchedule schedule_bml(const BmlBlock& block, const std::vector<BmlTiming>& timings);
+
+// Runs blocks for a Simulation (which owns one: Simulation::bml()).
+class BmlRealizer {
+ public:
+  explicit BmlRealizer(Simulation& sim);
+  ~BmlRealizer();
+  BmlRealizer(const BmlRealizer&) = delete;
+  BmlRealizer& operator=(const BmlRealizer&) = delete;
+
+  // Takes a block for `character` (used when the block names none). What is
+  // wrong with it at this point (an unknown character or target, an
+  // infeasible schedule) is warningFeedback, not an exception.
+  void post(BmlBlock block, const std::string& character = {});
+  // Called by Simulation::step before the tasks run: starts blocks and
+  // submits the behaviours due this tick.
+  void before_tasks();
+  // Called after the tasks ran: the sync points reached become feedback.
+  void after_tasks();
+  // No block waiting, running or with feedback still to give.
+  bool idle() const;
+  // Every feedback so far, in order.
+  const std::vector<io::BmlFeedback>& feedback() const { return feedback_; }
+  // When a feedback id ("bml1:g1:stroke", "bml1:end") was reached, seconds.
+  std::optional<double> reached(std::string_view id) const;
+
+  struct Running;
+
+ private:
+  void warn(const std::string& character, const std::string& id, const std::string& type, const std::string& text);
+  void emit(const std::string& character, io::BmlFeedback f);
+  void start_block(Running& r);
+  void stop_block(Running& r, const std::string& why);
+
+  Simulation& sim_;
+  std::vector<std::unique_ptr<Running>> blocks_;
+  std::vector<io::BmlFeedback> feedback_;
+  std::map<std::string, double, std::less<>> reached_;
+  std::map<std::string, int> standing_gaze_;  // by agent: the gazeShift's attention request
+};
+
+}  // namespace vh::runtime

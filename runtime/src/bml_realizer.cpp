@@ -1,0 +1,455 @@
+// Performing BML blocks (docs/bml.md): each behaviour becomes a task chain on
+// the character's own task manager at its scheduled time, wrapped in a probe
+// whose measurements become the feedback.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bml_tasks.h"
+#include "vh/runtime/bml.h"
+#include "vh/parser/parser.h"
+#include "vh/planner/planner.h"
+#include "vh/runtime/expectation.h"
+#include "vh/runtime/simulation.h"
+
+namespace vh::runtime {
+namespace {
+
+// Gaze timing for scheduling, seconds: a deliberate shift's latency and
+// saccade (GazeNet's, for the amplitudes of a room) until the eyes are on
+// the target; how long a gaze with no relax or end holds it (as "look at").
+constexpr double kGazeReady = 0.25;
+constexpr double kGazeHold = 2.0;
+// A wait with no duration, seconds.
+constexpr double kWaitDefault = 1.0;
+// Locomotion timing for scheduling: the preferred walking speed (m/s) and
+// the time to get going and to stop, s.
+constexpr double kWalkSpeed = 1.35;
+constexpr double kWalkOverhead = 0.6;
+
+using K = BmlBehaviour::Kind;
+
+}  // namespace
+
+struct BmlRealizer::Running {
+  enum class State : std::uint8_t { Waiting, Started, Done };
+  struct Beh {
+    std::shared_ptr<BmlProgress> progress = std::make_shared<BmlProgress>();
+    std::vector<std::unique_ptr<planner::Task>> chain;  // until submitted
+    bool submitted = false;
+    bool skip = false;       // could not be built: warned, not performed
+    bool finished = false;   // its end (or failure) reported
+    std::size_t emitted = 0; // sync points reported, in timing order
+  };
+  BmlBlock block;
+  std::string character;
+  BmlSchedule schedule;
+  std::vector<Beh> behs;
+  State state = State::Waiting;
+  double t0 = 0.0;  // global start, seconds
+};
+
+BmlRealizer::BmlRealizer(Simulation& sim) : sim_(sim) {}
+BmlRealizer::~BmlRealizer() = default;
+
+void BmlRealizer::emit(const std::string& character, io::BmlFeedback f) {
+  f.character = character;
+  if (f.kind != io::BmlFeedback::Kind::Warning) reached_.emplace(f.id, f.global_time);
+  feedback_.push_back(f);
+  sim_.emit(character, std::move(f));
+}
+
+void BmlRealizer::warn(const std::string& character, const std::string& id, const std::string& type,
+                       const std::string& text) {
+  io::BmlFeedback f;
+  f.kind = io::BmlFeedback::Kind::Warning;
+  f.id = id;
+  f.type = type;
+  f.text = text;
+  f.global_time = sim_.time();
+  emit(character, std::move(f));
+}
+
+std::optional<double> BmlRealizer::reached(std::string_view id) const {
+  auto it = reached_.find(id);
+  if (it == reached_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool BmlRealizer::idle() const {
+  return std::all_of(blocks_.begin(), blocks_.end(), [](const auto& r) { return r->state == Running::State::Done; });
+}
+
+void BmlRealizer::post(BmlBlock block, const std::string& character) {
+  auto run = std::make_unique<Running>();
+  Running& r = *run;
+  r.character = !block.character.empty() ? block.character
+                : !character.empty()     ? character
+                : sim_.agents().empty()  ? std::string()
+                                         : sim_.agents().front()->body.name;
+  r.block = std::move(block);
+  const std::string& id = r.block.id;
+  auto refuse = [&](const std::string& type, const std::string& why) {
+    warn(r.character, id, type, why);
+    sim_.report();
+  };
+  Agent* agent = sim_.agent(r.character);
+  if (!agent) {
+    std::string hint = suggest(r.character, sim_.agent_names());
+    refuse("unknown_character", "block '" + id + "' is for '" + r.character + "', who is not in the scene" +
+                                    (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; not performed");
+    return;
+  }
+  if (std::any_of(blocks_.begin(), blocks_.end(), [&](const auto& b) {
+        return b->block.id == id && b->character == r.character && b->state != Running::State::Done;
+      })) {
+    refuse("duplicate_block", "a block '" + id + "' is still running for " + r.character + "; not performed");
+    return;
+  }
+  bool fails = false;
+  for (const auto& [type, text] : r.block.warnings) {
+    warn(r.character, id, type, text);
+    if (type == "required") fails = true;
+  }
+
+  const planner::AgentBody& body = agent->body;
+  const world::World& world = sim_.world();
+  auto effort_of = [&](const BmlBehaviour& b) {
+    return b.manner.empty() ? par::Manner{{}, body.effort, 1.0f} : parser::parse_manner(b.manner, body.effort);
+  };
+  // A target: a scene object's or an agent's name.
+  struct Target {
+    attention::GazeTarget gaze;
+    glm::vec3 at{0.0f};
+  };
+  auto target_of = [&](const std::string& name) -> std::optional<Target> {
+    Target t;
+    t.gaze.name = name;
+    if (Agent* other = sim_.agent(name)) {
+      if (other == agent) return std::nullopt;
+      t.gaze.kind = attention::GazeTarget::Kind::Body;
+      t.gaze.body = other->body.body;
+      t.at = other->body.eye();
+      return t;
+    }
+    if (auto o = world.find_by_name(name)) {
+      t.gaze.kind = attention::GazeTarget::Kind::Object;
+      t.gaze.object = *o;
+      t.at = world.bounds(*o).center();
+      return t;
+    }
+    return std::nullopt;
+  };
+  auto names = [&] {
+    std::vector<std::string> all = sim_.agent_names();
+    world.for_each([&](const world::Object& o) { all.push_back(o.desc.name); });
+    return all;
+  };
+
+  std::vector<BmlTiming> timings;
+  r.behs.resize(r.block.behaviours.size());
+  for (std::size_t i = 0; i < r.block.behaviours.size(); ++i) {
+    const BmlBehaviour& b = r.block.behaviours[i];
+    Running::Beh& beh = r.behs[i];
+    BmlTiming tm;
+    std::string problem;
+    const par::Manner manner = effort_of(b);
+    std::optional<Target> target;
+    if (b.kind == K::Gaze || b.kind == K::GazeShift || b.kind == K::Locomotion || b.kind == K::Pointing) {
+      if (b.target.empty()) problem = "has no target";
+      else if (!(target = target_of(b.target))) {
+        std::string hint = suggest(b.target, names());
+        problem = "targets '" + b.target + "', which is nothing in the scene" +
+                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
+      }
+    }
+    switch (b.kind) {
+      case K::Gaze: {
+        tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"relax", kGazeReady + kGazeHold}, {"end", kGazeReady + kGazeHold}};
+        tm.stretchable = true;
+        if (!b.influence.empty() && b.influence != "EYES" && b.influence != "HEAD" && b.influence != "NECK" &&
+            b.influence != "SHOULDER" && b.influence != "WAIST" && b.influence != "WHOLE")
+          warn(r.character, id + ":" + b.id, "unknown_value",
+               "influence '" + b.influence + "' is not one of EYES, HEAD, NECK, SHOULDER, WAIST, WHOLE; the agent's own is used");
+        // GazeNet's head share: EYES keeps the head still; SHOULDER and
+        // beyond turn it all the way (the body turns for targets behind).
+        if (b.influence == "EYES") {
+          beh.progress->head_gain = 0.0f;
+          beh.progress->head_threshold_deg = 90.0f;
+        } else if (b.influence == "SHOULDER" || b.influence == "WAIST" || b.influence == "WHOLE") {
+          beh.progress->head_gain = 1.0f;
+          beh.progress->head_threshold_deg = 0.0f;
+        }
+        if (problem.empty()) {
+          par::Par p;
+          p.action = "look_at";
+          p.agent = r.character;
+          p.objects.push_back({par::Role::Theme, {b.target, b.target, {}, b.target, {}}});
+          p.duration_s = std::numeric_limits<float>::infinity();
+          p.manner = manner;
+          planner::Plan plan = planner::expand(p, body, world);
+          if (!plan.error.empty()) problem = plan.error;
+          beh.chain = std::move(plan.steps);
+          beh.progress->gaze_target = b.target;
+        }
+        break;
+      }
+      case K::GazeShift:
+        tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"end", kGazeReady}};
+        if (problem.empty()) beh.chain.push_back(std::make_unique<BmlGazeShiftTask>(target->gaze, &standing_gaze_[r.character]));
+        break;
+      case K::Locomotion: {
+        double d = 1.0;
+        if (target) d = std::hypot(target->at.x - body.root.x, target->at.z - body.root.z);
+        const bool run = b.lexeme == "RUN";
+        const double v = kWalkSpeed * manner.speed * (run ? 2.2 : 1.0);
+        const double end = d / std::max(v, 0.1) + kWalkOverhead;
+        tm.syncs = {{"start", 0.0}, {"ready", 0.0}, {"relax", end}, {"end", end}};
+        if (!b.lexeme.empty() && b.lexeme != "WALK" && b.lexeme != "RUN")
+          warn(r.character, id + ":" + b.id, "unknown_value", "locomotion manner '" + b.lexeme + "' is walked");
+        if (problem.empty()) {
+          par::Par p;
+          p.action = run ? "run" : "walk";
+          p.agent = r.character;
+          p.objects.push_back({par::Role::Destination, {b.target, b.target, {}, b.target, "to"}});
+          p.manner = manner;
+          planner::Plan plan = planner::expand(p, body, world);
+          if (!plan.error.empty()) problem = plan.error;
+          beh.chain = std::move(plan.steps);
+        }
+        break;
+      }
+      case K::Gesture:
+      case K::Pointing: {
+        const motion::Gesture* g = nullptr;
+        const std::string lex = b.kind == K::Pointing ? "POINT" : b.lexeme;
+        static const std::pair<std::string_view, std::string_view> kLexemes[] = {
+            {"WAVE", "wave"}, {"POINT", "point_at"}, {"BECKON", "beckon"}, {"SHRUG", "shrug"},
+            {"PUSH", "push"}, {"PUNCH", "punch"},    {"STIR", "stir"}};
+        if (lex == "BEAT") g = &beat_gesture();
+        for (const auto& [l, name] : kLexemes)
+          if (lex == l) g = motion::GestureLibrary::builtin().find(name);
+        if (!g) {
+          if (problem.empty())
+            problem = "has lexeme '" + b.lexeme + "', which vhuman does not perform (BEAT, WAVE, POINT, BECKON, SHRUG, PUSH, PUNCH, STIR)";
+          g = &beat_gesture();
+        }
+        if (g->needs_target && !target && problem.empty()) {
+          if (b.target.empty()) problem = "is a " + lex + " with no target";
+        }
+        tm.syncs = gesture_syncs(*g, body.skeleton, manner.effort, b.kind == K::Pointing || g->name == "point_at");
+        std::array<bool, 2> arms{g->both_arms || g->arm == motion::Side::Left, g->both_arms || g->arm == motion::Side::Right};
+        if (b.mode == "LEFT_HAND") arms = {true, false};
+        else if (b.mode == "RIGHT_HAND") arms = {false, true};
+        else if (b.mode == "BOTH_HANDS") arms = {true, true};
+        else if (!b.mode.empty())
+          warn(r.character, id + ":" + b.id, "unknown_value", "mode '" + b.mode + "' is not LEFT_HAND, RIGHT_HAND or BOTH_HANDS; the gesture's own arm is used");
+        if (problem.empty())
+          beh.chain.push_back(std::make_unique<BmlGestureTask>(
+              *g, arms, manner.effort, target ? std::optional<glm::vec3>(target->at) : std::nullopt, b.target));
+        break;
+      }
+      case K::Head: {
+        tm.syncs = head_syncs(manner.effort, b.repetition);
+        std::optional<motion::HeadGesture::Kind> kind;
+        if (b.lexeme == "NOD") kind = motion::HeadGesture::Kind::Nod;
+        else if (b.lexeme == "SHAKE") kind = motion::HeadGesture::Kind::Shake;
+        else problem = "has lexeme '" + b.lexeme + "'; vhuman's heads NOD and SHAKE";
+        if (problem.empty())
+          beh.chain.push_back(std::make_unique<BmlHeadTask>(*kind, manner.effort, head_amplitude(b.amount), b.repetition));
+        break;
+      }
+      case K::Speech: {
+        tm.syncs.emplace_back("start", 0.0);
+        for (const auto& [sid, words] : b.text_syncs)
+          tm.syncs.emplace_back(sid, kBmlSecondsPerWord * static_cast<double>(words));
+        tm.syncs.emplace_back("end", kBmlSecondsPerWord * static_cast<double>(b.words.size()));
+        std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+        std::string text;
+        for (const std::string& w : b.words) text += (text.empty() ? "" : " ") + w;
+        par::Par p;
+        p.action = "say";
+        p.agent = r.character;
+        p.objects.push_back({par::Role::Theme, {text, {}, {}, {}, {}}});
+        planner::Plan plan = planner::expand(p, body, world);
+        if (!plan.error.empty()) problem = plan.error;
+        beh.chain = std::move(plan.steps);
+        break;
+      }
+      case K::Wait: {
+        tm.syncs = {{"start", 0.0}, {"end", b.duration.value_or(kWaitDefault)}};
+        tm.stretchable = true;
+        par::Par p;
+        p.action = "wait";
+        p.agent = r.character;
+        p.duration_s = std::numeric_limits<float>::infinity();
+        beh.chain = std::move(planner::expand(p, body, world).steps);
+        break;
+      }
+    }
+    if (!problem.empty()) {
+      beh.skip = true;
+      beh.chain.clear();
+      warn(r.character, id + ":" + b.id, b.required ? "required" : "cannot_perform",
+           b.element + " '" + b.id + "' " + problem + (b.required ? "; it is required, so the block fails" : "; skipped"));
+      if (b.required) fails = true;
+    }
+    timings.push_back(std::move(tm));
+  }
+  if (fails) {
+    refuse("failed", "block '" + id + "' is not performed: a required behaviour cannot be");
+    return;
+  }
+  try {
+    r.schedule = schedule_bml(r.block, timings);
+  } catch (const InputError& e) {
+    refuse("constraint", e.what());
+    return;
+  }
+  for (const std::string& w : r.schedule.warnings) warn(r.character, id, "timing", w);
+  // Wrap each chain's steps; the ends of gaze and wait come from the schedule
+  // (absolute once the block starts).
+  for (std::size_t i = 0; i < r.behs.size(); ++i) {
+    auto& chain = r.behs[i].chain;
+    for (std::size_t k = 0; k < chain.size(); ++k)
+      chain[k] = std::make_unique<BmlProbeTask>(std::move(chain[k]), r.behs[i].progress, k == 0, k + 1 == chain.size(), &r);
+  }
+  blocks_.push_back(std::move(run));
+  sim_.report();
+}
+
+void BmlRealizer::stop_block(Running& r, const std::string& why) {
+  if (r.state == Running::State::Done) return;
+  if (Agent* agent = sim_.agent(r.character)) {
+    std::vector<std::string> says;
+    planner::TaskContext ctx = sim_.task_context(*agent, says);
+    agent->tasks.stop(ctx, [&](const planner::Task& t) {
+      const auto* probe = dynamic_cast<const BmlProbeTask*>(&t);
+      return probe && probe->block() == &r;
+    }, why);
+  }
+  warn(r.character, r.block.id, "interrupted", "block '" + r.block.id + "' " + why);
+  if (r.state == Running::State::Started) {
+    io::BmlFeedback f;
+    f.kind = io::BmlFeedback::Kind::BlockProgress;
+    f.id = r.block.id + ":end";
+    f.global_time = sim_.time();
+    f.time = sim_.time() - r.t0;
+    emit(r.character, std::move(f));
+  }
+  r.state = Running::State::Done;
+}
+
+void BmlRealizer::start_block(Running& r) {
+  for (const std::string& target : r.block.interrupts) {
+    bool found = false;
+    for (auto& other : blocks_)
+      if (other.get() != &r && other->block.id == target && other->state != Running::State::Done) {
+        stop_block(*other, "was interrupted by block '" + r.block.id + "'");
+        found = true;
+      }
+    if (!found) warn(r.character, r.block.id, "interrupt", "no block '" + target + "' is running to interrupt");
+  }
+  if (r.block.composition == BmlBlock::Composition::Replace)
+    for (auto& other : blocks_)
+      if (other.get() != &r && other->character == r.character)
+        stop_block(*other, "was replaced by block '" + r.block.id + "'");
+  r.state = Running::State::Started;
+  r.t0 = sim_.time();
+  io::BmlFeedback f;
+  f.kind = io::BmlFeedback::Kind::BlockProgress;
+  f.id = r.block.id + ":start";
+  f.global_time = r.t0;
+  emit(r.character, std::move(f));
+  for (std::size_t i = 0; i < r.behs.size(); ++i) {
+    const double end = r.schedule.timing[i].offset("end").value_or(0.0);
+    if (r.schedule.timing[i].stretchable) r.behs[i].progress->end_at = r.t0 + r.schedule.start[i] + end;
+  }
+}
+
+void BmlRealizer::before_tasks() {
+  const double half_tick = 0.5 / sim_.fps();
+  const double now = sim_.time();
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    Running& r = *blocks_[bi];
+    if (r.state == Running::State::Waiting) {
+      // APPEND: after every earlier block of this character has ended.
+      const bool wait = r.block.composition == BmlBlock::Composition::Append &&
+                        std::any_of(blocks_.begin(), blocks_.begin() + static_cast<std::ptrdiff_t>(bi), [&](const auto& o) {
+                          return o->character == r.character && o->state != Running::State::Done;
+                        });
+      if (wait) continue;
+      start_block(r);
+    }
+    if (r.state != Running::State::Started) continue;
+    Agent* agent = sim_.agent(r.character);
+    for (std::size_t i = 0; i < r.behs.size(); ++i) {
+      Running::Beh& b = r.behs[i];
+      if (b.submitted || b.skip || r.t0 + r.schedule.start[i] > now + half_tick) continue;
+      b.submitted = true;
+      if (b.chain.empty()) continue;
+      if (agent) agent->tasks.submit(std::move(b.chain), false);
+    }
+  }
+}
+
+void BmlRealizer::after_tasks() {
+  const double half_tick = 0.5 / sim_.fps();
+  const double now = sim_.time();
+  for (auto& rp : blocks_) {
+    Running& r = *rp;
+    if (r.state != Running::State::Started) continue;
+    bool all = true;
+    for (std::size_t i = 0; i < r.behs.size(); ++i) {
+      Running::Beh& b = r.behs[i];
+      const BmlBehaviour& def = r.block.behaviours[i];
+      const auto& syncs = r.schedule.timing[i].syncs;
+      if (b.finished) continue;
+      if (b.skip) {
+        b.finished = true;
+        continue;
+      }
+      const BmlProgress& p = *b.progress;
+      const bool ended = p.ended >= 0.0;
+      if (ended && p.how != planner::TaskStatus::Done) {
+        warn(r.character, r.block.id + ":" + def.id, p.how == planner::TaskStatus::Failed ? "failed" : "interrupted",
+             def.element + " '" + def.id + "' " + planner::to_string(p.how) + (p.reason.empty() ? "" : ": " + p.reason));
+        b.finished = true;
+        continue;
+      }
+      if (p.started >= 0.0) {
+        while (b.emitted < syncs.size()) {
+          const auto& [name, off] = syncs[b.emitted];
+          double at = p.started + off;
+          if (name == "ready" && !p.gaze_target.empty()) at = p.ready >= 0.0 ? p.ready : std::numeric_limits<double>::infinity();
+          const bool last = b.emitted + 1 == syncs.size();
+          // The end is when the task ended; a sync the model puts later than
+          // that is reached with it.
+          if (last) at = ended ? p.ended : std::numeric_limits<double>::infinity();
+          else if (ended) at = std::min(at, p.ended);
+          if (at > now + half_tick) break;
+          io::BmlFeedback f;
+          f.kind = io::BmlFeedback::Kind::SyncPointProgress;
+          f.id = r.block.id + ":" + def.id + ":" + name;
+          f.global_time = now;
+          f.time = now - r.t0;
+          emit(r.character, std::move(f));
+          ++b.emitted;
+        }
+        if (b.emitted == syncs.size()) b.finished = true;
+      }
+      if (!b.finished) all = false;
+    }
+    if (all) {
+      io::BmlFeedback f;
+      f.kind = io::BmlFeedback::Kind::BlockProgress;
+      f.id = r.block.id + ":end";
+      f.global_time = now;
+      f.time = now - r.t0;
+      emit(r.character, std::move(f));
+      r.state = Running::State::Done;
+    }
+  }
+}
+
+}  // namespace vh::runtime
