@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bml_command.h"
 #include "repl.h"
 #include "vh/data/embedded.h"
 #include "vh/io/output_folder.h"
@@ -310,6 +311,8 @@ int main(int argc, char** argv) {
   std::string scene_file;
   scene_cmd->add_option("file", scene_file, "scene JSON file (default: the built-in room)");
 
+  auto bml = vh::app::add_bml_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -339,6 +342,7 @@ int main(int argc, char** argv) {
     }
     if (*parse) return cmd_parse(words, json, no_world, parse_scene.empty() ? scene : parse_scene);
     if (*scene_cmd) return cmd_scene(scene_file.empty() ? scene : scene_file);
+    if (*bml->sub) return vh::app::run_bml_command(*bml, scene);
     return cmd_repl(scene, fps, repl_seed);
   } catch (const vh::InputError& e) {
     std::cerr << e.what() << "\n";
