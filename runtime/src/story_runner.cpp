@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "vh/io/gltf_writer.h"
 #include "vh/io/output_folder.h"
 #include "vh/parser/parser.h"
+#include "vh/runtime/bml.h"
 
 namespace vh::runtime {
 namespace {
@@ -125,6 +127,7 @@ class StoryRun {
   world::SceneDesc prepare_scene(Problems& problems);
   void check_names(const world::SceneDesc& scene, Problems& problems);
   void check_instructions(Problems& problems);
+  void read_bml(Problems& problems);
   bool asks_a_question(const Cue& line, parser::Context ctx);
   bool answers_a_question(const Cue& line, parser::Context ctx);
   void check_counts(const world::SceneDesc& scene, Problems& problems);
@@ -149,7 +152,42 @@ class StoryRun {
   std::vector<std::string> newcomers_;
   int entered_ = 0;
   std::map<const Cue*, bool> asks_;  // asks_a_question, by line, once each
+  std::map<const Cue*, BmlBlock> bml_;  // `AGENT, bml "FILE"` and inline blocks, read at load
 };
+
+// A line told `bml "FILE"` (relative to the story's folder) or `bml <bml …>`
+// gives its agent a BML block (docs/bml.md); the block is read before the
+// story starts and its errors are the story's.
+bool is_bml_line(const Cue& c) { return !c.world && c.instruction.rfind("bml ", 0) == 0; }
+
+void StoryRun::read_bml(Problems& problems) {
+  for (const auto* list : {&story_.cues, &story_.reactions})
+    for (const Cue& c : *list) {
+      if (!is_bml_line(c)) continue;
+      std::string rest = c.instruction.substr(4);
+      SourceLoc at = c.text_loc;
+      at.column += 4;
+      try {
+        if (rest.size() >= 2 && rest.front() == '"' && rest.back() == '"') {
+          std::filesystem::path p = rest.substr(1, rest.size() - 2);
+          if (p.is_relative()) p = std::filesystem::path(story_.file).parent_path() / p;
+          try {
+            bml_.emplace(&c, load_bml_file(p.string()));
+          } catch (const InputError& e) {
+            // A file that cannot be opened has no line of its own: the story's line names it.
+            if (e.loc().line > 0) throw;
+            throw InputError(at, "'" + p.string() + "': " + e.message());
+          }
+        } else if (!rest.empty() && rest.front() == '<') {
+          bml_.emplace(&c, parse_bml(rest, at.file, at));
+        } else {
+          throw InputError(at, "expected bml \"FILE.xml\" or an inline <bml …> block after 'bml'");
+        }
+      } catch (const InputError& e) {
+        problems.add(e);
+      }
+    }
+}
 
 world::SceneDesc StoryRun::prepare_scene(Problems& problems) {
   world::SceneDesc scene;
@@ -346,7 +384,7 @@ void StoryRun::check_instructions(Problems& problems) {
   std::vector<const Cue*> lines;
   for (const auto* list : {&story_.cues, &story_.reactions})
     for (const Cue& c : *list)
-      if (!c.world) lines.push_back(&c);
+      if (!c.world && !is_bml_line(c)) lines.push_back(&c);
   // In file order, so that the lines past the last one checked are the ones
   // the message says are not.
   std::stable_sort(lines.begin(), lines.end(), [](const Cue* a, const Cue* b) {
@@ -449,6 +487,7 @@ void StoryRun::tell(const std::string& agent, const std::string& text) {
 
 void StoryRun::fire(const Cue& cue) {
   if (cue.world) world_event(cue);
+  else if (auto b = bml_.find(&cue); b != bml_.end()) sim_->bml().post(b->second, cue.agent);
   else tell(cue.agent, cue.instruction);
 }
 
@@ -623,6 +662,7 @@ RunSummary StoryRun::run() {
   problems.throw_if_any();
   check_names(scene, problems);
   check_instructions(problems);
+  read_bml(problems);
   try {
     checker_ = std::make_unique<ExpectationChecker>(story_.expectations, *sim_, newcomers_);
   } catch (const InputError& e) {
