@@ -10,6 +10,7 @@
 
 #include "story_refs.h"
 #include "story_text.h"
+#include "vh/runtime/bml.h"
 #include "vh/runtime/simulation.h"
 
 namespace vh::runtime {
@@ -69,6 +70,13 @@ Predicate parse_predicate(std::string_view text) {
       p.object_loc.column = static_cast<int>(obj.data() - text.data());
       return p;
     }
+  }
+  // BML feedback: "bml1:g1 stroke", "bml1 end" or "bml1:g1:stroke".
+  if (w.size() <= 2 && (w[0].find(':') != std::string_view::npos || (w.size() == 2 && (w[1] == "start" || w[1] == "end")))) {
+    p.kind = Predicate::Kind::Bml;
+    p.subject = std::string(w[0]);
+    p.object = w.size() == 2 ? std::string(w[0]) + ":" + std::string(w[1]) : std::string(w[0]);
+    return p;
   }
   p.subject = story_text::lower(w[0]);
   p.subject_loc.column = 0;
@@ -237,6 +245,13 @@ Observation observe_predicate(const Predicate& p, const Simulation& sim, double 
              fmt("(%.2f, ", c.x) + fmt("%.2f, ", c.y) + fmt("%.2f)", c.z);
     return o;
   }
+  if (p.kind == K::Bml) {
+    const BmlRealizer* bml = sim.bml_realizer();
+    auto at = bml ? bml->reached(p.object) : std::nullopt;
+    o.holds = at && *at <= sim.time() + 1e-9;
+    o.seen = o.holds ? p.object + fmt(" reached at %.4f s", *at) : p.object + " not reached";
+    return o;
+  }
   const Agent* ag = find_agent(sim, p.subject);
   if (!ag) {
     o.seen = p.subject + " is not in the scene";
@@ -328,7 +343,8 @@ Observation observe_predicate(const Predicate& p, const Simulation& sim, double 
       o.seen = display(r) + fmt(" %.0f%% visible to ", vis * 100.0) + p.subject + fmt(", %.0f deg from the gaze", off);
       return o;
     }
-    case K::On: break;
+    case K::On:
+    case K::Bml: break;
   }
   return o;
 }
@@ -362,6 +378,7 @@ std::string expected_text(const Expectation& e) {
     case K::Sees: what = p.subject + " sees " + p.object + fmt(" (at least %.0f%% visible, ", kSeenFraction * 100.0) +
                          fmt("within %.0f deg of the gaze)", kFieldHalfWidthDeg); break;
     case K::On: what = p.subject + " is on " + p.object; break;
+    case K::Bml: what = "BML feedback " + p.object; break;
   }
   std::string when;
   switch (e.window) {
@@ -399,7 +416,7 @@ ExpectationChecker::ExpectationChecker(const std::vector<Expectation>& expectati
         if (r.kind == Ref::Kind::None) error(loc, r.error);
         else if (r.kind == Ref::Kind::Agent) error(loc, "expected an object for 'X is on Y', got the agent '" + r.name + "'");
       }
-    } else {
+    } else if (p.kind != K::Bml) {
       if (std::find(agents.begin(), agents.end(), p.subject) == agents.end())
         error(p.subject_loc, "no agent named '" + story_text::shown(p.subject) + "' in the scene" + story_text::did_you_mean(p.subject, agents));
       if (p.kind != K::Doing && p.kind != K::Idle && p.kind != K::Says) {

@@ -20,6 +20,8 @@
 //                       within the window (for `at`: by T)
 //   AGENT sees X        X in the visual field and at least kSeenFraction visible
 //   X is on Y           X rests on Y's top surface
+//   BLOCK:BEH SYNC      BML feedback: the sync point was reached ("bml1:g1
+//                       stroke"; "bml1 end" for a block), docs/bml.md
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,12 +46,12 @@ inline constexpr float kSeenFraction = 0.2f;
 inline constexpr float kFieldHalfWidthDeg = 100.0f;
 
 struct Predicate {
-  enum class Kind { LooksAt, Near, Holds, Doing, Idle, Says, Sees, On };
+  enum class Kind { LooksAt, Near, Holds, Doing, Idle, Says, Sees, On, Bml };
   enum class Mode { Plain, Never, Always };
   Kind kind = Kind::LooksAt;
   Mode mode = Mode::Plain;
   std::string subject;  // agent name, or the object phrase for `On`
-  std::string object;   // phrase as written ("the red cup", "ben"); the action for Doing
+  std::string object;   // phrase as written ("the red cup", "ben"); the action for Doing; Bml: the feedback id
   std::string text;     // for Says
   SourceLoc subject_loc, object_loc;
 };
