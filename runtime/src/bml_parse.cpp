@@ -120,14 +120,16 @@ BmlRef Reader::ref(const pugi::xml_node& n, std::string_view value) const {
     return r;
   }
   std::string s = r.text;
-  // The offset: the last '+' or '-' after the sync name.
+  // The offset: a '+' or '-' after the sync name followed by a number (a
+  // sync name may itself hold '-', as in "stroke-start").
   const auto colon = s.rfind(':');
-  const auto sign = s.find_first_of("+-", colon == std::string::npos ? 0 : colon);
-  if (sign != std::string::npos) {
-    auto off = number(s.substr(sign + 1));
-    if (!off) fail(n, "expected 'behaviour:sync+seconds', got '" + echo(r.text) + "'");
-    r.offset = s[sign] == '-' ? -*off : *off;
-    s = trim(s.substr(0, sign));
+  for (auto sign = s.find_first_of("+-", colon == std::string::npos ? 0 : colon); sign != std::string::npos;
+       sign = s.find_first_of("+-", sign + 1)) {
+    if (auto off = number(s.substr(sign + 1)); off && *off >= 0.0) {
+      r.offset = s[sign] == '-' ? -*off : *off;
+      s = trim(s.substr(0, sign));
+      break;
+    }
   }
   std::vector<std::string> parts;
   std::stringstream ss(s);

@@ -450,6 +450,9 @@ void BmlRealizer::after_tasks() {
       r.state = Running::State::Done;
     }
   }
+  // Ended blocks have no tasks left and nothing more to report; a long run
+  // keeps only their feedback.
+  std::erase_if(blocks_, [](const auto& r) { return r->state == Running::State::Done; });
 }
 
 }  // namespace vh::runtime
