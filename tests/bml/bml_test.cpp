@@ -145,6 +145,18 @@ TEST(BmlRealizer, ReplaceStopsTheBlockBefore) {
   EXPECT_GT(r.t("r2:g1:stroke"), r.t("r2:start"));
 }
 
+TEST(BmlRealizer, InterruptStopsANamedBlock) {
+  Realized r;
+  r.post("gaze_overlap.xml");
+  while (r.sim->time() < 0.5 - 1e-9) r.sim->step();
+  r.sim->bml().post(parse_bml(R"(<bml id="i1" xmlns:bmla="http://www.asap-project.org/bmla">
+      <bmla:interrupt id="x" target="bml1"/></bml>)", "i.xml"));
+  r.run();
+  EXPECT_WITHIN_TICK(r.t("bml1:end"), 0.5);
+  EXPECT_EQ(r.t("bml1:end"), r.t("i1:start"));
+  EXPECT_EQ(r.at.count("bml1:gz2:start"), 0u);
+}
+
 TEST(BmlRealizer, EmptyBlockStartsAndEndsAtOnce) {
   Realized r;
   r.post("empty.xml");
