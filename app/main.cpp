@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bml_command.h"
 #include "repl.h"
 #include "live.h"
 #include "serve.h"
@@ -337,6 +338,8 @@ int main(int argc, char** argv) {
   std::string scene_file;
   scene_cmd->add_option("file", scene_file, "scene JSON file (default: the built-in room)");
 
+  auto bml = vh::app::add_bml_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -371,6 +374,7 @@ int main(int argc, char** argv) {
       so.scene = serve_scene.empty() ? scene : serve_scene;
       return vh::app::run_serve(so);
     }
+    if (*bml->sub) return vh::app::run_bml_command(*bml, scene);
     return cmd_repl(scene, fps, repl_seed);
   } catch (const vh::InputError& e) {
     std::cerr << e.what() << "\n";
