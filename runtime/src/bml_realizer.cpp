@@ -321,7 +321,7 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
 void BmlRealizer::stop_block(Running& r, const std::string& why) {
   if (r.state == Running::State::Done) return;
   if (Agent* agent = sim_.agent(r.character)) {
-    std::vector<std::string> says;
+    std::vector<planner::SpokenLine> says;
     planner::TaskContext ctx = sim_.task_context(*agent, says);
     agent->tasks.stop(ctx, [&](const planner::Task& t) {
       const auto* probe = dynamic_cast<const BmlProbeTask*>(&t);
