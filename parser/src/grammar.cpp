@@ -79,9 +79,12 @@ std::string Grammar::suggestion_for(const std::string& word) const {
 
 std::string Grammar::noun_suggestion_for(const std::string& word) const {
   if (speculative_) return {};
-  // A word where a noun may stand may be a misspelt manner word or direction ("slowwly").
-  const std::string s = closest(word, {&state_.nouns, &modifier_words()});
-  return s.empty() ? std::string() : " Did you mean '" + s + "'?";
+  auto it = state_.noun_suggestions.find(word);
+  if (it == state_.noun_suggestions.end()) {
+    // A word where a noun may stand may be a misspelt manner word or direction ("slowwly").
+    it = state_.noun_suggestions.emplace(word, closest(word, {&state_.nouns, &modifier_words()})).first;
+  }
+  return it->second.empty() ? std::string() : " Did you mean '" + it->second + "'?";
 }
 
 const std::vector<std::string>& Grammar::modifier_words() const {
@@ -1778,6 +1781,8 @@ void Grammar::run(const std::vector<Token>& tokens) {
       });
     }
     state_.nouns.assign(nouns.begin(), nouns.end());
+    state_.noun_suggestions.clear();
+    state_.noun_categories.clear();
     state_.adjectives.assign(adjectives.begin(), adjectives.end());
     state_.vocabulary_world = ctx_.world;
     state_.vocabulary_layout = layout;

@@ -49,6 +49,11 @@ struct DialogueState {
   // suggestions for a noun come from these only, never from verbs.
   std::vector<std::string> nouns;
   std::vector<std::string> adjectives;  // the scene's adjectives, sorted
+  // Per word, for as long as the vocabulary stands: the noun suggested for an
+  // unknown noun, and the scene category WordNet reaches from it. A line of
+  // typos costs the edit distances and the WordNet walk once.
+  std::map<std::string, std::string, std::less<>> noun_suggestions;
+  std::map<std::string, std::optional<std::string>, std::less<>> noun_categories;
   // The Pars of the last instruction carried out, for "faster", "a bit slower".
   std::vector<par::Par> last;
 };
@@ -125,6 +130,9 @@ class Grammar {
   std::optional<VerbMatch> match_verb(std::size_t i, std::size_t e, bool report) const;
   std::optional<VerbMatch> verb_from_wordnet(const std::string& lemma) const;
   std::vector<std::string> verb_lemmas(const std::string& word) const;
+  // verb_lemmas of the word at token i, computed once per input: every clause
+  // boundary test asks for them again.
+  const std::vector<std::string>& lemmas_at(std::size_t i) const;
 
   // Noun phrases and resolution.
   std::size_t noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np, int depth) const;
@@ -136,7 +144,8 @@ class Grammar {
                                                   const std::string& agent) const;
   std::string describe_candidate(world::ObjectId id, const std::vector<world::ObjectId>& all) const;
   std::string which_question(const std::string& noun, const std::vector<world::ObjectId>& ids) const;
-  std::optional<std::string> noun_category_wordnet(const std::string& noun) const;
+  std::optional<std::string> noun_category_wordnet(const std::string& noun) const;  // cached
+  std::optional<std::string> noun_category_search(const std::string& noun) const;
   std::string find_agent(std::string_view word) const;
   std::string singular(const std::string& noun) const;
 
@@ -171,6 +180,7 @@ class Grammar {
   // this many database searches (each up to a few milliseconds).
   mutable int wordnet_budget_ = 48;
   mutable bool speculative_ = false;  // resolving a guess: skip suggestions
+  mutable std::vector<std::optional<std::vector<std::string>>> lemmas_;  // by token, see lemmas_at
   std::string current_agent_;  // the addressed agent of the sentence being parsed
   std::string current_action_;  // the action of the clause being bound ("open it" prefers a container)
   bool is_known_word(std::size_t i) const;

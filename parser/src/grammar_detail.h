@@ -40,6 +40,9 @@ inline std::string closest(const std::string& word, std::initializer_list<const 
   for (const std::vector<std::string>* c : classes) {
     for (const std::string& w : *c) {
       if (w == word) continue;
+      // The distance is at least the difference in length: most candidates stop here.
+      const int gap = static_cast<int>(w.size()) - static_cast<int>(word.size());
+      if (gap > bound || -gap > bound) continue;
       const int d = edit_distance(word, w);
       if (d > bound) continue;
       const int score = d * 2 + (w.empty() || word.empty() || w[0] != word[0] ? 1 : 0);

@@ -142,8 +142,16 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
 }
 
 std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
-  if (!ctx_.world || wordnet_budget_ <= 0) return std::nullopt;
+  if (!ctx_.world) return std::nullopt;
+  if (auto cached = state_.noun_categories.find(noun); cached != state_.noun_categories.end()) return cached->second;
+  if (wordnet_budget_ <= 0) return std::nullopt;
   --wordnet_budget_;
+  std::optional<std::string> found = noun_category_search(noun);
+  state_.noun_categories.emplace(noun, found);
+  return found;
+}
+
+std::optional<std::string> Grammar::noun_category_search(const std::string& noun) const {
   std::set<std::string> cats;
   ctx_.world->for_each([&](const world::Object& o) {
     cats.insert(o.desc.category);

@@ -15,6 +15,12 @@ using namespace detail;
 
 // ---------------------------------------------------------------- verbs
 
+const std::vector<std::string>& Grammar::lemmas_at(std::size_t i) const {
+  if (lemmas_.size() != words_.size()) lemmas_.assign(words_.size(), std::nullopt);
+  if (!lemmas_[i]) lemmas_[i] = verb_lemmas(words_[i]);
+  return *lemmas_[i];
+}
+
 std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
   std::vector<std::string> out{w};
   if (auto it = lex_.irregular_verbs.find(w); it != lex_.irregular_verbs.end()) out.push_back(it->second);
@@ -111,7 +117,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   const std::string& word = words_[i];
   const auto& verbs = actionary_.verbs();
   std::optional<VerbMatch> best;
-  for (const std::string& lemma : verb_lemmas(word)) {
+  for (const std::string& lemma : lemmas_at(i)) {
     for (auto it = verbs.lower_bound(lemma); it != verbs.end(); ++it) {
       const std::string& v = it->first;
       if (v.compare(0, lemma.size(), lemma) != 0) break;
@@ -155,7 +161,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   }
   if (!best) {
     // "pick the ball up": a phrasal verb whose particle comes after the object.
-    for (const std::string& lemma : verb_lemmas(word)) {
+    for (const std::string& lemma : lemmas_at(i)) {
       for (std::size_t k = i + 2; k < e && k < i + 2 + kMaxNpWords + 2 && !best; ++k) {
         if (toks_[k].kind != Token::Kind::Word || !is_particle(words_[k])) continue;
         if (const par::UPar* up = actionary_.find_verb(lemma + " " + words_[k])) {
@@ -172,8 +178,10 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   }
   // Verbs the Actionary lacks that name one of its actions with a fixed role
   // or direction: "exit the room", "enter the kitchen", "back up".
-  for (const std::string& lemma : verb_lemmas(word)) {
-    std::vector<std::string> ws(words_.begin() + static_cast<long>(i), words_.begin() + static_cast<long>(e));
+  for (const std::string& lemma : lemmas_at(i)) {
+    // Frames are at most a few words: only those are compared.
+    std::vector<std::string> ws(words_.begin() + static_cast<long>(i),
+                                words_.begin() + static_cast<long>(std::min(e, i + 4)));
     ws[0] = lemma;
     auto f = lex_.verb_frames.match(ws, 0);
     if (!f || (best && best->length >= f->second)) continue;
@@ -202,7 +210,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   if (unsupported_verb(i, e)) {
     if (report) {
       std::string lemma = word;
-      for (const std::string& l : verb_lemmas(word))
+      for (const std::string& l : lemmas_at(i))
         if (lex_.unsupported_verbs.count(l)) lemma = l;
       const_cast<Grammar*>(this)->diag(Severity::Error, DiagnosticCode::Unsupported,
                                        "I know how to say '" + lemma + "' but I can't do it yet.", i, i + 1);
@@ -215,7 +223,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
                      lex_.conjunctions.match(words_, i) || lex_.pronouns.match(words_, i) ||
                      lex_.directions.count(word) || word == "you" || word == "i";
   if (!known) {
-    std::vector<std::string> lemmas = verb_lemmas(word);
+    std::vector<std::string> lemmas = lemmas_at(i);
     if (auto b = WordNet::instance().base_form(word, kWordNetVerb)) lemmas.insert(lemmas.begin() + 1, *b);
     for (const std::string& l : lemmas) {
       if (auto m = verb_from_wordnet(l)) {
@@ -245,7 +253,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
 
 bool Grammar::unsupported_verb(std::size_t i, std::size_t e) const {
   if (i >= e || toks_[i].kind != Token::Kind::Word) return false;
-  for (const std::string& l : verb_lemmas(words_[i]))
+  for (const std::string& l : lemmas_at(i))
     if (lex_.unsupported_verbs.count(l)) return true;
   return false;
 }
@@ -288,7 +296,7 @@ std::optional<Grammar::VerbMatch> Grammar::motion_idiom(std::size_t i, std::size
   if (i + 1 >= e || toks_[i].kind != Token::Kind::Word) return std::nullopt;
   const TurnIdioms& t = lex_.turn_idioms;
   std::string lemma;
-  for (const std::string& l : verb_lemmas(words_[i]))
+  for (const std::string& l : lemmas_at(i))
     if (t.verbs.count(l)) lemma = l;
   if (lemma.empty()) return std::nullopt;
   std::size_t k = i + 1;
