@@ -365,7 +365,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
     }
     if (const std::string a = find_agent(words_[i]);
         !a.empty() &&
-        (match_verb(i + 1, e, false) || (i + 2 < e && is_copula(words_[i + 1]) && match_verb(i + 2, e, false)))) {
+        (match_verb(i + 1, e, false) || (i + 2 < e && lex_.is_copula(words_[i + 1]) && match_verb(i + 2, e, false)))) {
       c.agents = {a};
       ++i;
       continue;
@@ -375,7 +375,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
       continue;
     }
     // "ava is walking to the table", "you are looking at the ball"
-    if (is_copula(words_[i]) && i + 1 < e && (match_verb(i + 1, e, false) || unsupported_verb(i + 1, e))) {
+    if (lex_.is_copula(words_[i]) && i + 1 < e && (match_verb(i + 1, e, false) || unsupported_verb(i + 1, e))) {
       ++i;
       continue;
     }
@@ -590,7 +590,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
     }
     // "walk to the door turn left": a new verb after a complete phrase starts the next step.
     if (t.kind == Token::Kind::Word && (c.last_binding || !c.par.direction.empty()) && i > verb_begin + verb->length &&
-        !lex_.prepositions.match(words_, i) && !is_particle(w) && !lex_.directions.count(w) &&
+        !lex_.prepositions.match(words_, i) && !lex_.is_particle(w) && !lex_.directions.count(w) &&
         !std::binary_search(state_.nouns.begin(), state_.nouns.end(), w) && actionary_.verbs().count(w) &&
         starts_clause(i, e))
       break;
@@ -645,7 +645,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
       break;
     }
     // A separated particle completes the verb: "pick the cup up", "turn the lamp on".
-    if (t.kind == Token::Kind::Word && is_particle(w) && c.last_binding) {
+    if (t.kind == Token::Kind::Word && lex_.is_particle(w) && c.last_binding) {
       if (const par::UPar* up = actionary_.find_verb(c.verb_lemma + " " + w)) {
         if (i + 1 >= e || is_np_stop(i + 1, e)) {
           if (up->name != c.par.action) {
@@ -678,7 +678,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
       }
       continue;
     }
-    if (w == "please" || w == "again" || w == "now" || w == "also" || w == "once" || w == "more" ||
+    if (lex_.skip_words.count(w) ||
         (w == "too" && (i + 1 >= e || toks_[i + 1].kind == Token::Kind::Punct))) {
       ++i;
       continue;
@@ -819,7 +819,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
       // "to the left", "to your right"
       {
         std::size_t k = j;
-        if (k < e && (words_[k] == "the" || is_possessive(words_[k]))) ++k;
+        if (k < e && (words_[k] == "the" || lex_.is_possessive(words_[k]))) ++k;
         if (k < e && lex_.directions.count(words_[k]) && (k + 1 >= e || is_np_stop(k + 1, e))) {
           i = k;
           continue;
@@ -968,7 +968,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
       continue;
     }
     // "waves her left hand", "nods his head": the body part that moves.
-    if (is_possessive(w)) {
+    if (lex_.is_possessive(w)) {
       std::size_t k = i + 1;
       while (k < e && k < i + 4 && toks_[k].kind == Token::Kind::Word && !lex_.body_parts.count(words_[k])) ++k;
       if (k < e && lex_.body_parts.count(words_[k])) {
@@ -1015,7 +1015,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
         continue;
       }
       // "waves his right hand", "nods his head": the body part that moves.
-      if (lex_.body_parts.count(np.head) && np.first < np.last && is_possessive(words_[np.first])) {
+      if (lex_.body_parts.count(np.head) && np.first < np.last && lex_.is_possessive(words_[np.first])) {
         par::ObjectRef ref;
         ref.text = span_text(np.first, np.last);
         ref.category = "body_part";
@@ -1051,7 +1051,7 @@ std::size_t Grammar::clause(std::size_t b, std::size_t e, Clause& c, const VerbM
   std::vector<par::Role> required = u_ptr->required_roles;
   if (required.empty() && c.par.objects.empty() && c.par.direction.empty() && verb->length > 1 &&
       lex_.prepositions.contains(words_[verb_begin + verb->length - 1]) &&
-      !is_particle(words_[verb_begin + verb->length - 1]) && !u_ptr->roles.empty())
+      !lex_.is_particle(words_[verb_begin + verb->length - 1]) && !u_ptr->roles.empty())
     required.push_back(u_ptr->roles.front());
   for (par::Role r : required) {
     // "point to the left", "reach forward": a direction is what is aimed at.
@@ -1490,9 +1490,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
 void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {
   std::size_t i = b;
   // Greetings and fillers before the vocative: "hey ava, …", "ok ben: …".
-  while (i < e && (words_[i] == "hey" || words_[i] == "ok" || words_[i] == "okay" || words_[i] == "so" ||
-                   words_[i] == "now" || words_[i] == "alright"))
-    ++i;
+  while (i < e && lex_.greetings.count(words_[i])) ++i;
   std::vector<std::string> agents;
   auto punct = [&](std::size_t k) {
     return k < e && toks_[k].kind == Token::Kind::Punct && (toks_[k].text == "," || toks_[k].text == ":");

@@ -55,25 +55,6 @@ inline std::string closest(const std::string& word, std::initializer_list<const 
   return best;
 }
 
-inline bool is_possessive(const std::string& w) {
-  return w == "your" || w == "his" || w == "her" || w == "my" || w == "their" || w == "its" || w == "one's" ||
-         w == "our";
-}
-
-inline bool is_copula(const std::string& w) {
-  return w == "is" || w == "are" || w == "am" || w == "was" || w == "were" || w == "be";
-}
-
-inline bool is_particle(const std::string& w) {
-  return w == "up" || w == "down" || w == "on" || w == "off" || w == "around" || w == "back" || w == "over" ||
-         w == "away" || w == "in" || w == "out";
-}
-
-inline bool is_selector(const std::string& w) {
-  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" || w == "first" ||
-         w == "second" || w == "third" || w == "last" || w == "same";
-}
-
 inline std::string spaced(std::string name) {
   std::replace(name.begin(), name.end(), '_', ' ');
   return name;

@@ -180,6 +180,13 @@ Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
     phrases("prompt_wrappers", lex.prompt_wrappers);
     phrases("purpose", lex.purpose);
     words("body_parts", lex.body_parts);
+    words("possessives", lex.possessives);
+    words("copulas", lex.copulas);
+    words("particles", lex.particles);
+    words("greetings", lex.greetings);
+    words("skip_words", lex.skip_words);
+    if (const json* sel = optional("selectors", json::value_t::object))
+      for (auto& [k, v] : sel->items()) lex.selectors[k] = v.get<std::string>();
     if (const json* t = optional("turn_idioms", json::value_t::object)) {
       for (const char* k : {"verbs", "determiners", "modifiers", "heads"}) {
         auto& set = std::string(k) == "verbs"         ? lex.turn_idioms.verbs

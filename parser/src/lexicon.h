@@ -86,6 +86,15 @@ struct Lexicon {
   PhraseTable<int> purpose;            // "to", "in order to": a purpose clause follows
   std::set<std::string, std::less<>> body_parts;       // "his right hand"
   TurnIdioms turn_idioms;
+  // Function words the grammar tests for (possessives, copulas, verb
+  // particles, selectors → their canonical name, greetings before a
+  // vocative, words a clause skips).
+  std::set<std::string, std::less<>> possessives, copulas, particles, greetings, skip_words;
+  std::map<std::string, std::string, std::less<>> selectors;
+  bool is_possessive(std::string_view w) const { return possessives.count(w) > 0; }
+  bool is_copula(std::string_view w) const { return copulas.count(w) > 0; }
+  bool is_particle(std::string_view w) const { return particles.count(w) > 0; }
+  bool is_selector(std::string_view w) const { return selectors.count(w) > 0; }
   PhraseTable<VerbFrame> verb_frames;
   // Action group (Actionary parent) → WordNet lexicographer files a verb sense
   // must come from to map to an action of that group.

@@ -22,7 +22,7 @@ bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
   if (lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) || lex_.relations.match(words_, i))
     return true;
   if (lex_.determiners.count(w)) return true;
-  if (is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
+  if (lex_.is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
       w == "which" || w == "who" || w == "up" || w == "down" || w == "away" || w == "of" || w == "here" ||
       lex_.purpose.match(words_, i))
     return true;
@@ -65,8 +65,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       ++i;
       continue;
     }
-    if (is_selector(w)) {
-      np.selector = w == "closest" ? "nearest" : (w == "furthest" ? "farthest" : w);
+    if (lex_.is_selector(w)) {
+      np.selector = lex_.selectors.at(w);
       ++i;
       continue;
     }

@@ -134,7 +134,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
       std::size_t k = i + 1;
       bool ok = true;
       for (const std::string& r : rest) {
-        if (k < e && words_[k] != r && is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
+        if (k < e && words_[k] != r && lex_.is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
         if (k >= e || toks_[k].kind != Token::Kind::Word || words_[k] != r) {
           ok = false;
           break;
@@ -145,7 +145,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
       // "turn to the right" is turn + direction, not "turn to" (face).
       if (!rest.empty() && lex_.prepositions.contains(rest.back())) {
         std::size_t q = k;
-        if (q < e && (words_[q] == "the" || is_possessive(words_[q]))) ++q;
+        if (q < e && (words_[q] == "the" || lex_.is_possessive(words_[q]))) ++q;
         if (q < e && lex_.directions.count(words_[q])) continue;
       }
       if (!best || k - i > best->length) {
@@ -163,7 +163,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
     // "pick the ball up": a phrasal verb whose particle comes after the object.
     for (const std::string& lemma : lemmas_at(i)) {
       for (std::size_t k = i + 2; k < e && k < i + 2 + kMaxNpWords + 2 && !best; ++k) {
-        if (toks_[k].kind != Token::Kind::Word || !is_particle(words_[k])) continue;
+        if (toks_[k].kind != Token::Kind::Word || !lex_.is_particle(words_[k])) continue;
         if (const par::UPar* up = actionary_.find_verb(lemma + " " + words_[k])) {
           VerbMatch m;
           m.action = up;
@@ -270,7 +270,7 @@ std::size_t Grammar::third_person_subject(std::size_t i, std::size_t e) const {
     if (n >= e || !lex_.subject_nouns.count(words_[n])) return 0;
     k = n + 1;
   }
-  if (k < e && is_copula(words_[k])) ++k;
+  if (k < e && lex_.is_copula(words_[k])) ++k;
   if (k >= e) return 0;
   for (int guard = 0; guard < 3 && k < e; ++guard) {
     MannerMatch mm = match_manner(lex_, words_, k);
@@ -359,7 +359,7 @@ bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
       i += p->second;
       continue;
     }
-    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") {
+    if (words_[i] == "you" || !find_agent(words_[i]).empty() || lex_.is_copula(words_[i]) || words_[i] == "instead") {
       ++i;
       continue;
     }
