@@ -40,6 +40,9 @@ inline std::string closest(const std::string& word, std::initializer_list<const 
   for (const std::vector<std::string>* c : classes) {
     for (const std::string& w : *c) {
       if (w == word) continue;
+      // The distance is at least the difference in length: most candidates stop here.
+      const int gap = static_cast<int>(w.size()) - static_cast<int>(word.size());
+      if (gap > bound || -gap > bound) continue;
       const int d = edit_distance(word, w);
       if (d > bound) continue;
       const int score = d * 2 + (w.empty() || word.empty() || w[0] != word[0] ? 1 : 0);
@@ -50,25 +53,6 @@ inline std::string closest(const std::string& word, std::initializer_list<const 
     }
   }
   return best;
-}
-
-inline bool is_possessive(const std::string& w) {
-  return w == "your" || w == "his" || w == "her" || w == "my" || w == "their" || w == "its" || w == "one's" ||
-         w == "our";
-}
-
-inline bool is_copula(const std::string& w) {
-  return w == "is" || w == "are" || w == "am" || w == "was" || w == "were" || w == "be";
-}
-
-inline bool is_particle(const std::string& w) {
-  return w == "up" || w == "down" || w == "on" || w == "off" || w == "around" || w == "back" || w == "over" ||
-         w == "away" || w == "in" || w == "out";
-}
-
-inline bool is_selector(const std::string& w) {
-  return w == "other" || w == "nearest" || w == "closest" || w == "farthest" || w == "furthest" || w == "first" ||
-         w == "second" || w == "third" || w == "last" || w == "same";
 }
 
 inline std::string spaced(std::string name) {

@@ -22,7 +22,7 @@ bool Grammar::is_np_stop(std::size_t i, std::size_t e) const {
   if (lex_.prepositions.match(words_, i) || lex_.conjunctions.match(words_, i) || lex_.relations.match(words_, i))
     return true;
   if (lex_.determiners.count(w)) return true;
-  if (is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
+  if (lex_.is_copula(w) || w == "instead" || w == "please" || w == "again" || w == "now" || w == "too" || w == "that" ||
       w == "which" || w == "who" || w == "up" || w == "down" || w == "away" || w == "of" || w == "here" ||
       lex_.purpose.match(words_, i))
     return true;
@@ -65,8 +65,8 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       ++i;
       continue;
     }
-    if (is_selector(w)) {
-      np.selector = w == "closest" ? "nearest" : (w == "furthest" ? "farthest" : w);
+    if (lex_.is_selector(w)) {
+      np.selector = lex_.selectors.at(w);
       ++i;
       continue;
     }
@@ -142,8 +142,16 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
 }
 
 std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
-  if (!ctx_.world || wordnet_budget_ <= 0) return std::nullopt;
+  if (!ctx_.world) return std::nullopt;
+  if (auto cached = state_.noun_categories.find(noun); cached != state_.noun_categories.end()) return cached->second;
+  if (wordnet_budget_ <= 0) return std::nullopt;
   --wordnet_budget_;
+  std::optional<std::string> found = noun_category_search(noun);
+  state_.noun_categories.emplace(noun, found);
+  return found;
+}
+
+std::optional<std::string> Grammar::noun_category_search(const std::string& noun) const {
   std::set<std::string> cats;
   ctx_.world->for_each([&](const world::Object& o) {
     cats.insert(o.desc.category);

@@ -15,6 +15,12 @@ using namespace detail;
 
 // ---------------------------------------------------------------- verbs
 
+const std::vector<std::string>& Grammar::lemmas_at(std::size_t i) const {
+  if (lemmas_.size() != words_.size()) lemmas_.assign(words_.size(), std::nullopt);
+  if (!lemmas_[i]) lemmas_[i] = verb_lemmas(words_[i]);
+  return *lemmas_[i];
+}
+
 std::vector<std::string> Grammar::verb_lemmas(const std::string& w) const {
   std::vector<std::string> out{w};
   if (auto it = lex_.irregular_verbs.find(w); it != lex_.irregular_verbs.end()) out.push_back(it->second);
@@ -111,7 +117,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   const std::string& word = words_[i];
   const auto& verbs = actionary_.verbs();
   std::optional<VerbMatch> best;
-  for (const std::string& lemma : verb_lemmas(word)) {
+  for (const std::string& lemma : lemmas_at(i)) {
     for (auto it = verbs.lower_bound(lemma); it != verbs.end(); ++it) {
       const std::string& v = it->first;
       if (v.compare(0, lemma.size(), lemma) != 0) break;
@@ -128,7 +134,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
       std::size_t k = i + 1;
       bool ok = true;
       for (const std::string& r : rest) {
-        if (k < e && words_[k] != r && is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
+        if (k < e && words_[k] != r && lex_.is_possessive(words_[k]) && k + 1 < e && words_[k + 1] == r) ++k;
         if (k >= e || toks_[k].kind != Token::Kind::Word || words_[k] != r) {
           ok = false;
           break;
@@ -139,7 +145,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
       // "turn to the right" is turn + direction, not "turn to" (face).
       if (!rest.empty() && lex_.prepositions.contains(rest.back())) {
         std::size_t q = k;
-        if (q < e && (words_[q] == "the" || is_possessive(words_[q]))) ++q;
+        if (q < e && (words_[q] == "the" || lex_.is_possessive(words_[q]))) ++q;
         if (q < e && lex_.directions.count(words_[q])) continue;
       }
       if (!best || k - i > best->length) {
@@ -155,9 +161,9 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   }
   if (!best) {
     // "pick the ball up": a phrasal verb whose particle comes after the object.
-    for (const std::string& lemma : verb_lemmas(word)) {
+    for (const std::string& lemma : lemmas_at(i)) {
       for (std::size_t k = i + 2; k < e && k < i + 2 + kMaxNpWords + 2 && !best; ++k) {
-        if (toks_[k].kind != Token::Kind::Word || !is_particle(words_[k])) continue;
+        if (toks_[k].kind != Token::Kind::Word || !lex_.is_particle(words_[k])) continue;
         if (const par::UPar* up = actionary_.find_verb(lemma + " " + words_[k])) {
           VerbMatch m;
           m.action = up;
@@ -172,8 +178,10 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   }
   // Verbs the Actionary lacks that name one of its actions with a fixed role
   // or direction: "exit the room", "enter the kitchen", "back up".
-  for (const std::string& lemma : verb_lemmas(word)) {
-    std::vector<std::string> ws(words_.begin() + static_cast<long>(i), words_.begin() + static_cast<long>(e));
+  for (const std::string& lemma : lemmas_at(i)) {
+    // Frames are at most a few words: only those are compared.
+    std::vector<std::string> ws(words_.begin() + static_cast<long>(i),
+                                words_.begin() + static_cast<long>(std::min(e, i + 4)));
     ws[0] = lemma;
     auto f = lex_.verb_frames.match(ws, 0);
     if (!f || (best && best->length >= f->second)) continue;
@@ -202,7 +210,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
   if (unsupported_verb(i, e)) {
     if (report) {
       std::string lemma = word;
-      for (const std::string& l : verb_lemmas(word))
+      for (const std::string& l : lemmas_at(i))
         if (lex_.unsupported_verbs.count(l)) lemma = l;
       const_cast<Grammar*>(this)->diag(Severity::Error, DiagnosticCode::Unsupported,
                                        "I know how to say '" + lemma + "' but I can't do it yet.", i, i + 1);
@@ -215,7 +223,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
                      lex_.conjunctions.match(words_, i) || lex_.pronouns.match(words_, i) ||
                      lex_.directions.count(word) || word == "you" || word == "i";
   if (!known) {
-    std::vector<std::string> lemmas = verb_lemmas(word);
+    std::vector<std::string> lemmas = lemmas_at(i);
     if (auto b = WordNet::instance().base_form(word, kWordNetVerb)) lemmas.insert(lemmas.begin() + 1, *b);
     for (const std::string& l : lemmas) {
       if (auto m = verb_from_wordnet(l)) {
@@ -245,7 +253,7 @@ std::optional<Grammar::VerbMatch> Grammar::match_verb(std::size_t i, std::size_t
 
 bool Grammar::unsupported_verb(std::size_t i, std::size_t e) const {
   if (i >= e || toks_[i].kind != Token::Kind::Word) return false;
-  for (const std::string& l : verb_lemmas(words_[i]))
+  for (const std::string& l : lemmas_at(i))
     if (lex_.unsupported_verbs.count(l)) return true;
   return false;
 }
@@ -262,7 +270,7 @@ std::size_t Grammar::third_person_subject(std::size_t i, std::size_t e) const {
     if (n >= e || !lex_.subject_nouns.count(words_[n])) return 0;
     k = n + 1;
   }
-  if (k < e && is_copula(words_[k])) ++k;
+  if (k < e && lex_.is_copula(words_[k])) ++k;
   if (k >= e) return 0;
   for (int guard = 0; guard < 3 && k < e; ++guard) {
     MannerMatch mm = match_manner(lex_, words_, k);
@@ -288,7 +296,7 @@ std::optional<Grammar::VerbMatch> Grammar::motion_idiom(std::size_t i, std::size
   if (i + 1 >= e || toks_[i].kind != Token::Kind::Word) return std::nullopt;
   const TurnIdioms& t = lex_.turn_idioms;
   std::string lemma;
-  for (const std::string& l : verb_lemmas(words_[i]))
+  for (const std::string& l : lemmas_at(i))
     if (t.verbs.count(l)) lemma = l;
   if (lemma.empty()) return std::nullopt;
   std::size_t k = i + 1;
@@ -351,7 +359,7 @@ bool Grammar::starts_clause(std::size_t i, std::size_t e) const {
       i += p->second;
       continue;
     }
-    if (words_[i] == "you" || !find_agent(words_[i]).empty() || is_copula(words_[i]) || words_[i] == "instead") {
+    if (words_[i] == "you" || !find_agent(words_[i]).empty() || lex_.is_copula(words_[i]) || words_[i] == "instead") {
       ++i;
       continue;
     }
