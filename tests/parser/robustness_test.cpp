@@ -1,6 +1,6 @@
-// Arbitrary input never crashes the parser, its work stays bounded, and every
-// result prints as JSON.
-#include <chrono>
+// Arbitrary input never crashes the parser, its work stays bounded (by the
+// input cap and the step limits, asserted here; its speed is bench_parser's),
+// and every result prints as JSON.
 #include <random>
 #include <string>
 
@@ -12,8 +12,6 @@
 
 namespace vh::parser {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 class Robustness : public ::testing::Test {
  protected:
@@ -34,9 +32,6 @@ class Robustness : public ::testing::Test {
     EXPECT_NO_THROW((void)to_json(r, input).dump());
     return r;
   }
-  static double seconds_since(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  }
   world::World world_;
   Context ctx_;
   Parser parser_;
@@ -50,11 +45,9 @@ TEST_F(Robustness, EmptyAndBlankInputIsAnError) {
   }
 }
 
-TEST_F(Robustness, HundredKilobytesIsRejectedQuickly) {
+TEST_F(Robustness, HundredKilobytesIsRejectedBeforeParsing) {
   const std::string big(100 * 1024, 'a');
-  const auto t0 = Clock::now();
   ParseResult r = check(big);
-  EXPECT_LT(seconds_since(t0), 0.1);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.diagnostics[0].message.find("too long"), std::string::npos);
   std::string words;
@@ -65,9 +58,7 @@ TEST_F(Robustness, HundredKilobytesIsRejectedQuickly) {
 TEST_F(Robustness, LongestAcceptedInputIsBounded) {
   std::string s;
   while (s.size() + 22 < kMaxInputBytes) s += "walk to the table and ";
-  const auto t0 = Clock::now();
   ParseResult r = check(s);
-  EXPECT_LT(seconds_since(t0), 2.0);
   // At most 64 steps per instruction.
   EXPECT_LE(r.pars.size(), 64u);
   EXPECT_FALSE(r.ok());
@@ -76,9 +67,7 @@ TEST_F(Robustness, LongestAcceptedInputIsBounded) {
 TEST_F(Robustness, DeepNestingIsBounded) {
   std::string s = "look at the ball";
   while (s.size() + 20 < kMaxInputBytes) s += " on the table near the shelf";
-  const auto t0 = Clock::now();
   check(s);
-  EXPECT_LT(seconds_since(t0), 2.0);
   std::string parens = "walk to ";
   while (parens.size() + 2 < kMaxInputBytes) parens += "((";
   check(parens);
@@ -97,9 +86,7 @@ TEST_F(Robustness, UnknownWordsAreBounded) {
     for (int k = 0; k < n; ++k) w += static_cast<char>('a' + rng() % 26);
     s += w + " ";
   }
-  const auto t0 = Clock::now();
   ParseResult r = check(s);
-  EXPECT_LT(seconds_since(t0), 3.0);
   EXPECT_FALSE(r.ok());
 }
 

@@ -1,7 +1,6 @@
 // WordNet 3.0 fallbacks: unknown verbs reach Actionary actions through
 // synonyms, glosses and hypernyms (keeping the manner their gloss names);
 // unknown nouns reach scene categories.
-#include <chrono>
 
 #include <gtest/gtest.h>
 
@@ -104,14 +103,14 @@ TEST_F(WordNetTest, UnrelatedVerbsStayUnknown) {
   }
 }
 
-TEST_F(WordNetTest, FirstUseIsQuick) {
-  // Opening the database and the first lookups a parse needs (under CTest each
-  // test runs in its own process, so this is a cold start). Target: < 300 ms.
-  const auto t0 = std::chrono::steady_clock::now();
+// A cold start (under CTest each test runs in its own process) opens the
+// database and maps on the first parse; how long that takes is
+// bench_parser's BM_WordNetLoad, not a test's.
+TEST_F(WordNetTest, FirstUseMapsOnAColdStart) {
   ParseResult r = parser_.parse("saunter to the lamp", ctx_);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(r.ok());
-  EXPECT_LT(ms, 300.0);
+  ASSERT_EQ(r.pars.size(), 1u);
+  EXPECT_EQ(r.pars[0].action, "walk");
 }
 
 }  // namespace
