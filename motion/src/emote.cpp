@@ -176,7 +176,69 @@ Pose torso_shape(const Shape& shape) {
   return p;
 }
 
+namespace {
+
+// Where the Reaching stroke's anticipation ends and an overshoot turns back,
+// in the segment's normalised time.
+constexpr float kAnticipationEnd = 0.2f;
+constexpr float kOvershootTurn = 0.75f;
+// Full-size anticipation and overshoot, m, reached for paths of kFullPath m.
+constexpr float kSignature = 0.03f;
+constexpr float kFullPath = 0.25f;
+// Where the path's end directions are taken, as a fraction of the section.
+constexpr float kTangentStep = 0.02f;
+// The fastest a Reaching stroke's wrist goes, m/s (people's fast reaches of
+// 0.3–0.75 m peak at 1.5–3 m/s).
+constexpr float kMaxReachSpeed = 2.8f;
+// Indirect's bow, as a fraction of the chord.
+constexpr float kBow = 0.16f;
+
+}  // namespace
+
+ReachCurve ReachCurve::from(const par::Effort& effort, float path_m) {
+  const EffortElements e = effort_elements(effort);
+  ReachCurve c;
+  c.peak = std::clamp(0.46f + 0.04f * std::max(e.str, e.sud) - 0.08f * std::max(e.lgt, e.sus), 0.35f, 0.5f);
+  const float length = std::max(path_m, 1e-3f);
+  const float size = kSignature * std::min(1.0f, length / kFullPath);
+  c.anticipation = e.str * size / length;
+  c.overshoot = std::max(e.lgt, e.fre) * size / length;
+  return c;
+}
+
+float ReachCurve::base(float tp) const {
+  // Speed ∝ x² (1 - x)^b; its integral from x to 1 is F(1 - x) with
+  // F(q) = q^(b+1)/(b+1) - 2 q^(b+2)/(b+2) + q^(b+3)/(b+3), F(1) = 2 / ((b+1)(b+2)(b+3)).
+  const double x = std::clamp(static_cast<double>(tp), 0.0, 1.0);
+  const double b = 2.0 * (1.0 - peak) / peak;
+  auto f = [b](double q) {
+    const double p = std::pow(q, b + 1.0);
+    return p * (1.0 / (b + 1.0) - 2.0 * q / (b + 2.0) + q * q / (b + 3.0));
+  };
+  return static_cast<float>(1.0 - f(1.0 - x) / f(1.0));
+}
+
+float ReachCurve::peak_ratio() const {
+  const double b = 2.0 * (1.0 - peak) / peak;
+  return static_cast<float>(peak * peak * std::pow(1.0 - peak, b) * (b + 1.0) * (b + 2.0) * (b + 3.0) / 2.0);
+}
+
+float ReachCurve::s(float tp) const {
+  // Each leg (back, out, home) the same bell-shaped course, at rest where
+  // the next begins.
+  ReachCurve leg = *this;
+  leg.peak = 0.5f;
+  float x = std::clamp(tp, 0.0f, 1.0f);
+  const float start = anticipation > 0.0f ? kAnticipationEnd : 0.0f;
+  if (x < start) return -anticipation * leg.base(x / start);
+  const float turn = overshoot > 0.0f ? kOvershootTurn : 1.0f;
+  if (x <= turn) return -anticipation + (1.0f + anticipation + overshoot) * base((x - start) / (turn - start));
+  return 1.0f + overshoot * (1.0f - leg.base((x - turn) / (1.0f - turn)));
+}
+
 float default_segment_duration(float length_m) { return 0.25f + 1.1f * std::max(0.0f, length_m); }
+
+float default_reach_duration(float length_m) { return 0.35f + 0.75f * std::max(0.0f, length_m); }
 
 bool ArmMotionDef::Validate(std::string* why) const {
   auto fail = [&](const std::string& msg) {
@@ -203,12 +265,14 @@ bool ArmMotionDef::Validate(std::string* why) const {
 }
 
 ArmMotion::ArmMotion(const Skeleton& skeleton, const ArmMotionDef& def)
-    : skeleton_(skeleton), side_(def.side) {
+    : skeleton_(skeleton), side_(def.side), stroke_(def.stroke) {
   std::string why;
   if (!def.Validate(&why)) throw std::invalid_argument("ArmMotion: " + why);
   params_ = emote_params(def.effort);
   timing_ = TimingCurve::from(params_);
-  space_ = def.space.value_or(params_.space);
+  // A reach's wrist goes where it is aimed: the Reaching stroke bends its
+  // path by the bow, not through the joint-angle or elbow spaces.
+  space_ = def.space.value_or(stroke_ == Stroke::Reaching ? InterpolationSpace::EndEffector : params_.space);
   keys_ = def.keypoints;
   if (def.shape) {
     for (Keypoint& k : keys_) k.position = apply_shape(*def.shape, side_, k.position);
@@ -218,7 +282,11 @@ ArmMotion::ArmMotion(const Skeleton& skeleton, const ArmMotionDef& def)
   for (std::size_t i = 0; i < n; ++i) wrists[i] = keys_[i].position;
   spacing_.resize(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) spacing_[i] = std::max(glm::length(wrists[i + 1] - wrists[i]), 1e-4f);
-  const std::vector<Tcb> tcb{Tcb{params_.tension, 0.0f, 0.0f}};
+  // A Reaching path keeps tension 0, parameterised by chord length, so the
+  // timing curve alone sets the hand's speed (tension ±1 would slow or speed
+  // it near the keys: a stop at Direct's via points, a dip mid-way for
+  // Indirect); Space shows as Indirect's bow instead.
+  const std::vector<Tcb> tcb{Tcb{stroke_ == Stroke::Reaching ? 0.0f : params_.tension, 0.0f, 0.0f}};
   wrist_path_ = KbSpline<glm::vec3>(wrists, spacing_, tcb);
 
   // Goal-to-goal sections and their timing.
@@ -238,9 +306,36 @@ ArmMotion::ArmMotion(const Skeleton& skeleton, const ArmMotionDef& def)
       acc += spacing_[j];
     }
     sec.cumulative.push_back(1.0f);
+    if (stroke_ == Stroke::Reaching) {
+      reach_curves_.push_back(ReachCurve::from(def.effort, length));
+      // Indirect bows out and up from the chord.
+      const glm::vec3 chord = wrists[i] - wrists[first];
+      const float cl = glm::length(chord);
+      const float ind = effort_elements(def.effort).ind;
+      glm::vec3 bow(0.0f);
+      if (cl > 1e-4f && ind > 0.0f) {
+        const glm::vec3 u = chord / cl;
+        const glm::vec3 up_out(side_ == Side::Left ? 0.6f : -0.6f, 0.8f, 0.0f);
+        glm::vec3 n = up_out - glm::dot(up_out, u) * u;
+        if (glm::length(n) < 1e-3f) n = glm::vec3(0.0f, 0.0f, 1.0f) - u.z * u;
+        bow = kBow * ind * cl * glm::normalize(n);
+      }
+      bows_.push_back(bow);
+    }
     sections_.push_back(std::move(sec));
-    const float neutral = keys_[i].duration > 0.0f ? keys_[i].duration : default_segment_duration(length);
-    segment_start_.push_back(segment_start_.back() + neutral * scale);
+    const float neutral = keys_[i].duration > 0.0f    ? keys_[i].duration
+                          : stroke_ == Stroke::Reaching ? default_reach_duration(length)
+                                                        : default_segment_duration(length);
+    float seconds = neutral * scale;
+    if (stroke_ == Stroke::Reaching) {
+      // However quick the manner, a reach stays under kMaxReachSpeed.
+      const ReachCurve& c = reach_curves_.back();
+      const float legs = (1.0f - (c.anticipation > 0.0f ? kAnticipationEnd : 0.0f)) *
+                         (c.overshoot > 0.0f ? kOvershootTurn : 1.0f);
+      seconds = std::max(seconds, c.peak_ratio() * length * (1.0f + c.anticipation + c.overshoot) /
+                                      (kMaxReachSpeed * legs));
+    }
+    segment_start_.push_back(segment_start_.back() + seconds);
     first = i;
   }
 
@@ -291,6 +386,26 @@ glm::vec3 ArmMotion::path_point(const KbSpline<glm::vec3>& spline, const Section
   return spline.eval(sec.first_key + j, u);
 }
 
+glm::vec3 ArmMotion::wrist_point(std::size_t section, float s) const {
+  if (stroke_ != Stroke::Reaching) return path_point(wrist_path_, sections_[section], s);
+  // Anticipation backs straight away from where the path sets off and
+  // overshoot runs straight on the way it arrives, s × the path's length.
+  const Section& sec = sections_[section];
+  if (s < 0.0f || s > 1.0f) {
+    const bool before = s < 0.0f;
+    const glm::vec3 end = wrist_path_.key(before ? sec.first_key : sec.last_key);
+    const glm::vec3 near = path_point(wrist_path_, sec, before ? kTangentStep : 1.0f - kTangentStep);
+    const glm::vec3 d = before ? near - end : end - near;
+    const float len = glm::length(d);
+    if (len < 1e-7f) return end;
+    return end + (before ? s : s - 1.0f) * (len / kTangentStep) * (d / len);
+  }
+  // sin² leaves the path tangent to the chord at both ends, so the bow adds no
+  // speed where the hand starts, stops or runs on past the goal.
+  const float bow = std::sin(kPi * s);
+  return path_point(wrist_path_, sec, s) + bows_[section] * (bow * bow);
+}
+
 glm::vec4 ArmMotion::angle_point(const Section& sec, float s) const {
   if (s < 0.0f) return 2.0f * angle_path_.key(sec.first_key) - angle_point(sec, std::min(-s, 1.0f));
   if (s > 1.0f) return 2.0f * angle_path_.key(sec.last_key) - angle_point(sec, std::max(2.0f - s, 0.0f));
@@ -313,7 +428,7 @@ ArmSample ArmMotion::evaluate(float t) const {
   const float len = segment_start_[k + 1] - segment_start_[k];
   const float tp = len > 0.0f ? std::clamp((tc - segment_start_[k]) / len, 0.0f, 1.0f) : 1.0f;
   const Section& sec = sections_[k];
-  const float s = timing_.s(tp);
+  const float s = stroke_ == Stroke::Reaching ? reach_curves_[k].s(tp) : timing_.s(tp);
   out.segment = static_cast<int>(k);
   out.tn = tp;
   out.s = s;
@@ -330,7 +445,7 @@ ArmSample ArmMotion::evaluate(float t) const {
   switch (space_) {
     case InterpolationSpace::EndEffector:
     case InterpolationSpace::ElbowPosition: {
-      const glm::vec3 target = path_point(wrist_path_, sec, s);
+      const glm::vec3 target = wrist_point(k, s);
       float swivel = swivel_at(sec, s);
       if (space_ == InterpolationSpace::ElbowPosition) {
         swivel = swivel_of(side_, target, path_point(elbow_path_, sec, s));

@@ -31,6 +31,34 @@
 //   elbow displ.  d sin(2π tn)                       added to the swivel angle
 //   torso squash  1 + squash sin(π tn^1.6)           chest scale (breath)
 // Mirrored for the right arm. Every joint is clamped to its limits.
+//
+// Two strokes (ArmMotionDef::stroke). Expressive is EMOTE's interpolant as
+// above: strikes and gestures (a Sudden punch ends near 5 m/s). Reaching keeps
+// a reach, grasp, place or hand-over within the human envelope (Jeannerod
+// 1984, Marteniuk et al. 1987: bell-shaped speed, peak at 35–50 % of the
+// movement, a smooth stop) and makes Effort's signatures visible there:
+//   s(tp) = -a B₀.₅(tp / 0.2)                       back (Strong), then
+//           -a + (1 + a + o) B((tp - t₀) / (t₁ - t₀)) the stroke, out to 1 + o,
+//           1 + o (1 - B₀.₅((tp - 0.75) / 0.25))      and home (Light, Free);
+//           t₀ = 0.2 with anticipation (else 0), t₁ = 0.75 with overshoot
+//           (else 1): each leg starts and ends at rest
+//   B          speed ∝ tp² (1 - tp)^b, b = 2 (1 - pk) / pk: minimum jerk at
+//              pk = 0.5 (B₀.₅), the peak at pk, zero speed and acceleration at
+//              both ends
+//   pk         0.46 + 0.04 max(str, sud) - 0.08 max(lgt, sus), in [0.38, 0.5]
+//   a, o       anticipation 0.03 m × str, overshoot 0.03 m × max(lgt, fre),
+//              as fractions of the segment's path (both shrink for paths
+//              under 0.25 m); below 0 the wrist backs straight away from
+//              where the path sets off, above 1 it runs straight on the way
+//              the path arrives
+//   bow        the wrist path bows out and up from the chord by
+//              0.16 × ind × chord length × sin²(π s)
+// The path keeps tension 0 (chord-length parameterised: the timing curve
+// alone sets the speed). The wrist follows it in end-effector space (the bow, not the
+// interpolation space, curves it; ArmMotionDef::space still overrides), and a
+// segment with no duration of its own takes default_reach_duration.
+// Effort's speed scales durations as for Expressive, but no segment is so
+// short that the wrist's peak would pass 2.8 m/s.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -123,6 +151,23 @@ Pose torso_shape(const Shape& shape);
 
 constexpr float kDefaultSwivel = 0.4f;  // radians: elbow a little out from its lowest
 
+// See "Two strokes" above.
+enum class Stroke : std::uint8_t { Expressive, Reaching };
+
+// The Reaching stroke's time course within one goal-to-goal segment, from
+// the Effort and the segment's path length (m): normalised time tp in [0, 1]
+// → path parameter s (s(0) = 0, s(1) = 1; below 0 anticipation, above 1
+// overshoot).
+struct ReachCurve {
+  float peak = 0.46f;         // pk, fraction of the segment at peak speed
+  float anticipation = 0.0f;  // a, fraction of the path
+  float overshoot = 0.0f;     // o, fraction of the path past the goal
+  static ReachCurve from(const par::Effort& effort, float path_m);
+  float base(float tp) const;  // B: 0 → 1, monotone
+  float peak_ratio() const;    // B's peak speed over its mean (1.875 at pk = 0.5)
+  float s(float tp) const;
+};
+
 struct Keypoint {
   glm::vec3 position{0.0f};  // wrist, metres, shoulder frame (+X left, +Y up, +Z forward)
   bool goal = true;          // goal keypoints end timed segments; via points shape the path
@@ -134,6 +179,10 @@ struct Keypoint {
 // when a keypoint gives none: 0.25 s + 1.1 s/m (a linear Fitts-style fit to
 // unhurried reaches: 0.4 m ≈ 0.7 s).
 float default_segment_duration(float length_m);
+// The same for the Reaching stroke: 0.35 s + 0.75 s/m, people's transport of
+// 0.3–0.5 m in 0.6–0.75 s unhurried (Jeannerod 1984; Marteniuk et al. 1987:
+// 0.6–1.2 s over the range of accuracy), 0.75 m in 0.9 s.
+float default_reach_duration(float length_m);
 
 // What to animate: ozz-style parameters with defaults, checked by Validate().
 struct ArmMotionDef {
@@ -143,6 +192,7 @@ struct ArmMotionDef {
   std::optional<Shape> shape;       // keypoint modifier, off by default
   std::optional<InterpolationSpace> space;  // overrides the Effort's choice
   float tempo = 1.0f;               // extra duration scale, > 0
+  Stroke stroke = Stroke::Expressive;
   // On failure and when why is given, says what is wrong.
   bool Validate(std::string* why = nullptr) const;
 };
@@ -173,6 +223,7 @@ class ArmMotion {
   const EmoteParams& params() const { return params_; }
   const TimingCurve& timing() const { return timing_; }
   InterpolationSpace space() const { return space_; }
+  Stroke stroke() const { return stroke_; }
   Side side() const { return side_; }
   // The keypoints after the Shape modifier.
   const std::vector<Keypoint>& keypoints() const { return keys_; }
@@ -191,6 +242,8 @@ class ArmMotion {
     std::vector<float> cumulative;           // spacing fractions at each interval start
   };
   glm::vec3 path_point(const KbSpline<glm::vec3>& spline, const Section& sec, float s) const;
+  // The wrist's path point with the section's bow added (Reaching).
+  glm::vec3 wrist_point(std::size_t section, float s) const;
   glm::vec4 angle_point(const Section& sec, float s) const;
   float swivel_at(const Section& sec, float s) const;
 
@@ -201,6 +254,9 @@ class ArmMotion {
   InterpolationSpace space_;
   std::vector<Keypoint> keys_;
   std::vector<Section> sections_;
+  std::vector<ReachCurve> reach_curves_;  // Reaching: one per section
+  std::vector<glm::vec3> bows_;           // Reaching: each section's bow, m (0 unless Indirect)
+  Stroke stroke_ = Stroke::Expressive;
   std::vector<float> segment_start_;  // seconds; size = sections + 1
   KbSpline<glm::vec3> wrist_path_;
   KbSpline<glm::vec3> elbow_path_;   // ElbowPosition space
