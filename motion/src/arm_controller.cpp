@@ -16,6 +16,7 @@ constexpr float kApproach = 0.08f;     // metres short of the target for the app
 constexpr float kPlaceClearance = 0.03f;  // metres above a placing spot
 constexpr float kGiveHold = 0.4f;      // seconds the hand is held out before the hand-over
 constexpr float kGiveReach = 0.85f;    // fraction of full reach when giving
+constexpr float kGripDwell = 0.15f;    // neutral seconds the hand rests at a grasp or touch
 
 float arm_reach(const Skeleton& s, Side side) {
   const ArmJoints j = arm_joints(side);
@@ -77,6 +78,7 @@ ArmPlan ArmController::begin(const WorldPose& now, ArmAction action, ArmMotionDe
   t_ = 0.0f;
   contact_now_ = false;
   contact_t_ = -1.0f;
+  leave_t_ = -1.0f;
   if (contact_key) {
     // The contact time is the start of the segment after the contact goal.
     int goal_index = 0;
@@ -84,6 +86,12 @@ ArmPlan ArmController::begin(const WorldPose& now, ArmAction action, ArmMotionDe
       if (def.keypoints[static_cast<std::size_t>(k)].goal) ++goal_index;
     }
     contact_t_ = motion_->segment_start(goal_index);
+    // A goal at the same place next is the hand resting there.
+    const std::size_t k = static_cast<std::size_t>(*contact_key);
+    leave_t_ = contact_t_;
+    if (k + 1 < def.keypoints.size() && def.keypoints[k + 1].goal &&
+        glm::length(def.keypoints[k + 1].position - def.keypoints[k].position) < 1e-4f)
+      leave_t_ = motion_->segment_start(goal_index + 1);
   }
   fade_at_end_ = fade_at_end;
   fade_from_ = -1.0f;
@@ -93,41 +101,49 @@ ArmPlan ArmController::begin(const WorldPose& now, ArmAction action, ArmMotionDe
 }
 
 ArmPlan ArmController::reach(const WorldPose& now, const glm::vec3& target, const par::Effort& effort,
-                             ReachEnd end) {
-  const glm::vec3 goal = to_shoulder(now, target);
+                             ReachEnd end, const WorldPose* at_contact) {
+  const glm::vec3 goal = to_shoulder(at_contact ? *at_contact : now, target);
   ArmMotionDef def;
   def.effort = effort;
+  def.stroke = Stroke::Reaching;
   def.keypoints.push_back(key_at(glm::vec3(0.0f)));
   const float d = glm::length(goal);
   if (d > kApproach * 2.0f) def.keypoints.push_back(key_at(goal * ((d - kApproach) / d), false));
   def.keypoints.push_back(key_at(goal));
   const int contact = static_cast<int>(def.keypoints.size()) - 1;
+  // The hand rests on what it reached while the grip closes before it leaves.
+  if (end != ReachEnd::Hold) def.keypoints.push_back(key_at(goal, true, kGripDwell));
   if (end == ReachEnd::Carry) def.keypoints.push_back(key_at(carry_wrist(skeleton_, side_)));
   if (end == ReachEnd::Retract) def.keypoints.push_back(key_at(rest_wrist(skeleton_, side_)));
   return begin(now, end == ReachEnd::Carry ? ArmAction::Grasp : ArmAction::Reach, def, contact, goal,
                end == ReachEnd::Retract);
 }
 
-ArmPlan ArmController::grasp(const WorldPose& now, const glm::vec3& object, const par::Effort& effort) {
-  return reach(now, object, effort, ReachEnd::Carry);
+ArmPlan ArmController::grasp(const WorldPose& now, const glm::vec3& object, const par::Effort& effort,
+                             const WorldPose* at_contact) {
+  return reach(now, object, effort, ReachEnd::Carry, at_contact);
 }
 
-ArmPlan ArmController::place(const WorldPose& now, const glm::vec3& spot, const par::Effort& effort) {
-  const glm::vec3 above = to_shoulder(now, spot + glm::vec3(0.0f, kPlaceClearance, 0.0f));
+ArmPlan ArmController::place(const WorldPose& now, const glm::vec3& spot, const par::Effort& effort,
+                             const WorldPose* at_contact) {
+  const glm::vec3 above = to_shoulder(at_contact ? *at_contact : now, spot + glm::vec3(0.0f, kPlaceClearance, 0.0f));
   ArmMotionDef def;
   def.effort = effort;
+  def.stroke = Stroke::Reaching;
   def.keypoints = {key_at(glm::vec3(0.0f)), key_at(above + glm::vec3(0.0f, 0.08f, 0.0f), false), key_at(above),
                    key_at(rest_wrist(skeleton_, side_))};
   return begin(now, ArmAction::Place, def, 2, above, true);
 }
 
-ArmPlan ArmController::give(const WorldPose& now, const glm::vec3& recipient, const par::Effort& effort) {
-  glm::vec3 toward = to_shoulder(now, recipient);
+ArmPlan ArmController::give(const WorldPose& now, const glm::vec3& recipient, const par::Effort& effort,
+                            const WorldPose* at_contact) {
+  glm::vec3 toward = to_shoulder(at_contact ? *at_contact : now, recipient);
   const float limit = kGiveReach * arm_reach(skeleton_, side_);
   const float d = glm::length(toward);
   if (d > limit) toward *= limit / d;
   ArmMotionDef def;
   def.effort = effort;
+  def.stroke = Stroke::Reaching;
   def.keypoints = {key_at(glm::vec3(0.0f)), key_at(toward), key_at(toward, true, kGiveHold),
                    key_at(rest_wrist(skeleton_, side_))};
   return begin(now, ArmAction::Give, def, 2, toward, true);

@@ -5,11 +5,17 @@
 // front whether its goal is within reach (so a task can walk closer first),
 // flags the tick the hand arrives at its contact point (so a task can attach
 // or release the object), and fades its layer out after returning to rest.
-// Targets are world points; the motion is laid out in the shoulder frame at
-// the start, so the body should stand still while the arm moves.
+// Targets are world points. Reaches, grasps, places and gives use the
+// Reaching stroke (emote.h: the human envelope), gestures the Expressive one.
+// The motion starts from the hand where it is, in the shoulder frame of now,
+// and its goal is laid out in the shoulder frame the body will have at
+// contact (`at_contact`, default now): the trunk may still turn and bend while
+// the arm moves (as people's does), as long as it has its contact posture by
+// the contact.
 //
 // Nod and head shake are head gestures (HeadGesture below), additive on the
 // Neck and Head.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 
@@ -46,19 +52,30 @@ class ArmController {
   // `now` is the agent's current world pose (forward_kinematics of the pose
   // the controller's layer was last written into, or of the base pose).
   ArmPlan reach(const WorldPose& now, const glm::vec3& target, const par::Effort& effort,
-                ReachEnd end = ReachEnd::Hold);
+                ReachEnd end = ReachEnd::Hold, const WorldPose* at_contact = nullptr);
   // Reach to the object, contact (close the hand), bring it to the carry pose.
-  ArmPlan grasp(const WorldPose& now, const glm::vec3& object, const par::Effort& effort);
+  ArmPlan grasp(const WorldPose& now, const glm::vec3& object, const par::Effort& effort,
+                const WorldPose* at_contact = nullptr);
   // From wherever the hand is (usually carrying) to 3 cm above the spot,
   // contact (release), then back to rest.
-  ArmPlan place(const WorldPose& now, const glm::vec3& spot, const par::Effort& effort);
+  ArmPlan place(const WorldPose& now, const glm::vec3& spot, const par::Effort& effort,
+                const WorldPose* at_contact = nullptr);
   // Hold the object out toward the recipient's hand (at most 85% of reach),
   // contact (hand over) after 0.4 s there, then back to rest.
-  ArmPlan give(const WorldPose& now, const glm::vec3& recipient, const par::Effort& effort);
+  ArmPlan give(const WorldPose& now, const glm::vec3& recipient, const par::Effort& effort,
+               const WorldPose* at_contact = nullptr);
+  // Seconds from the start of the primitive under way to its contact (0 if
+  // none), and to when the hand leaves the contact point after resting there
+  // (the contact time if it does not rest).
+  float contact_time() const { return std::max(contact_t_, 0.0f); }
+  float leave_time() const { return std::max(leave_t_, contact_time()); }
+  // Seconds since the primitive under way started.
+  float time() const { return t_; }
   // A data gesture (point_at, wave, ...); target is a world point for those that need one.
   ArmPlan gesture(const WorldPose& now, const Gesture& g, const par::Effort& effort,
                   std::optional<glm::vec3> target = std::nullopt);
   // Fades the layer out from wherever the arm is (an interrupted task).
+  // The fade is linear in weight(); the pose job eases it (pose_job.h).
   void release(float fade_s = 0.3f);
 
   // Advances the primitive by dt seconds (> 0).
@@ -87,6 +104,7 @@ class ArmController {
   std::optional<ArmMotion> motion_;
   float t_ = 0.0f;
   float contact_t_ = -1.0f;
+  float leave_t_ = -1.0f;
   bool contact_now_ = false;
   bool fade_at_end_ = false;
   float fade_s_ = 0.3f;
