@@ -42,6 +42,101 @@ void apply_lean(Pose& pose, float lean) {
     pose.rotation[index(j)] = pose.rotation[index(j)] * spine;
 }
 
+namespace {
+
+// Most the knees soften (hip-to-ankle distance below the leg's length) in a
+// full lean, and the lean at which they have: about 20° of knee flexion.
+constexpr float kSoftKnee = 0.015f;
+constexpr float kSoftKneeLean = 0.5f;
+// The pelvis takes back this share of the centre of mass's forward travel in
+// a bend: the rest carries it toward the balls of the feet, as a person
+// leaning over a table shifts weight forward, well inside the support.
+constexpr float kBalanceShare = 0.6f;
+// Passes of the pelvis shift (each moves the pelvis by what is left of the
+// centre of mass's shift; the legs' share makes it converge geometrically).
+constexpr int kBalancePasses = 3;
+
+// Centre of mass of trunk, head and legs (Winter, Table 4.1: mass fractions
+// and centre positions from the proximal joint), world frame.
+glm::vec3 body_centre(const WorldPose& w) {
+  struct Seg {
+    Joint a, b;
+    float mass, along;
+  };
+  static constexpr Seg kSegs[] = {
+      {Joint::Hips, Joint::Neck, 0.497f, 0.5f},         {Joint::Neck, Joint::Head, 0.081f, 1.0f},
+      {Joint::LeftUpLeg, Joint::LeftLeg, 0.1f, 0.433f},  {Joint::RightUpLeg, Joint::RightLeg, 0.1f, 0.433f},
+      {Joint::LeftLeg, Joint::LeftFoot, 0.0465f, 0.433f}, {Joint::RightLeg, Joint::RightFoot, 0.0465f, 0.433f},
+  };
+  glm::vec3 sum{0.0f};
+  float mass = 0.0f;
+  for (const Seg& s : kSegs) {
+    const glm::vec3 a = w.position[index(s.a)], b = w.position[index(s.b)];
+    sum += s.mass * (a + s.along * (b - a));
+    mass += s.mass;
+  }
+  return sum / mass;
+}
+
+}  // namespace
+
+float eased_weight(float w) {
+  const float x = std::clamp(w, 0.0f, 1.0f);
+  return x * x * (3.0f - 2.0f * x);
+}
+
+void apply_bend(const Skeleton& s, Pose& p, float lean, float crouch, std::array<float, 2> hang) {
+  if (lean <= 0.0f && crouch <= 0.0f) return;
+  WorldPose upright;
+  forward_kinematics(s, p, upright);
+  glm::vec3 fwd = upright.orientation[index(Joint::Hips)] * glm::vec3(0.0f, 0.0f, 1.0f);
+  fwd.y = 0.0f;
+  fwd = glm::length(fwd) > 1e-6f ? glm::normalize(fwd) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const glm::vec3 centre = body_centre(upright);
+  p.root.y -= crouch;
+  apply_lean(p, lean);
+  const float stretch = 1.0f - kSoftKnee * std::min(1.0f, lean / kSoftKneeLean);
+  struct Leg {
+    Side side;
+    Joint hip, knee, ankle;
+  };
+  constexpr Leg kLegs[] = {{Side::Left, Joint::LeftUpLeg, Joint::LeftLeg, Joint::LeftFoot},
+                           {Side::Right, Joint::RightUpLeg, Joint::RightLeg, Joint::RightFoot}};
+  WorldPose bent;
+  forward_kinematics(s, p, bent);
+  const float forward_travel = glm::dot(body_centre(bent) - centre, fwd);
+  for (int pass = 0; pass < kBalancePasses; ++pass) {
+    forward_kinematics(s, p, bent);
+    // Back by the pelvis's share of what the centre of mass has moved forward
+    // (the first pass measures it with the legs as they were).
+    p.root -= fwd * (glm::dot(body_centre(bent) - centre, fwd) - (1.0f - kBalanceShare) * forward_travel);
+    forward_kinematics(s, p, bent);
+    // Down as far as the legs need to reach the feet with the knees soft.
+    float drop = 0.0f;
+    for (const Leg& l : kLegs) {
+      const float len = stretch * (glm::length(s.offset[index(l.knee)]) + glm::length(s.offset[index(l.ankle)]));
+      const glm::vec3 d = upright.position[index(l.ankle)] - bent.position[index(l.hip)];
+      const float across = d.x * d.x + d.z * d.z;
+      const float height = len * len > across ? std::sqrt(len * len - across) : 0.0f;
+      drop = std::max(drop, -d.y - height);
+    }
+    p.root.y -= drop;
+    forward_kinematics(s, p, bent);
+    for (const Leg& l : kLegs)
+      solve_leg(s, l.side, bent, upright.position[index(l.ankle)], 0.0f, p, upright.orientation[index(l.ankle)]);
+  }
+  forward_kinematics(s, p, bent);
+  // A free arm hangs: its upper arm keeps the world orientation it had upright.
+  for (Side side : {Side::Left, Side::Right}) {
+    const float h = std::clamp(hang[static_cast<std::size_t>(side)], 0.0f, 1.0f);
+    if (h <= 0.0f) continue;
+    const ArmJoints j = arm_joints(side);
+    const glm::quat hung =
+        glm::conjugate(bent.orientation[index(j.clavicle)]) * upright.orientation[index(j.shoulder)];
+    p.rotation[index(j.shoulder)] = glm::slerp(p.rotation[index(j.shoulder)], hung, h);
+  }
+}
+
 bool PoseJob::Validate() const {
   if (!skeleton || !gait || !pose || !world_pose) return false;
   for (float v : {root.x, root.y, root.z, heading, lean, crouch, head_yaw, head_pitch, eye_yaw, eye_pitch})
@@ -60,31 +155,18 @@ bool PoseJob::Run() const {
   p.rotation[index(Joint::Hips)] = glm::angleAxis(heading, glm::vec3(0, 1, 0));
   p.rotation[index(Joint::LeftArm)] = glm::angleAxis(-kArmsDown, glm::vec3(0, 0, 1));
   p.rotation[index(Joint::RightArm)] = glm::angleAxis(kArmsDown, glm::vec3(0, 0, 1));
-  auto layer_weight = [&](const ArmLayer& l) { return l.arm ? l.weight : 0.0f; };
+  auto layer_weight = [&](const ArmLayer& l) { return l.arm && l.arm->active() ? eased_weight(l.weight) : 0.0f; };
+  const std::array<float, 2> w{layer_weight(arms[0]), layer_weight(arms[1])};
   // An arm busy with a task takes over from the gait's arm swing.
-  const float arm_busy = std::max(layer_weight(arms[0]), layer_weight(arms[1]));
-  gait->apply(p, 1.0f - arm_busy);
+  gait->apply(p, 1.0f - std::max(w[0], w[1]));
   for (Side side : {Side::Left, Side::Right}) {
-    const ArmLayer& l = arms[static_cast<std::size_t>(side)];
-    if (!l.arm || !l.arm->active()) continue;
+    const std::size_t i = static_cast<std::size_t>(side);
+    if (w[i] <= 0.0f) continue;
     Pose layer = p;
-    l.arm->write(layer);
-    blend_pose(p, layer, JointMask::arm(side), l.weight);
+    arms[i].arm->write(layer);
+    blend_pose(p, layer, JointMask::arm(side), w[i]);
   }
-  if (lean > 0.0f || crouch > 0.0f) {
-    // Bend: lower the pelvis and tip it forward, with the feet kept where the
-    // gait put them by leg IK.
-    WorldPose feet;
-    forward_kinematics(s, p, feet);
-    p.root.y -= crouch;
-    apply_lean(p, lean);
-    WorldPose bent;
-    forward_kinematics(s, p, bent);
-    for (Side side : {Side::Left, Side::Right}) {
-      Joint ankle = side == Side::Left ? Joint::LeftFoot : Joint::RightFoot;
-      solve_leg(s, side, bent, feet.position[index(ankle)], 0.0f, p, feet.orientation[index(ankle)]);
-    }
-  }
+  apply_bend(s, p, lean, crouch, {1.0f - w[0], 1.0f - w[1]});
   p.rotation[index(Joint::Neck)] = yaw_pitch(kNeckShare * head_yaw, kNeckShare * head_pitch);
   p.rotation[index(Joint::Head)] = yaw_pitch((1 - kNeckShare) * head_yaw, (1 - kNeckShare) * head_pitch);
   if (head_gesture) add_pose(p, head_gesture->delta(), JointMask::head(), 1.0f);

@@ -1,5 +1,6 @@
 #include "vh/motion/pose_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -63,20 +64,88 @@ TEST(PoseJob, StandsOverTheRootFacingTheHeading) {
   EXPECT_GT(toes.x - ankles.x, 0.05f);  // the feet point along +X
 }
 
-// A bend lowers and tips the trunk while the feet stay planted (leg IK), and
-// brings the head forward of the feet.
-TEST(PoseJob, BendKeepsTheFeetAndBringsTheHeadForward) {
+// A bend lowers and tips the trunk while the feet stay planted (leg IK) and
+// brings the head forward; the pelvis moves back so that the centre of mass
+// (whole body, arms included, Winter's segment masses, computed here from the
+// joints) stays over the feet, and the knees bend (Stapley et al. 1999).
+glm::vec3 whole_body_centre(const WorldPose& w) {
+  struct Seg {
+    Joint a, b;
+    float mass, along;
+  };
+  const Seg segs[] = {
+      {Joint::Hips, Joint::Neck, 0.497f, 0.5f},             {Joint::Neck, Joint::Head, 0.081f, 1.0f},
+      {Joint::LeftArm, Joint::LeftForeArm, 0.028f, 0.436f}, {Joint::RightArm, Joint::RightForeArm, 0.028f, 0.436f},
+      {Joint::LeftForeArm, Joint::LeftHand, 0.022f, 0.6f},  {Joint::RightForeArm, Joint::RightHand, 0.022f, 0.6f},
+      {Joint::LeftUpLeg, Joint::LeftLeg, 0.1f, 0.433f},     {Joint::RightUpLeg, Joint::RightLeg, 0.1f, 0.433f},
+      {Joint::LeftLeg, Joint::LeftFoot, 0.061f, 0.5f},      {Joint::RightLeg, Joint::RightFoot, 0.061f, 0.5f},
+  };
+  glm::vec3 sum{0.0f};
+  float m = 0.0f;
+  for (const Seg& s : segs) {
+    sum += s.mass * (w.position[index(s.a)] + s.along * (w.position[index(s.b)] - w.position[index(s.a)]));
+    m += s.mass;
+  }
+  return sum / m;
+}
+
+float knee_flexion(const WorldPose& w, Joint hip, Joint knee, Joint ankle) {
+  const glm::vec3 thigh = glm::normalize(w.position[index(knee)] - w.position[index(hip)]);
+  const glm::vec3 shank = glm::normalize(w.position[index(ankle)] - w.position[index(knee)]);
+  return std::acos(std::clamp(glm::dot(thigh, shank), -1.0f, 1.0f));
+}
+
+TEST(PoseJob, BendKeepsTheFeetAndTheBalance) {
   Rig r;
   ASSERT_TRUE(r.job().Run());
   const glm::vec3 left = r.at(Joint::LeftFoot), right = r.at(Joint::RightFoot), head = r.at(Joint::Head);
+  const glm::vec3 hips = r.at(Joint::Hips), centre = whole_body_centre(r.world);
+  const float deg = kPi / 180.0f;
+  for (float lean : {0.3f, 0.6f, 0.9f}) {
+    PoseJob j = r.job();
+    j.lean = lean;
+    j.crouch = 0.15f;
+    ASSERT_TRUE(j.Run());
+    EXPECT_LT(glm::length(r.at(Joint::LeftFoot) - left), 0.01f);
+    EXPECT_LT(glm::length(r.at(Joint::RightFoot) - right), 0.01f);
+    EXPECT_GT(r.at(Joint::Head).z - head.z, 0.2f * lean);
+    EXPECT_LT(r.at(Joint::Head).y, head.y - 0.15f);
+    // The pelvis goes back and the centre of mass stays over the feet: behind
+    // the balls of the feet, within 8 cm of where it stood.
+    EXPECT_LT(r.at(Joint::Hips).z, hips.z - 0.1f * lean) << lean;
+    const float com = whole_body_centre(r.world).z;
+    EXPECT_NEAR(com, centre.z, 0.08f) << lean;
+    EXPECT_LT(com, std::min(r.at(Joint::LeftToeBase).z, r.at(Joint::RightToeBase).z)) << lean;
+    EXPECT_GT(knee_flexion(r.world, Joint::LeftUpLeg, Joint::LeftLeg, Joint::LeftFoot), 15.0f * deg);
+  }
+  // A lean alone softens the knees: bent, not locked.
   PoseJob j = r.job();
-  j.lean = 0.6f;
-  j.crouch = 0.15f;
+  j.lean = 0.7f;
   ASSERT_TRUE(j.Run());
-  EXPECT_LT(glm::length(r.at(Joint::LeftFoot) - left), 0.01f);
-  EXPECT_LT(glm::length(r.at(Joint::RightFoot) - right), 0.01f);
-  EXPECT_GT(r.at(Joint::Head).z - head.z, 0.2f);
-  EXPECT_LT(r.at(Joint::Head).y, head.y - 0.15f);
+  const float knee = knee_flexion(r.world, Joint::RightUpLeg, Joint::RightLeg, Joint::RightFoot);
+  EXPECT_GT(knee, 10.0f * deg);
+  EXPECT_LT(knee, 35.0f * deg);
+}
+
+// The free arm hangs through a bend; an arm with a task bends with the trunk.
+TEST(PoseJob, TheFreeArmHangs) {
+  Rig r;
+  ASSERT_TRUE(r.job().Run());
+  const auto arm_dir = [&](Joint sh, Joint wr) { return glm::normalize(r.at(wr) - r.at(sh)); };
+  const glm::vec3 upright = arm_dir(Joint::LeftArm, Joint::LeftForeArm);
+  PoseJob j = r.job();
+  j.lean = 0.8f;
+  ASSERT_TRUE(j.Run());
+  EXPECT_GT(glm::dot(arm_dir(Joint::LeftArm, Joint::LeftForeArm), upright), std::cos(0.05f));
+}
+
+TEST(PoseJob, LayerWeightsAreEased) {
+  EXPECT_FLOAT_EQ(eased_weight(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(eased_weight(1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(eased_weight(0.5f), 0.5f);
+  // Zero slope at both ends: a fade at a constant rate starts and ends at rest.
+  EXPECT_LT(eased_weight(0.01f), 0.001f);
+  EXPECT_GT(eased_weight(0.99f), 0.999f);
 }
 
 // The gaze's head share turns the head (Neck and Head together) by its yaw,

@@ -3,8 +3,9 @@
 // runtime's pose stage runs (as ozz's SamplingJob: fill the inputs, Validate(),
 // Run() into the caller's output). The order is fixed: standing with the arms
 // relaxed and facing the heading; the gait's legs, pelvis and arm swing; each
-// arm's task layer, blended by its weight; the bend (lean and crouch, the feet
-// kept where the gait put them by leg IK); the gaze's head share over Neck and
+// arm's task layer, blended by its eased weight; the bend (lean and crouch,
+// the feet kept where the gait put them, the pelvis back over the feet, the
+// free arms hanging: apply_bend); the gaze's head share over Neck and
 // Head; the head gesture; the eyes; every joint but the Hips held to its
 // limits; forward kinematics.
 #include <array>
@@ -19,11 +20,31 @@ namespace vh::motion {
 // keep their place), the rest spread over the spine.
 void apply_lean(Pose& pose, float lean);
 
+// The whole-body bend of a person reaching down or across (Kaminski et al.
+// 1995; Stapley et al. 1999): the trunk pitches forward by `lean` radians
+// (apply_lean), the pelvis drops by `crouch` metres and moves back along the
+// facing by 60 % of how far the bend alone would carry the centre
+// of mass of trunk, head and legs forward (Winter's segment masses; the arms
+// left out, so the bend does not depend on what they do): the weight shifts
+// a little toward the balls of the feet and stays well inside them; the
+// knees bend as the lowered, shifted pelvis needs them to, softening by up to
+// 1.5 % of the leg's length as the lean grows (≈ 20° at 0.5 rad); the feet stay where they were by leg IK. hang[side] in
+// [0, 1] is how far each arm keeps its world orientation through the bend
+// (1: it hangs as it did upright, 0: it bends with the trunk, as an arm
+// doing a task does). Nothing changes when lean and crouch are both 0.
+void apply_bend(const Skeleton& skeleton, Pose& pose, float lean, float crouch,
+                std::array<float, 2> hang = {1.0f, 1.0f});
+
+// A layer's weight as it is blended: smoothstep w²(3 - 2w), so that a layer
+// fading in or out at a constant rate starts and ends at rest.
+float eased_weight(float w);
+
 struct PoseJob {
   // One arm's task layer (by Side: Left, Right).
   struct ArmLayer {
     const ArmController* arm = nullptr;  // null or inactive: no layer
     float weight = 0.0f;                 // [0, 1]: the arm's own weight × how far it has faded in
+                                         // (linear; blended through eased_weight)
   };
 
   // Inputs. The skeleton and gait must outlive Run().
