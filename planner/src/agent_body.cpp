@@ -55,26 +55,62 @@ std::optional<Hand> AgentBody::holding(world::ObjectId object) const {
 }
 
 std::optional<AgentBody::Posture> AgentBody::posture_to_reach(Hand h, const glm::vec3& target) const {
+  return posture_to_reach(h, target, root, heading, kMaxLean);
+}
+
+motion::WorldPose AgentBody::stance(const glm::vec3& at, float facing, Posture posture) const {
+  motion::Gait standing(skeleton);
+  standing.reset(at, facing);
+  motion::Pose p;
+  motion::WorldPose w;
+  motion::PoseJob job;
+  job.skeleton = &skeleton;
+  job.root = at;
+  job.heading = facing;
+  job.gait = &standing;
+  job.lean = std::max(posture.lean, 0.0f);
+  job.crouch = std::max(posture.crouch, 0.0f);
+  job.pose = &p;
+  job.world_pose = &w;
+  job.Run();
+  return w;
+}
+
+std::optional<AgentBody::Posture> AgentBody::posture_to_reach(Hand h, const glm::vec3& target, const glm::vec3& at,
+                                                              float facing, float max_lean,
+                                                              float max_crouch) const {
   using motion::Joint;
-  Joint shoulder = h == Hand::Left ? Joint::LeftArm : Joint::RightArm;
-  Joint fore = h == Hand::Left ? Joint::LeftForeArm : Joint::RightForeArm;
-  Joint wrist = h == Hand::Left ? Joint::LeftHand : Joint::RightHand;
+  const Joint shoulder = h == Hand::Left ? Joint::LeftArm : Joint::RightArm;
+  const Joint fore = h == Hand::Left ? Joint::LeftForeArm : Joint::RightForeArm;
+  const Joint wrist = h == Hand::Left ? Joint::LeftHand : Joint::RightHand;
   // Comfortable reach: nearly the straight arm, so the elbow keeps a bend.
-  float reach = 0.95f * (glm::length(skeleton.offset[motion::index(fore)]) +
-                         glm::length(skeleton.offset[motion::index(wrist)]));
+  const float reach = 0.95f * (glm::length(skeleton.offset[motion::index(fore)]) +
+                               glm::length(skeleton.offset[motion::index(wrist)]));
   constexpr float kLeanStep = 0.05f;    // radians between tried leans
   constexpr float kCrouchStep = 0.05f;  // metres between tried crouches
-  motion::WorldPose wp;
-  for (float c = 0.0f; c <= kMaxCrouch + 1e-4f; c += kCrouchStep) {
-    for (float l = 0.0f; l <= kMaxLean + 1e-4f; l += kLeanStep) {
-      motion::Pose trial = pose;
-      trial.root.y += crouch - c;
-      motion::apply_lean(trial, l - lean);
-      motion::forward_kinematics(skeleton, trial, wp);
-      if (glm::length(target - wp.position[motion::index(shoulder)]) <= reach) return Posture{l, c};
+  std::optional<Posture> best;
+  float best_cost = 0.0f;
+  for (float c = 0.0f; c <= max_crouch + 1e-4f; c += kCrouchStep) {
+    if (best && kCrouchCost * c >= best_cost) break;
+    // The least lean that reaches at this crouch.
+    for (float l = 0.0f; l <= max_lean + 1e-4f; l += kLeanStep) {
+      const float cost = l + kCrouchCost * c;
+      if (best && cost >= best_cost) break;
+      const motion::WorldPose w = stance(at, facing, {l, c});
+      if (glm::length(target - w.position[motion::index(shoulder)]) <= reach) {
+        best = Posture{l, c};
+        best_cost = cost;
+        break;
+      }
     }
   }
-  return std::nullopt;
+  return best;
+}
+
+void AgentBody::follow_posture(float dt, Posture want, float seconds) {
+  bend.update(dt, want.lean, want.crouch, seconds);
+  lean = bend.lean();
+  crouch = bend.crouch();
 }
 
 }  // namespace vh::planner

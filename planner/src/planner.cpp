@@ -25,8 +25,10 @@ constexpr float kRunFactor = 2.2f;
 constexpr float kUrgent = 1.9f;
 constexpr float kJogFactor = 1.85f;
 // An object is within reach when its footprint is this close to the root,
-// metres: the arm (≈ 0.33 × height to the wrist) plus a forward lean.
-constexpr float kWithinReach = 0.6f;
+// metres: the arm (≈ 0.33 × height to the wrist) plus a forward lean, or a
+// step the arm task takes as it turns (tasks.cpp: kMaxStep); further, a walk
+// goes there first.
+constexpr float kWithinReach = 1.0f;
 // Preparatory actions nest at most this deep (pick up → approach → …).
 constexpr int kMaxDepth = 4;
 

@@ -54,8 +54,24 @@ constexpr float kFloorSpotAhead = 0.35f;
 constexpr float kFloorSpotSide = 0.18f;
 // Wrist to the middle of the palm, metres (≈ 0.04 × height).
 constexpr float kPalm = 0.07f;
-// An arm task turns the body until its target is within this bearing, radians.
-constexpr float kFacedAngle = 0.15f;
+// An arm task turns the body toward a target beyond this bearing, radians
+// (≈ 30°: nearer the front, the arm reaches across).
+constexpr float kFacedWithin = 0.52f;
+// The deepest lean a reach takes without stepping, radians (≈ 52°).
+constexpr float kStandingLean = 0.9f;
+// A target below this height (× height, mid-thigh) is reached with bent knees.
+constexpr float kLowTarget = 0.4f;
+// A reach that needs a step stands this far from the target (× height), and
+// steps at most kMaxStep metres.
+constexpr float kStepStand = 0.3f;
+constexpr float kMaxStep = 0.9f;
+// How far past the walkable area's edge toward a target a step may stand, m.
+constexpr float kUnderTable = 0.12f;
+// The trunk reaches its contact posture at this fraction of the arm's time to
+// contact (the hand finishes its transport as the trunk settles), and takes
+// at least kMinBendSeconds for any change.
+constexpr float kBendShare = 0.85f;
+constexpr float kMinBendSeconds = 0.3f;
 // How far a put-down spot is kept inside a support's edges, metres.
 constexpr float kEdgeInset = 0.12f;
 
@@ -329,11 +345,30 @@ TaskStatus SayTask::step(TaskContext& ctx) {
 }
 
 
-glm::vec3 ArmTask::wrist_for(const AgentBody& a, const glm::vec3& contact) const {
+bool BodyShift::moves() const {
+  return seconds > 0.0 && (glm::length(to - from) > 1e-4f || std::abs(wrap_angle(heading_to - heading_from)) > 1e-4f);
+}
+
+void BodyShift::apply(AgentBody& agent, double now) const {
+  if (!moves()) return;
+  const float u = static_cast<float>(std::clamp((now - start) / seconds, 0.0, 1.0));
+  const float s = u * u * u * (10.0f + u * (-15.0f + 6.0f * u));  // minimum jerk
+  const glm::vec3 at = from + (to - from) * s;
+  agent.root = {at.x, agent.root.y, at.z};
+  agent.heading = wrap_angle(heading_from + wrap_angle(heading_to - heading_from) * s);
+}
+
+float shift_seconds(float angle, float step) {
+  const float turn = std::abs(angle) > 1e-4f ? 0.25f + 0.4f * std::abs(angle) : 0.0f;
+  const float walk = step > 1e-4f ? 0.45f + 0.35f * step : 0.0f;
+  return std::max(turn, walk);
+}
+
+glm::vec3 ArmTask::wrist_for(const glm::vec3& root, const glm::vec3& contact) const {
   if (!leans()) return contact;
   // The palm, not the wrist, meets the object: the wrist stops short of it
   // along the line from the body.
-  glm::vec3 d{contact.x - a.root.x, 0.0f, contact.z - a.root.z};
+  glm::vec3 d{contact.x - root.x, 0.0f, contact.z - root.z};
   float len = glm::length(d);
   return len > kPalm ? contact - d / len * kPalm : contact;
 }
@@ -355,15 +390,81 @@ std::optional<Hand> ArmTask::choose_hand(const TaskContext& ctx, const glm::vec3
   return h;
 }
 
+bool ArmTask::plan_body(TaskContext& ctx) {
+  AgentBody& a = ctx.agent;
+  shift_ = BodyShift{a.root, a.root, a.heading, a.heading, ctx.now, 0.0};
+  aim_ = wrist_for(a.root, contact_);
+  if (!leans()) return true;
+  // Walking legs own the root and heading: reach from wherever they are.
+  const bool free_legs = !a.locomotion.active();
+  auto facing = [&](const glm::vec3& from) {
+    const float bearing = wrap_angle(std::atan2(aim_.x - from.x, aim_.z - from.z) - a.heading);
+    return std::abs(bearing) > kFacedWithin && free_legs ? wrap_angle(a.heading + bearing) : a.heading;
+  };
+  shift_.heading_to = facing(a.root);
+  // A body leans over to a target at table height and bends its knees only
+  // for one below them (× height) or one it cannot reach otherwise.
+  const float knees = aim_.y < kLowTarget * a.height ? kMaxCrouch : 0.0f;
+  auto reach_from = [&](const glm::vec3& at, float heading, const glm::vec3& wrist,
+                        float max_lean) -> std::optional<AgentBody::Posture> {
+    if (auto q = a.posture_to_reach(hand_, wrist, at, heading, max_lean, knees)) return q;
+    return a.posture_to_reach(hand_, wrist, at, heading, max_lean);
+  };
+  std::optional<AgentBody::Posture> p =
+      a.posture_to_reach(hand_, aim_, a.root, shift_.heading_to, kStandingLean, knees);
+  if (!p && free_legs) {
+    // A step toward the target, while turning to it, to where it is a
+    // comfortable reach away.
+    glm::vec3 d{contact_.x - a.root.x, 0.0f, contact_.z - a.root.z};
+    const float len = glm::length(d);
+    const float stand = kStepStand * a.height;
+    if (len > stand + 1e-3f && len - stand <= kMaxStep) {
+      glm::vec3 to = a.root + d / len * (len - stand);
+      // Against the furniture: where the floor comes nearest, and on toward
+      // the target by a little (the walkable area keeps a whole body's
+      // radius from furniture; the toes may go under a table top).
+      if (ctx.nav && !ctx.nav->walkable(to)) {
+        if (auto floor = ctx.nav->nearest_point(to, kMaxStep)) {
+          const glm::vec3 f{floor->x, a.root.y, floor->z};
+          const glm::vec3 on = to - f;
+          to = f + (glm::length(on) > kUnderTable ? on / glm::length(on) * kUnderTable : on);
+        } else {
+          to = a.root;
+        }
+      }
+      if (glm::length(to - a.root) <= kMaxStep) {
+        const glm::vec3 aim_there = wrist_for(to, contact_);
+        const float heading_there = std::atan2(aim_there.x - to.x, aim_there.z - to.z);
+        if (auto q = reach_from(to, heading_there, aim_there, kMaxLean)) {
+          p = q;
+          aim_ = aim_there;
+          shift_.to = to;
+          shift_.heading_to = heading_there;
+        }
+      }
+    }
+  }
+  if (!p) p = reach_from(a.root, shift_.heading_to, aim_, kMaxLean);
+  if (!p) {
+    reason_ = "I can't reach " + target_words() + " from here.";
+    return false;
+  }
+  posture_ = *p;
+  shift_.seconds = time_scale_ * shift_seconds(wrap_angle(shift_.heading_to - shift_.heading_from),
+                                               glm::length(shift_.to - shift_.from));
+  return true;
+}
+
 void ArmTask::start(TaskContext& ctx) {
   started_ = ctx.now;
+  time_scale_ = 2.0f / motion::emote_params(effort_).speed;
   auto a = aim(ctx);
   auto h = a ? choose_hand(ctx, *a) : std::nullopt;
   if (!a || !h) {
     failed_ = true;
     return;
   }
-  aim_ = wrist_for(ctx.agent, *a);
+  contact_ = *a;
   hand_ = *h;
   if (look_) {
     attention::AttentionRequest r;
@@ -372,12 +473,15 @@ void ArmTask::start(TaskContext& ctx) {
     r.priority = 6;
     gaze_request_ = ctx.agent.gaze.post(r, ctx.now);
   }
-  if (!leans()) phase_ = Phase::Prepare;
+  if (!plan_body(ctx)) failed_ = true;
 }
 
 TaskStatus ArmTask::step(TaskContext& ctx) {
   const TaskStatus st = advance(ctx);
-  if (bend_ && st == TaskStatus::Running) ctx.intent.posture = *bend_;
+  if (bend_ && st == TaskStatus::Running) {
+    ctx.intent.posture = *bend_;
+    ctx.intent.posture_seconds = bend_seconds_;
+  }
   return st;
 }
 
@@ -385,52 +489,62 @@ TaskStatus ArmTask::advance(TaskContext& ctx) {
   if (failed_) return TaskStatus::Failed;
   AgentBody& a = ctx.agent;
   motion::ArmController& arm = a.arms[slot(hand_)];
+  if (!a.locomotion.active() && shifting_) shift_.apply(a, ctx.now);
   switch (phase_) {
-    case Phase::Face: {
-      // Turn to face what the hands will work on, then find the lean it needs.
-      float bearing = wrap_angle(std::atan2(aim_.x - a.root.x, aim_.z - a.root.z) - a.heading);
-      float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
-      if (std::abs(bearing) > kFacedAngle && !a.locomotion.active()) {
-        a.heading = wrap_angle(a.heading + std::clamp(bearing, -rate, rate));
-        return TaskStatus::Running;
-      }
-      posture_ = a.posture_to_reach(hand_, aim_);
-      if (!posture_) {
-        reason_ = "I can't reach " + target_words() + " from here.";
-        return TaskStatus::Failed;
-      }
-      phase_ = Phase::Prepare;
-      started_ = ctx.now;
-      return TaskStatus::Running;
-    }
     case Phase::Prepare: {
-      // The eyes land on the target first; then the body bends; then the hand goes.
+      // The eyes land on the target first; then the body turns or steps and
+      // the hand goes, the trunk bending with it.
       bool eyes = !gaze_request_ || a.gaze.fixating(gaze_request_) || ctx.now - started_ >= kEyeLeadMax;
       if (!eyes) return TaskStatus::Running;
-      if (posture_) bend_ = posture_;
-      const AgentBody::Posture want = bend_.value_or(AgentBody::Posture{});
-      if (std::abs(a.lean - want.lean) >= kLeanTolerance || std::abs(a.crouch - want.crouch) >= kCrouchTolerance)
-        return TaskStatus::Running;
-      if (auto fresh = aim(ctx)) aim_ = wrist_for(a, *fresh);
-      motion::ArmPlan plan = begin(ctx, arm, aim_);
+      if (!shifting_) {
+        shifting_ = true;
+        shift_.start = ctx.now;
+      }
+      if (auto fresh = aim(ctx)) {
+        contact_ = *fresh;
+        aim_ = wrist_for(shift_.to, contact_);
+      }
+      // The contact must not come before the body has its contact posture:
+      // the hand leaves no earlier than its transport (at least the time for
+      // the straight line there) before a long turn or step ends.
+      const double transport =
+          time_scale_ * motion::default_segment_duration(glm::length(aim_ - a.hand(hand_)));
+      if (ctx.now + transport < shift_.end()) return TaskStatus::Running;
+      const motion::WorldPose at_contact = a.stance(shift_.to, shift_.heading_to, posture_);
+      motion::ArmPlan plan = begin(ctx, arm, aim_, at_contact);
       if (!plan.started) {
         reason_ = "I can't reach " + target_words() + " from here.";
-        bend_.reset();
         return TaskStatus::Failed;
+      }
+      const double contact_in = arm.contact_time();
+      if (leans()) {
+        bend_ = posture_;
+        bend_seconds_ = std::max(kMinBendSeconds, kBendShare * static_cast<float>(contact_in));
       }
       phase_ = Phase::Move;
       return TaskStatus::Running;
     }
     case Phase::Move:
-      if (arm.contact()) on_contact(ctx);
+      if (arm.contact()) {
+        on_contact(ctx);
+        touched_ = true;
+      }
+      // Back up as the hand leaves what it reached, over the arm's return.
+      if (touched_ && bend_ && (bend_->lean > 0.0f || bend_->crouch > 0.0f) && arm.time() >= arm.leave_time()) {
+        bend_ = AgentBody::Posture{};
+        const float rest = arm.motion() ? arm.motion()->duration() - arm.leave_time() : 0.0f;
+        bend_seconds_ = std::max(kMinBendSeconds, rest);
+      }
       if (!arm.finished()) return TaskStatus::Running;
       bend_.reset();
       phase_ = Phase::Recover;
       return TaskStatus::Running;
-    case Phase::Recover:
-      return std::abs(a.lean) < kLeanTolerance && std::abs(a.crouch) < kCrouchTolerance
-                 ? TaskStatus::Done
-                 : TaskStatus::Running;
+    case Phase::Recover: {
+      // Upright, and the hand free again (its layer faded) unless it holds something.
+      const bool upright = std::abs(a.lean) < kLeanTolerance && std::abs(a.crouch) < kCrouchTolerance;
+      const bool hand_done = !arm.active() || ctx.world.get(a.held[slot(hand_)]);
+      return upright && hand_done ? TaskStatus::Done : TaskStatus::Running;
+    }
   }
   return TaskStatus::Running;
 }
@@ -439,6 +553,7 @@ void ArmTask::finish(TaskContext& ctx, TaskStatus how) {
   if (gaze_request_) ctx.agent.gaze.withdraw(gaze_request_);
   bend_.reset();
   ctx.intent.posture = {};
+  ctx.intent.posture_seconds = 0.0f;
   motion::ArmController& arm = ctx.agent.arms[slot(hand_)];
   // Interrupted: the arm returns, unless it holds something.
   if (how != TaskStatus::Done && arm.active() && !ctx.world.get(ctx.agent.held[slot(hand_)]))
@@ -470,8 +585,9 @@ std::optional<glm::vec3> PickUpTask::aim(const TaskContext& ctx) {
   return site ? *site : ctx.world.bounds(o->id).center();
 }
 
-motion::ArmPlan PickUpTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
-  return arm.grasp(ctx.agent.world_pose, aim, effort_);
+motion::ArmPlan PickUpTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                  const motion::WorldPose& at_contact) {
+  return arm.grasp(ctx.agent.world_pose, aim, effort_, &at_contact);
 }
 
 void PickUpTask::on_contact(TaskContext& ctx) {
@@ -534,8 +650,9 @@ std::optional<glm::vec3> PutTask::aim(const TaskContext& ctx) {
   return spot_ + glm::vec3(0.0f, 0.5f * held->desc.shape.size.y, 0.0f);
 }
 
-motion::ArmPlan PutTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
-  return arm.place(ctx.agent.world_pose, aim, effort_);
+motion::ArmPlan PutTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                  const motion::WorldPose& at_contact) {
+  return arm.place(ctx.agent.world_pose, aim, effort_, &at_contact);
 }
 
 void PutTask::on_contact(TaskContext& ctx) {
@@ -563,8 +680,9 @@ std::optional<glm::vec3> GiveTask::aim(const TaskContext& ctx) {
   return glm::vec3(mid.x, 0.55f * other->height, mid.z);
 }
 
-motion::ArmPlan GiveTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
-  return arm.give(ctx.agent.world_pose, aim, effort_);
+motion::ArmPlan GiveTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                  const motion::WorldPose& at_contact) {
+  return arm.give(ctx.agent.world_pose, aim, effort_, &at_contact);
 }
 
 void GiveTask::on_contact(TaskContext& ctx) {
@@ -592,7 +710,8 @@ std::optional<glm::vec3> GestureTask::aim(const TaskContext& ctx) {
   return a.root + glm::vec3(std::sin(a.heading), 1.2f, std::cos(a.heading));
 }
 
-motion::ArmPlan GestureTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
+motion::ArmPlan GestureTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                  const motion::WorldPose&) {
   const motion::Gesture* g = motion::GestureLibrary::builtin().find(gesture_);
   if (!g) return {};
   std::optional<glm::vec3> target;
@@ -624,8 +743,9 @@ std::optional<glm::vec3> TouchTask::aim(const TaskContext& ctx) {
   return ctx.world.bounds(o->id).center();
 }
 
-motion::ArmPlan TouchTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) {
-  return arm.reach(ctx.agent.world_pose, aim, effort_, motion::ReachEnd::Retract);
+motion::ArmPlan TouchTask::begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                  const motion::WorldPose& at_contact) {
+  return arm.reach(ctx.agent.world_pose, aim, effort_, motion::ReachEnd::Retract, &at_contact);
 }
 
 void TouchTask::on_contact(TaskContext& ctx) {

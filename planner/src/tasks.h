@@ -124,11 +124,33 @@ class SayTask : public Task {
 
 namespace vh::planner {
 
-// The common shape of an arm task: the eyes go to the target first (eye leads
-// hand), the spine leans if the target is beyond the standing reach, then the
-// arm primitive runs; on its contact event the task acts on the world (takes,
-// releases, switches), and it ends once the arm has finished and the body is
-// upright again.
+// A turn on the spot, or a short step while turning, each of root and
+// heading on a minimum-jerk course (the body starts and stops at rest; the
+// gait steps through the root's travel and the turn).
+struct BodyShift {
+  glm::vec3 from{0.0f}, to{0.0f};  // floor points
+  float heading_from = 0.0f, heading_to = 0.0f;  // radians
+  double start = 0.0, seconds = 0.0;
+  double end() const { return start + seconds; }
+  bool moves() const;
+  // Sets the agent's root and heading for time now.
+  void apply(AgentBody& agent, double now) const;
+};
+
+// Seconds a neutral turn of `angle` radians with a step of `step` metres
+// takes: 0.25 s + 0.4 s/rad, and 0.45 s + 0.35 s/m, whichever is longer.
+float shift_seconds(float angle, float step);
+
+// The common shape of an arm task, timed as people's reaches are (Jeannerod
+// 1984; Stapley et al. 1999): the eyes go to the target first (eye leads
+// hand); as soon as they are there the body turns toward it when it lies
+// beyond ~30° of the facing, stepping while it turns if a lean alone does not
+// reach, and the arm sets off with it, planned in the posture the body will
+// have at contact, while the trunk bends into it on a minimum-jerk course
+// timed to be there at contact (and still turns or steps); on the contact
+// event the task acts on the world (takes, releases, switches) and the trunk
+// starts back up as the arm returns; it ends once the arm has finished and
+// the body is upright. The Effort's Time (EMOTE's speed) scales every part.
 class ArmTask : public Task {
  public:
   ArmTask(std::string name, par::Effort effort, std::optional<Place> look);
@@ -141,28 +163,40 @@ class ArmTask : public Task {
   virtual std::optional<glm::vec3> aim(const TaskContext& ctx) = 0;
   // The hand to use; nullopt (with reason_ set) if none can.
   virtual std::optional<Hand> choose_hand(const TaskContext& ctx, const glm::vec3& aim);
-  virtual motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) = 0;
+  // Starts the arm primitive; at_contact is the body's world pose at contact.
+  virtual motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                                const motion::WorldPose& at_contact) = 0;
   virtual void on_contact(TaskContext&) {}
-  // Gestures keep upright: their keypoints are about the shoulder.
+  // Gestures keep upright and do not turn: their keypoints are about the shoulder.
   virtual bool leans() const { return true; }
   std::string target_words() const;
-  // Where the wrist goes for the palm to meet `contact` (gestures: contact).
-  glm::vec3 wrist_for(const AgentBody& a, const glm::vec3& contact) const;
+  // Where the wrist goes for the palm to meet `contact` from a body standing
+  // at `root` (gestures: contact).
+  glm::vec3 wrist_for(const glm::vec3& root, const glm::vec3& contact) const;
 
   par::Effort effort_;
   std::optional<Place> look_;
   Hand hand_ = Hand::Right;
 
  private:
-  enum class Phase : std::uint8_t { Face, Prepare, Move, Recover };
+  enum class Phase : std::uint8_t { Prepare, Move, Recover };
   TaskStatus advance(TaskContext& ctx);
+  // Chooses the heading, any step and the posture at contact; false (with
+  // reason_ set) when the target is out of reach.
+  bool plan_body(TaskContext& ctx);
 
-  Phase phase_ = Phase::Face;
+  Phase phase_ = Phase::Prepare;
   int gaze_request_ = 0;
   double started_ = 0.0;
-  glm::vec3 aim_{0.0f};
-  std::optional<AgentBody::Posture> posture_;  // what reaching the target needs
-  std::optional<AgentBody::Posture> bend_;     // the posture the task holds the body in now
+  glm::vec3 contact_{0.0f};  // what the hand goes to, world
+  glm::vec3 aim_{0.0f};      // where the wrist goes for it
+  float time_scale_ = 1.0f;  // 2 / EMOTE speed of the Effort
+  BodyShift shift_;
+  AgentBody::Posture posture_;                 // at contact
+  std::optional<AgentBody::Posture> bend_;     // what the task asks of the body now
+  float bend_seconds_ = 0.0f;
+  bool touched_ = false;  // the contact has happened
+  bool shifting_ = false; // the turn or step has begun (once the eyes are there)
   bool failed_ = false;
 };
 
@@ -173,7 +207,8 @@ class PickUpTask : public ArmTask {
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                        const motion::WorldPose& at_contact) override;
   void on_contact(TaskContext& ctx) override;
 };
 
@@ -197,7 +232,8 @@ class PutTask : public HandOverTask {
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                        const motion::WorldPose& at_contact) override;
   void on_contact(TaskContext& ctx) override;
 
  private:
@@ -212,7 +248,8 @@ class GiveTask : public HandOverTask {
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                        const motion::WorldPose& at_contact) override;
   void on_contact(TaskContext& ctx) override;
 
  private:
@@ -227,7 +264,8 @@ class GestureTask : public ArmTask {
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                        const motion::WorldPose& at_contact) override;
   bool leans() const override { return false; }
 
  private:
@@ -243,7 +281,8 @@ class TouchTask : public ArmTask {
 
  protected:
   std::optional<glm::vec3> aim(const TaskContext& ctx) override;
-  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim) override;
+  motion::ArmPlan begin(TaskContext& ctx, motion::ArmController& arm, const glm::vec3& aim,
+                        const motion::WorldPose& at_contact) override;
   void on_contact(TaskContext& ctx) override;
 
  private:

@@ -16,12 +16,9 @@ namespace {
 
 // A held object's centre sits this far in front of the wrist, metres (the palm).
 constexpr float kPalmOffset = 0.06f;
-// How fast the body leans and crouches towards a task's posture: radians and
-// metres per second.
-constexpr float kLeanRate = 1.2f;
-constexpr float kCrouchRate = 0.6f;
-// An arm task's layer fades in over this long, seconds.
-constexpr float kArmFadeIn = 0.15f;
+// An arm task's layer fades in over this long, seconds (eased by the pose
+// job; the motion starts where the hand is, so this only hides the twist).
+constexpr float kArmFadeIn = 0.05f;
 // Avoidance may choose velocities up to this much above the walk's pace and
 // change velocity this quickly (m/s²): locomotion sets the pace; these only
 // bound the crowd's steering.
@@ -451,9 +448,7 @@ void Simulation::stage_pose(float dt) {
       b.arm_blend[i] = b.arms[i].active() ? std::min(1.0f, b.arm_blend[i] + dt / kArmFadeIn) : 0.0f;
     }
     if (b.head_gesture) b.head_gesture->update(dt);
-    const planner::AgentBody::Posture& want = a->intent.posture;
-    b.lean += std::clamp(want.lean - b.lean, -kLeanRate * dt, kLeanRate * dt);
-    b.crouch += std::clamp(want.crouch - b.crouch, -kCrouchRate * dt, kCrouchRate * dt);
+    b.follow_posture(dt, a->intent.posture, a->intent.posture_seconds);
     compose_pose(*a);
     move_held_objects(*a);
   }

@@ -14,6 +14,7 @@
 #include "vh/motion/arm_controller.h"
 #include "vh/motion/gait.h"
 #include "vh/motion/locomotion.h"
+#include "vh/motion/posture.h"
 #include "vh/motion/skeleton.h"
 #include "vh/par/effort.h"
 #include "vh/world/world.h"
@@ -22,6 +23,15 @@ namespace vh::planner {
 
 enum class Hand : std::uint8_t { Left = 0, Right = 1 };
 inline motion::Side side_of(Hand h) { return h == Hand::Left ? motion::Side::Left : motion::Side::Right; }
+
+// Deepest forward lean a task asks for, radians (about 69°: bending low).
+inline constexpr float kMaxLean = 1.2f;
+// Deepest crouch, metres of pelvis drop (a squat to reach the floor).
+inline constexpr float kMaxCrouch = 0.65f;
+// A metre of crouch costs as much as this many radians of lean when a
+// posture is chosen: a person leans over a table but bends the knees for the
+// floor.
+inline constexpr float kCrouchCost = 2.5f;
 
 struct AgentBody {
   // Builds the skeleton, arms and gait for a body of this height (metres).
@@ -43,12 +53,14 @@ struct AgentBody {
   // blends in over a moment instead of taking the arm at once.
   std::array<float, 2> arm_blend{};
   std::optional<motion::HeadGesture> head_gesture;
-  // Forward bend of the spine, radians: a task's Intent names the posture
-  // (leaning over a table to reach), the motion stage moves `lean` towards it.
+  // Forward bend of the trunk, radians: a task's Intent names the posture
+  // (leaning over a table to reach), follow_posture moves `lean` towards it.
   float lean = 0.0f;
   // How far the pelvis is lowered by bending the knees, metres (picking
   // something up from the floor); the feet stay where they stand.
   float crouch = 0.0f;
+  // The minimum-jerk courses lean and crouch follow.
+  motion::PostureFollower bend;
   attention::GazeNet gaze;
   std::array<world::ObjectId, 2> held{};  // by Hand
 
@@ -64,19 +76,24 @@ struct AgentBody {
   // The hand holding this object, if any.
   std::optional<Hand> holding(world::ObjectId object) const;
   // The posture that brings a hand's shoulder within comfortable reach of a
-  // world point, from the pose as it is: the least crouch (metres, up to
-  // kMaxCrouch), then the least lean (radians, up to kMaxLean); nullopt if
-  // even the deepest posture does not.
+  // world point (0.95 of the arm's length) for the body standing at root
+  // facing heading (default: where it stands, as it faces): of the lean
+  // (radians, up to max_lean) and crouch (metres, up to max_crouch) that do,
+  // the least lean + kCrouchCost × crouch; nullopt if none does.
   struct Posture {
     float lean = 0.0f;
     float crouch = 0.0f;
   };
   std::optional<Posture> posture_to_reach(Hand h, const glm::vec3& target) const;
+  std::optional<Posture> posture_to_reach(Hand h, const glm::vec3& target, const glm::vec3& root, float heading,
+                                          float max_lean, float max_crouch = kMaxCrouch) const;
+  // The world pose of this body standing square at root facing heading, bent
+  // by posture, arms relaxed (the shoulders are where a reach from there
+  // will have them).
+  motion::WorldPose stance(const glm::vec3& root, float heading, Posture posture) const;
+  // Moves lean and crouch toward want on minimum-jerk courses (motion/posture.h)
+  // taking `seconds` (0: their own pace).
+  void follow_posture(float dt, Posture want, float seconds);
 };
-
-// Deepest forward lean a task asks for, radians (about 69°: bending low).
-inline constexpr float kMaxLean = 1.2f;
-// Deepest crouch, metres of pelvis drop (a squat to reach the floor).
-inline constexpr float kMaxCrouch = 0.65f;
 
 }  // namespace vh::planner

@@ -27,6 +27,9 @@ struct Intent {
   std::optional<par::Effort> locomotion_effort;
   // Lean and crouch for the body to move toward; {0, 0}: upright.
   AgentBody::Posture posture;
+  // How long the body should take to get there, seconds (a reach times its
+  // bend to its arm's contact); 0: its own pace.
+  float posture_seconds = 0.0f;
 };
 
 // What a task sees each tick.
