@@ -28,6 +28,11 @@ constexpr float kSayGap = 0.3f;
 constexpr float kHeadway = 0.1f;
 constexpr double kStuckTime = 4.0;
 constexpr float kNearEnough = 1.5f;
+// A walk shorter than this (m) is a step, not a walk.
+constexpr float kShortWalk = 0.8f;
+// An arm task or a step turns the body toward a target beyond this bearing,
+// radians (≈ 30°: nearer the front, the arm reaches across).
+constexpr float kFacedWithin = 0.52f;
 // A look that has not held its target this long past its hold gives up, s.
 constexpr double kLookPatience = 5.0;
 // A look turns the body when the target lies beyond this bearing (radians,
@@ -54,9 +59,6 @@ constexpr float kFloorSpotAhead = 0.35f;
 constexpr float kFloorSpotSide = 0.18f;
 // Wrist to the middle of the palm, metres (≈ 0.04 × height).
 constexpr float kPalm = 0.07f;
-// An arm task turns the body toward a target beyond this bearing, radians
-// (≈ 30°: nearer the front, the arm reaches across).
-constexpr float kFacedWithin = 0.52f;
 // The deepest lean a reach takes without stepping, radians (≈ 52°).
 constexpr float kStandingLean = 0.9f;
 // A target below this height (× height, mid-thigh) is reached with bent knees.
@@ -218,7 +220,21 @@ void WalkTask::start(TaskContext& ctx) {
   ctx.intent.locomotion_effort = effort_;
   auto g = goal(ctx);
   if (!g) return;
-  blocked_ = !route(ctx, *g);
+  AgentBody& a = ctx.agent;
+  const glm::vec3 to{g->x, a.root.y, g->z};
+  const float d = std::hypot(to.x - a.root.x, to.z - a.root.z);
+  if (place_ && !follow_ && d < kShortWalk && !a.locomotion.active() && (!ctx.nav || ctx.nav->walkable(to))) {
+    float heading = a.heading;
+    if (auto p = place_->position(ctx.world)) {
+      const float bearing = wrap_angle(std::atan2(p->x - to.x, p->z - to.z) - a.heading);
+      if (std::abs(bearing) > kFacedWithin) heading = wrap_angle(a.heading + bearing);
+    }
+    const float pace = std::clamp(speed_factor_, 0.5f, 2.0f);
+    step_ = BodyShift{a.root, to, a.heading, heading, ctx.now,
+                      shift_seconds(wrap_angle(heading - a.heading), d) / pace};
+  } else {
+    blocked_ = !route(ctx, *g);
+  }
   if (place_) {
     attention::AttentionRequest r;
     r.behavior = attention::Behavior::Locomotion;
@@ -230,6 +246,12 @@ void WalkTask::start(TaskContext& ctx) {
 
 TaskStatus WalkTask::step(TaskContext& ctx) {
   ctx.intent.locomotion_effort = effort_;
+  if (step_) {
+    step_->apply(ctx.agent, ctx.now);
+    if (ctx.now < step_->end()) return TaskStatus::Running;
+    reason_ = "I'm at the " + place_->name() + ".";
+    return TaskStatus::Done;
+  }
   auto g = goal(ctx);
   if (!g) {
     reason_ = "I can't see the " + plain(place_->name()) + " any more.";

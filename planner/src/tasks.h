@@ -20,8 +20,27 @@ struct Place {
 // The object or agent with this scene name, as a place; nullopt if none.
 std::optional<Place> place_named(const std::string& name, const world::World& world);
 
+// A turn on the spot, or a short step while turning, each of root and
+// heading on a minimum-jerk course (the body starts and stops at rest; the
+// gait steps through the root's travel and the turn).
+struct BodyShift {
+  glm::vec3 from{0.0f}, to{0.0f};  // floor points
+  float heading_from = 0.0f, heading_to = 0.0f;  // radians
+  double start = 0.0, seconds = 0.0;
+  double end() const { return start + seconds; }
+  bool moves() const;
+  // Sets the agent's root and heading for time now.
+  void apply(AgentBody& agent, double now) const;
+};
+
+// Seconds a neutral turn of `angle` radians with a step of `step` metres
+// takes: 0.25 s + 0.4 s/rad, and 0.45 s + 0.35 s/m, whichever is longer.
+float shift_seconds(float angle, float step);
+
 // Walks to a place, stopping short of it by the object's footprint plus a
-// stand-off, and looks towards it on the way.
+// stand-off, and looks towards it on the way. A walk of under kShortWalk
+// straight over walkable floor is a step instead (BodyShift), facing the place
+// only if it lies beyond 30° of the facing: no turning away to walk and back.
 class WalkTask : public Task {
  public:
   // effort: the walk's manner, which shapes the gait.
@@ -43,6 +62,7 @@ class WalkTask : public Task {
   bool stuck(const TaskContext& ctx);
 
   std::optional<Place> place_;
+  std::optional<BodyShift> step_;  // the short walk taken as a step
   float direction_ = 0.0f;
   float distance_ = 0.0f;
   float speed_factor_;
@@ -124,22 +144,6 @@ class SayTask : public Task {
 
 namespace vh::planner {
 
-// A turn on the spot, or a short step while turning, each of root and
-// heading on a minimum-jerk course (the body starts and stops at rest; the
-// gait steps through the root's travel and the turn).
-struct BodyShift {
-  glm::vec3 from{0.0f}, to{0.0f};  // floor points
-  float heading_from = 0.0f, heading_to = 0.0f;  // radians
-  double start = 0.0, seconds = 0.0;
-  double end() const { return start + seconds; }
-  bool moves() const;
-  // Sets the agent's root and heading for time now.
-  void apply(AgentBody& agent, double now) const;
-};
-
-// Seconds a neutral turn of `angle` radians with a step of `step` metres
-// takes: 0.25 s + 0.4 s/rad, and 0.45 s + 0.35 s/m, whichever is longer.
-float shift_seconds(float angle, float step);
 
 // The common shape of an arm task, timed as people's reaches are (Jeannerod
 // 1984; Stapley et al. 1999): the eyes go to the target first (eye leads

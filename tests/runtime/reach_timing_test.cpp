@@ -112,5 +112,25 @@ TEST(ReachTiming, TheBodyBendsInBalance) {
   EXPECT_LT(std::abs(r.at_contact.com_ahead), 0.7f * r.at_contact.support_half);
 }
 
+// Standing in front of the cup, "walk to the red cup" does not spin the body
+// round in place (it did, 108° away and back): the heading stays within 30°.
+TEST(ReachTiming, NoSpinInPlaceWhenAlreadyThere) {
+  for (const char* first : {"walk to the red cup", "walk to the table"}) {
+    Simulation sim(world::default_scene(), {});
+    sim.instruct(first, "ava");
+    sim.run_until_idle(30.0);
+    sim.instruct("walk to the red cup", "ava");
+    const auto ticks = probe::record(sim, "ava", 3.0);
+    float turned = 0.0f, moved = 0.0f;
+    for (const probe::Tick& k : ticks) {
+      turned = std::max(turned, std::abs(probe::deg(std::remainder(k.heading - ticks.front().heading, 6.2831853f))));
+      moved = std::max(moved, glm::length(k.root - ticks.front().root));
+    }
+    std::printf("[walk] after \"%s\": heading change %.0f°, root moved %.2f m\n", first,
+                static_cast<double>(turned), static_cast<double>(moved));
+    EXPECT_LT(turned, 30.0f) << first;
+  }
+}
+
 }  // namespace
 }  // namespace vh::runtime
