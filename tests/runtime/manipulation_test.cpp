@@ -54,6 +54,31 @@ TEST(Manipulation, PickUpFromAcrossTheRoomWalksThereFirstAndHolds) {
   EXPECT_EQ(sim.world().get(id(sim, "red_cup"))->held_by, a->body.body);
 }
 
+// Standing at the table, a pick-up needs no walk (a lean and a step as she
+// turns) and the cup is in the hand within a person's 1.0–1.5 s (issue #15;
+// was 3.8 s: a walk, two turns and a bend before the stroke).
+TEST(Manipulation, PickUpAtTheTableTakesAsLongAsAPersons) {
+  Simulation sim(world::default_scene(), {});
+  sim.instruct("walk to the table", "ava");
+  sim.run_until_idle(30.0);
+  sim.instruct("pick up the red cup", "ava");
+  const double asked = sim.time();
+  double taken = -1.0;
+  for (int i = 0; i < 5 * sim.fps() && taken < 0.0; ++i) {
+    sim.step();
+    if (holds(sim, "ava", "red_cup")) taken = sim.time() - asked;
+  }
+  ASSERT_GT(taken, 0.0) << said(sim);
+  EXPECT_GE(taken, 1.0);
+  EXPECT_LE(taken, 1.5);
+  sim.run_until_idle(10.0);
+  nlohmann::json t = trace_of(sim);
+  std::vector<std::string> order;
+  for (const auto& e : t["events"])
+    if (e["type"] == "task" && e["status"] == "started" && e["t"].get<double>() >= asked) order.push_back(e["task"]);
+  EXPECT_EQ(order, (std::vector<std::string>{"pick_up"}));
+}
+
 TEST(Manipulation, EyeLeadsHand) {
   Simulation sim(world::default_scene(), {});
   sim.instruct("walk to the red cup", "ava");
