@@ -12,7 +12,7 @@ VH_PACKAGES=(
   libglm-dev nlohmann-json3-dev libreadline-dev
   libembree-dev libtbb-dev libopenimageio-dev librecast-dev
   wordnet-base wordnet-dev libtinygltf-dev libtinyobjloader-dev libcli11-dev
-  libgtest-dev libbenchmark-dev libpugixml-dev
+  libgtest-dev libbenchmark-dev libpugixml-dev libespeak-ng-dev
   assimp-utils
 )
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bml_speech.h"
 #include "bml_tasks.h"
 #include "vh/runtime/bml.h"
 #include "vh/parser/parser.h"
@@ -68,6 +69,10 @@ void BmlRealizer::warn(const std::string& character, const std::string& id, cons
   f.text = text;
   f.global_time = sim_.time();
   emit(character, std::move(f));
+}
+
+void BmlRealizer::write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples) {
+  runtime::write_wav(path, rate, samples);
 }
 
 std::optional<double> BmlRealizer::reached(std::string_view id) const {
@@ -256,17 +261,30 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
         else if (b.lexeme == "SHAKE") kind = motion::HeadGesture::Kind::Shake;
         else problem = "has lexeme '" + b.lexeme + "'; vhuman's heads NOD and SHAKE";
         if (problem.empty())
-          beh.chain.push_back(std::make_unique<BmlHeadTask>(*kind, manner.effort, head_amplitude(b.amount), b.repetition));
+          beh.chain.push_back(std::make_unique<BmlHeadTask>(*kind, manner.effort, head_amplitude(b.amount),
+                                                           b.repetition, &head_owner_[r.character], ++head_serial_));
         break;
       }
       case K::Speech: {
-        tm.syncs.emplace_back("start", 0.0);
-        for (const auto& [sid, words] : b.text_syncs)
-          tm.syncs.emplace_back(sid, kBmlSecondsPerWord * static_cast<double>(words));
-        tm.syncs.emplace_back("end", kBmlSecondsPerWord * static_cast<double>(b.words.size()));
-        std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
         std::string text;
         for (const std::string& w : b.words) text += (text.empty() ? "" : " ") + w;
+        // With eSpeak NG the synthesiser's word events time the syncs;
+        // without it, the words at the say task's rate.
+        std::optional<SpeechAudio> audio = synthesize(b.words);
+        auto word_at = [&](std::size_t k) {
+          if (!audio) return kBmlSecondsPerWord * static_cast<double>(k);
+          return k < audio->word_starts.size() ? audio->word_starts[k] : audio->duration;
+        };
+        tm.syncs.emplace_back("start", 0.0);
+        for (const auto& [sid, words] : b.text_syncs) tm.syncs.emplace_back(sid, word_at(words));
+        tm.syncs.emplace_back("end", word_at(b.words.size()));
+        std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+        if (audio) {
+          if (audio_rate_ == 0) audio_rate_ = audio->rate;
+          beh.chain.push_back(std::make_unique<BmlSpeechTask>(text, std::move(audio->samples), audio->rate,
+                                                              &audio_[r.character]));
+          break;
+        }
         par::Par p;
         p.action = "say";
         p.agent = r.character;

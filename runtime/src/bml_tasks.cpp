@@ -106,19 +106,27 @@ void BmlGestureTask::finish(planner::TaskContext& ctx, planner::TaskStatus how) 
       ctx.agent.arms[slot(h)].release();
 }
 
-BmlHeadTask::BmlHeadTask(motion::HeadGesture::Kind kind, par::Effort effort, float amplitude, int repetition)
+BmlHeadTask::BmlHeadTask(motion::HeadGesture::Kind kind, par::Effort effort, float amplitude, int repetition,
+                         int* owner, int serial)
     : Task(kind == motion::HeadGesture::Kind::Nod ? "nod" : "shake_head", par::kNoResource),
       kind_(kind),
       effort_(effort),
       amplitude_(amplitude),
-      left_(repetition) {}
+      left_(repetition),
+      owner_(owner),
+      serial_(serial) {}
 
 void BmlHeadTask::start(planner::TaskContext& ctx) {
+  *owner_ = serial_;
   ctx.agent.head_gesture.emplace(kind_, effort_, amplitude_, kHeadNeutralS);
   --left_;
 }
 
 planner::TaskStatus BmlHeadTask::step(planner::TaskContext& ctx) {
+  if (*owner_ != serial_) {
+    reason_ = "a newer head movement took the head over";
+    return planner::TaskStatus::Failed;
+  }
   if (ctx.agent.head_gesture && !ctx.agent.head_gesture->done()) return planner::TaskStatus::Running;
   if (left_ <= 0) return planner::TaskStatus::Done;
   // The next repetition starts where the last one ended (both at rest).
@@ -127,7 +135,11 @@ planner::TaskStatus BmlHeadTask::step(planner::TaskContext& ctx) {
   return planner::TaskStatus::Running;
 }
 
-void BmlHeadTask::finish(planner::TaskContext& ctx, planner::TaskStatus) { ctx.agent.head_gesture.reset(); }
+void BmlHeadTask::finish(planner::TaskContext& ctx, planner::TaskStatus) {
+  if (*owner_ != serial_) return;
+  ctx.agent.head_gesture.reset();
+  *owner_ = 0;
+}
 
 BmlGazeShiftTask::BmlGazeShiftTask(attention::GazeTarget target, int* standing)
     : Task("gaze_shift", par::kNoResource), target_(std::move(target)), standing_(standing) {
@@ -147,6 +159,30 @@ void BmlGazeShiftTask::start(planner::TaskContext& ctx) {
 planner::TaskStatus BmlGazeShiftTask::step(planner::TaskContext& ctx) {
   if (ctx.agent.gaze.fixating(*standing_) || ctx.now - started_ >= kShiftPatience) return planner::TaskStatus::Done;
   return planner::TaskStatus::Running;
+}
+
+BmlSpeechTask::BmlSpeechTask(std::string text, std::vector<std::int16_t> audio, int rate,
+                             std::vector<std::int16_t>* track)
+    : Task("say", par::kVoice), text_(std::move(text)), audio_(std::move(audio)), rate_(rate), track_(track) {}
+
+void BmlSpeechTask::start(planner::TaskContext& ctx) {
+  ctx.says.push_back(text_);
+  until_ = ctx.now + static_cast<double>(audio_.size()) / rate_;
+  from_ = static_cast<std::size_t>(std::llround(ctx.now * rate_));
+  if (track_->size() < from_ + audio_.size()) track_->resize(from_ + audio_.size(), 0);
+  std::copy(audio_.begin(), audio_.end(), track_->begin() + static_cast<std::ptrdiff_t>(from_));
+}
+
+planner::TaskStatus BmlSpeechTask::step(planner::TaskContext& ctx) {
+  return ctx.now + 1e-9 >= until_ ? planner::TaskStatus::Done : planner::TaskStatus::Running;
+}
+
+void BmlSpeechTask::finish(planner::TaskContext& ctx, planner::TaskStatus how) {
+  if (how == planner::TaskStatus::Done) return;
+  // Cut off: what was not yet said is silence.
+  const auto cut = std::max(from_, static_cast<std::size_t>(std::llround(ctx.now * rate_)));
+  const std::size_t end = std::min(track_->size(), from_ + audio_.size());
+  if (cut < end) std::fill(track_->begin() + static_cast<std::ptrdiff_t>(cut), track_->begin() + static_cast<std::ptrdiff_t>(end), 0);
 }
 
 std::vector<std::pair<std::string, double>> gesture_syncs(const motion::Gesture& g, const motion::Skeleton& skeleton,

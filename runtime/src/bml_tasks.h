@@ -5,10 +5,12 @@
 // the planner's tasks do not expose (gesture mode and lexeme, head
 // repetition and amount, the lasting gaze of gazeShift).
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vh/attention/gaze_params.h"
 #include "vh/motion/gesture.h"
@@ -74,10 +76,13 @@ class BmlGestureTask : public planner::Task {
 };
 
 // Nods or shakes `repetition` times (each the motion module's two-cycle head
-// gesture) with amplitude from `amount`.
+// gesture) with amplitude from `amount`. The head does one at a time: *owner
+// names the head task moving it (`serial`, unique per agent); a newer one
+// takes the head over and the older one fails, "replaced".
 class BmlHeadTask : public planner::Task {
  public:
-  BmlHeadTask(motion::HeadGesture::Kind kind, par::Effort effort, float amplitude, int repetition);
+  BmlHeadTask(motion::HeadGesture::Kind kind, par::Effort effort, float amplitude, int repetition, int* owner,
+              int serial);
   void start(planner::TaskContext& ctx) override;
   planner::TaskStatus step(planner::TaskContext& ctx) override;
   void finish(planner::TaskContext& ctx, planner::TaskStatus how) override;
@@ -87,6 +92,8 @@ class BmlHeadTask : public planner::Task {
   par::Effort effort_;
   float amplitude_;
   int left_;
+  int* owner_;
+  int serial_;
 };
 
 // gazeShift: the gaze moves to the target and stays there after the
@@ -104,6 +111,25 @@ class BmlGazeShiftTask : public planner::Task {
   attention::GazeTarget target_;
   int* standing_;
   double started_ = 0.0;
+};
+
+// Speaks a line for as long as its synthesised audio lasts, holding the
+// voice; when it starts, the audio is written into the agent's track at that
+// time (`rate` samples a second); an interrupted line is cut off there.
+class BmlSpeechTask : public planner::Task {
+ public:
+  BmlSpeechTask(std::string text, std::vector<std::int16_t> audio, int rate, std::vector<std::int16_t>* track);
+  void start(planner::TaskContext& ctx) override;
+  planner::TaskStatus step(planner::TaskContext& ctx) override;
+  void finish(planner::TaskContext& ctx, planner::TaskStatus how) override;
+
+ private:
+  std::string text_;
+  std::vector<std::int16_t> audio_;
+  int rate_;
+  std::vector<std::int16_t>* track_;
+  std::size_t from_ = 0;  // the first sample in the track
+  double until_ = 0.0;
 };
 
 // Timing models, seconds from the behaviour's start.

@@ -9,6 +9,7 @@
 // syncPointProgress with the global time each sync point was reached, and
 // warningFeedback for what it could not do.
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -32,7 +33,7 @@ inline constexpr std::size_t kMaxBmlBytes = 1u << 20;
 inline constexpr std::size_t kMaxBmlBehaviours = 256;
 inline constexpr std::size_t kMaxBmlConstraintRefs = 256;
 inline constexpr std::size_t kMaxBmlWords = 4096;
-// Speech timing without a synthesiser: seconds per word, the rate (≈ 171
+// Speech timing when eSpeak NG cannot start: seconds per word, the rate (≈ 171
 // words a minute) at which the agents' say task holds the voice.
 inline constexpr double kBmlSecondsPerWord = 0.35;
 // The XML namespace of vhuman's extension attributes (vh:manner, vh:effort).
@@ -155,6 +156,14 @@ class BmlRealizer {
   const std::vector<io::BmlFeedback>& feedback() const { return feedback_; }
   // When a feedback id ("bml1:g1:stroke", "bml1:end") was reached, seconds.
   std::optional<double> reached(std::string_view id) const;
+  // Each agent's speech audio so far (eSpeak NG): mono 16-bit samples from
+  // 0 s at audio_rate() a second; empty when nothing was said (or eSpeak NG
+  // could not start; speech is then timed at kBmlSecondsPerWord).
+  const std::map<std::string, std::vector<std::int16_t>>& audio() const { return audio_; }
+  int audio_rate() const { return audio_rate_; }
+  // Writes samples as a mono 16-bit PCM WAV file (a track of audio()).
+  // Throws std::runtime_error if it cannot.
+  static void write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples);
 
   struct Running;
 
@@ -169,6 +178,10 @@ class BmlRealizer {
   std::vector<io::BmlFeedback> feedback_;
   std::map<std::string, double, std::less<>> reached_;
   std::map<std::string, int> standing_gaze_;  // by agent: the gazeShift's attention request
+  std::map<std::string, std::vector<std::int16_t>> audio_;  // by agent
+  int audio_rate_ = 0;
+  std::map<std::string, int> head_owner_;  // by agent: the head task moving the head (0: none)
+  int head_serial_ = 0;
 };
 
 }  // namespace vh::runtime
