@@ -30,7 +30,7 @@ std::unique_ptr<BmlCommand> add_bml_command(CLI::App& app) {
   c->sub->add_option("files", c->files, "BML files (.xml), each one <bml> block, posted in order at 0 s")
       ->required()
       ->check(CLI::ExistingFile);
-  c->sub->add_option("--out", c->out, "also write trace.json into this folder (created if missing)");
+  c->sub->add_option("--out", c->out, "also write trace.json and each speaker's AGENT.wav into this folder (created if missing)");
   c->sub->add_option("--scene", c->scene, "scene JSON file (default: the built-in room)")->check(CLI::ExistingFile);
   c->sub->add_option("--character", c->character, "the agent of blocks with no characterId (default: the first)");
   c->sub->add_option("--fps", c->fps, "simulation rate, ticks per second")->check(CLI::Range(1, 1000));
@@ -81,8 +81,12 @@ int run_bml_command(const BmlCommand& c, const std::string& global_scene) {
   for (const io::BmlFeedback& f : bml.feedback()) refused = refused || refusal(f);
   if (folder) {
     sim.write_trace(folder->path("trace.json"));
+    // Each speaker's voice, from 0 s to the end of the last line.
+    for (const auto& [agent, samples] : bml.audio())
+      runtime::BmlRealizer::write_wav(folder->path(agent + ".wav"), bml.audio_rate(), samples);
     folder->commit();
     std::cout << "wrote " << c.out << "/trace.json\n";
+    for (const auto& [agent, samples] : bml.audio()) std::cout << "wrote " << c.out << "/" << agent << ".wav\n";
   }
   std::cout << std::flush;
   return refused ? kRefused : 0;

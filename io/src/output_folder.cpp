@@ -68,7 +68,8 @@ bool is_output(const fs::directory_entry& e) {
     return !ec;
   }
   if (!fs::is_regular_file(st)) return false;
-  return name == "trace.json" || name == "scene.glb" || name == "sheet.png" || ends_with(name, ".bvh");
+  return name == "trace.json" || name == "scene.glb" || name == "sheet.png" || ends_with(name, ".bvh") ||
+         ends_with(name, ".wav");
 }
 
 // Staging folders whose run has ended without removing them (it was killed):

@@ -759,6 +759,10 @@ RunSummary StoryRun::run() {
   for (const auto& a : sim_->agents())
     io::write_bvh(written(a->body.name + ".bvh"), a->body.skeleton, gltf_->poses(a->body.name),
                   static_cast<float>(so.fps));
+  // BML speech: each speaker's voice (docs/bml.md).
+  if (const BmlRealizer* bml = sim_->bml_realizer())
+    for (const auto& [agent, samples] : bml->audio())
+      BmlRealizer::write_wav(written(agent + ".wav"), bml->audio_rate(), samples);
   gltf_->write(written("scene.glb"));
   if (sheet.size() > 0) sheet.write(written("sheet.png"));
   folder->commit();

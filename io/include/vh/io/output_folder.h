@@ -37,7 +37,7 @@ class OutputFolder {
  public:
   // Throws InputError at "--out" for a folder a run must not replace: a link
   // to nothing, or one holding anything a run does not write (only
-  // trace.json, scene.glb, sheet.png, *.bvh and frames/ may be there). Throws
+  // trace.json, scene.glb, sheet.png, *.bvh, *.wav and frames/ may be there). Throws
   // std::runtime_error if the staging folder cannot be made (the parent is not
   // writable, the path is too long).
   explicit OutputFolder(const std::string& out);
