@@ -55,10 +55,16 @@ TEST(BmlRealizer, SpeechWithSyncTimedNods) {
   Realized r;
   r.post("speech_nods.xml");
   r.run();
-  // Words at 0.35 s each: tm1 after two words, tm2 after six.
-  EXPECT_WITHIN_TICK(r.t("bml1:s1:tm1") - r.t("bml1:s1:start"), 2 * kBmlSecondsPerWord);
-  EXPECT_WITHIN_TICK(r.t("bml1:s1:tm2") - r.t("bml1:s1:start"), 6 * kBmlSecondsPerWord);
-  EXPECT_WITHIN_TICK(r.t("bml1:s1:end") - r.t("bml1:s1:start"), 10 * kBmlSecondsPerWord);
+  // eSpeak NG's word events time tm1 (after two words) and tm2 (after nine);
+  // the speech lasts as long as its audio, which starts with it.
+  const auto& track = r.sim->bml().audio().at("ava");
+  const double rate = r.sim->bml().audio_rate();
+  ASSERT_GT(rate, 0.0);
+  const double audio_end = static_cast<double>(track.size()) / rate;
+  EXPECT_WITHIN_TICK(r.t("bml1:s1:end"), audio_end);
+  EXPECT_GT(r.t("bml1:s1:tm1"), r.t("bml1:s1:start") + 0.2);
+  EXPECT_GT(r.t("bml1:s1:tm2"), r.t("bml1:s1:tm1") + 0.5);
+  EXPECT_GT(r.t("bml1:s1:end"), r.t("bml1:s1:tm2") + 0.5);
   EXPECT_WITHIN_TICK(r.t("bml1:h1:stroke"), r.t("bml1:s1:tm1"));
   EXPECT_WITHIN_TICK(r.t("bml1:h2:stroke"), r.t("bml1:s1:tm2"));
   // repetition="2": two nods, twice as long as one.
@@ -66,6 +72,17 @@ TEST(BmlRealizer, SpeechWithSyncTimedNods) {
   EXPECT_GE(r.t("bml1:end"), r.t("bml1:h2:end"));
   EXPECT_WITHIN_TICK(r.t("bml1:start"), kTick);
   EXPECT_EQ(r.warnings.size(), 0u);
+}
+
+TEST(BmlRealizer, SpeechAudioIsTheSameBytesEveryRun) {
+  Realized a, b;
+  a.post("speech_nods.xml");
+  b.post("speech_nods.xml");
+  a.run();
+  b.run();
+  ASSERT_FALSE(a.sim->bml().audio().at("ava").empty());
+  EXPECT_EQ(a.sim->bml().audio(), b.sim->bml().audio());
+  EXPECT_EQ(a.at, b.at);
 }
 
 TEST(BmlRealizer, GesturesAlignedToSpeechSyncPoints) {
