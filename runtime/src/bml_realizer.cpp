@@ -256,6 +256,8 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
       }
       case K::Head: {
         tm.syncs = head_syncs(manner.effort, b.repetition);
+        // The task sees the motion done on the tick after its last frame.
+        tm.syncs.back().second += 1.0 / sim_.fps();
         std::optional<motion::HeadGesture::Kind> kind;
         if (b.lexeme == "NOD") kind = motion::HeadGesture::Kind::Nod;
         else if (b.lexeme == "SHAKE") kind = motion::HeadGesture::Kind::Shake;
@@ -277,7 +279,9 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
         };
         tm.syncs.emplace_back("start", 0.0);
         for (const auto& [sid, words] : b.text_syncs) tm.syncs.emplace_back(sid, word_at(words));
-        tm.syncs.emplace_back("end", word_at(b.words.size()));
+        // The voice is released on the first tick at or after the audio's end.
+        const double fps = sim_.fps();
+        tm.syncs.emplace_back("end", std::ceil(word_at(b.words.size()) * fps - 1e-6) / fps);
         std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
         if (audio) {
           if (audio_rate_ == 0) audio_rate_ = audio->rate;

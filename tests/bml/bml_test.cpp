@@ -196,6 +196,7 @@ TEST(BmlRealizer, ConstraintsSynchronizeAndAfter) {
   r.run();
   EXPECT_WITHIN_TICK(r.t("bml1:g1:stroke"), r.t("bml1:s1:t1"));
   EXPECT_WITHIN_TICK(r.t("bml1:h1:start"), r.t("bml1:s1:end"));
+  EXPECT_GE(r.t("bml1:h1:start"), r.t("bml1:s1:end") - 1e-9);  // after, not a tick before
   // vh:manner="slowly and carefully" makes the wave slower than neutral (0.9 s to its stroke).
   EXPECT_GT(r.t("bml1:g1:stroke") - r.t("bml1:g1:start"), 0.9 + kTick);
 }
