@@ -780,6 +780,10 @@ RunSummary StoryRun::run() {
                   [&](std::size_t first, std::span<motion::Pose> poses) { gltf_->read_poses(name, first, poses); },
                   static_cast<float>(so.fps));
   }
+  // BML speech: each speaker's voice (docs/bml.md).
+  if (const BmlRealizer* bml = sim_->bml_realizer())
+    for (const auto& [agent, samples] : bml->audio())
+      BmlRealizer::write_wav(written(agent + ".wav"), bml->audio_rate(), samples);
   gltf_->write(written("scene.glb"));
   if (sheet.size() > 0) sheet.write(written("sheet.png"));
   folder->commit();
