@@ -166,8 +166,10 @@ BmlSpeechTask::BmlSpeechTask(std::string text, std::vector<std::int16_t> audio, 
     : Task("say", par::kVoice), text_(std::move(text)), audio_(std::move(audio)), rate_(rate), track_(track) {}
 
 void BmlSpeechTask::start(planner::TaskContext& ctx) {
-  ctx.says.push_back(text_);
-  until_ = ctx.now + static_cast<double>(audio_.size()) / rate_;
+  const double seconds = static_cast<double>(audio_.size()) / rate_;
+  // The synthesised length: the speaker's and listeners' gaze follow it.
+  ctx.says.push_back({text_, {}, seconds});
+  until_ = ctx.now + seconds;
   from_ = static_cast<std::size_t>(std::llround(ctx.now * rate_));
   if (track_->size() < from_ + audio_.size()) track_->resize(from_ + audio_.size(), 0);
   std::copy(audio_.begin(), audio_.end(), track_->begin() + static_cast<std::ptrdiff_t>(from_));
