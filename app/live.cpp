@@ -8,6 +8,7 @@
 
 #include "vh/base/diagnostic.h"
 #include "vh/io/gltf_writer.h"
+#include "vh/runtime/bml.h"
 
 namespace vh::app {
 namespace {
@@ -198,6 +199,32 @@ std::future<std::string> LiveRun::post(std::string line, std::string addressee, 
         options_.on_terminal("(page" + (addressee.empty() ? std::string() : ", to " + addressee) + ") " + text);
     }
     reply->set_value(session->handle(line, addressee));
+  }});
+  wake_.notify_all();
+  return future;
+}
+
+std::future<std::string> LiveRun::post_bml(std::string xml, std::string character) {
+  auto reply = std::make_shared<std::promise<std::string>>();
+  auto future = reply->get_future();
+  std::lock_guard lock(mu_);
+  if (finished_) return ready_reply("error: the simulation has stopped\n");
+  if (jobs_.size() >= kMaxPendingLines) return ready_reply("error: too many lines waiting; try again in a moment\n");
+  jobs_.push_back({[this, reply, xml = std::move(xml), character = std::move(character)](runtime::Session* session) {
+    if (!session) {
+      reply->set_value("error: the simulation has stopped\n");
+      return;
+    }
+    try {
+      runtime::BmlBlock block = runtime::parse_bml(xml, "<bml>");
+      const std::string id = block.id;
+      log("instruction", character, "(page) BML block '" + id + "'", session->sim().time());
+      if (options_.on_terminal) options_.on_terminal("(page) BML block '" + id + "'");
+      session->sim().bml().post(std::move(block), character);
+      reply->set_value("posted BML block '" + id + "'\n");
+    } catch (const InputError& e) {
+      reply->set_value(std::string("error: ") + e.what() + "\n");
+    }
   }});
   wake_.notify_all();
   return future;

@@ -95,6 +95,11 @@ class LiveRun {
   // narration follows in the log). Refused lines get an "error: ..." reply
   // at once. addressee: the agent a line naming nobody is for.
   std::future<std::string> post(std::string line, std::string addressee, Origin origin);
+  // Queues a BML 1.0 block (XML text) for the realizer; the reply says it was
+  // posted, or "error: <bml>:LINE:COL: ..." when it cannot be read. Its
+  // feedback (blockProgress, syncPointProgress, warningFeedback) follows in
+  // the log, as it happens. character: who a block naming nobody is for.
+  std::future<std::string> post_bml(std::string xml, std::string character);
   // Tab completion on the simulation thread (empty if it does not answer in time).
   std::vector<std::string> completions(const std::string& prefix);
 

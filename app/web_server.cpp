@@ -130,6 +130,7 @@ struct WebServer::Impl {
   void routes();
   void stream(httplib::Response& res);
   void instruct(const httplib::Request& req, httplib::Response& res);
+  void bml(const httplib::Request& req, httplib::Response& res);
   void control(const httplib::Request& req, httplib::Response& res);
 };
 
@@ -190,6 +191,7 @@ void WebServer::Impl::routes() {
     };
     server.Get("/api/stream", not_live);
     server.Post("/api/instruct", not_live);
+    server.Post("/api/bml", not_live);
     server.Post("/api/control", not_live);
   } else {
     server.Get("/api/state", [this](const httplib::Request&, httplib::Response& res) {
@@ -197,6 +199,7 @@ void WebServer::Impl::routes() {
     });
     server.Get("/api/stream", [this](const httplib::Request&, httplib::Response& res) { stream(res); });
     server.Post("/api/instruct", [this](const httplib::Request& req, httplib::Response& res) { instruct(req, res); });
+    server.Post("/api/bml", [this](const httplib::Request& req, httplib::Response& res) { bml(req, res); });
     server.Post("/api/control", [this](const httplib::Request& req, httplib::Response& res) { control(req, res); });
   }
   // Anything else: a message, not an empty page. (413 and 400 from the
@@ -258,6 +261,29 @@ void WebServer::Impl::instruct(const httplib::Request& req, httplib::Response& r
                                " a second");
   std::future<std::string> reply = live->post(text->get<std::string>(), agent, Origin::Page);
   // A line is handled at the next tick; seconds mean the simulation is stuck.
+  if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
+    return error(res, 503, "the simulation did not answer in time");
+  std::string r = reply.get();
+  if (r.rfind("error: ", 0) == 0) return error(res, 400, r.substr(7, r.find_last_not_of('\n') - 6));
+  res.set_content(nlohmann::json{{"reply", r}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                  "application/json");
+}
+
+// A BML block from a dialogue manager or the page: the body is the <bml>
+// XML itself (at most kMaxRequestBytes, as every body); ?agent=NAME says who a
+// block with no characterId is for. Its feedback streams with the log.
+void WebServer::Impl::bml(const httplib::Request& req, httplib::Response& res) {
+  std::string agent = req.has_param("agent") ? req.get_param_value("agent") : std::string();
+  if (!agent.empty()) {
+    std::vector<std::string> names = live->status().agents;
+    if (std::find(names.begin(), names.end(), agent) == names.end())
+      return error(res, 400, "no agent named '" + agent.substr(0, 100) + "' in the scene");
+  }
+  if (req.body.empty()) return error(res, 400, "expected a <bml> block as the request body");
+  if (!take_token())
+    return error(res, 429, "too many instructions; at most " + std::to_string(int(kInstructionsPerSecond)) +
+                               " a second");
+  std::future<std::string> reply = live->post_bml(req.body, agent);
   if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
     return error(res, 503, "the simulation did not answer in time");
   std::string r = reply.get();

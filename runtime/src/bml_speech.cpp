@@ -4,9 +4,10 @@
 
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <stdexcept>
+
+#include "vh/io/file_output.h"
 
 namespace vh::runtime {
 namespace {
@@ -16,7 +17,11 @@ namespace {
 // synthesised after others can come out slightly different from the same
 // line synthesised first, so each text is synthesised once per process and
 // kept: the same words give the same samples within a run, and the same
-// input gives the same bytes run after run.
+// input gives the same bytes run after run. The store is bounded (a long
+// `vhuman serve` session would otherwise grow with every new line): past
+// kSpeechStoreBytes of samples, new texts are synthesised each time and not
+// kept, so only such a session can hear a repeated line differ slightly.
+constexpr std::size_t kSpeechStoreBytes = std::size_t{64} << 20;  // about 25 minutes at 22 kHz
 struct Engine {
   int rate = 0;  // 0: could not start
   Engine() {
@@ -49,13 +54,13 @@ int chars(const std::string& s) {
   return n;
 }
 
-void put32(std::ofstream& out, std::uint32_t v) {
-  const char b[4] = {static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16), static_cast<char>(v >> 24)};
-  out.write(b, 4);
+// Little-endian words of the RIFF header and samples.
+void put32(std::string& out, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i)));
 }
-void put16(std::ofstream& out, std::uint16_t v) {
-  const char b[2] = {static_cast<char>(v), static_cast<char>(v >> 8)};
-  out.write(b, 2);
+void put16(std::string& out, std::uint16_t v) {
+  out.push_back(static_cast<char>(v));
+  out.push_back(static_cast<char>(v >> 8));
 }
 
 }  // namespace
@@ -63,6 +68,7 @@ void put16(std::ofstream& out, std::uint16_t v) {
 std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
   static Engine engine;
   static std::map<std::string, SpeechAudio> done;
+  static std::size_t kept_bytes = 0;
   if (engine.rate <= 0 || words.empty()) return std::nullopt;
   std::string text;
   std::vector<int> starts;  // 1-based character position of each word
@@ -91,17 +97,20 @@ std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
     last = std::max(last, std::min(t, a.duration));
     a.word_starts.push_back(last);
   }
-  done.emplace(text, a);
+  const std::size_t bytes = a.samples.size() * sizeof(std::int16_t);
+  if (kept_bytes + bytes <= kSpeechStoreBytes) {
+    done.emplace(text, a);
+    kept_bytes += bytes;
+  }
   return a;
 }
 
 void write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
   const auto bytes = static_cast<std::uint32_t>(samples.size() * 2);
-  out.write("RIFF", 4);
+  std::string out = "RIFF";
+  out.reserve(44 + bytes);
   put32(out, 36 + bytes);
-  out.write("WAVEfmt ", 8);
+  out += "WAVEfmt ";
   put32(out, 16);
   put16(out, 1);  // PCM
   put16(out, 1);  // mono
@@ -109,10 +118,11 @@ void write_wav(const std::string& path, int rate, const std::vector<std::int16_t
   put32(out, static_cast<std::uint32_t>(rate) * 2);
   put16(out, 2);
   put16(out, 16);
-  out.write("data", 4);
+  out += "data";
   put32(out, bytes);
   for (std::int16_t s : samples) put16(out, static_cast<std::uint16_t>(s));
-  if (!out) throw std::runtime_error("cannot write " + path);
+  // As every output: a temporary made exclusively, then renamed.
+  io::write_file_atomic(path, out);
 }
 
 }  // namespace vh::runtime

@@ -63,6 +63,34 @@ try {
   check(r.status === 400, `:quit from the page: ${r.status}`);
   r = await post('/api/instruct', JSON.stringify({text: ':agents'}));
   check(r.status === 200 && r.body.includes('ava at'), ':agents from the page: 200');
+  // BML over HTTP: the body is the block; errors are located in it; its
+  // feedback streams with the log.
+  const bml = async (body, query = '') => {
+    const res = await fetch(serve.url + '/api/bml' + query, {method: 'POST', headers: {'Content-Type': 'application/xml'}, body});
+    return {status: res.status, body: await res.text()};
+  };
+  r = await bml('<bml id="hb"><gaze id="g1" target="lamp" start="0" end="0.5"/></bml>', '?agent=ben');
+  check(r.status === 200 && r.body.includes("posted BML block 'hb'"), `BML block: ${r.status} ${r.body}`);
+  r = await bml('<bml id="x"><gaze id="g" target="lamp"');
+  check(r.status === 400 && r.body.includes('<bml>:1:') && r.body.includes('malformed XML'), `malformed BML: ${r.status} ${r.body}`);
+  r = await bml('<bml id="x"/>', '?agent=zed');
+  check(r.status === 400 && r.body.includes('zed'), `BML for an unknown agent: ${r.status}`);
+  r = await bml('');
+  check(r.status === 400, `an empty BML body: ${r.status}`);
+  {
+    const stream = await fetch(serve.url + '/api/stream');
+    const reader = stream.body.getReader();
+    const until = Date.now() + 10000;
+    let seen = '';
+    while (Date.now() < until && !seen.includes('hb:end')) {
+      const {value, done} = await reader.read();
+      if (done) break;
+      seen += new TextDecoder().decode(value);
+    }
+    await reader.cancel();
+    check(seen.includes('hb:start') && seen.includes('hb:g1:end') && seen.includes('hb:end'),
+          'the BML block\'s feedback is in the stream');
+  }
   for (const body of ['{"speed": 10}', '{"speed": 0.1}', '{"speed": "fast"}', '{"paused": "yes"}', '{}']) {
     r = await post('/api/control', body);
     check(r.status === 400, `control ${body}: ${r.status}`);
