@@ -186,7 +186,12 @@ int cmd_test(const std::vector<std::string>& stories, const RunFlags& f) {
       vh::runtime::RunSummary s = vh::runtime::run_story(story, o);
       progress.clear();
       for (const auto& r : s.expectations)
-        if (!r.passed) std::printf("%s\n", vh::runtime::format_failure(r).c_str());
+        if (!r.passed) {
+          // Where to watch it: the page's replay opens at the time in its address.
+          std::printf("%s\n  watch it: vhuman run %s --out OUT && vhuman serve --replay OUT, then "
+                      "http://127.0.0.1:%d/#t=%.2f\n",
+                      vh::runtime::format_failure(r).c_str(), path.c_str(), vh::app::kDefaultPort, r.at);
+        }
       if (s.expectations.empty()) std::printf("%s: no expectations\n", path.c_str());
       passed += s.passed();
       failed += s.failed();

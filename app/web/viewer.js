@@ -209,6 +209,10 @@ function startReplay(gltf, trace) {
   scrub.max = String(trace.duration);
   scrub.step = String(1 / trace.fps);
   scrub.addEventListener('input', () => { replay.time = Number(scrub.value); });
+  // An address ending in #t=SECONDS (what `vhuman test` prints for a failed
+  // expectation) opens the run at that time.
+  const at = /(?:^#|&)t=([0-9]+(?:\.[0-9]+)?)/.exec(location.hash);
+  if (at) replay.time = Math.min(Number(at[1]), trace.duration);
   const marks = $('marks');
   for (const m of gazeMarks(trace.events, trace.duration)) {
     const span = document.createElement('span');

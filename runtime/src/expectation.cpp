@@ -357,6 +357,7 @@ struct ExpectationChecker::Impl {
     double best = std::numeric_limits<double>::infinity();
     std::string best_seen;
     bool observed = false;
+    double at = 0.0;  // when decided
   };
   std::vector<State> states;
   double half_tick = 0.0;
@@ -483,6 +484,7 @@ void ExpectationChecker::observe(const Simulation& sim) {
       s.passed = mode != Predicate::Mode::Plain;
       s.happened = mode == Predicate::Mode::Plain ? s.best_seen : at + o.seen;
     }
+    if (s.decided) s.at = now;
   }
 }
 
@@ -493,8 +495,9 @@ std::vector<ExpectationResult> ExpectationChecker::finish(const Simulation& sim)
       s.decided = true;
       s.passed = false;
       s.happened = fmt("the story ended at %.2f s", sim.time()) + (s.observed ? "; " + s.best_seen : std::string());
+      s.at = sim.time();
     }
-    out.push_back({s.e, s.passed, expected_text(*s.e), s.happened});
+    out.push_back({s.e, s.passed, expected_text(*s.e), s.happened, s.at});
   }
   return out;
 }

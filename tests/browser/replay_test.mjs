@@ -56,6 +56,14 @@ try {
   check(end.log.some((l) => l.kind === 'instruction' && /walk to the table/.test(l.text)) &&
         !start.log.some((l) => l.t > 0.01), 'the log holds the events up to the time shown');
 
+  // The address `vhuman test` prints for a failure opens the run at its time.
+  const at = Math.round(s.duration * 50) / 100;
+  await page.goto(serve.url + `/#t=${at}`);
+  await page.reload();
+  await until(async () => { const x = await state(); return x && x.ready && x.mode === 'replay'; }, 30, 'the replay to load again');
+  await until(async () => Math.abs((await state()).t - at) < 1e-6, 5, `the run to open at ${at} s`);
+  check(true, `#t=${at} opens the run at ${at} s`);
+
   await page.click('#pause');
   await until(async () => (await state()).t > 0.5, 10, 'Play to move the time on');
   check(true, 'Play plays');

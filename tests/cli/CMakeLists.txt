@@ -44,6 +44,7 @@ set_tests_properties(cli.readonly_out PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 
 vh_cli_test(test_passes 0 "^1 passed, 0 failed$" ${vh} test ${data}/passing.story)
 vh_cli_test(test_fails 1 "^1 passed, 1 failed$" ${vh} test ${data}/failing.story)
 vh_cli_test(test_failure_names_its_line 1 "failing.story:3:1: expect by 1: ava is near the lamp$" ${vh} test ${data}/failing.story)
+vh_cli_test(test_failure_links_its_replay 1 "watch it: vhuman run .*failing.story --out OUT && vhuman serve --replay OUT, then http://127.0.0.1:8017/#t=1\\.00$" ${vh} test ${data}/failing.story)
 vh_cli_test(test_failure_says_what_happened 1 "^  happened: .* [0-9.]+ m from the lamp$" ${vh} test ${data}/failing.story)
 vh_cli_test(test_malformed 2 "bad.story:3:[0-9]+: error" ${vh} test ${data}/bad.story)
 vh_cli_test(test_needs_a_story 2 "stories" ${vh} test)

@@ -75,6 +75,7 @@ struct ExpectationResult {
   bool passed = false;
   std::string expected;  // "ava looks at the table (within 5 deg) at 2.00 s"
   std::string happened;  // what was observed when it was decided
+  double at = 0.0;       // simulated seconds when it was decided (the story's end if never)
 };
 
 // Checks expectations against a running simulation, tick by tick.
