@@ -175,59 +175,52 @@ void LiveRun::run_jobs(runtime::Session* session) {
   for (Job& j : jobs) j.run(session);
 }
 
-std::future<std::string> LiveRun::post(std::string line, std::string addressee, Origin origin) {
-  std::string text = trimmed(line);
-  if (origin == Origin::Page && !text.empty() && text.front() == ':' && !page_may_run(text))
-    return ready_reply("error: '" + text.substr(0, text.find(' ')) +
-                       "' is for the terminal; the page may use :help, :scene, :agents and :objects\n");
+// Queues work for the simulation thread; its result is the reply. Refused at
+// once when the run has stopped or too much is waiting.
+std::future<std::string> LiveRun::queue(std::function<std::string(runtime::Session&)> work) {
   auto reply = std::make_shared<std::promise<std::string>>();
   auto future = reply->get_future();
   std::lock_guard lock(mu_);
   if (finished_) return ready_reply("error: the simulation has stopped\n");
   if (jobs_.size() >= kMaxPendingLines) return ready_reply("error: too many lines waiting; try again in a moment\n");
-  jobs_.push_back({[this, reply, line = std::move(line), addressee = std::move(addressee), origin,
-                    text](runtime::Session* session) {
-    if (!session) {
-      reply->set_value("error: the simulation has stopped\n");
-      return;
-    }
-    if (!text.empty() && text.front() != ':') {
-      log("instruction", addressee, (origin == Origin::Page ? "(page) " : "(terminal) ") + text,
-          session->sim().time());
-      // The terminal hears what the page says, as the page sees what the terminal says.
-      if (origin == Origin::Page && options_.on_terminal)
-        options_.on_terminal("(page" + (addressee.empty() ? std::string() : ", to " + addressee) + ") " + text);
-    }
-    reply->set_value(session->handle(line, addressee));
+  jobs_.push_back({[reply, work = std::move(work)](runtime::Session* session) {
+    reply->set_value(session ? work(*session) : std::string("error: the simulation has stopped\n"));
   }});
   wake_.notify_all();
   return future;
 }
 
-std::future<std::string> LiveRun::post_bml(std::string xml, std::string character) {
-  auto reply = std::make_shared<std::promise<std::string>>();
-  auto future = reply->get_future();
-  std::lock_guard lock(mu_);
-  if (finished_) return ready_reply("error: the simulation has stopped\n");
-  if (jobs_.size() >= kMaxPendingLines) return ready_reply("error: too many lines waiting; try again in a moment\n");
-  jobs_.push_back({[this, reply, xml = std::move(xml), character = std::move(character)](runtime::Session* session) {
-    if (!session) {
-      reply->set_value("error: the simulation has stopped\n");
-      return;
+std::future<std::string> LiveRun::post(std::string line, std::string addressee, Origin origin) {
+  std::string text = trimmed(line);
+  if (origin == Origin::Page && !text.empty() && text.front() == ':' && !page_may_run(text))
+    return ready_reply("error: '" + text.substr(0, text.find(' ')) +
+                       "' is for the terminal; the page may use :help, :scene, :agents and :objects\n");
+  return queue([this, line = std::move(line), addressee = std::move(addressee), origin,
+                text](runtime::Session& session) {
+    if (!text.empty() && text.front() != ':') {
+      log("instruction", addressee, (origin == Origin::Page ? "(page) " : "(terminal) ") + text,
+          session.sim().time());
+      // The terminal hears what the page says, as the page sees what the terminal says.
+      if (origin == Origin::Page && options_.on_terminal)
+        options_.on_terminal("(page" + (addressee.empty() ? std::string() : ", to " + addressee) + ") " + text);
     }
+    return session.handle(line, addressee);
+  });
+}
+
+std::future<std::string> LiveRun::post_bml(std::string xml, std::string character) {
+  return queue([this, xml = std::move(xml), character = std::move(character)](runtime::Session& session) {
     try {
       runtime::BmlBlock block = runtime::parse_bml(xml, "<bml>");
       const std::string id = block.id;
-      log("instruction", character, "(page) BML block '" + id + "'", session->sim().time());
+      log("instruction", character, "(page) BML block '" + id + "'", session.sim().time());
       if (options_.on_terminal) options_.on_terminal("(page) BML block '" + id + "'");
-      session->sim().bml().post(std::move(block), character);
-      reply->set_value("posted BML block '" + id + "'\n");
+      session.sim().bml().post(std::move(block), character);
+      return "posted BML block '" + id + "'\n";
     } catch (const InputError& e) {
-      reply->set_value(std::string("error: ") + e.what() + "\n");
+      return std::string("error: ") + e.what() + "\n";
     }
-  }});
-  wake_.notify_all();
-  return future;
+  });
 }
 
 std::vector<std::string> LiveRun::completions(const std::string& prefix) {

@@ -116,6 +116,7 @@ class LiveRun {
   struct Job {
     std::function<void(runtime::Session*)> run;
   };
+  std::future<std::string> queue(std::function<std::string(runtime::Session&)> work);
   void thread_main(std::promise<std::vector<std::uint8_t>> ready);
   // What ended the run early: before the first tick, start() rethrows it;
   // after, it is told to the terminal and the page.

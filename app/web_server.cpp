@@ -131,6 +131,9 @@ struct WebServer::Impl {
   void stream(httplib::Response& res);
   void instruct(const httplib::Request& req, httplib::Response& res);
   void bml(const httplib::Request& req, httplib::Response& res);
+  bool known_agent(const std::string& agent, httplib::Response& res);
+  bool admitted(httplib::Response& res);
+  void answer(std::future<std::string> reply, httplib::Response& res);
   void control(const httplib::Request& req, httplib::Response& res);
 };
 
@@ -242,6 +245,33 @@ void WebServer::Impl::stream(httplib::Response& res) {
       });
 }
 
+// 400 unless `agent` is empty or in the scene.
+bool WebServer::Impl::known_agent(const std::string& agent, httplib::Response& res) {
+  if (agent.empty()) return true;
+  std::vector<std::string> names = live->status().agents;
+  if (std::find(names.begin(), names.end(), agent) != names.end()) return true;
+  error(res, 400, "no agent named '" + agent.substr(0, 100) + "' in the scene");
+  return false;
+}
+
+// 429 past the instruction rate.
+bool WebServer::Impl::admitted(httplib::Response& res) {
+  if (take_token()) return true;
+  error(res, 429, "too many instructions; at most " + std::to_string(int(kInstructionsPerSecond)) + " a second");
+  return false;
+}
+
+// The simulation thread's reply: "error: ..." is a 400, anything else the
+// reply. A line is handled at the next tick; seconds mean the simulation is stuck.
+void WebServer::Impl::answer(std::future<std::string> reply, httplib::Response& res) {
+  if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
+    return error(res, 503, "the simulation did not answer in time");
+  std::string r = reply.get();
+  if (r.rfind("error: ", 0) == 0) return error(res, 400, r.substr(7, r.find_last_not_of('\n') - 6));
+  res.set_content(nlohmann::json{{"reply", r}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
+                  "application/json");
+}
+
 void WebServer::Impl::instruct(const httplib::Request& req, httplib::Response& res) {
   auto body = json_body(req, res);
   if (!body) return;
@@ -252,44 +282,20 @@ void WebServer::Impl::instruct(const httplib::Request& req, httplib::Response& r
   if (auto a = body->find("agent"); a != body->end() && !a->is_null()) {
     if (!a->is_string()) return error(res, 400, "\"agent\" must be a name");
     agent = a->get<std::string>();
-    std::vector<std::string> names = live->status().agents;
-    if (!agent.empty() && std::find(names.begin(), names.end(), agent) == names.end())
-      return error(res, 400, "no agent named '" + agent.substr(0, 100) + "' in the scene");
   }
-  if (!take_token())
-    return error(res, 429, "too many instructions; at most " + std::to_string(int(kInstructionsPerSecond)) +
-                               " a second");
-  std::future<std::string> reply = live->post(text->get<std::string>(), agent, Origin::Page);
-  // A line is handled at the next tick; seconds mean the simulation is stuck.
-  if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
-    return error(res, 503, "the simulation did not answer in time");
-  std::string r = reply.get();
-  if (r.rfind("error: ", 0) == 0) return error(res, 400, r.substr(7, r.find_last_not_of('\n') - 6));
-  res.set_content(nlohmann::json{{"reply", r}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                  "application/json");
+  if (!known_agent(agent, res) || !admitted(res)) return;
+  answer(live->post(text->get<std::string>(), agent, Origin::Page), res);
 }
 
 // A BML block from a dialogue manager or the page: the body is the <bml>
 // XML itself (at most kMaxRequestBytes, as every body); ?agent=NAME says who a
 // block with no characterId is for. Its feedback streams with the log.
 void WebServer::Impl::bml(const httplib::Request& req, httplib::Response& res) {
-  std::string agent = req.has_param("agent") ? req.get_param_value("agent") : std::string();
-  if (!agent.empty()) {
-    std::vector<std::string> names = live->status().agents;
-    if (std::find(names.begin(), names.end(), agent) == names.end())
-      return error(res, 400, "no agent named '" + agent.substr(0, 100) + "' in the scene");
-  }
+  const std::string agent = req.has_param("agent") ? req.get_param_value("agent") : std::string();
+  if (!known_agent(agent, res)) return;
   if (req.body.empty()) return error(res, 400, "expected a <bml> block as the request body");
-  if (!take_token())
-    return error(res, 429, "too many instructions; at most " + std::to_string(int(kInstructionsPerSecond)) +
-                               " a second");
-  std::future<std::string> reply = live->post_bml(req.body, agent);
-  if (reply.wait_for(std::chrono::seconds(5)) != std::future_status::ready)
-    return error(res, 503, "the simulation did not answer in time");
-  std::string r = reply.get();
-  if (r.rfind("error: ", 0) == 0) return error(res, 400, r.substr(7, r.find_last_not_of('\n') - 6));
-  res.set_content(nlohmann::json{{"reply", r}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace),
-                  "application/json");
+  if (!admitted(res)) return;
+  answer(live->post_bml(req.body, agent), res);
 }
 
 void WebServer::Impl::control(const httplib::Request& req, httplib::Response& res) {
