@@ -142,6 +142,7 @@ bool PoseJob::Validate() const {
   for (float v : {root.x, root.y, root.z, heading, lean, crouch, head_yaw, head_pitch, eye_yaw, eye_pitch})
     if (!finite(v)) return false;
   if (lean < 0.0f || crouch < 0.0f) return false;
+  if (!(lid_close >= 0.0f && lid_close <= 1.0f && jaw_open >= 0.0f && jaw_open <= 1.0f)) return false;
   return std::all_of(arms.begin(), arms.end(),
                      [](const ArmLayer& l) { return l.weight >= 0.0f && l.weight <= 1.0f; });
 }

@@ -60,13 +60,17 @@ struct PoseJob {
   float head_yaw = 0.0f, head_pitch = 0.0f;
   float eye_yaw = 0.0f, eye_pitch = 0.0f;
   const HeadGesture* head_gesture = nullptr;  // null: none
+  // The face: how far the eyelids are shut (0 open, 1 shut; blinks) and the
+  // jaw is open (0 closed, 1 fully open; speech visemes), both in [0, 1].
+  float lid_close = 0.0f;
+  float jaw_open = 0.0f;
 
   // Outputs, written by Run(): the local pose and its world pose.
   Pose* pose = nullptr;
   WorldPose* world_pose = nullptr;
 
   // The inputs are usable: skeleton, gait and both outputs set, finite angles,
-  // weights in [0, 1], lean and crouch not negative.
+  // weights, lid_close and jaw_open in [0, 1], lean and crouch not negative.
   bool Validate() const;
   // Composes the pose; false (outputs untouched) if Validate() fails.
   bool Run() const;
