@@ -596,9 +596,12 @@ void RayScene::render(const Camera& camera, int width, int height, ViewBuffers& 
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   out.width = width;
   out.height = height;
-  out.rgb.assign(3 * n, 0);
-  out.id.assign(n, -1);
-  out.position.assign(n, glm::vec3(0.0f));
+  // Every pixel is written below (sky included), so a buffer of the right
+  // size is reused as it is: clearing 7.6 MB per 1000 × 400 view was a tenth
+  // of a short story's run time.
+  out.rgb.resize(3 * n);
+  out.id.resize(n);
+  out.position.resize(n);
 
   const Impl& im = *impl_;
   const auto& table = srgb_table();
@@ -624,6 +627,8 @@ void RayScene::render(const Camera& camera, int width, int height, ViewBuffers& 
     if (hit.geomID == kInvalid) {
       const auto& s = sky[static_cast<std::size_t>(y)];
       px[0] = s[0], px[1] = s[1], px[2] = s[2];
+      out.id[i] = -1;
+      out.position[i] = glm::vec3(0.0f);
       return;
     }
     const glm::vec3 p = o + d * t;
