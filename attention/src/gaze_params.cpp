@@ -104,6 +104,7 @@ const ParamSpec kSpecs[] = {
     {"idle_view_vfov_deg", &GazeParams::idle_view_vfov_deg, 5, 150},
     {"idle_points", &GazeParams::idle_points, 1, 256},
     {"idle_separation_px", &GazeParams::idle_separation_px, 1, 1000},
+    {"idle_onset_s", &GazeParams::idle_onset_s, 0, 10},
     {"idle_fixation_median_s", &GazeParams::idle_fixation_median_s, 0.05, 10},
     {"idle_fixation_sigma", &GazeParams::idle_fixation_sigma, 0, 2},
     {"idle_fixation_min_s", &GazeParams::idle_fixation_min_s, 0.05, 10},

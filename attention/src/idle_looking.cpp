@@ -33,9 +33,18 @@ void IdleLooking::bid(const Tick& k, std::vector<Bid>& bids) {
     rest(k, bids);
     return;
   }
-  if (view_stale(k)) render(k);
   bool serving = k.served.key && k.served.key->level == Level::Idle && k.served.key->entry == 1 && point_;
+  // As idling begins the eyes stay on what they were last sent to for about a
+  // fixation before the first spontaneous saccade; a lull shorter than that
+  // (between two glances of a walk, say) costs no view.
+  if (!serving && k.now - idle_since_ < k.params.idle_onset_s) return;
   bool done = serving && k.on_target_since >= 0.0 && k.now - k.on_target_since >= dwell_;
+  if (serving && !done) {
+    bids.push_back(spontaneous(k));
+    return;
+  }
+  // The view is needed only now, when the next point is chosen.
+  if (view_stale(k)) render(k);
   // Between larger shifts, small saccades look about the point just reached.
   bool small = done && k.rng.uniform(0.0f, 1.0f) < k.params.idle_small_saccade_probability;
   if (small) refixate(k);
@@ -44,13 +53,17 @@ void IdleLooking::bid(const Tick& k, std::vector<Bid>& bids) {
     rest(k, bids);
     return;
   }
+  bids.push_back(spontaneous(k));
+}
+
+Bid IdleLooking::spontaneous(const Tick& k) const {
   Bid b;
   b.key = {Level::Idle, 1, sub_};
   b.behavior = Behavior::Spontaneous;
   b.target.point = *point_;
   b.priority = -1e9;
   b.posted = k.now;
-  bids.push_back(b);
+  return b;
 }
 
 // Straight ahead, once idle for rest_after_s and not already there.

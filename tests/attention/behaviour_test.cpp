@@ -742,7 +742,11 @@ double acquisition_time(int concurrent) {
   w.add(box("target", {0.2f, 0.2f, 0.2f}, {1.5f, 1.4f, 3.0f}, {0.8f, 0.1f, 0.1f}));
   w.add(box("gauge", {0.2f, 0.2f, 0.2f}, {-1.5f, 1.4f, 3.0f}, {0.1f, 0.8f, 0.1f}));
   w.add(box("clock", {0.2f, 0.2f, 0.2f}, {0.0f, 2.0f, 3.0f}, {0.1f, 0.1f, 0.8f}));
-  Rig rig{std::move(w)};
+  // Idle looking kept out: a spontaneous saccade in flight when the look is
+  // posted would add its own duration to the unloaded case.
+  GazeParams quiet;
+  quiet.idle_onset_s = 10.0f;
+  Rig rig{std::move(w), quiet};
   rig.build();
   if (concurrent >= 2) rig.post(Behavior::Monitor, rig.object("gauge"), 1);
   if (concurrent >= 3) rig.post(Behavior::Track, rig.object("clock"), 2);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -28,14 +29,18 @@ using nlohmann::json;
 
 // Runs scripts/tests/NAME.story, writing its outputs to a folder of the
 // build, and returns its trace.
-json run_trace(const std::string& name) {
+// The trace of scripts/tests/NAME.story; a seed > 0 replaces the story's own
+// (its "seed N" line) to sample the same situation again.
+json run_trace(const std::string& name, int seed = 0) {
   std::string path = std::string(VH_SOURCE_DIR) + "/scripts/tests/" + name + ".story";
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  Story story = parse_story(text.str(), path);
+  std::string source = text.str();
+  if (seed > 0) source = std::regex_replace(source, std::regex("(^|\n)seed [0-9]+"), "$1seed " + std::to_string(seed));
+  Story story = parse_story(source, path);
   RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / ("vh_gaze_figures_" + name)).string();
+  o.out_dir = (std::filesystem::temp_directory_path() / ("vh_gaze_figures_" + name + std::to_string(seed))).string();
   RunSummary r = run_story(story, o);
   EXPECT_EQ(r.failed(), 0) << name;
   std::ifstream t(o.out_dir + "/trace.json");
@@ -182,9 +187,16 @@ TEST(GazeFigures, ListenerAndSpeakerShareGazeAsInDyads) {
 // shifts, and no cycle through the same places.
 TEST(GazeFigures, IdleBlinksAndFixationsAtHumanRates) {
   json t = run_trace("idle_blinks");
-  double duration = t["duration"].get<double>();
   std::vector<json> blinks = events(t, "blink", "ava");
-  double rate = blinks.size() / duration * 60.0;
+  // The rate over three minutes (the story's and two more seeds): a minute's
+  // count of a renewal process about 16/min spreads by ± 4.
+  double count = static_cast<double>(blinks.size()), duration = t["duration"].get<double>();
+  for (int seed : {5, 6}) {
+    json again = run_trace("idle_blinks", seed);
+    count += static_cast<double>(events(again, "blink", "ava").size());
+    duration += again["duration"].get<double>();
+  }
+  double rate = count / duration * 60.0;
   EXPECT_GE(rate, 10.0);
   EXPECT_LE(rate, 20.0);
   for (const json& b : blinks) {

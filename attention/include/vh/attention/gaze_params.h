@@ -112,6 +112,7 @@ struct GazeParams {
   // spread idle_fixation_sigma in ln s) kept within [min, max]; the next
   // shift's latency (latency_s) follows, so fixations as measured run
   // ≈ 0.4 s median: Rayner 1998's 200–350 ms typical, with a long tail.
+  float idle_onset_s = 0.2f;            // the last fixation held as idling begins, s [0, 10]
   float idle_fixation_median_s = 0.2f;  // s [0.05, 10]
   float idle_fixation_sigma = 0.45f;    // ln s [0, 2]
   float idle_fixation_min_s = 0.05f;    // s [0.05, 10]

@@ -5,7 +5,8 @@
 // by conspicuity, with inhibition of return (ior_radius_deg, the last
 // ior_memory points), each held a log-normal time (idle_fixation_median_s);
 // between these larger shifts, small saccades (≤ idle_small_saccade_deg) look
-// about the point reached. The view is
+// about the point reached. Idling begins with idle_onset_s on the last
+// fixation. The view is rendered when a point is to be chosen, and
 // re-rendered only when it no longer shows what the agent faces (moved
 // idle_moved_m, turned idle_turned_deg, the layout changed) or, once
 // idle_refresh_s old, when something moved in the field. Without a scene, or
@@ -40,6 +41,7 @@ class IdleLooking {
     float score;      // conspicuity
   };
   void rest(const Tick& k, std::vector<Bid>& bids) const;
+  Bid spontaneous(const Tick& k) const;  // the bid for point_ (set)
   bool view_stale(const Tick& k) const;
   void render(const Tick& k);
   bool pick(const Tick& k);
