@@ -137,6 +137,7 @@ void TraceRecorder::record(const FrameSample& frame) {
                       {"head_yaw_deg", round4(a.head_yaw * kRadToDeg)},
                       {"head_pitch_deg", round4(a.head_pitch * kRadToDeg)},
                       {"eyelid", round4(a.eyelid)},
+                      {"jaw", round4(a.jaw)},
                       {"left_hand", vec(a.left_hand)},
                       {"right_hand", vec(a.right_hand)},
                       {"holding", holding},

@@ -6,22 +6,20 @@
 
 #include "conditions.h"
 #include "tasks.h"
+#include "vh/planner/timing.h"
 #include "vh/base/angles.h"
 #include "vh/par/actionary.h"
 
 namespace vh::planner {
 namespace {
 
-// Gaze holds, seconds: how long "look at" and "glance at" rest on the target.
-constexpr double kLookHold = 2.0;
-constexpr double kGlanceHold = 0.3;
+// Gaze holds and the run factor: vh/planner/timing.h.
 // Speeds relative to the preferred walking speed (1.35 m/s). A walk stays
 // below the walk-to-run transition (≈ 2 m/s, when the gait starts running);
 // "run" is ≈ 3 m/s, its manner scaling it within [0.8, 1.5]; an urgent
 // manner ("hurriedly", "as fast as you can") makes any walk a run, at least a
 // jog of ≈ 2.5 m/s.
 constexpr float kMaxWalkFactor = 1.4f;
-constexpr float kRunFactor = 2.2f;
 constexpr float kUrgent = 1.9f;
 constexpr float kJogFactor = 1.85f;
 // An object is within reach when its footprint is this close to the root,

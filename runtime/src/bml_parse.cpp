@@ -94,6 +94,7 @@ class Reader {
   void read_behaviour(const pugi::xml_node& n, const std::string& name, bool required);
   void read_constraint(const pugi::xml_node& n);
   void read_speech(const pugi::xml_node& n, BmlBehaviour& b);
+  void read_stance(const pugi::xml_node& n, BmlBehaviour& b);
   void count_ref(const pugi::xml_node& n) {
     if (++refs_ > kMaxBmlConstraintRefs)
       fail(n, "more than " + std::to_string(kMaxBmlConstraintRefs) + " sync references in one block");
@@ -174,12 +175,32 @@ void Reader::read_speech(const pugi::xml_node& n, BmlBehaviour& b) {
   if (b.words.empty()) fail(text, "speech '" + echo(b.id) + "' has no words to say");
 }
 
+// BML 1.0 gives a posture's stance as a child, <stance type="SITTING"/>
+// (the attribute stance="SITTING" is read too); its <pose> children, the
+// limbs' own lexemes, are not performed.
+void Reader::read_stance(const pugi::xml_node& n, BmlBehaviour& b) {
+  for (pugi::xml_node c : n.children()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string name = local(c.name());
+    if (name == "stance") {
+      b.lexeme = trim(c.attribute("type").value());
+      std::transform(b.lexeme.begin(), b.lexeme.end(), b.lexeme.begin(), ::toupper);
+    } else {
+      warn("unknown_element", "<" + echo(c.name()) + "> in posture '" + b.id + "' at " + at(c).str() +
+                                  " is not performed (only the stance is)");
+    }
+  }
+  if (b.lexeme.empty()) fail(n, "posture '" + echo(b.id) + "' needs a stance: <stance type=\"SITTING\"/> or stance=\"STANDING\"");
+}
+
 void Reader::read_behaviour(const pugi::xml_node& n, const std::string& name, bool required) {
   using K = BmlBehaviour::Kind;
   static const std::pair<std::string_view, K> kKinds[] = {
       {"gaze", K::Gaze},         {"gazeShift", K::GazeShift}, {"locomotion", K::Locomotion},
       {"gesture", K::Gesture},   {"pointing", K::Pointing},   {"head", K::Head},
-      {"speech", K::Speech},     {"wait", K::Wait}};
+      {"speech", K::Speech},     {"wait", K::Wait},           {"posture", K::Posture},
+      {"postureShift", K::Posture}, {"faceLexeme", K::Face},  {"faceFacs", K::Face},
+      {"faceShift", K::Face}};
   std::optional<K> kind;
   for (const auto& [k, v] : kKinds)
     if (k == name) kind = v;
@@ -237,6 +258,17 @@ void Reader::read_behaviour(const pugi::xml_node& n, const std::string& name, bo
     } else if (an == "influence") {
       b.influence = value;
       std::transform(b.influence.begin(), b.influence.end(), b.influence.begin(), ::toupper);
+    } else if (an == "stance" && b.kind == K::Posture) {
+      b.lexeme = value;
+      std::transform(b.lexeme.begin(), b.lexeme.end(), b.lexeme.begin(), ::toupper);
+    } else if (an == "au" && b.kind == K::Face) {
+      auto v = number(value);
+      if (!v || *v < 1 || *v > 99 || std::floor(*v) != *v)
+        fail(n, "expected au to be a FACS action unit number from 1 to 99, got '" + echo(value) + "'");
+      b.lexeme = "AU" + std::to_string(static_cast<int>(*v));
+    } else if (an == "side" && b.kind == K::Face) {
+      b.mode = value;
+      std::transform(b.mode.begin(), b.mode.end(), b.mode.begin(), ::toupper);
     } else if (an == "manner") {
       b.lexeme = value;
       std::transform(b.lexeme.begin(), b.lexeme.end(), b.lexeme.begin(), ::toupper);
@@ -259,6 +291,7 @@ void Reader::read_behaviour(const pugi::xml_node& n, const std::string& name, bo
     }
   }
   if (b.kind == K::Speech) read_speech(n, b);
+  if (b.kind == K::Posture) read_stance(n, b);
   block_.behaviours.push_back(std::move(b));
 }
 
@@ -357,6 +390,19 @@ BmlBlock Reader::read() {
   else if (comp == "APPEND") block_.composition = BmlBlock::Composition::Append;
   else if (comp == "REPLACE") block_.composition = BmlBlock::Composition::Replace;
   else fail(root, "expected composition MERGE, APPEND or REPLACE, got '" + echo(comp) + "'");
+  for (pugi::xml_attribute a : root.attributes()) {
+    const std::string an = a.name();
+    auto ns = ns_of(an);
+    if (an.find(':') == std::string::npos || an.rfind("xmlns", 0) == 0 || !ns) continue;
+    if (local(an) == "appendAfter" && (*ns == kVhBmlNamespace || ns->find("bmla") != std::string::npos)) {
+      std::string list = a.value();
+      std::replace(list.begin(), list.end(), ',', ' ');
+      std::stringstream ids(list);
+      for (std::string b; ids >> b;) block_.append_after.push_back(b);
+    } else {
+      warn("unknown_attribute", "attribute '" + echo(an) + "' of the block is not read; ignored");
+    }
+  }
   read_children(root, false);
   return std::move(block_);
 }

@@ -3,30 +3,48 @@
 // whose measurements become the feedback.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <sstream>
 
 #include "bml_speech.h"
 #include "bml_tasks.h"
 #include "vh/runtime/bml.h"
 #include "vh/parser/parser.h"
 #include "vh/planner/planner.h"
+#include "vh/planner/timing.h"
 #include "vh/runtime/expectation.h"
 #include "vh/runtime/simulation.h"
 
 namespace vh::runtime {
 namespace {
 
+std::string secs(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f s", t);
+  return buf;
+}
+
 // Gaze timing for scheduling, seconds: a deliberate shift's latency and
 // saccade (GazeNet's, for the amplitudes of a room) until the eyes are on
 // the target; how long a gaze with no relax or end holds it (as "look at").
 constexpr double kGazeReady = 0.25;
-constexpr double kGazeHold = 2.0;
+constexpr double kGazeHold = planner::kLookHold;
 // A wait with no duration, seconds.
 constexpr double kWaitDefault = 1.0;
-// Locomotion timing for scheduling: the preferred walking speed (m/s) and
-// the time to get going and to stop, s.
-constexpr double kWalkSpeed = 1.35;
+// Locomotion timing for scheduling (the planner's speeds, vh/planner/timing.h)
+// and the time to get going and to stop, s. A walk's end is measured; this
+// only predicts it.
 constexpr double kWalkOverhead = 0.6;
+// A sit-to-stand or stand-to-sit, seconds (adults take about 1.5–2 s), for
+// the prediction; its end is measured.
+constexpr double kPostureS = 1.8;
+// A face behaviour's envelope, seconds: the rise to its attackPeak, the
+// decay from relax to end, and the hold between them when no end is given
+// (expressions rise and fade over a few tenths of a second).
+constexpr double kFaceAttack = 0.3;
+constexpr double kFaceDecay = 0.3;
+constexpr double kFaceHold = 1.0;
 
 using K = BmlBehaviour::Kind;
 
@@ -48,7 +66,79 @@ struct BmlRealizer::Running {
   std::vector<Beh> behs;
   State state = State::Waiting;
   double t0 = 0.0;  // global start, seconds
+  std::optional<double> slip(int a) const;
 };
+
+namespace {
+
+// posture: STANDING and SITTING are the planner's stand_up and sit_down, on
+// the target chair or the nearest one. Returns what keeps it from being
+// performed (empty: nothing).
+std::string plan_posture(const BmlBehaviour& b, const par::Manner& manner, const planner::AgentBody& body,
+                         const world::World& world, BmlTiming& tm, std::vector<std::unique_ptr<planner::Task>>& chain) {
+  const std::string action = b.lexeme == "SITTING" ? "sit_down" : b.lexeme == "STANDING" ? "stand_up" : "";
+  if (action.empty()) return "has stance '" + b.lexeme + "'; vhuman's agents take STANDING and SITTING";
+  std::string chair = b.target;
+  std::optional<world::ObjectId> seat;
+  if (!chair.empty() && !(seat = world.find_by_name(chair)))
+    return "targets '" + chair + "', which is no object in the scene";
+  if (chair.empty() && action == "sit_down") {
+    float best = std::numeric_limits<float>::infinity();
+    world.for_each([&](const world::Object& o) {
+      const float d = std::hypot(o.desc.position.x - body.root.x, o.desc.position.z - body.root.z);
+      if (o.desc.category == "chair" && d < best) {
+        best = d;
+        chair = o.desc.name;
+      }
+    });
+    if (chair.empty()) return "is a SITTING with no chair in the scene";
+  }
+  // The prediction (the end is measured): a walk to the chair, then the
+  // stand-to-sit.
+  double walk = 0.0;
+  if (auto o = world.find_by_name(chair); o && action == "sit_down") {
+    const glm::vec3 at = world.bounds(*o).center();
+    walk = std::hypot(at.x - body.root.x, at.z - body.root.z) / (planner::kPreferredWalkSpeed * manner.speed);
+  }
+  const double end = walk + kPostureS;
+  tm.syncs = {{"start", 0.0}, {"ready", end}, {"relax", end}, {"end", end}};
+  tm.measured_end = true;
+  par::Par p;
+  p.action = action;
+  p.agent = body.name;
+  if (!chair.empty()) p.objects.push_back({par::Role::Theme, {chair, chair, {}, chair, {}}});
+  p.manner = manner;
+  planner::Plan plan = planner::expand(p, body, world);
+  chain = std::move(plan.steps);
+  return plan.error;
+}
+
+// faceLexeme, faceFacs, faceShift: scheduled with a face's envelope; the
+// jaw-related ones (OPEN_MOUTH, AU 25–27) open the jaw, the rest have no face
+// shape to move: the returned warning says so (empty: all is rendered).
+std::string plan_face(const BmlBehaviour& b, BmlTiming& tm, std::shared_ptr<BmlProgress> progress, float* face_jaw,
+                      std::vector<std::unique_ptr<planner::Task>>& chain) {
+  const bool lasting = b.element == "faceShift";
+  if (lasting) {
+    tm.syncs = {{"start", 0.0}, {"attackPeak", kFaceAttack}, {"end", kFaceAttack}};
+  } else {
+    tm.syncs = {{"start", 0.0}, {"attackPeak", kFaceAttack}, {"relax", kFaceAttack + kFaceHold},
+                {"end", kFaceAttack + kFaceHold + kFaceDecay}};
+    tm.stretchable = true;
+  }
+  // How far each opens the jaw at amount 1: lips part (AU 25) a little, the
+  // jaw drops (AU 26) and the mouth stretches (AU 27) wide.
+  float jaw = 0.0f;
+  if (b.lexeme == "OPEN_MOUTH" || b.lexeme == "AU26" || b.lexeme == "AU27") jaw = 1.0f;
+  else if (b.lexeme == "AU25") jaw = 0.3f;
+  chain.push_back(std::make_unique<BmlFaceTask>(jaw * static_cast<float>(b.amount), face_jaw, std::move(progress),
+                                                static_cast<float>(kFaceAttack), static_cast<float>(kFaceDecay), lasting));
+  if (jaw > 0.0f) return {};
+  return b.element + " '" + b.id + "' (" + (b.lexeme.empty() ? "no lexeme" : b.lexeme) +
+         ") is scheduled and its sync points reported, but vhuman's bodies have no face shapes yet: it is not rendered";
+}
+
+}  // namespace
 
 BmlRealizer::BmlRealizer(Simulation& sim) : sim_(sim) {}
 BmlRealizer::~BmlRealizer() = default;
@@ -73,6 +163,25 @@ void BmlRealizer::warn(const std::string& character, const std::string& id, cons
 
 void BmlRealizer::write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples) {
   runtime::write_wav(path, rate, samples);
+}
+
+float BmlRealizer::jaw_open(const std::string& agent, double t) const {
+  float open = 0.0f;
+  if (auto it = jaw_.find(agent); it != jaw_.end()) open = it->second.at(t);
+  if (auto it = face_jaw_.find(agent); it != face_jaw_.end()) open = std::max(open, it->second);
+  return std::clamp(open, 0.0f, 1.0f);
+}
+
+void BmlRealizer::voice_line(const std::string& agent, const std::string& text, double now) {
+  if (auto it = voiced_at_.find(agent); it != voiced_at_.end() && std::abs(it->second - now) < 1e-9) return;
+  std::vector<std::string> words;
+  std::stringstream ws(text);
+  for (std::string w; ws >> w && words.size() < kMaxBmlWords;) words.push_back(w);
+  std::optional<SpeechAudio> audio = synthesize(words);
+  if (!audio) return;
+  if (audio_rate_ == 0) audio_rate_ = audio->rate;
+  place_audio(audio_[agent], *audio, now);
+  jaw_[agent].place(audio->visemes, now);
 }
 
 std::optional<double> BmlRealizer::reached(std::string_view id) const {
@@ -207,9 +316,10 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
         double d = 1.0;
         if (target) d = std::hypot(target->at.x - body.root.x, target->at.z - body.root.z);
         const bool run = b.lexeme == "RUN";
-        const double v = kWalkSpeed * manner.speed * (run ? 2.2 : 1.0);
+        const double v = planner::kPreferredWalkSpeed * manner.speed * (run ? planner::kRunFactor : 1.0f);
         const double end = d / std::max(v, 0.1) + kWalkOverhead;
         tm.syncs = {{"start", 0.0}, {"ready", 0.0}, {"relax", end}, {"end", end}};
+        tm.measured_end = true;
         if (!b.lexeme.empty() && b.lexeme != "WALK" && b.lexeme != "RUN")
           warn(r.character, id + ":" + b.id, "unknown_value", "locomotion manner '" + b.lexeme + "' is walked");
         if (problem.empty()) {
@@ -285,8 +395,8 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
         std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
         if (audio) {
           if (audio_rate_ == 0) audio_rate_ = audio->rate;
-          beh.chain.push_back(std::make_unique<BmlSpeechTask>(text, std::move(audio->samples), audio->rate,
-                                                              &audio_[r.character]));
+          beh.chain.push_back(std::make_unique<BmlSpeechTask>(
+              text, std::move(*audio), BmlVoice{&audio_[r.character], &jaw_[r.character], &voiced_at_[r.character]}));
           break;
         }
         par::Par p;
@@ -298,6 +408,13 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
         beh.chain = std::move(plan.steps);
         break;
       }
+      case K::Posture:
+        problem = plan_posture(b, manner, body, world, tm, beh.chain);
+        break;
+      case K::Face:
+        if (std::string w = plan_face(b, tm, beh.progress, &face_jaw_[r.character], beh.chain); !w.empty())
+          warn(r.character, id + ":" + b.id, "not_rendered", w);
+        break;
       case K::Wait: {
         tm.syncs = {{"start", 0.0}, {"end", b.duration.value_or(kWaitDefault)}};
         tm.stretchable = true;
@@ -383,10 +500,17 @@ void BmlRealizer::start_block(Running& r) {
   f.id = r.block.id + ":start";
   f.global_time = r.t0;
   emit(r.character, std::move(f));
-  for (std::size_t i = 0; i < r.behs.size(); ++i) {
-    const double end = r.schedule.timing[i].offset("end").value_or(0.0);
-    if (r.schedule.timing[i].stretchable) r.behs[i].progress->end_at = r.t0 + r.schedule.start[i] + end;
-  }
+}
+
+// How much later than scheduled (global seconds; negative: earlier) the
+// measured end of behaviour `a` came; nullopt while it has not ended. A
+// behaviour that was skipped ends as scheduled.
+std::optional<double> BmlRealizer::Running::slip(int a) const {
+  const auto i = static_cast<std::size_t>(a);
+  if (behs[i].skip) return 0.0;
+  const BmlProgress& p = *behs[i].progress;
+  if (p.ended < 0.0) return std::nullopt;
+  return p.ended - (t0 + schedule.start[i] + schedule.timing[i].offset("end").value_or(0.0));
 }
 
 void BmlRealizer::before_tasks() {
@@ -400,15 +524,38 @@ void BmlRealizer::before_tasks() {
                         std::any_of(blocks_.begin(), blocks_.begin() + static_cast<std::ptrdiff_t>(bi), [&](const auto& o) {
                           return o->character == r.character && o->state != Running::State::Done;
                         });
-      if (wait) continue;
+      const bool after = std::any_of(blocks_.begin(), blocks_.end(), [&](const auto& o) {
+        return o.get() != &r && o->state != Running::State::Done &&
+               std::find(r.block.append_after.begin(), r.block.append_after.end(), o->block.id) != r.block.append_after.end();
+      });
+      if (wait || after) continue;
       start_block(r);
     }
     if (r.state != Running::State::Started) continue;
     Agent* agent = sim_.agent(r.character);
     for (std::size_t i = 0; i < r.behs.size(); ++i) {
       Running::Beh& b = r.behs[i];
-      if (b.submitted || b.skip || r.t0 + r.schedule.start[i] > now + half_tick) continue;
+      const BmlTiming& tm = r.schedule.timing[i];
+      // A stretched end tied to a walk's end: when the walk really arrived.
+      if (const int e = r.schedule.end_anchor[i]; e >= 0 && !b.skip && std::isinf(b.progress->end_at))
+        if (auto slip = r.slip(e)) b.progress->end_at = r.t0 + r.schedule.start[i] + tm.offset("end").value_or(0.0) + *slip;
+      if (b.submitted || b.skip) continue;
+      // Tied to a walk's end: wait for its measured end, then keep the
+      // offset to it.
+      double due = r.t0 + r.schedule.start[i];
+      if (const int a = r.schedule.start_anchor[i]; a >= 0) {
+        auto slip = r.slip(a);
+        if (!slip) continue;
+        due += *slip;
+      }
+      if (due > now + half_tick) continue;
       b.submitted = true;
+      if (due < now - half_tick)
+        warn(r.character, r.block.id + ":" + r.block.behaviours[i].id, "timing",
+             r.block.behaviours[i].element + " '" + r.block.behaviours[i].id + "' starts " + secs(now - due) +
+                 " late: its sync is tied to a walk's end, which is known only when the walk arrives");
+      if (tm.stretchable && r.schedule.end_anchor[i] < 0)
+        b.progress->end_at = std::max(due, now - half_tick) + tm.offset("end").value_or(0.0);
       if (b.chain.empty()) continue;
       if (agent) agent->tasks.submit(std::move(b.chain), false);
     }
@@ -444,6 +591,11 @@ void BmlRealizer::after_tasks() {
           const auto& [name, off] = syncs[b.emitted];
           double at = p.started + off;
           if (name == "ready" && !p.gaze_target.empty()) at = p.ready >= 0.0 ? p.ready : std::numeric_limits<double>::infinity();
+          // A walk's relax is its measured arrival; a hold tied to one
+          // relaxes as long before its end as scheduled.
+          const double end_off = syncs.back().second;
+          if (name == "relax" && r.schedule.timing[i].measured_end) at = ended ? p.ended : std::numeric_limits<double>::infinity();
+          else if (name == "relax" && r.schedule.end_anchor[i] >= 0) at = p.end_at - (end_off - off);
           const bool last = b.emitted + 1 == syncs.size();
           // The end is when the task ended; a sync the model puts later than
           // that is reached with it.

@@ -46,6 +46,8 @@ class Solver {
     placed_.assign(block.behaviours.size(), false);
     tied_.assign(block.behaviours.size(), false);
     stretched_.assign(block.behaviours.size(), false);
+    out_.start_anchor.assign(block.behaviours.size(), -1);
+    out_.end_anchor.assign(block.behaviours.size(), -1);
   }
 
   BmlSchedule solve();
@@ -74,10 +76,19 @@ class Solver {
     return out_.start[b] + *out_.timing[b].offset(p.sync);
   }
   bool known(const Point& p) const { return p.behaviour < 0 || placed_[static_cast<std::size_t>(p.behaviour)]; }
-  // Places `p`'s behaviour so that p happens at block time t.
-  void place(const Point& p, double t) {
+  // The behaviour whose measured end `p` is, or inherits its place from
+  // (-1: none).
+  int anchor_of(const Point& p) const {
+    if (p.behaviour < 0) return -1;
+    const auto b = static_cast<std::size_t>(p.behaviour);
+    if (out_.timing[b].measured_end && (p.sync == "relax" || p.sync == "end")) return p.behaviour;
+    return out_.start_anchor[b];
+  }
+  // Places `p`'s behaviour so that p happens at block time t (from `from`).
+  void place(const Point& p, double t, const Point& from) {
     const auto b = static_cast<std::size_t>(p.behaviour);
     out_.start[b] = t - *out_.timing[b].offset(p.sync);
+    out_.start_anchor[b] = anchor_of(from);
     placed_[b] = true;
   }
   // p's behaviour is placed but p is not at t: stretch a gaze or wait whose
@@ -94,6 +105,7 @@ class Solver {
         for (auto& [s, off] : tm.syncs)
           if (s == "relax" || s == "end") off += delta;
         stretched_[b] = true;
+        out_.end_anchor[b] = anchor_of(other);
         return;
       }
     }
@@ -120,8 +132,8 @@ bool Solver::propagate(const Tie& t) {
     else if (t.rhs.behaviour >= 0) reconcile(t.rhs, time_of(t.lhs) + t.lhs.offset - t.rhs.offset, t.lhs);
     return false;
   }
-  if (r) place(t.lhs, time_of(t.rhs) + t.rhs.offset - t.lhs.offset);
-  else place(t.rhs, time_of(t.lhs) + t.lhs.offset - t.rhs.offset);
+  if (r) place(t.lhs, time_of(t.rhs) + t.rhs.offset - t.lhs.offset, t.rhs);
+  else place(t.rhs, time_of(t.lhs) + t.lhs.offset - t.rhs.offset, t.lhs);
   return true;
 }
 

@@ -2,6 +2,8 @@
 
 #include <espeak-ng/speak_lib.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -25,7 +27,7 @@ constexpr std::size_t kSpeechStoreBytes = std::size_t{64} << 20;  // about 25 mi
 struct Engine {
   int rate = 0;  // 0: could not start
   Engine() {
-    const int r = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_DONT_EXIT);
+    const int r = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, nullptr, espeakINITIALIZE_DONT_EXIT | espeakINITIALIZE_PHONEME_EVENTS);
     if (r <= 0) return;
     if (espeak_SetVoiceByName("en") != EE_OK) return;
     espeak_SetParameter(espeakRATE, espeakRATE_NORMAL, 0);
@@ -36,6 +38,7 @@ struct Engine {
 struct Collect {
   std::vector<std::int16_t>* samples;
   std::vector<std::pair<int, int>>* words;  // (character position, ms)
+  std::vector<std::pair<int, std::string>>* phonemes;  // (ms, mnemonic)
 };
 
 int on_synth(short* wav, int n, espeak_EVENT* events) {
@@ -43,6 +46,8 @@ int on_synth(short* wav, int n, espeak_EVENT* events) {
   if (wav && n > 0) c->samples->insert(c->samples->end(), wav, wav + n);
   for (espeak_EVENT* e = events; e->type != espeakEVENT_LIST_TERMINATED; ++e)
     if (e->type == espeakEVENT_WORD) c->words->emplace_back(e->text_position, e->audio_position);
+    else if (e->type == espeakEVENT_PHONEME)
+      c->phonemes->emplace_back(e->audio_position, std::string(e->id.string, strnlen(e->id.string, sizeof e->id.string)));
   return 0;
 }
 
@@ -52,6 +57,26 @@ int chars(const std::string& s) {
   for (unsigned char c : s)
     if ((c & 0xC0) != 0x80) ++n;
   return n;
+}
+
+// Each phoneme from its event to the next one's (the last to the audio's
+// end), the time before the first a silence.
+std::vector<Viseme> visemes_of(const std::vector<std::pair<int, std::string>>& phonemes, double duration) {
+  std::vector<Viseme> out;
+  double t = 0.0;
+  for (std::size_t i = 0; i < phonemes.size(); ++i) {
+    const double start = std::clamp(phonemes[i].first / 1000.0, t, duration);
+    const double end = i + 1 < phonemes.size() ? std::clamp(phonemes[i + 1].first / 1000.0, start, duration) : duration;
+    if (start > t) out.push_back({t, start, "sil", 0.0f});
+    if (end <= start) continue;
+    Viseme v = viseme_of(phonemes[i].second);
+    v.start = start;
+    v.end = end;
+    out.push_back(v);
+    t = end;
+  }
+  if (t < duration) out.push_back({t, duration, "sil", 0.0f});
+  return out;
 }
 
 // Little-endian words of the RIFF header and samples.
@@ -64,6 +89,57 @@ void put16(std::string& out, std::uint16_t v) {
 }
 
 }  // namespace
+
+Viseme viseme_of(const std::string& p) {
+  // A few visemes by phoneme class, as lip-sync practice groups them: open
+  // vowels drop the jaw furthest, mid and close vowels less, consonants
+  // little, bilabials shut the lips with the jaw nearly closed; a pause
+  // closes it. eSpeak NG's English mnemonics: vowels begin with a, A, &, 0,
+  // O, V, @, 3, e, E, o, i, I, u, U, y; consonants with a lower-case letter or
+  // T, D, S, Z, N.
+  if (p.empty() || p[0] == '_') return {0.0, 0.0, "sil", 0.0f};
+  const char c = p[0];
+  if (c == 'a' || c == 'A' || c == '&') return {0.0, 0.0, "aa", 0.9f};
+  if (c == '0' || c == 'O' || c == 'V') return {0.0, 0.0, "aa", 0.75f};
+  if (c == '@' || c == '3' || c == 'e' || c == 'E' || c == 'o') return {0.0, 0.0, "E", 0.55f};
+  if (c == 'i' || c == 'I' || c == 'u' || c == 'U' || c == 'y') return {0.0, 0.0, "I", 0.35f};
+  if (c == 'p' || c == 'b' || c == 'm') return {0.0, 0.0, "PP", 0.08f};
+  if (c == 'f' || c == 'v') return {0.0, 0.0, "FF", 0.12f};
+  if (c == 'T' || c == 'D') return {0.0, 0.0, "TH", 0.2f};
+  return {0.0, 0.0, "DD", 0.18f};
+}
+
+void JawTrack::place(const std::vector<Viseme>& visemes, double now) {
+  std::erase_if(keys_, [&](const auto& k) { return k.first >= now || k.first < now - kKeepS; });
+  keys_.emplace_back(now, 0.0f);
+  for (const Viseme& v : visemes) {
+    if (v.jaw <= 0.0f) {
+      keys_.emplace_back(now + v.start, 0.0f);
+      keys_.emplace_back(now + v.end, 0.0f);
+    } else {
+      keys_.emplace_back(now + 0.5 * (v.start + v.end), v.jaw);
+    }
+  }
+  if (!visemes.empty()) keys_.emplace_back(now + visemes.back().end, 0.0f);
+  // Keys of the same time (a silence after a silence) are kept in order.
+  std::stable_sort(keys_.begin(), keys_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+void JawTrack::cut(double now) {
+  const float open = at(now);
+  std::erase_if(keys_, [&](const auto& k) { return k.first > now; });
+  keys_.emplace_back(now, open);
+  keys_.emplace_back(now + kJawCloseS, 0.0f);
+}
+
+float JawTrack::at(double t) const {
+  auto after = std::upper_bound(keys_.begin(), keys_.end(), t, [](double x, const auto& k) { return x < k.first; });
+  if (after == keys_.begin() || after == keys_.end()) return 0.0f;
+  const auto& [t1, j1] = *after;
+  const auto& [t0, j0] = *std::prev(after);
+  if (t1 - t0 < 1e-9) return j1;
+  return static_cast<float>(j0 + (j1 - j0) * (t - t0) / (t1 - t0));
+}
 
 std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
   static Engine engine;
@@ -81,7 +157,8 @@ std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
   SpeechAudio a;
   a.rate = engine.rate;
   std::vector<std::pair<int, int>> events;
-  Collect c{&a.samples, &events};
+  std::vector<std::pair<int, std::string>> phonemes;
+  Collect c{&a.samples, &events, &phonemes};
   espeak_SetSynthCallback(on_synth);
   if (espeak_Synth(text.c_str(), text.size() + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, nullptr, &c) != EE_OK ||
       espeak_Synchronize() != EE_OK || a.samples.empty())
@@ -97,12 +174,20 @@ std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
     last = std::max(last, std::min(t, a.duration));
     a.word_starts.push_back(last);
   }
+  a.visemes = visemes_of(phonemes, a.duration);
   const std::size_t bytes = a.samples.size() * sizeof(std::int16_t);
   if (kept_bytes + bytes <= kSpeechStoreBytes) {
     done.emplace(text, a);
     kept_bytes += bytes;
   }
   return a;
+}
+
+std::size_t place_audio(std::vector<std::int16_t>& track, const SpeechAudio& audio, double now) {
+  const auto from = static_cast<std::size_t>(std::llround(now * audio.rate));
+  if (track.size() < from + audio.samples.size()) track.resize(from + audio.samples.size(), 0);
+  std::copy(audio.samples.begin(), audio.samples.end(), track.begin() + static_cast<std::ptrdiff_t>(from));
+  return from;
 }
 
 void write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples) {

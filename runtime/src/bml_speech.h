@@ -2,11 +2,13 @@
 // Speech with a voice: eSpeak NG (Debian libespeak-ng-dev) synthesises a
 // speech behaviour's words; its word events time the <sync> points and its
 // length is the speech's duration. Deterministic: the same words give the
-// same samples.
+// same samples. Its phoneme events give the visemes, and so the jaw.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "vh/runtime/bml.h"
 
 namespace vh::runtime {
 
@@ -15,11 +17,16 @@ struct SpeechAudio {
   std::vector<std::int16_t> samples;   // mono, 16-bit
   std::vector<double> word_starts;     // seconds from the start, one per word given
   double duration = 0.0;               // seconds
+  std::vector<Viseme> visemes;         // in order, covering [0, duration]
 };
 
 // nullopt when eSpeak NG cannot start (its voice data missing) or gives no
 // audio; the caller then times speech by its words.
 std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words);
+
+// Writes a line's samples into an agent's track (from 0 s, at the line's
+// rate) from `now` on, over whatever was there; returns the first sample's index.
+std::size_t place_audio(std::vector<std::int16_t>& track, const SpeechAudio& audio, double now);
 
 // A mono 16-bit PCM RIFF/WAVE file. Throws std::runtime_error if it cannot be written.
 void write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples);

@@ -161,18 +161,47 @@ planner::TaskStatus BmlGazeShiftTask::step(planner::TaskContext& ctx) {
   return planner::TaskStatus::Running;
 }
 
-BmlSpeechTask::BmlSpeechTask(std::string text, std::vector<std::int16_t> audio, int rate,
-                             std::vector<std::int16_t>* track)
-    : Task("say", par::kVoice), text_(std::move(text)), audio_(std::move(audio)), rate_(rate), track_(track) {}
+BmlFaceTask::BmlFaceTask(float jaw, float* face_jaw, std::shared_ptr<const BmlProgress> progress, float attack,
+                         float decay, bool lasting)
+    : Task("face", par::kNoResource),
+      jaw_(jaw),
+      face_jaw_(face_jaw),
+      progress_(std::move(progress)),
+      attack_(attack),
+      decay_(decay),
+      lasting_(lasting) {}
+
+void BmlFaceTask::start(planner::TaskContext& ctx) {
+  started_ = ctx.now;
+  from_ = *face_jaw_;
+}
+
+planner::TaskStatus BmlFaceTask::step(planner::TaskContext& ctx) {
+  const double rise = std::clamp((ctx.now - started_) / attack_, 0.0, 1.0);
+  if (lasting_) {
+    if (jaw_ > 0.0f) *face_jaw_ = static_cast<float>(from_ + (jaw_ - from_) * rise);
+    return rise >= 1.0 ? planner::TaskStatus::Done : planner::TaskStatus::Running;
+  }
+  const double fall = std::clamp((progress_->end_at - ctx.now) / decay_, 0.0, 1.0);
+  if (jaw_ > 0.0f) *face_jaw_ = static_cast<float>(jaw_ * std::min(rise, fall));
+  // The probe ends it at end_at.
+  return planner::TaskStatus::Running;
+}
+
+void BmlFaceTask::finish(planner::TaskContext&, planner::TaskStatus) {
+  if (!lasting_ && jaw_ > 0.0f) *face_jaw_ = 0.0f;
+}
+
+BmlSpeechTask::BmlSpeechTask(std::string text, SpeechAudio audio, BmlVoice voice)
+    : Task("say", par::kVoice), text_(std::move(text)), audio_(std::move(audio)), voice_(voice) {}
 
 void BmlSpeechTask::start(planner::TaskContext& ctx) {
-  const double seconds = static_cast<double>(audio_.size()) / rate_;
   // The synthesised length: the speaker's and listeners' gaze follow it.
-  ctx.says.push_back({text_, {}, seconds});
-  until_ = ctx.now + seconds;
-  from_ = static_cast<std::size_t>(std::llround(ctx.now * rate_));
-  if (track_->size() < from_ + audio_.size()) track_->resize(from_ + audio_.size(), 0);
-  std::copy(audio_.begin(), audio_.end(), track_->begin() + static_cast<std::ptrdiff_t>(from_));
+  ctx.says.push_back({text_, {}, audio_.duration});
+  until_ = ctx.now + audio_.duration;
+  from_ = place_audio(*voice_.track, audio_, ctx.now);
+  voice_.jaw->place(audio_.visemes, ctx.now);
+  *voice_.placed_at = ctx.now;
 }
 
 planner::TaskStatus BmlSpeechTask::step(planner::TaskContext& ctx) {
@@ -181,10 +210,12 @@ planner::TaskStatus BmlSpeechTask::step(planner::TaskContext& ctx) {
 
 void BmlSpeechTask::finish(planner::TaskContext& ctx, planner::TaskStatus how) {
   if (how == planner::TaskStatus::Done) return;
-  // Cut off: what was not yet said is silence.
-  const auto cut = std::max(from_, static_cast<std::size_t>(std::llround(ctx.now * rate_)));
-  const std::size_t end = std::min(track_->size(), from_ + audio_.size());
-  if (cut < end) std::fill(track_->begin() + static_cast<std::ptrdiff_t>(cut), track_->begin() + static_cast<std::ptrdiff_t>(end), 0);
+  // Cut off: what was not yet said is silence, and the jaw closes.
+  const auto cut = std::max(from_, static_cast<std::size_t>(std::llround(ctx.now * audio_.rate)));
+  std::vector<std::int16_t>& track = *voice_.track;
+  const std::size_t end = std::min(track.size(), from_ + audio_.samples.size());
+  if (cut < end) std::fill(track.begin() + static_cast<std::ptrdiff_t>(cut), track.begin() + static_cast<std::ptrdiff_t>(end), 0);
+  voice_.jaw->cut(ctx.now);
 }
 
 std::vector<std::pair<std::string, double>> gesture_syncs(const motion::Gesture& g, const motion::Skeleton& skeleton,

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bml_speech.h"
 #include "vh/attention/gaze_params.h"
 #include "vh/motion/gesture.h"
 #include "vh/planner/task.h"
@@ -113,21 +114,51 @@ class BmlGazeShiftTask : public planner::Task {
   double started_ = 0.0;
 };
 
+// A face behaviour: for its jaw-related lexemes, the jaw's opening `jaw`
+// rises over `attack` s from its start and (unless lasting, a faceShift,
+// which keeps it) falls over `decay` s to the probe's end (progress->end_at);
+// *face_jaw is the agent's face jaw (BmlRealizer::jaw_open). Other lexemes
+// (jaw 0) only keep its time; a faceShift of them leaves the jaw as it is.
+class BmlFaceTask : public planner::Task {
+ public:
+  BmlFaceTask(float jaw, float* face_jaw, std::shared_ptr<const BmlProgress> progress, float attack, float decay,
+              bool lasting);
+  void start(planner::TaskContext& ctx) override;
+  planner::TaskStatus step(planner::TaskContext& ctx) override;
+  void finish(planner::TaskContext& ctx, planner::TaskStatus how) override;
+
+ private:
+  float jaw_;
+  float* face_jaw_;
+  std::shared_ptr<const BmlProgress> progress_;
+  float attack_, decay_;
+  bool lasting_;
+  double started_ = 0.0;
+  float from_ = 0.0f;  // the face jaw when it started
+};
+
+// Where a speech puts its voice: the agent's audio track, its jaw, and when
+// it last placed a line (so the say plumbing does not voice it again).
+struct BmlVoice {
+  std::vector<std::int16_t>* track = nullptr;
+  JawTrack* jaw = nullptr;
+  double* placed_at = nullptr;
+};
+
 // Speaks a line for as long as its synthesised audio lasts, holding the
 // voice; when it starts, the audio is written into the agent's track at that
-// time (`rate` samples a second); an interrupted line is cut off there.
+// time and its visemes into the jaw; an interrupted line is cut off there.
 class BmlSpeechTask : public planner::Task {
  public:
-  BmlSpeechTask(std::string text, std::vector<std::int16_t> audio, int rate, std::vector<std::int16_t>* track);
+  BmlSpeechTask(std::string text, SpeechAudio audio, BmlVoice voice);
   void start(planner::TaskContext& ctx) override;
   planner::TaskStatus step(planner::TaskContext& ctx) override;
   void finish(planner::TaskContext& ctx, planner::TaskStatus how) override;
 
  private:
   std::string text_;
-  std::vector<std::int16_t> audio_;
-  int rate_;
-  std::vector<std::int16_t>* track_;
+  SpeechAudio audio_;
+  BmlVoice voice_;
   std::size_t from_ = 0;  // the first sample in the track
   double until_ = 0.0;
 };

@@ -364,6 +364,7 @@ void Simulation::compose_pose(Agent& agent) {
   job.eye_yaw = g.eye_yaw;
   job.eye_pitch = g.eye_pitch;
   job.head_gesture = b.head_gesture ? &*b.head_gesture : nullptr;
+  job.jaw_open = bml_ ? bml_->jaw_open(b.name, time()) : 0.0f;
   job.pose = &b.pose;
   job.world_pose = &b.world_pose;
   job.Run();
@@ -424,6 +425,8 @@ void Simulation::stage_tasks() {
     planner::TaskContext ctx = task_context(*a, says);
     a->tasks.step(ctx);
     std::vector<io::SayEvent> lines;
+    // Every line said is voiced (eSpeak NG): its audio and the jaw's visemes.
+    for (const planner::SpokenLine& s : says) bml().voice_line(a->body.name, s.text, ctx.now);
     for (planner::SpokenLine& s : says) lines.push_back({std::move(s.text), {}, {}, std::move(s.to), s.seconds});
     for (planner::TaskEvent& e : a->tasks.take_events()) {
       if (e.status == planner::TaskStatus::Failed)
@@ -532,6 +535,7 @@ void Simulation::stage_record() {
     s.head_yaw = g.head_yaw;
     s.head_pitch = g.head_pitch;
     s.eyelid = g.eyelid;
+    s.jaw = bml_ ? bml_->jaw_open(b.name, time()) : 0.0f;
     s.left_hand = b.world_pose.position[motion::index(motion::Joint::LeftHand)];
     s.right_hand = b.world_pose.position[motion::index(motion::Joint::RightHand)];
     for (const world::ObjectId& h : b.held)

@@ -78,6 +78,7 @@ struct AgentSample {
   glm::vec3 gaze_dir{0.0f};
   float eye_yaw = 0.0f, eye_pitch = 0.0f, head_yaw = 0.0f, head_pitch = 0.0f;  // radians
   float eyelid = 0.0f;  // 0 open … 1 shut
+  float jaw = 0.0f;     // 0 closed … 1 open (speech's visemes, docs/bml.md)
   glm::vec3 left_hand{0.0f}, right_hand{0.0f};
   std::vector<std::string> holding;
   std::vector<std::string> tasks;

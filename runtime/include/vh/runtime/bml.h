@@ -42,7 +42,9 @@ inline constexpr std::string_view kBmlNamespace = "http://www.bml-initiative.org
 
 // The standard sync points, in the order they occur in a behaviour (BML 1.0
 // spelling; the reader also takes stroke_start / stroke-start and the like).
-inline constexpr std::string_view kBmlSyncs[] = {"start", "ready", "strokeStart", "stroke",
+// Face behaviours have attackPeak (the expression at its height) in place of
+// ready and the stroke.
+inline constexpr std::string_view kBmlSyncs[] = {"start", "ready", "attackPeak", "strokeStart", "stroke",
                                                  "strokeEnd", "relax", "end"};
 
 // A time in a block: "beh1:stroke+0.5" (a behaviour's sync point plus an
@@ -56,17 +58,20 @@ struct BmlRef {
 };
 
 struct BmlBehaviour {
-  enum class Kind : std::uint8_t { Gaze, GazeShift, Locomotion, Gesture, Pointing, Head, Speech, Wait };
+  enum class Kind : std::uint8_t { Gaze, GazeShift, Locomotion, Gesture, Pointing, Head, Speech, Wait, Posture, Face };
   Kind kind = Kind::Wait;
   std::string id;
   std::string element;    // the XML name as written ("gazeShift")
-  std::string target;     // gaze, gazeShift, locomotion, pointing: a scene object or agent
-  std::string lexeme;     // gesture: BEAT, WAVE, …; head: NOD, SHAKE; locomotion: manner (WALK, RUN)
+  std::string target;     // gaze, gazeShift, locomotion, pointing, posture (a chair): a scene object or agent
+  // gesture: BEAT, WAVE, …; head: NOD, SHAKE; locomotion: manner (WALK, RUN);
+  // posture: the stance (STANDING, SITTING, …); faceLexeme and faceShift:
+  // the lexeme (OPEN_MOUTH, RAISE_BROWS, …); faceFacs: "AU26" (its au)
+  std::string lexeme;
   std::string mode;       // gesture, pointing: LEFT_HAND, RIGHT_HAND, BOTH_HANDS
   std::string influence;  // gaze: EYES, HEAD, NECK, SHOULDER, WAIST, WHOLE
   std::string manner;     // vh:manner words ("slowly and carefully"); vh:effort the same
   int repetition = 1;     // head: how many nods, [1, 10]
-  double amount = 0.5;    // head: [0, 1]
+  double amount = 0.5;    // head, face: [0, 1]
   std::optional<double> duration;  // wait: seconds
   std::vector<std::string> words;  // speech: the text's words
   // speech: each <sync id> and the number of words before it
@@ -93,6 +98,9 @@ struct BmlBlock {
   std::vector<BmlBehaviour> behaviours;
   std::vector<BmlConstraint> constraints;
   std::vector<std::string> interrupts;  // <interrupt target="BLOCK"/>: blocks to stop first
+  // BMLA's appendAfter="b1,b2": start once those blocks (of any character)
+  // have ended; blocks not running are not waited for.
+  std::vector<std::string> append_after;
   // What the reader skipped (unknown behaviours, namespaces, attributes):
   // warningFeedback when the block is posted. type + text.
   std::vector<std::pair<std::string, std::string>> warnings;
@@ -113,6 +121,9 @@ BmlBlock load_bml_file(const std::string& path);
 struct BmlTiming {
   std::vector<std::pair<std::string, double>> syncs;
   bool stretchable = false;  // gaze and wait: the hold between ready and relax may change
+  // locomotion and posture: relax and end are when the body is measured to
+  // arrive, not the model's prediction; what is tied to them waits for it.
+  bool measured_end = false;
   std::optional<double> offset(std::string_view sync) const;
 };
 
@@ -122,6 +133,11 @@ struct BmlSchedule {
   std::vector<double> start;
   std::vector<BmlTiming> timing;
   std::vector<std::string> warnings;  // constraints met only approximately
+  // Per behaviour: the behaviour with a measured end (see BmlTiming) its
+  // start was placed from, directly or through others (-1: none), and the
+  // one a stretched relax/end was tied to. At run time such a start or end
+  // moves by how much later (or earlier) that end really came.
+  std::vector<int> start_anchor, end_anchor;
 };
 
 // Solves the sync references and constraints. Each behaviour is placed by its
@@ -132,6 +148,43 @@ struct BmlSchedule {
 // reference to an unknown behaviour or sync, a cycle, or a constraint that
 // cannot hold.
 BmlSchedule schedule_bml(const BmlBlock& block, const std::vector<BmlTiming>& timings);
+
+// The jaw/viseme channel (docs/bml.md, "Lip movement").
+// The mouth while one phoneme sounds: a few visemes of the phoneme classes
+// (silence, lips closed, lip on teeth, tongue on teeth, other consonants,
+// open, mid and close vowels), each with the jaw's opening in [0, 1]
+// (0 closed … 1 the widest of speech, an open vowel).
+struct Viseme {
+  double start = 0.0;  // seconds from the line's start
+  double end = 0.0;
+  const char* name = "sil";  // "sil", "PP", "FF", "TH", "DD", "aa", "E", "I"
+  float jaw = 0.0f;
+};
+
+// The viseme of an eSpeak NG phoneme mnemonic ("aI", "m", "_:").
+Viseme viseme_of(const std::string& phoneme);
+
+// An agent's jaw over a run: keys of (simulated seconds, opening in [0, 1]),
+// linearly interpolated, closed (0) outside them. A phoneme's opening is
+// reached at its middle; a silence holds the jaw closed from its start to
+// its end, so the jaw is open exactly while the voice sounds (within the
+// ramps into and out of a pause, shorter than a phoneme).
+class JawTrack {
+ public:
+  // A line whose audio starts at `now`; whatever still sounded is cut there.
+  void place(const std::vector<Viseme>& visemes, double now);
+  // The voice stops at `now` (an interrupted line): the jaw closes over kJawCloseS.
+  void cut(double now);
+  float at(double t) const;
+
+  // How long the jaw takes to close when a line is cut off, s.
+  static constexpr double kJawCloseS = 0.08;
+
+ private:
+  // Keys before this long ago are dropped (a long serve session), s.
+  static constexpr double kKeepS = 1.0;
+  std::vector<std::pair<double, float>> keys_;
+};
 
 // Runs blocks for a Simulation (which owns one: Simulation::bml()).
 class BmlRealizer {
@@ -161,6 +214,15 @@ class BmlRealizer {
   // could not start; speech is then timed at kBmlSecondsPerWord).
   const std::map<std::string, std::vector<std::int16_t>>& audio() const { return audio_; }
   int audio_rate() const { return audio_rate_; }
+  // How far `agent`'s jaw is open at simulated time t, in [0, 1]: the
+  // visemes of what it is saying or an open-mouth face behaviour, whichever
+  // is wider. Simulation sets it into motion::PoseJob::jaw_open and records
+  // it in the trace's frames.
+  float jaw_open(const std::string& agent, double t) const;
+  // A line said outside BML (a say task's), spoken from `now`: synthesised
+  // into the agent's voice track and jaw, unless a BML speech placed its own
+  // audio this tick (it is that line) or eSpeak NG cannot start.
+  void voice_line(const std::string& agent, const std::string& text, double now);
   // Writes samples as a mono 16-bit PCM WAV file (a track of audio()).
   // Throws std::runtime_error if it cannot.
   static void write_wav(const std::string& path, int rate, const std::vector<std::int16_t>& samples);
@@ -179,6 +241,9 @@ class BmlRealizer {
   std::map<std::string, double, std::less<>> reached_;
   std::map<std::string, int> standing_gaze_;  // by agent: the gazeShift's attention request
   std::map<std::string, std::vector<std::int16_t>> audio_;  // by agent
+  std::map<std::string, JawTrack, std::less<>> jaw_;          // by agent: speech's visemes
+  std::map<std::string, float, std::less<>> face_jaw_;        // by agent: an open-mouth face behaviour, [0, 1]
+  std::map<std::string, double> voiced_at_;                   // by agent: when BML speech last placed its audio
   int audio_rate_ = 0;
   std::map<std::string, int> head_owner_;  // by agent: the head task moving the head (0: none)
   int head_serial_ = 0;
