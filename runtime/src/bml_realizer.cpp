@@ -76,6 +76,8 @@ namespace {
 // performed (empty: nothing).
 std::string plan_posture(const BmlBehaviour& b, const par::Manner& manner, const planner::AgentBody& body,
                          const world::World& world, BmlTiming& tm, std::vector<std::unique_ptr<planner::Task>>& chain) {
+  tm.syncs = {{"start", 0.0}, {"ready", kPostureS}, {"relax", kPostureS}, {"end", kPostureS}};
+  tm.measured_end = true;
   const std::string action = b.lexeme == "SITTING" ? "sit_down" : b.lexeme == "STANDING" ? "stand_up" : "";
   if (action.empty()) return "has stance '" + b.lexeme + "'; vhuman's agents take STANDING and SITTING";
   std::string chair = b.target;
@@ -102,7 +104,6 @@ std::string plan_posture(const BmlBehaviour& b, const par::Manner& manner, const
   }
   const double end = walk + kPostureS;
   tm.syncs = {{"start", 0.0}, {"ready", end}, {"relax", end}, {"end", end}};
-  tm.measured_end = true;
   par::Par p;
   p.action = action;
   p.agent = body.name;

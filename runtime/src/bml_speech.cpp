@@ -79,6 +79,39 @@ std::vector<Viseme> visemes_of(const std::vector<std::pair<int, std::string>>& p
   return out;
 }
 
+// eSpeak NG's phoneme events can run a tick or so behind its samples, so
+// the samples have the last word on where the voice is silent: each run of
+// digital silence of kPauseS or more is a pause, carved out of the visemes
+// it overlaps (a viseme it splits keeps both sides).
+constexpr double kPauseS = 0.03;
+constexpr int kSilentLevel = 8;  // |sample| at or below: silence (-72 dBFS)
+
+std::vector<Viseme> carve_pauses(std::vector<Viseme> visemes, const std::vector<std::int16_t>& samples, int rate) {
+  std::vector<std::pair<double, double>> pauses;
+  const auto min_run = static_cast<std::size_t>(kPauseS * rate);
+  for (std::size_t i = 0; i < samples.size();) {
+    std::size_t e = i;
+    while (e < samples.size() && std::abs(samples[e]) <= kSilentLevel) ++e;
+    if (e - i >= min_run) pauses.emplace_back(static_cast<double>(i) / rate, static_cast<double>(e) / rate);
+    i = std::max(e, i + 1);
+  }
+  for (const auto& [a, b] : pauses) {
+    std::vector<Viseme> out;
+    for (const Viseme& v : visemes) {
+      if (v.jaw <= 0.0f || v.end <= a || v.start >= b) {
+        out.push_back(v);
+        continue;
+      }
+      if (v.start < a) out.push_back({v.start, a, v.name, v.jaw});
+      if (v.end > b) out.push_back({b, v.end, v.name, v.jaw});
+    }
+    out.push_back({a, b, "sil", 0.0f});
+    std::stable_sort(out.begin(), out.end(), [](const Viseme& x, const Viseme& y) { return x.start < y.start; });
+    visemes = std::move(out);
+  }
+  return visemes;
+}
+
 // Little-endian words of the RIFF header and samples.
 void put32(std::string& out, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i)));
@@ -114,13 +147,17 @@ void JawTrack::place(const std::vector<Viseme>& visemes, double now) {
   keys_.emplace_back(now, 0.0f);
   for (const Viseme& v : visemes) {
     if (v.jaw <= 0.0f) {
-      keys_.emplace_back(now + v.start, 0.0f);
-      keys_.emplace_back(now + v.end, 0.0f);
+      // Closed through a pause but for the ramps at its edges.
+      const double ramp = std::min(kJawRampS, (v.end - v.start) / 3.0);
+      keys_.emplace_back(now + v.start + ramp, 0.0f);
+      keys_.emplace_back(now + v.end - ramp, 0.0f);
     } else {
+      // Open from the phoneme's start, widest at its middle.
+      keys_.emplace_back(now + v.start, std::min(v.jaw, std::max(0.5f * v.jaw, kJawVoicedMin)));
       keys_.emplace_back(now + 0.5 * (v.start + v.end), v.jaw);
     }
   }
-  if (!visemes.empty()) keys_.emplace_back(now + visemes.back().end, 0.0f);
+  if (!visemes.empty()) keys_.emplace_back(now + visemes.back().end + kJawRampS, 0.0f);
   // Keys of the same time (a silence after a silence) are kept in order.
   std::stable_sort(keys_.begin(), keys_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
@@ -174,7 +211,7 @@ std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
     last = std::max(last, std::min(t, a.duration));
     a.word_starts.push_back(last);
   }
-  a.visemes = visemes_of(phonemes, a.duration);
+  a.visemes = carve_pauses(visemes_of(phonemes, a.duration), a.samples, a.rate);
   const std::size_t bytes = a.samples.size() * sizeof(std::int16_t);
   if (kept_bytes + bytes <= kSpeechStoreBytes) {
     done.emplace(text, a);

@@ -1,7 +1,7 @@
 # BML 1.0 realizer tests (docs/bml.md): measured feedback times of the blocks
 # in data/, the reader's bad-input rows, and `vhuman bml` / stories as a user runs them.
-add_executable(test_bml bml_test.cpp)
-target_link_libraries(test_bml PRIVATE vh::runtime GTest::gtest_main vh::warnings)
+add_executable(test_bml bml_test.cpp bml_body_test.cpp)
+target_link_libraries(test_bml PRIVATE vh::runtime GTest::gtest_main nlohmann_json::nlohmann_json vh::warnings)
 target_compile_definitions(test_bml PRIVATE VH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_bml TEST_PREFIX bml. PROPERTIES TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 

@@ -165,10 +165,11 @@ struct Viseme {
 Viseme viseme_of(const std::string& phoneme);
 
 // An agent's jaw over a run: keys of (simulated seconds, opening in [0, 1]),
-// linearly interpolated, closed (0) outside them. A phoneme's opening is
-// reached at its middle; a silence holds the jaw closed from its start to
-// its end, so the jaw is open exactly while the voice sounds (within the
-// ramps into and out of a pause, shorter than a phoneme).
+// linearly interpolated, closed (0) outside them. A voiced phoneme opens the
+// jaw from its start (half its opening, at least kJawVoicedMin) to its full
+// opening at its middle; a pause holds it closed but for kJawRampS at either
+// edge, as the jaw closes after the voice stops and opens just before it
+// starts again. So the jaw is open while the voice sounds, within a tick.
 class JawTrack {
  public:
   // A line whose audio starts at `now`; whatever still sounded is cut there.
@@ -179,6 +180,9 @@ class JawTrack {
 
   // How long the jaw takes to close when a line is cut off, s.
   static constexpr double kJawCloseS = 0.08;
+  // The ramps into and out of a pause, s; the least opening of a voiced phoneme.
+  static constexpr double kJawRampS = 0.02;
+  static constexpr float kJawVoicedMin = 0.06f;
 
  private:
   // Keys before this long ago are dropped (a long serve session), s.
