@@ -222,6 +222,9 @@ std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words) {
 
 std::size_t place_audio(std::vector<std::int16_t>& track, const SpeechAudio& audio, double now) {
   const auto from = static_cast<std::size_t>(std::llround(now * audio.rate));
+  // A track is kept from 0 s; a line past kMaxTrackS (a long serve session)
+  // is heard by the jaw only, so that the track stays bounded.
+  if (static_cast<double>(from + audio.samples.size()) > kMaxTrackS * audio.rate) return from;
   if (track.size() < from + audio.samples.size()) track.resize(from + audio.samples.size(), 0);
   std::copy(audio.samples.begin(), audio.samples.end(), track.begin() + static_cast<std::ptrdiff_t>(from));
   return from;

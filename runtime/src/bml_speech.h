@@ -24,8 +24,12 @@ struct SpeechAudio {
 // audio; the caller then times speech by its words.
 std::optional<SpeechAudio> synthesize(const std::vector<std::string>& words);
 
+// How long a voice track (from 0 s) may get, s: 30 minutes, about 80 MB of
+// 16-bit samples at 22 kHz.
+inline constexpr double kMaxTrackS = 30.0 * 60.0;
 // Writes a line's samples into an agent's track (from 0 s, at the line's
-// rate) from `now` on, over whatever was there; returns the first sample's index.
+// rate) from `now` on, over whatever was there; returns the first sample's
+// index. A line ending past kMaxTrackS is not written.
 std::size_t place_audio(std::vector<std::int16_t>& track, const SpeechAudio& audio, double now);
 
 // A mono 16-bit PCM RIFF/WAVE file. Throws std::runtime_error if it cannot be written.
