@@ -126,6 +126,33 @@ TEST(BmlJaw, PlainSayLinesAreVoicedToo) {
   EXPECT_LT(jaw.back().second, kClosed);
 }
 
+TEST(BmlJaw, AnInterruptedLineFallsSilentAndTheJawCloses) {
+  Realized r;
+  r.sim->bml().post(parse_bml(R"(<bml id="b1" characterId="ava"><speech id="s1"><text>)"
+                              R"(Hello there, I am Ava, and this is my room, with a lamp and a shelf.</text></speech></bml>)",
+                              "b1"));
+  while (r.sim->time() < 0.8 - 1e-9) r.sim->step();
+  r.sim->bml().post(parse_bml(R"(<bml id="b2" characterId="ava" composition="REPLACE"><wait id="w1" duration="0.5"/></bml>)", "b2"));
+  r.run();
+  const double cut = r.t("b2:start");
+  const auto& wav = r.sim->bml().audio().at("ava");
+  const int rate = r.sim->bml().audio_rate();
+  const auto jaw = jaw_track(trace_of(*r.sim, "cut"), "ava");
+  double open_before = 0.0;
+  for (const auto& [t, j] : jaw) {
+    if (t < cut) open_before = std::max(open_before, j);
+    // Silent from a tick after the cut; the jaw closed within its 80 ms.
+    if (t > cut + kTick) {
+      EXPECT_FALSE(voiced(wav, rate, t)) << "voice at " << t << " s, after the cut";
+    }
+    if (t > cut + JawTrack::kJawCloseS + kTick) {
+      EXPECT_LT(j, kClosed) << "jaw open at " << t << " s, after the cut";
+    }
+  }
+  EXPECT_GT(open_before, 0.5);
+  EXPECT_EQ(r.warnings.count("interrupted"), 1u);
+}
+
 TEST(BmlFace, OpenMouthOpensTheJawOthersAreWarnedNotRendered) {
   Realized r;
   r.post("face.xml");
