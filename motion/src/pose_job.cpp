@@ -5,6 +5,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "vh/base/angles.h"
 #include "vh/motion/ik.h"
 #include "vh/motion/pose_layers.h"
 
@@ -17,6 +18,15 @@ constexpr float kArmsDown = 1.3f;
 // GazeNet's largest head turn (75°) the Head turns 45° and the Neck 30°, each
 // within its limits.
 constexpr float kNeckShare = 0.4f;
+// The face. The upper lid follows the eye's vertical turn (lid–eye
+// coordination: Becker & Fuchs 1988, about 0.8 of it) and shuts by turning
+// down over the cornea to kLidShut about the eye's centre, where the lid's
+// edge (at 25° above the eye's axis when open, body_mesh.h) passes 55°
+// below it. The jaw opens up to kJawOpen at jaw_open = 1, about 40 mm between
+// the incisors (speech uses the first third or so).
+constexpr float kLidFollow = 0.8f;
+constexpr float kLidShut = 80.0f * kDegToRad;
+constexpr float kJawOpen = 25.0f * kDegToRad;
 
 glm::quat yaw_pitch(float yaw, float pitch) {
   // Yaw about +Y (left positive), then pitch about the turned +X (up positive).
@@ -173,6 +183,11 @@ bool PoseJob::Run() const {
   if (head_gesture) add_pose(p, head_gesture->delta(), JointMask::head(), 1.0f);
   p.rotation[index(Joint::LeftEye)] = yaw_pitch(eye_yaw, eye_pitch);
   p.rotation[index(Joint::RightEye)] = yaw_pitch(eye_yaw, eye_pitch);
+  // +x turns the lid's front and the chin down.
+  const float lid = (1.0f - lid_close) * (-kLidFollow * eye_pitch) + lid_close * kLidShut;
+  p.rotation[index(Joint::LeftEyelid)] = glm::angleAxis(lid, glm::vec3(1, 0, 0));
+  p.rotation[index(Joint::RightEyelid)] = glm::angleAxis(lid, glm::vec3(1, 0, 0));
+  p.rotation[index(Joint::Jaw)] = glm::angleAxis(jaw_open * kJawOpen, glm::vec3(1, 0, 0));
   // The layers together may ask for more than a joint allows (a running arm
   // swing): every joint but the Hips, which carries the heading, is held to its
   // limits.

@@ -21,7 +21,8 @@ constexpr std::array<const char*, kJointCount> kNames = {
     "Head",         "LeftEye",     "RightEye",     "LeftShoulder", "LeftArm",
     "LeftForeArm",  "LeftHand",    "RightShoulder", "RightArm",   "RightForeArm",
     "RightHand",    "LeftUpLeg",   "LeftLeg",      "LeftFoot",    "LeftToeBase",
-    "RightUpLeg",   "RightLeg",    "RightFoot",    "RightToeBase"};
+    "RightUpLeg",   "RightLeg",    "RightFoot",    "RightToeBase", "Jaw",
+    "LeftEyelid",   "RightEyelid"};
 
 JointLimits deg_limits(float xmin, float xmax, float ymin, float ymax, float zmin, float zmax) {
   return JointLimits{glm::vec3(xmin, ymin, zmin) * kDeg, glm::vec3(xmax, ymax, zmax) * kDeg};
@@ -80,6 +81,11 @@ Skeleton Skeleton::humanoid(float height_m) {
   set(Joint::Head, Joint::Neck, {0.0f, 0.052f, 0.010f});  // skull base, chin level 0.870 H
   set(Joint::LeftEye, Joint::Head, {0.018f, 0.066f, 0.045f});  // eye height 0.936 H
   set(Joint::RightEye, Joint::Head, {-0.018f, 0.066f, 0.045f});
+  // The jaw hinges in front of the ear, below eye level (0.915 H) and behind
+  // the chin; the upper lids pivot about the eyes' centres.
+  set(Joint::Jaw, Joint::Head, {0.0f, 0.045f, -0.010f});
+  set(Joint::LeftEyelid, Joint::Head, {0.018f, 0.066f, 0.045f});
+  set(Joint::RightEyelid, Joint::Head, {-0.018f, 0.066f, 0.045f});
 
   // Arms (left along +X). The clavicle root sits on the upper chest; the
   // shoulder joint is at acromion height.
@@ -114,6 +120,7 @@ Skeleton Skeleton::humanoid(float height_m) {
   s.head_length = 0.130f * h;
   s.hand_length = 0.108f * h;
   s.toe_length = 0.040f * h;
+  s.eye_radius = 0.0069f * h;  // 24 mm eyeball at 1.75 m
 
   // Limits (degrees, left side; the right side is mirrored). Ranges are adult
   // active ranges of motion (AAOS, Greene & Heckman 1994) rounded, expressed
@@ -128,6 +135,12 @@ Skeleton Skeleton::humanoid(float height_m) {
   lim(Joint::Head, deg_limits(-35, 35, -45, 45, -25, 25));
   lim(Joint::LeftEye, deg_limits(-45, 45, -45, 45, -5, 5));
   lim(Joint::RightEye, mirrored(deg_limits(-45, 45, -45, 45, -5, 5)));
+  // Jaw: opens (+x, the chin down) up to 30° (≈ 50 mm between the incisors),
+  // a little protrusion back. Lids: from raised with an upward look (-x) to
+  // shut over the cornea (+x).
+  lim(Joint::Jaw, deg_limits(-2, 30, -5, 5, -5, 5));
+  lim(Joint::LeftEyelid, deg_limits(-30, 90, -2, 2, -2, 2));
+  lim(Joint::RightEyelid, deg_limits(-30, 90, -2, 2, -2, 2));
 
   // Clavicle: elevation 30 / depression 10 (z), protraction/retraction (y).
   const JointLimits clav = deg_limits(-10, 10, -20, 20, -10, 30);

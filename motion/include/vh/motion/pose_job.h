@@ -6,8 +6,9 @@
 // arm's task layer, blended by its eased weight; the bend (lean and crouch,
 // the feet kept where the gait put them, the pelvis back over the feet, the
 // free arms hanging: apply_bend); the gaze's head share over Neck and
-// Head; the head gesture; the eyes; every joint but the Hips held to its
-// limits; forward kinematics.
+// Head; the head gesture; the eyes; the upper lids (following the eyes'
+// vertical turn, shut by lid_close) and the jaw (jaw_open); every joint but
+// the Hips held to its limits; forward kinematics.
 #include <array>
 
 #include "vh/motion/arm_controller.h"

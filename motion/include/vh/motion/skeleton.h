@@ -24,6 +24,9 @@ enum class Joint : std::uint8_t {
   RightShoulder, RightArm, RightForeArm, RightHand,
   LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
   RightUpLeg, RightLeg, RightFoot, RightToeBase,
+  // The face, children of Head: the jaw hinge (temporomandibular joint), and
+  // each upper eyelid, pivoting about its eye's centre.
+  Jaw, LeftEyelid, RightEyelid,
   Count
 };
 constexpr std::size_t kJointCount = static_cast<std::size_t>(Joint::Count);
@@ -51,6 +54,7 @@ struct Skeleton {
   float head_length = 0.0f;  // Head joint (chin level) to the top of the head
   float hand_length = 0.0f;  // wrist to fingertip
   float toe_length = 0.0f;   // ToeBase (ball of the foot) to the toe tip
+  float eye_radius = 0.0f;   // eyeball radius, metres (≈ 12 mm)
 
   // Anthropometric proportions scaled to height_m (> 0.5, < 2.5; anything else
   // is a programmer error and throws std::invalid_argument: loaders validate
