@@ -26,6 +26,7 @@ const state = {
   speed: 1,
   agents: {},        // by name: {root, tasks, target} as drawn
   meshes: {},        // by agent name: meshes in its body
+  skinned: {},       // by agent name: its skinned body's meshes (SkinnedMesh, one per material)
   objects: {},       // by name: [x, y, z] of its base centre as drawn
   log: [],           // {kind, t, agent, text}
   errors: [],
@@ -120,7 +121,9 @@ function findJoints(root) {
   return found;
 }
 
-function addBody(name, node) {
+// skin: the agent's skinned body (the glb's NAME_body, posed by the joints
+// under node), or null.
+function addBody(name, node, skin = null) {
   const material = new THREE.LineBasicMaterial({color: 0xffe066});
   const geometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
   const gaze = new THREE.Line(geometry, material);
@@ -130,9 +133,17 @@ function addBody(name, node) {
   div.className = 'label';
   const label = new CSS2DObject(div);
   scene.add(label);
-  let meshes = 0;
+  let meshes = 0, skinned = 0;
   node.traverse((n) => { if (n.isMesh) ++meshes; });
+  skin?.traverse((n) => {
+    if (!n.isSkinnedMesh) return;
+    ++meshes;
+    ++skinned;
+    // Its bounds are the bind pose's: a body that walks away would be culled.
+    n.frustumCulled = false;
+  });
   state.meshes[name] = meshes;
+  state.skinned[name] = skinned;
   bodies.set(name, {node, joints: findJoints(node), gaze, label, div, text: ''});
   for (const select of [$('agent'), $('camera')]) {
     const o = document.createElement('option');
@@ -158,8 +169,13 @@ function drawOverlay(body, a) {
   body.gaze.visible = body.label.visible = true;
   const eye = new THREE.Vector3(...a.eye);
   let end = eye.clone().addScaledVector(new THREE.Vector3(...a.gaze), GAZE_LENGTH);
-  const target = a.target && (objects.get(a.target) || bodies.get(a.target)?.node);
-  if (target) {
+  // A person looked at: the point between the eyes (a skinned body's own
+  // bounds stay those of its bind pose).
+  const person = a.target && !objects.has(a.target) ? bodies.get(a.target) : null;
+  const face = person && !person.standIn ? eyesOf(person) : null;
+  const target = a.target && (objects.get(a.target) || person?.node);
+  if (face) end = face;
+  else if (target) {
     const box = new THREE.Box3().setFromObject(target);
     if (!box.isEmpty()) end = box.getCenter(new THREE.Vector3());
   }
@@ -392,7 +408,7 @@ async function start() {
   scene.add(gltf.scene);
   for (const name of info.agents) {
     const node = byGltfName(gltf.scene, name);
-    if (node) addBody(name, node);
+    if (node) addBody(name, node, byGltfName(gltf.scene, name + '_body'));
   }
   for (const name of info.objects) {
     const node = byGltfName(gltf.scene, name);

@@ -34,11 +34,19 @@ std::array<std::vector<std::size_t>, kJointCount> children_of(const motion::Skel
   return c;
 }
 
+// The head's top: a joint of the file only, the Head's last child, that
+// carries the End Site at the crown so that the file's figure is as tall as
+// the agent (its rotation channels are always 0). In the column order it is
+// kJointCount.
+constexpr std::string_view kHeadTop = "HeadTop";
+constexpr std::size_t kHeadTopColumn = kJointCount;
+
 // Depth-first order, children in joint order: the order of the MOTION columns.
 void depth_first(const std::array<std::vector<std::size_t>, kJointCount>& children, std::size_t j,
                  std::vector<std::size_t>& out) {
   out.push_back(j);
   for (std::size_t c : children[j]) depth_first(children, c, out);
+  if (j == motion::index(Joint::Head)) out.push_back(kHeadTopColumn);
 }
 
 // Euler angles (radians) with R = Rz(z) · Rx(x) · Ry(y).
@@ -67,7 +75,10 @@ void put_vec(std::string& s, const glm::vec3& v) {
 std::optional<glm::vec3> end_site(const motion::Skeleton& s, Joint j) {
   switch (j) {
     case Joint::LeftEye:
-    case Joint::RightEye: return glm::vec3(0.0f, 0.0f, kEyeEnd);
+    case Joint::RightEye:
+    case Joint::LeftEyelid:
+    case Joint::RightEyelid: return glm::vec3(0.0f, 0.0f, kEyeEnd);
+    case Joint::Jaw: return glm::vec3(0.0f, -0.045f, 0.06f) * s.height;  // to the chin
     case Joint::LeftHand: return glm::vec3(s.hand_length, 0.0f, 0.0f);
     case Joint::RightHand: return glm::vec3(-s.hand_length, 0.0f, 0.0f);
     case Joint::LeftToeBase:
@@ -87,6 +98,17 @@ void write_joint(std::string& out, const motion::Skeleton& s,
   out.append(j == 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
                     : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
   for (std::size_t c : children[j]) write_joint(out, s, children, c, depth + 1);
+  if (j == motion::index(Joint::Head)) {
+    // Halfway up the head, its End Site at the crown.
+    const std::string in(static_cast<std::size_t>(depth + 1) * 2, ' ');
+    const glm::vec3 half(0.0f, 0.5f * s.head_length, 0.0f);
+    out.append(in).append("JOINT ").append(kHeadTop).append("\n").append(in).append("{\n").append(in).append("  OFFSET ");
+    put_vec(out, half);
+    out.append("\n").append(in).append("  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    out.append(in).append("  End Site\n").append(in).append("  {\n").append(in).append("    OFFSET ");
+    put_vec(out, half);
+    out.append("\n").append(in).append("  }\n").append(in).append("}\n");
+  }
   if (children[j].empty()) {
     const glm::vec3 e = end_site(s, static_cast<Joint>(j)).value_or(glm::vec3(0.0f));
     out.append(pad).append("  End Site\n").append(pad).append("  {\n").append(pad).append("    OFFSET ");
@@ -176,6 +198,32 @@ struct Reader {
   std::array<bool, kJointCount> seen{};
   std::vector<FileJoint> order;
   std::optional<glm::vec3> hand_end, toe_end;
+  std::optional<float> head_top;  // the crown's height above the Head joint, metres
+
+  // The head-top joint of vhuman's files: its offset and End Site give the
+  // crown; its channels are read and dropped.
+  void head_top_joint() {
+    lex.expect("{");
+    float up = offset().y;
+    lex.expect("CHANNELS");
+    FileJoint fj;
+    fj.joint = kHeadTopColumn;
+    const long n = lex.integer("a channel count", 0, 3);
+    for (long c = 0; c < n; ++c) {
+      const Token t = lex.expect_any("a rotation channel name");
+      if (t.text != "Xrotation" && t.text != "Yrotation" && t.text != "Zrotation")
+        lex.fail(t.offset, "expected a rotation channel of HeadTop, found \"" + std::string(t.text) + "\"");
+      fj.channels.push_back(Channel::Xrot);
+    }
+    order.push_back(std::move(fj));
+    lex.expect("End");
+    lex.expect("Site");
+    lex.expect("{");
+    up += offset().y;
+    lex.expect("}");
+    lex.expect("}");
+    head_top = up;
+  }
 
   glm::vec3 offset() {
     lex.expect("OFFSET");
@@ -226,7 +274,9 @@ struct Reader {
       const Token t = lex.expect_any("JOINT, End Site or \"}\"");
       if (t.text == "}") return;
       if (t.text == "JOINT") {
-        joint(static_cast<int>(j), lex.expect_any("a joint name"));
+        const Token name = lex.expect_any("a joint name");
+        if (name.text == kHeadTop && j == motion::index(Joint::Head)) head_top_joint();
+        else joint(static_cast<int>(j), name);
       } else if (t.text == "End") {
         lex.expect("Site");
         lex.expect("{");
@@ -260,6 +310,10 @@ std::string bvh_head(const motion::Skeleton& skeleton, std::size_t frames, float
 void append_frame(std::string& out, const motion::Pose& p, const std::vector<std::size_t>& order) {
   put_vec(out, p.root);
   for (std::size_t j : order) {
+    if (j == kHeadTopColumn) {
+      out += " 0.000000 0.000000 0.000000";
+      continue;
+    }
     const glm::dvec3 a = zxy_angles(p.rotation[j]) * kRadToDeg;
     put(out, " %.6f", a.z);
     put(out, " %.6f", a.x);
@@ -311,8 +365,14 @@ BvhMotion parse_bvh(std::string_view text, const std::string& file) {
   lex.expect("ROOT");
   r.joint(-1, lex.expect_any("the root joint's name"));
   const Token motion_tok = lex.expect("MOTION");
+  // Files from before the face joints (Jaw, the eyelids) lack them: they
+  // stay at their rest places, filled in below.
+  auto is_face = [](std::size_t j) {
+    return j == motion::index(Joint::Jaw) || j == motion::index(Joint::LeftEyelid) ||
+           j == motion::index(Joint::RightEyelid);
+  };
   for (std::size_t j = 0; j < kJointCount; ++j) {
-    if (!r.seen[j]) {
+    if (!r.seen[j] && !is_face(j)) {
       lex.fail(motion_tok.offset, std::string("the hierarchy lacks joint \"") +
                                       motion::joint_name(static_cast<Joint>(j)) + "\"");
     }
@@ -330,12 +390,13 @@ BvhMotion parse_bvh(std::string_view text, const std::string& file) {
 
   BvhMotion out;
   out.fps = static_cast<float>(1.0 / dt);
-  // Stature from the head's rest height (the Head joint sits at chin level).
+  // Stature: the crown's height (HeadTop's End Site), or from the head's rest
+  // height (the Head joint sits at chin level) in files without it.
   float head_y = 0.0f;
   for (int j = static_cast<int>(motion::index(Joint::Head)); j >= 0; j = r.skeleton.parent[static_cast<std::size_t>(j)]) {
     head_y += r.skeleton.offset[static_cast<std::size_t>(j)].y;
   }
-  const float height = head_y / kChinToHeight;
+  const float height = r.head_top ? head_y + *r.head_top : head_y / kChinToHeight;
   if (!(height > 0.5f && height < 2.5f)) {
     lex.fail(motion_tok.offset, "the rest pose puts the head at " + std::to_string(head_y) +
                                     " m, which is not a human of 0.5–2.5 m (offsets must be in metres)");
@@ -344,6 +405,8 @@ BvhMotion parse_bvh(std::string_view text, const std::string& file) {
   out.skeleton = r.skeleton;
   out.skeleton.height = height;
   out.skeleton.limits = ref.limits;
+  for (std::size_t j = 0; j < kJointCount; ++j)
+    if (!r.seen[j]) out.skeleton.offset[j] = ref.offset[j];
   out.skeleton.head_length = height - head_y;
   out.skeleton.hand_length = r.hand_end ? glm::length(*r.hand_end) : ref.hand_length;
   out.skeleton.toe_length = r.toe_end ? glm::length(*r.toe_end) : ref.toe_length;
@@ -357,6 +420,7 @@ BvhMotion parse_bvh(std::string_view text, const std::string& file) {
       glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
       for (Channel c : fj.channels) {
         const double v = lex.number(what);
+        if (fj.joint == kHeadTopColumn) continue;
         const float rad = static_cast<float>(v / kRadToDeg);
         switch (c) {
           case Channel::Xpos: pose.root.x = static_cast<float>(v); break;
@@ -367,7 +431,7 @@ BvhMotion parse_bvh(std::string_view text, const std::string& file) {
           case Channel::Zrot: q = q * glm::angleAxis(rad, glm::vec3(0, 0, 1)); break;
         }
       }
-      pose.rotation[fj.joint] = glm::normalize(q);
+      if (fj.joint != kHeadTopColumn) pose.rotation[fj.joint] = glm::normalize(q);
     }
     out.frames.push_back(pose);
   }

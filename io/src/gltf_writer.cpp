@@ -16,6 +16,7 @@
 
 #include "vh/base/angles.h"
 #include "vh/io/file_output.h"
+#include "vh/motion/body_mesh.h"
 #include "spool.h"
 
 namespace vh::io {
@@ -26,26 +27,6 @@ using motion::index;
 // Facets around a round shape, and rings from pole to pole of a sphere.
 constexpr int kAround = 24;
 constexpr int kRings = 12;
-// Body segment radii (metres) for a 1.75 m person, scaled by height: close to
-// motion::body_capsules, so the mesh matches what rays see.
-float segment_radius(Joint j) {
-  switch (j) {
-    case Joint::Hips: case Joint::Spine: case Joint::Spine1: return 0.12f;
-    case Joint::Spine2: return 0.13f;
-    case Joint::Neck: return 0.05f;
-    case Joint::Head: return 0.095f;
-    case Joint::LeftShoulder: case Joint::RightShoulder: return 0.05f;
-    case Joint::LeftArm: case Joint::RightArm: return 0.045f;
-    case Joint::LeftForeArm: case Joint::RightForeArm: return 0.038f;
-    case Joint::LeftHand: case Joint::RightHand: return 0.03f;
-    case Joint::LeftUpLeg: case Joint::RightUpLeg: return 0.07f;
-    case Joint::LeftLeg: case Joint::RightLeg: return 0.05f;
-    case Joint::LeftFoot: case Joint::RightFoot: return 0.04f;
-    case Joint::LeftToeBase: case Joint::RightToeBase: return 0.035f;
-    default: return 0.0f;  // eyes: inside the head
-  }
-}
-
 struct MeshData {
   std::vector<float> position, normal;  // xyz each
   std::vector<std::uint32_t> index;
@@ -146,32 +127,6 @@ MeshData shape_mesh(const world::Shape& s) {
   return m;
 }
 
-// A capsule from the origin to `to` (joint-local), radius r.
-MeshData segment_mesh(const glm::vec3& to, float r) {
-  MeshData m;
-  float len = glm::length(to);
-  std::vector<ProfilePoint> p;
-  arc(p, r, 0.0f, 0.0f, 0.5f * kPi, kRings / 2);
-  std::vector<ProfilePoint> top;
-  arc(top, r, len, 0.5f * kPi, kPi, kRings / 2);
-  p.insert(p.end(), top.begin(), top.end());
-  lathe(m, {p}, 1.0f, 1.0f);
-  // Turn +Y onto the bone.
-  glm::vec3 d = len > 1e-6f ? to / len : glm::vec3(0, 1, 0);
-  glm::quat q = d.y < -0.9999f ? glm::angleAxis(kPi, glm::vec3(1, 0, 0))
-                               : glm::angleAxis(std::acos(std::clamp(d.y, -1.0f, 1.0f)),
-                                                glm::length(glm::cross(glm::vec3(0, 1, 0), d)) < 1e-6f
-                                                    ? glm::vec3(1, 0, 0)
-                                                    : glm::normalize(glm::cross(glm::vec3(0, 1, 0), d)));
-  for (std::size_t i = 0; i < m.position.size(); i += 3) {
-    glm::vec3 pp = q * glm::vec3(m.position[i], m.position[i + 1], m.position[i + 2]);
-    glm::vec3 nn = q * glm::vec3(m.normal[i], m.normal[i + 1], m.normal[i + 2]);
-    std::memcpy(&m.position[i], &pp, sizeof(float) * 3);
-    std::memcpy(&m.normal[i], &nn, sizeof(float) * 3);
-  }
-  return m;
-}
-
 // What the glb's binary chunk holds, in order: small pieces (meshes, a few
 // keys) kept as bytes, and the per-tick channels, which only reserve their
 // place here and are filled from the recorder's spools when the file is
@@ -212,12 +167,16 @@ class ModelBuilder {
     return v;
   }
 
-  int accessor(int view, std::size_t count, int comps) {
+  // comps: 1, 3, 4 or 16 (a 4×4 matrix).
+  int accessor(int view, std::size_t count, int comps, int component = TINYGLTF_COMPONENT_TYPE_FLOAT) {
     tinygltf::Accessor a;
     a.bufferView = view;
-    a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    a.componentType = component;
     a.count = count;
-    a.type = comps == 1 ? TINYGLTF_TYPE_SCALAR : comps == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4;
+    a.type = comps == 1    ? TINYGLTF_TYPE_SCALAR
+             : comps == 3  ? TINYGLTF_TYPE_VEC3
+             : comps == 16 ? TINYGLTF_TYPE_MAT4
+                           : TINYGLTF_TYPE_VEC4;
     model.accessors.push_back(a);
     return static_cast<int>(model.accessors.size()) - 1;
   }
@@ -254,6 +213,38 @@ class ModelBuilder {
     m.pbrMetallicRoughness.roughnessFactor = 0.8;
     model.materials.push_back(m);
     return static_cast<int>(model.materials.size()) - 1;
+  }
+
+  // The agent's skinned body: one primitive per region with triangles, all
+  // sharing the vertex attributes; materials[r] is region r's.
+  int skinned_mesh(const std::string& name, const motion::BodyMesh& d,
+                   const std::array<int, motion::kBodyRegionCount>& materials) {
+    std::vector<float> position, normal, weight;
+    for (std::size_t v = 0; v < d.position.size(); ++v) {
+      position.insert(position.end(), {d.position[v].x, d.position[v].y, d.position[v].z});
+      normal.insert(normal.end(), {d.normal[v].x, d.normal[v].y, d.normal[v].z});
+      weight.insert(weight.end(), {d.weights[v].x, d.weights[v].y, d.weights[v].z, d.weights[v].w});
+    }
+    const int pos = floats(position, 3, TINYGLTF_TARGET_ARRAY_BUFFER, true);
+    const int nor = floats(normal, 3, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    const int joints = accessor(view(d.joints.data(), d.joints.size() * 4, TINYGLTF_TARGET_ARRAY_BUFFER),
+                                d.joints.size(), 4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE);
+    const int weights = floats(weight, 4, TINYGLTF_TARGET_ARRAY_BUFFER, false);
+    tinygltf::Mesh m;
+    m.name = name;
+    for (std::size_t r = 0; r < motion::kBodyRegionCount; ++r) {
+      const auto& tri = d.triangles[r];
+      if (tri.empty()) continue;
+      tinygltf::Primitive p;
+      p.attributes = {{"POSITION", pos}, {"NORMAL", nor}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}};
+      p.indices = accessor(view(tri.data(), tri.size() * sizeof(std::uint32_t), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+                           tri.size(), 1, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+      p.material = materials[r];
+      p.mode = TINYGLTF_MODE_TRIANGLES;
+      m.primitives.push_back(p);
+    }
+    model.meshes.push_back(m);
+    return static_cast<int>(model.meshes.size()) - 1;
   }
 
   int mesh(const std::string& name, const MeshData& d, int material) {
@@ -453,7 +444,7 @@ struct Layout {
     b.model.scenes.emplace_back();
     b.model.scenes[0].name = "vhuman";
     b.model.defaultScene = 0;
-    anim.name = "run";
+    objects_anim.name = "objects";
   }
 
   // Sample times of `count` ticks from `first`; the bounds are the first and
@@ -469,7 +460,10 @@ struct Layout {
 
   float fps;
   ModelBuilder b;
-  tinygltf::Animation anim;
+  // One animation per agent (named after it, every channel of its body) and
+  // one for the objects that move or go.
+  std::vector<tinygltf::Animation> agent_anims;
+  tinygltf::Animation objects_anim;
   int all_times = -1;  // shared by every channel that covers the whole run
   std::vector<TimeFill> times;
   std::vector<ObjectFill> objects;
@@ -488,7 +482,7 @@ constexpr std::size_t kBlock = 2048;
 
 void GltfRecorder::Impl::lay_out_objects(Layout& l) const {
   ModelBuilder& b = l.b;
-  tinygltf::Animation& anim = l.anim;
+  tinygltf::Animation& anim = l.objects_anim;
   const Impl& im = *this;
   const int all_times = l.all_times;
   for (std::size_t k = 0; k < im.objects.size(); ++k) {
@@ -517,15 +511,38 @@ void GltfRecorder::Impl::lay_out_objects(Layout& l) const {
 
 }
 
+namespace {
+
+// Surface colours (linear RGB) of what is not the agent's own colour.
+glm::vec3 region_color(motion::BodyRegion r, const glm::vec3& clothes) {
+  switch (r) {
+    case motion::BodyRegion::Skin: return {0.56f, 0.36f, 0.26f};
+    case motion::BodyRegion::Shoes: return {0.04f, 0.035f, 0.03f};
+    case motion::BodyRegion::Sclera: return {0.85f, 0.84f, 0.80f};
+    case motion::BodyRegion::Iris: return {0.12f, 0.07f, 0.03f};
+    case motion::BodyRegion::Pupil: return {0.01f, 0.01f, 0.01f};
+    default: return clothes;
+  }
+}
+
+// The skin's inverse bind matrices: every joint's rest orientation is the
+// identity, so each undoes its rest position (column-major 4×4).
+std::vector<float> inverse_binds(const motion::BodyMesh& m) {
+  std::vector<float> out;
+  for (const glm::vec3& p : m.bind) out.insert(out.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -p.x, -p.y, -p.z, 1});
+  return out;
+}
+
+}  // namespace
+
 void GltfRecorder::Impl::lay_out_agents(Layout& l) const {
   ModelBuilder& b = l.b;
-  tinygltf::Animation& anim = l.anim;
   const Impl& im = *this;
   for (std::size_t k = 0; k < im.agents.size(); ++k) {
     const auto& a = im.agents[k];
+    tinygltf::Animation anim;
+    anim.name = a.name;
     int root = b.node(a.name, -1);
-    int mat = b.material(a.name, a.color);
-    const float s = a.skeleton.height / 1.75f;
     std::array<int, motion::kJointCount> nodes{};
     for (std::size_t j = 0; j < motion::kJointCount; ++j) {
       int parent = a.skeleton.parent[j] < 0 ? root : nodes[static_cast<std::size_t>(a.skeleton.parent[j])];
@@ -533,29 +550,26 @@ void GltfRecorder::Impl::lay_out_agents(Layout& l) const {
       b.model.nodes[static_cast<std::size_t>(nodes[j])].translation =
           vec(j == index(Joint::Hips) ? a.first_pose.root : a.skeleton.offset[j]);
     }
-    // One segment per bone, to each child (leaves: to the end of the hand,
-    // head and toe).
-    for (std::size_t j = 0; j < motion::kJointCount; ++j) {
-      float r = segment_radius(static_cast<Joint>(j)) * s;
-      if (r <= 0.0f) continue;
-      std::vector<glm::vec3> ends;
-      for (std::size_t c = 0; c < motion::kJointCount; ++c)
-        if (a.skeleton.parent[c] == static_cast<int>(j)) ends.push_back(a.skeleton.offset[c]);
-      // Eyes are the head's children but not its bone: the head's segment goes up.
-      if (static_cast<Joint>(j) == Joint::Head) ends = {glm::vec3(0, a.skeleton.head_length - r, 0)};
-      if (ends.empty()) {
-        Joint jj = static_cast<Joint>(j);
-        if (jj == Joint::LeftHand) ends = {glm::vec3(a.skeleton.hand_length - r, 0, 0)};
-        else if (jj == Joint::RightHand) ends = {glm::vec3(-(a.skeleton.hand_length - r), 0, 0)};
-        else ends = {glm::vec3(0, 0, a.skeleton.toe_length - r)};
-      }
-      for (std::size_t e = 0; e < ends.size(); ++e) {
-        std::string name = a.name + "_" + motion::joint_name(static_cast<Joint>(j)) + "_segment" +
-                           (ends.size() > 1 ? std::to_string(e + 1) : std::string());
-        int seg = b.node(name, nodes[j]);
-        b.model.nodes[static_cast<std::size_t>(seg)].mesh = b.mesh(name, segment_mesh(ends[e], r), mat);
-      }
+    // The body: a skinned mesh at the scene's root (glTF ignores a skinned
+    // mesh node's own transform; the joints place it).
+    const motion::BodyMesh body = motion::body_mesh(a.skeleton);
+    std::array<int, motion::kBodyRegionCount> mats{};
+    for (std::size_t r = 0; r < motion::kBodyRegionCount; ++r) {
+      const auto region = static_cast<motion::BodyRegion>(r);
+      mats[r] = b.material(a.name + "_" + motion::region_name(region), region_color(region, a.color));
     }
+    tinygltf::Skin skin;
+    skin.name = a.name;
+    skin.skeleton = root;
+    skin.joints.assign(nodes.begin(), nodes.end());
+    const std::vector<float> ibm = inverse_binds(body);
+    skin.inverseBindMatrices =
+        b.accessor(b.view(ibm.data(), ibm.size() * sizeof(float), 0), motion::kJointCount, 16);
+    b.model.skins.push_back(skin);
+    const int mesh_node = b.node(a.name + "_body", -1);
+    b.model.nodes[static_cast<std::size_t>(mesh_node)].mesh = b.skinned_mesh(a.name + "_body", body, mats);
+    b.model.nodes[static_cast<std::size_t>(mesh_node)].skin = static_cast<int>(b.model.skins.size()) - 1;
+
     const std::size_t n = a.at.size();
     int times = a.first == 0 && n == im.frames ? l.all_times : l.times_from(a.first, n);
     AgentFill f{k, 0, {}};
@@ -568,6 +582,7 @@ void GltfRecorder::Impl::lay_out_agents(Layout& l) const {
       std::vector<float> t = {0.0f, static_cast<float>(a.first) / im.fps};
       b.channel(anim, root, "scale", b.floats(t, 1, 0, true), b.floats({0, 0, 0, 1, 1, 1}, 3, 0, false), "STEP");
     }
+    l.agent_anims.push_back(std::move(anim));
   }
 }
 
@@ -640,7 +655,8 @@ void GltfRecorder::serialise(const Output& out) const {
   im.lay_out_objects(l);
   im.lay_out_agents(l);
   ModelBuilder& b = l.b;
-  if (!l.anim.channels.empty()) b.model.animations.push_back(l.anim);
+  for (const tinygltf::Animation& a : l.agent_anims) b.model.animations.push_back(a);
+  if (!l.objects_anim.channels.empty()) b.model.animations.push_back(l.objects_anim);
   // tinygltf writes the JSON (the buffer left empty); the buffer's length is
   // then set to the laid-out size, since the bytes are written here.
   std::ostringstream json_text;
@@ -650,6 +666,11 @@ void GltfRecorder::serialise(const Output& out) const {
   nlohmann::json doc = nlohmann::json::parse(json_text.str());
   const std::uint64_t bin = (b.size + 3) / 4 * 4;
   doc["buffers"][0] = {{"byteLength", b.size}};
+  // glTF has no frame range of its own: the run's, for importers and
+  // scripts (docs/outputs.md: Blender keeps its default 1–250 otherwise).
+  if (im.frames > 0)
+    doc["scenes"][0]["extras"] = {{"fps", im.fps}, {"frames", im.frames},
+                                  {"duration_s", static_cast<double>(im.frames - 1) / im.fps}};
   std::string content = doc.dump();
   content.resize((content.size() + 3) / 4 * 4, ' ');
   if (bin + content.size() + 28 > UINT32_MAX)

@@ -364,6 +364,9 @@ void Simulation::compose_pose(Agent& agent) {
   job.eye_yaw = g.eye_yaw;
   job.eye_pitch = g.eye_pitch;
   job.head_gesture = b.head_gesture ? &*b.head_gesture : nullptr;
+  // GazeNet's lid closure at this tick, from its current blink's close,
+  // closed and open phases (attention::Blink).
+  job.lid_close = std::clamp(g.eyelid, 0.0f, 1.0f);
   job.pose = &b.pose;
   job.world_pose = &b.world_pose;
   job.Run();

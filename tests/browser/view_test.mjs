@@ -44,6 +44,7 @@ try {
   let s = await state();
   check(s.errors.length === 0, 'the page started without errors');
   check(s.meshes.ava > 5 && s.meshes.ben > 5, `the scene has the agents' meshes (ava ${s.meshes.ava}, ben ${s.meshes.ben})`);
+  check(s.skinned.ava > 0 && s.skinned.ben > 0, `the agents are skinned bodies (ava ${s.skinned.ava}, ben ${s.skinned.ben})`);
   check(s.objects.lamp !== undefined, 'the scene has the lamp');
 
   const lamp = s.objects.lamp;

@@ -63,6 +63,13 @@ set(VH_NPM_DIR ${PROJECT_BINARY_DIR}/npm CACHE PATH "where scripts/setup.sh inst
 add_test(NAME cli.gltf_valid
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_valid.sh ${vh} ${work}/gltf ${data}/gltf.story ${VH_NPM_DIR}/node_modules)
 set_tests_properties(cli.gltf_valid PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION ": 0 errors")
+# three.js's GLTFLoader (npm three) finds each agent's SkinnedMesh, its
+# Skeleton and its one AnimationClip, as long as the story (gltf_three.mjs).
+add_test(NAME cli.gltf_three_skinned
+         COMMAND sh -c "\"$0\" run \"$1\" --out \"$2\" >/dev/null && node \"$3\" \"$4\" \"$2\""
+                 ${vh} ${data}/gltf.story ${work}/three ${CMAKE_CURRENT_SOURCE_DIR}/gltf_three.mjs
+                 ${VH_NPM_DIR}/node_modules)
+set_tests_properties(cli.gltf_three_skinned PROPERTIES TIMEOUT 120)
 
 # `vhuman run` writes every output it lists.
 vh_cli_test(run_writes_bvh_and_glb 0 "wrote .*/ava\\.bvh" ${vh} run ${data}/gltf.story --out ${work}/outputs --sheet 30)
@@ -72,12 +79,12 @@ add_test(NAME cli.run_writes_sheet
 set_tests_properties(cli.run_writes_sheet PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "^PNG\nglTF\nbvh")
 
 # The BVH loads in assimp (Debian's assimp-utils, installed by scripts/setup.sh):
-# every joint a node (24 joints plus end sites), one animation channel per joint.
+# every joint a node (27 joints, HeadTop and the end sites), one animation channel per joint.
 add_test(NAME cli.bvh_loads_in_assimp
          COMMAND sh -c "\"$0\" run --out \"$1\" >/dev/null && assimp info \"$1/ava.bvh\""
                  ${vh} ${work}/assimp)
 set_tests_properties(cli.bvh_loads_in_assimp PROPERTIES TIMEOUT 120
-  PASS_REGULAR_EXPRESSION "Animations: +1\n.*Animation Channels: +24")
+  PASS_REGULAR_EXPRESSION "Animations: +1\n.*Animation Channels: +28")
 
 # The PNG writer is a plugin (io/CMakeLists.txt), so a process that writes no
 # image never loads OpenImageIO.

@@ -1,6 +1,7 @@
 #include "vh/io/bvh.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -114,8 +115,29 @@ TEST(Bvh, WritesEveryJointWithDocumentedChannels) {
   EXPECT_NE(text.find("Frames: 3\nFrame Time: 0.0166666667"), std::string::npos);
   std::size_t sites = 0;
   for (std::size_t at = text.find("End Site"); at != std::string::npos; at = text.find("End Site", at + 1)) ++sites;
-  EXPECT_EQ(sites, 6u);  // eyes, hands, toes
+  EXPECT_EQ(sites, 10u);  // eyes, lids, jaw, hands, toes, head top
   EXPECT_THROW(bvh_text(s, {}, 0.0f), std::invalid_argument);
+}
+
+// The file's figure is as tall as the agent: floor to the HeadTop End Site,
+// summed from the file's own offsets (a 1.68 m agent measured 1.57 m, the
+// Head joint's chin level plus nothing, before the head top).
+TEST(Bvh, HeadTopEndSiteIsAtTheAgentsHeight) {
+  for (float height : {1.68f, 1.9f}) {
+    const motion::Skeleton s = motion::Skeleton::humanoid(height);
+    const std::string text = bvh_text(s, sample_poses(s, 2), 30.0f);
+    const BvhMotion back = parse_bvh(text, "h.bvh");
+    float y = 0.0f;
+    for (int j = static_cast<int>(motion::index(Joint::Head)); j >= 0; j = back.skeleton.parent[static_cast<std::size_t>(j)])
+      y += back.skeleton.offset[static_cast<std::size_t>(j)].y;
+    const std::size_t top = text.find("JOINT HeadTop");
+    ASSERT_NE(top, std::string::npos);
+    float x0, y0, z0, x1, y1, z1;
+    ASSERT_EQ(std::sscanf(text.c_str() + text.find("OFFSET", top), "OFFSET %f %f %f", &x0, &y0, &z0), 3);
+    ASSERT_EQ(std::sscanf(text.c_str() + text.find("OFFSET", text.find("End Site", top)), "OFFSET %f %f %f", &x1, &y1, &z1), 3);
+    EXPECT_NEAR(y + y0 + y1, height, 0.01f) << height;
+    EXPECT_NEAR(back.skeleton.height, height, 1e-3f);
+  }
 }
 
 TEST(Bvh, RoundTripsWithin1e4Radians) {

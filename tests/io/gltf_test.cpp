@@ -14,6 +14,7 @@
 #include <tiny_gltf.h>
 
 #include "vh/io/contact_sheet.h"
+#include "vh/motion/body_mesh.h"
 
 namespace vh::io {
 namespace {
@@ -33,7 +34,7 @@ const tinygltf::Node* node(const tinygltf::Model& m, const std::string& name, in
 std::vector<float> floats(const tinygltf::Model& m, int accessor) {
   const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(accessor)];
   const tinygltf::BufferView& v = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  int comps = a.type == TINYGLTF_TYPE_SCALAR ? 1 : a.type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+  int comps = a.type == TINYGLTF_TYPE_SCALAR ? 1 : a.type == TINYGLTF_TYPE_VEC3 ? 3 : a.type == TINYGLTF_TYPE_MAT4 ? 16 : 4;
   std::vector<float> out(a.count * static_cast<std::size_t>(comps));
   std::memcpy(out.data(), m.buffers[0].data.data() + v.byteOffset + a.byteOffset, out.size() * sizeof(float));
   return out;
@@ -161,7 +162,7 @@ TEST_F(Gltf, MovedAndRemovedObjectsAreAnimated) {
   EXPECT_FLOAT_EQ(times[1], 0.5f);  // removed at frame 5 of 10 fps
 }
 
-TEST_F(Gltf, AgentsAreSkeletonsWithSegmentsAndAnimation) {
+TEST_F(Gltf, AgentsAreSkinnedSkeletonsWithAnAnimationEach) {
   tinygltf::Model m = record();
   int ava = -1, hips = -1;
   const tinygltf::Node* a = node(m, "ava", &ava);
@@ -187,15 +188,52 @@ TEST_F(Gltf, AgentsAreSkeletonsWithSegmentsAndAnimation) {
   glm::quat q9 = poses_[9].rotation[index(Joint::Head)];
   EXPECT_NEAR(rot[36 + 1], q9.y, 1e-6);
   EXPECT_NEAR(rot[36 + 3], q9.w, 1e-6);
-  // The left upper arm's segment reaches the elbow: its mesh spans the bone.
-  const tinygltf::Node* seg = node(m, "ava_LeftArm_segment");
-  ASSERT_TRUE(seg);
-  const auto& sp = m.accessors[static_cast<std::size_t>(
-      m.meshes[static_cast<std::size_t>(seg->mesh)].primitives[0].attributes.at("POSITION"))];
-  float elbow = skeleton_.offset[index(Joint::LeftForeArm)].x;
-  EXPECT_GT(elbow, 0.1f);
-  EXPECT_NEAR(sp.maxValues[0], elbow + 0.045 * 1.7 / 1.75, 1e-3);
-  EXPECT_NEAR(sp.minValues[0], -0.045 * 1.7 / 1.75, 1e-3);
+  // The body is a skinned mesh at the scene's root, bound to every joint.
+  int body = -1;
+  const tinygltf::Node* b = node(m, "ava_body", &body);
+  ASSERT_TRUE(b);
+  ASSERT_GE(b->skin, 0);
+  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(b->skin)];
+  EXPECT_EQ(skin.skeleton, ava);
+  ASSERT_EQ(skin.joints.size(), motion::kJointCount);
+  EXPECT_EQ(skin.joints[0], hips);
+  // Inverse bind matrices undo the rest pose's joint positions.
+  motion::WorldPose rest;
+  motion::forward_kinematics(skeleton_, motion::rest_pose(skeleton_), rest);
+  const std::vector<float> ibm = floats(m, skin.inverseBindMatrices);
+  ASSERT_EQ(ibm.size(), 16 * motion::kJointCount);
+  const std::size_t elbow = index(Joint::LeftForeArm);
+  EXPECT_NEAR(ibm[16 * elbow + 12], -rest.position[elbow].x, 1e-6);
+  EXPECT_NEAR(ibm[16 * elbow + 13], -rest.position[elbow].y, 1e-6);
+  const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(b->mesh)];
+  EXPECT_EQ(mesh.primitives.size(), motion::kBodyRegionCount);
+  for (const auto& p : mesh.primitives) {
+    EXPECT_TRUE(p.attributes.count("JOINTS_0") && p.attributes.count("WEIGHTS_0"));
+    const auto& pos = m.accessors[static_cast<std::size_t>(p.attributes.at("POSITION"))];
+    EXPECT_NEAR(pos.maxValues[1], 1.7, 0.01);  // the crown at the agent's height
+    EXPECT_NEAR(pos.minValues[1], 0.0, 0.005);  // the soles on the floor
+  }
+  // One animation per agent with all its channels, and one for the objects.
+  ASSERT_EQ(m.animations.size(), 3u);
+  EXPECT_EQ(m.animations[0].name, "ava");
+  EXPECT_EQ(m.animations[1].name, "ben");
+  EXPECT_EQ(m.animations[2].name, "objects");
+  EXPECT_EQ(m.animations[0].channels.size(), motion::kJointCount + 1);
+  EXPECT_EQ(m.animations[1].channels.size(), motion::kJointCount + 2);  // and its entry
+  for (const auto& c : m.animations[0].channels) {
+    int n = c.target_node;
+    while (n >= 0 && n != ava) {
+      int parent = -1;
+      for (std::size_t i = 0; i < m.nodes.size(); ++i)
+        for (int ch : m.nodes[i].children)
+          if (ch == n) parent = static_cast<int>(i);
+      n = parent;
+    }
+    EXPECT_EQ(n, ava) << "a channel of ava's animation drives a node outside her";
+  }
+  // The frame range is the scene's extras.
+  ASSERT_TRUE(m.scenes[0].extras.Has("frames"));
+  EXPECT_EQ(m.scenes[0].extras.Get("frames").GetNumberAsInt(), 10);
   // ben enters at frame 4: scale 0 until 0.4 s.
   int ben = -1;
   ASSERT_TRUE(node(m, "ben", &ben));
