@@ -192,10 +192,11 @@ void torso(Builder& b, const Frame& f) {
     float y, rx, rz, z;
   };
   static constexpr Section kSections[] = {
-      {0.455f, 0.0f, 0.0f, 0.0f},     {0.468f, 0.070f, 0.048f, 0.0f},  {0.500f, 0.094f, 0.062f, 0.0f},
-      {0.550f, 0.090f, 0.058f, 0.0f}, {0.600f, 0.080f, 0.054f, 0.002f}, {0.650f, 0.085f, 0.057f, 0.004f},
-      {0.700f, 0.094f, 0.064f, 0.006f}, {0.750f, 0.099f, 0.065f, 0.005f}, {0.790f, 0.097f, 0.058f, 0.0f},
-      {0.815f, 0.080f, 0.048f, -0.004f}, {0.828f, 0.045f, 0.036f, -0.008f}, {0.834f, 0.0f, 0.0f, -0.008f}};
+      {0.455f, 0.0f, 0.0f, 0.0f},       {0.468f, 0.070f, 0.048f, 0.0f},   {0.500f, 0.100f, 0.062f, 0.0f},
+      {0.530f, 0.098f, 0.060f, 0.0f},   {0.560f, 0.090f, 0.056f, 0.0f},   {0.600f, 0.080f, 0.054f, 0.002f},
+      {0.650f, 0.085f, 0.057f, 0.004f}, {0.700f, 0.094f, 0.064f, 0.006f}, {0.750f, 0.100f, 0.065f, 0.005f},
+      {0.790f, 0.102f, 0.060f, 0.0f},   {0.818f, 0.094f, 0.054f, -0.004f}, {0.836f, 0.064f, 0.044f, -0.006f},
+      {0.846f, 0.034f, 0.034f, -0.008f}, {0.850f, 0.0f, 0.0f, -0.008f}};
   std::vector<Ring> rings;
   std::vector<float> at;
   for (const Section& s : kSections) {
@@ -214,8 +215,8 @@ void neck_and_head(Builder& b, const Frame& f) {
                    {0.0f, 0.02f * h, 0.012f * h}};
   std::vector<Ring> rings;
   std::vector<float> at;
-  for (float y : {0.800f, 0.890f}) {
-    rings.push_back({glm::vec3(0.0f, y * h, -0.006f * h), 0.030f * h, 0.032f * h, neck.at(y * h)});
+  for (float y : {0.800f, 0.885f}) {
+    rings.push_back({glm::vec3(0.0f, y * h, (y > 0.85f ? -0.012f : -0.006f) * h), 0.029f * h, 0.031f * h, neck.at(y * h)});
     at.push_back(y * h);
   }
   b.sweep(BodyRegion::Skin, densified(rings, at, neck, kRingStep * h), {0, 1, 0}, {1, 0, 0});
@@ -233,7 +234,7 @@ void neck_and_head(Builder& b, const Frame& f) {
     const float s = (k == 0 || k == kSteps) ? 0.0f : std::sin(a);
     const float y = cy - ry * std::cos(a);
     const float low = 1.0f - smoothstep01((y - head.y) / (0.06f * h));  // 1 at the chin
-    const float narrow = 1.0f - 0.25f * low;
+    const float narrow = 1.0f - 0.15f * low;
     const float z = head.z + (0.004f + 0.022f * low) * h;
     Influence w;
     const float jaw_share = smoothstep01((mouth - y) / (0.012f * h));
@@ -243,15 +244,15 @@ void neck_and_head(Builder& b, const Frame& f) {
   }
   b.sweep(BodyRegion::Skin, skull, {0, 1, 0}, {1, 0, 0});
 
-  // The nose, from the bridge between the eyes to its tip, 2 cm proud of the face.
+  // The nose, from the bridge between the eyes to its tip, 1.5 cm proud of the face.
   std::vector<Ring> nose;
   struct NoseRing {
     float z, y, rx, ry;
   };
-  static constexpr NoseRing kNose[] = {{0.046f, 0.052f, 0.007f, 0.016f},
-                                       {0.058f, 0.044f, 0.009f, 0.011f},
-                                       {0.065f, 0.038f, 0.008f, 0.006f},
-                                       {0.069f, 0.036f, 0.0f, 0.0f}};
+  static constexpr NoseRing kNose[] = {{0.046f, 0.054f, 0.005f, 0.012f},
+                                       {0.054f, 0.046f, 0.006f, 0.008f},
+                                       {0.059f, 0.040f, 0.005f, 0.004f},
+                                       {0.062f, 0.039f, 0.0f, 0.0f}};
   for (const NoseRing& r : kNose)
     nose.push_back({glm::vec3(head.x, head.y + r.y * h, head.z + r.z * h), r.rx * h, r.ry * h, only(Joint::Head)});
   b.sweep(BodyRegion::Skin, nose, {0, 0, 1}, {1, 0, 0});
@@ -292,7 +293,8 @@ void arm_and_hand(Builder& b, const Frame& f, bool left) {
     float x, ry, rz;
   };
   static constexpr Section kArm[] = {
-      {0.070f, 0.0f, 0.0f},     {0.075f, 0.020f, 0.022f}, {0.088f, 0.030f, 0.031f}, {0.120f, 0.030f, 0.029f},
+      {0.062f, 0.0f, 0.0f},     {0.068f, 0.017f, 0.018f}, {0.078f, 0.025f, 0.026f}, {0.092f, 0.028f, 0.029f},
+      {0.120f, 0.028f, 0.028f},
       {0.180f, 0.026f, 0.026f}, {0.250f, 0.022f, 0.022f}, {0.286f, 0.021f, 0.022f}, {0.320f, 0.022f, 0.024f},
       {0.380f, 0.018f, 0.020f}, {0.425f, 0.012f, 0.018f}, {0.436f, 0.0f, 0.0f}};
   std::vector<Ring> rings;
@@ -357,7 +359,7 @@ void leg_and_foot(Builder& b, const Frame& f, bool left) {
     float y, rx, rz;
   };
   static constexpr Section kLeg[] = {
-      {0.540f, 0.0f, 0.0f},     {0.530f, 0.052f, 0.058f}, {0.480f, 0.051f, 0.055f}, {0.420f, 0.046f, 0.049f},
+      {0.505f, 0.0f, 0.0f},     {0.500f, 0.046f, 0.050f}, {0.480f, 0.051f, 0.055f}, {0.420f, 0.046f, 0.049f},
       {0.360f, 0.040f, 0.043f}, {0.300f, 0.032f, 0.034f}, {0.270f, 0.030f, 0.032f}, {0.220f, 0.033f, 0.036f},
       {0.160f, 0.027f, 0.029f}, {0.100f, 0.020f, 0.021f}, {0.055f, 0.018f, 0.020f}, {0.045f, 0.0f, 0.0f}};
   std::vector<Ring> rings;

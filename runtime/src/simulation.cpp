@@ -48,6 +48,18 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
+// How far the lids are shut at time `now` (s) by a blink: a smooth (cosine)
+// closing over close_s, shut for closed_s, opening over open_s; 0 outside.
+float lid_closure(const attention::Blink& b, double now) {
+  const double t = now - b.t;
+  auto ease = [](double x) { return static_cast<float>(0.5 - 0.5 * std::cos(kPiDouble * std::clamp(x, 0.0, 1.0))); };
+  if (b.t < 0.0 || t < 0.0) return 0.0f;
+  if (t < b.close_s) return ease(t / b.close_s);
+  if (t < b.close_s + b.closed_s) return 1.0f;
+  if (t < b.close_s + b.closed_s + b.open_s) return 1.0f - ease((t - b.close_s - b.closed_s) / b.open_s);
+  return 0.0f;
+}
+
 }  // namespace
 
 Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
@@ -364,9 +376,7 @@ void Simulation::compose_pose(Agent& agent) {
   job.eye_yaw = g.eye_yaw;
   job.eye_pitch = g.eye_pitch;
   job.head_gesture = b.head_gesture ? &*b.head_gesture : nullptr;
-  // GazeNet's lid closure at this tick, from its current blink's close,
-  // closed and open phases (attention::Blink).
-  job.lid_close = std::clamp(g.eyelid, 0.0f, 1.0f);
+  job.lid_close = lid_closure(agent.blink, time());
   job.pose = &b.pose;
   job.world_pose = &b.world_pose;
   job.Run();
@@ -451,7 +461,10 @@ void Simulation::stage_attention(double now, float dt) {
       emit(a->body.name, std::move(s));
       if (!from.empty()) emit(a->body.name, io::GazeAversionEvent{std::move(from)});
     }
-    for (attention::Blink& b : a->body.gaze.take_blinks()) emit(a->body.name, b);
+    for (attention::Blink& b : a->body.gaze.take_blinks()) {
+      if (b.t >= a->blink.t) a->blink = b;
+      emit(a->body.name, b);
+    }
   }
   mutual_gaze(now);
 }

@@ -86,6 +86,9 @@ struct Agent {
   // The agent it is in mutual gaze with (empty: none) and since when, s.
   std::string mutual_with;
   double mutual_since = 0.0;
+  // The latest blink GazeNet began (attention::Blink: start, close, closed,
+  // open), which the lids follow; none yet: t < 0.
+  attention::Blink blink{-1.0, 0.0f, 0.0f, 0.0f, false};
 };
 
 class Simulation {
