@@ -21,12 +21,15 @@ bool is_leg(std::size_t j) {
 // reach about 1500 °/s at the knee, which is quick for a person.
 constexpr float kLegAllowance = 2.0f;
 
-// Largest rotation of any joint but the eyes (saccades are fast by nature)
-// between two poses, degrees, with leg joints' steps divided by kLegAllowance.
+// Largest rotation of any joint but the eyes and lids (saccades and blinks are
+// fast by nature: a lid shuts in 50–100 ms) between two poses, degrees, with
+// leg joints' steps divided by kLegAllowance.
 float largest_step_deg(const motion::Pose& a, const motion::Pose& b) {
   float worst = 0.0f;
   for (std::size_t j = 0; j < motion::kJointCount; ++j) {
-    if (j == motion::index(Joint::LeftEye) || j == motion::index(Joint::RightEye)) continue;
+    if (j == motion::index(Joint::LeftEye) || j == motion::index(Joint::RightEye) ||
+        j == motion::index(Joint::LeftEyelid) || j == motion::index(Joint::RightEyelid))
+      continue;
     float scale = is_leg(j) ? 1.0f / kLegAllowance : 1.0f;
     float d = std::abs(glm::dot(glm::normalize(a.rotation[j]), glm::normalize(b.rotation[j])));
     worst = std::max(worst, scale * 2.0f * std::acos(std::min(1.0f, d)) * 57.29578f);
