@@ -48,6 +48,7 @@ std::uint64_t fnv1a(std::string_view s) {
   return h;
 }
 
+
 }  // namespace
 
 Simulation::Simulation(const world::SceneDesc& scene, SimOptions options)
@@ -364,6 +365,7 @@ void Simulation::compose_pose(Agent& agent) {
   job.eye_yaw = g.eye_yaw;
   job.eye_pitch = g.eye_pitch;
   job.head_gesture = b.head_gesture ? &*b.head_gesture : nullptr;
+  job.lid_close = std::clamp(g.eyelid, 0.0f, 1.0f);
   job.jaw_open = bml_ ? bml_->jaw_open(b.name, time()) : 0.0f;
   job.pose = &b.pose;
   job.world_pose = &b.world_pose;
