@@ -1,5 +1,6 @@
 #include "repl.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,11 @@
 
 #include <readline/history.h>
 #include <readline/readline.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
 
 namespace vh::app {
 namespace {
@@ -18,8 +24,62 @@ namespace {
 runtime::Session* g_session = nullptr;
 std::vector<std::string> g_matches;
 
+// Ctrl-C: set by the handler, read by the line reader and the run.
+volatile std::sig_atomic_t g_sigint = 0;
+
+void on_sigint(int) {
+  g_sigint = 1;
+  if (g_session) g_session->interrupt();
+}
+
+// readline's reader with one change: a Ctrl-C at the prompt ends the line
+// (emptied) instead of being lost, so the loop can count it.
+bool g_prompt_interrupted = false;
+bool g_prompt_was_empty = false;
+int read_key(FILE* in) {
+  for (;;) {
+    unsigned char ch = 0;
+    const ssize_t n = ::read(fileno(in), &ch, 1);
+    if (n == 1) return ch;
+    if (n == 0) return EOF;
+    if (errno != EINTR) return EOF;
+    if (g_sigint) {
+      g_sigint = 0;
+      g_prompt_interrupted = true;
+      g_prompt_was_empty = rl_end == 0;
+      rl_replace_line("", 0);
+      return '\n';
+    }
+  }
+}
+
+// Keys typed while an instruction runs are kept for the next prompt but not
+// echoed over the narration; Ctrl-C still raises SIGINT.
+class QuietKeys {
+ public:
+  QuietKeys() : on_(isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &saved_) == 0) {
+    if (!on_) return;
+    termios t = saved_;
+    t.c_lflag &= static_cast<tcflag_t>(~(ECHO | ICANON));
+    tcsetattr(STDIN_FILENO, TCSANOW, &t);
+  }
+  ~QuietKeys() {
+    if (on_) tcsetattr(STDIN_FILENO, TCSANOW, &saved_);
+  }
+  QuietKeys(const QuietKeys&) = delete;
+  QuietKeys& operator=(const QuietKeys&) = delete;
+
+ private:
+  bool on_;
+  termios saved_{};
+};
+
 char* next_match(const char* text, int state) {
-  if (state == 0) g_matches = g_session->completions(text);
+  if (state == 0) {
+    // The words before the one being completed give the context.
+    const std::size_t start = static_cast<std::size_t>(std::max(0, rl_point - static_cast<int>(std::strlen(text))));
+    g_matches = g_session->completions(std::string_view(rl_line_buffer, start), text);
+  }
   if (static_cast<std::size_t>(state) >= g_matches.size()) return nullptr;
   return strdup(g_matches[static_cast<std::size_t>(state)].c_str());
 }
@@ -39,23 +99,48 @@ std::string history_path() {
 int run_interactive(runtime::Session& session) {
   g_session = &session;
   rl_attempted_completion_function = complete;
+  rl_getc_function = read_key;
+  rl_catch_signals = 0;
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: a read at the prompt returns EINTR
+  struct sigaction old {};
+  sigaction(SIGINT, &sa, &old);
   // ':' starts commands; keep it part of the word being completed.
   rl_basic_word_break_characters = const_cast<char*>(" \t\n\"',;?!");
   const std::string history = history_path();
   read_history(history.c_str());
-  std::cout << "vhuman — type an instruction, or :help. Ctrl-D to leave.\n";
+  std::cout << "vhuman — type an instruction, or help. Ctrl-D or quit to leave.\n";
+  int empty_interrupts = 0;  // Ctrl-C at an empty prompt, in a row
   while (!session.quit()) {
+    g_prompt_interrupted = false;
+    g_sigint = 0;  // a Ctrl-C during the run was for the run
     char* line = readline("vhuman> ");
     if (!line) break;
     std::string text(line);
     std::free(line);
-    if (!text.empty()) {
+    if (g_prompt_interrupted) {
+      empty_interrupts = g_prompt_was_empty ? empty_interrupts + 1 : 0;
+      if (empty_interrupts >= 2) break;
+      std::cout << (g_prompt_was_empty ? "(Ctrl-C again, Ctrl-D or quit to leave)\n" : "") << std::flush;
+      continue;
+    }
+    empty_interrupts = 0;
+    // A binary or oversized line is refused and not kept.
+    if (!text.empty() && runtime::Session::storable(text)) {
       add_history(text.c_str());
       write_history(history.c_str());
     }
-    std::cout << session.handle(text) << std::flush;
+    std::string out;
+    {
+      QuietKeys quiet;
+      out = session.handle(text);
+    }
+    std::cout << out << std::flush;
   }
   std::cout << "\n";
+  sigaction(SIGINT, &old, nullptr);
   g_session = nullptr;
   return 0;
 }
@@ -66,13 +151,17 @@ int run_piped(runtime::Session& session) {
   char* buf = nullptr;
   std::size_t cap = 0;
   ssize_t n = 0;
+  bool any_failed = false;
   while (!session.quit() && (n = ::getline(&buf, &cap, stdin)) >= 0) {
     std::string_view line(buf, static_cast<std::size_t>(n));
     if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
-    std::cout << session.handle(line) << std::flush;
+    const std::string out = session.handle(line);
+    // What a failed line printed (the reply saying why) goes to stderr.
+    (session.failed() ? std::cerr : std::cout) << out << std::flush;
+    any_failed = any_failed || session.failed();
   }
   std::free(buf);
-  return 0;
+  return any_failed ? 1 : 0;
 }
 
 }  // namespace vh::app

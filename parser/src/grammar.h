@@ -66,9 +66,14 @@ struct NounPhrase {
   std::vector<std::string> adjectives;
   std::string head;                 // "cup", "one" (anaphoric), an agent name
   std::string selector;             // "other", "nearest", "farthest", "first", … or empty
+  // "closest to the edge", "nearest the door": what nearest/farthest measure
+  // from (one element); empty: from the agent.
+  std::vector<NounPhrase> anchor;
   bool plural = false;
   struct Modifier {
-    std::string relation;  // "on", "in", "near", "under", …
+    // "on", "in", "near", "under", …; "held_by" for "the mug that ben is
+    // holding" (np: the holder, an agent's name or "you").
+    std::string relation;
     std::vector<NounPhrase> np;  // one element: the related noun phrase
   };
   std::vector<Modifier> modifiers;
@@ -110,8 +115,37 @@ class Grammar {
   bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
   void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
   // One clause from b; with `implicit`, a clause without a verb of its own
-  // ("… and down the hallway") takes that one.
+  // ("… and down the hallway") takes that one. Its stages (clause.cpp,
+  // clause_roles.cpp) follow.
   std::size_t clause(std::size_t b, std::size_t e, Clause& c, const VerbMatch* implicit = nullptr);
+  struct ClauseScope;  // grammar_clause.h
+  // What an argument step did with the words at i: not its kind, read them
+  // (i moved on), or the clause ends at i.
+  enum class Step { NotMine, Next, Break };
+  std::size_t clause_subject(std::size_t i, std::size_t e, Clause& c, const VerbMatch* implicit);
+  std::optional<std::size_t> clause_opening(ClauseScope& s, std::size_t& i, bool verbless);
+  bool clause_verb(ClauseScope& s, std::size_t& i, const VerbMatch* implicit);
+  std::size_t clause_arguments(ClauseScope& s, std::size_t i);
+  Step arg_boundary(ClauseScope& s, std::size_t& i);
+  Step arg_conjunction(ClauseScope& s, std::size_t& i);
+  Step arg_word(ClauseScope& s, std::size_t& i);
+  Step arg_quantity(ClauseScope& s, std::size_t& i);
+  Step arg_relay(ClauseScope& s, std::size_t& i);
+  Step arg_preposition(ClauseScope& s, std::size_t& i);
+  Step prep_special(ClauseScope& s, std::size_t& i, std::size_t j, const std::string& p);
+  par::Role prep_role(ClauseScope& s, std::size_t i, std::size_t j, const std::string& p, par::Role role,
+                      std::string& relation);
+  Step prep_object(ClauseScope& s, std::size_t& i, std::size_t j, const std::string& p, par::Role role,
+                   const std::string& relation);
+  Step arg_utterance(ClauseScope& s, std::size_t& i);
+  Step arg_noun_phrase(ClauseScope& s, std::size_t& i);
+  void clause_finish(ClauseScope& s, std::size_t i);
+  void manner_clash(const Clause& c, std::size_t b, std::size_t i);
+  void add_manner(Clause& c, const MannerMatch& mm);
+  bool refine_last(ClauseScope& s, const std::string& relation, const NounPhrase& inner);
+  std::optional<par::Role> first_open_role(const ClauseScope& s) const;
+  void go_there_first(ClauseScope& s);
+  void bind(ClauseScope& s, par::Role role, const NounPhrase& np, const std::string& relation);
   // "take a sharp left", "make a right", "take three steps back": a verb
   // phrase whose noun names the motion.
   std::optional<VerbMatch> motion_idiom(std::size_t i, std::size_t e) const;
@@ -137,11 +171,19 @@ class Grammar {
   // Noun phrases and resolution.
   std::size_t noun_phrase(std::size_t b, std::size_t e, bool attach_relations, NounPhrase& np, int depth) const;
   bool is_np_stop(std::size_t i, std::size_t e) const;
+  // A relative clause or superlative after the head at j ("that is closest to
+  // the edge", "that ben is holding"), added to np; the index after it, or j.
+  std::size_t relative_clause(std::size_t j, std::size_t e, bool relative, NounPhrase& np, int depth) const;
   Resolution resolve(const NounPhrase& np, const std::string& agent) const;
   std::vector<world::ObjectId> candidates_for(const NounPhrase& np, const std::string& agent, Resolution& r,
                                               int depth) const;
   std::vector<world::ObjectId> filter_by_selector(std::vector<world::ObjectId> ids, const NounPhrase& np,
                                                   const std::string& agent) const;
+  // Keeps the ids the holder ("ben", "you", "he") holds; false with r Missing when none.
+  bool held_by(std::vector<world::ObjectId>& ids, const NounPhrase& holder, const std::string& noun,
+               const std::string& agent, Resolution& r) const;
+  // Where an anchor object is (its bounds' centre), when it resolves to one.
+  std::optional<glm::vec3> anchor_point(const NounPhrase& anchor, const std::string& agent) const;
   std::string describe_candidate(world::ObjectId id, const std::vector<world::ObjectId>& all) const;
   std::string which_question(const std::string& noun, const std::vector<world::ObjectId>& ids) const;
   std::optional<std::string> noun_category_wordnet(const std::string& noun) const;  // cached

@@ -185,6 +185,7 @@ Lexicon Lexicon::from_json(std::string_view text, const std::string& filename) {
     words("particles", lex.particles);
     words("greetings", lex.greetings);
     words("skip_words", lex.skip_words);
+    words("holding_verbs", lex.holding_verbs);
     if (const json* sel = optional("selectors", json::value_t::object))
       for (auto& [k, v] : sel->items()) lex.selectors[k] = v.get<std::string>();
     if (const json* t = optional("turn_idioms", json::value_t::object)) {

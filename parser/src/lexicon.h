@@ -88,8 +88,8 @@ struct Lexicon {
   TurnIdioms turn_idioms;
   // Function words the grammar tests for (possessives, copulas, verb
   // particles, selectors → their canonical name, greetings before a
-  // vocative, words a clause skips).
-  std::set<std::string, std::less<>> possessives, copulas, particles, greetings, skip_words;
+  // vocative, words a clause skips; the verbs of "the mug that ben is holding").
+  std::set<std::string, std::less<>> possessives, copulas, particles, greetings, skip_words, holding_verbs;
   std::map<std::string, std::string, std::less<>> selectors;
   bool is_possessive(std::string_view w) const { return possessives.count(w) > 0; }
   bool is_copula(std::string_view w) const { return copulas.count(w) > 0; }

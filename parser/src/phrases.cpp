@@ -2,7 +2,9 @@
 #include "grammar.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "grammar_detail.h"
@@ -66,6 +68,9 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       continue;
     }
     if (lex_.is_selector(w)) {
+      // "the cup closest to the door": after the head, a superlative with its
+      // reference is a post-modifier (below).
+      if (!words.empty() && (lex_.selectors.at(w) == "nearest" || lex_.selectors.at(w) == "farthest")) break;
       np.selector = lex_.selectors.at(w);
       ++i;
       continue;
@@ -105,6 +110,10 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
       if (j < e && (words_[j] == "is" || words_[j] == "are")) ++j;
       relative = true;
     }
+    if (const std::size_t k = relative_clause(j, e, relative, np, depth); k > j) {
+      i = k;
+      continue;
+    }
     // "the top shelf of the fridge", "the end of the hall", "a loaf of bread".
     if (!relative && words_[j] == "of" && j + 1 < e) {
       NounPhrase inner;
@@ -139,6 +148,42 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
   }
   np.last = i;
   return i;
+}
+
+std::size_t Grammar::relative_clause(std::size_t j, std::size_t e, bool relative, NounPhrase& np, int depth) const {
+  if (j >= e || toks_[j].kind != Token::Kind::Word) return j;
+  // "(that is) closest to the edge", "nearest the window", "farthest from me".
+  if (auto sel = lex_.selectors.find(words_[j]);
+      sel != lex_.selectors.end() && (sel->second == "nearest" || sel->second == "farthest")) {
+    std::size_t k = j + 1;
+    if (k < e && (words_[k] == "to" || words_[k] == "from")) ++k;
+    NounPhrase anchor;
+    const std::size_t m = noun_phrase(k, e, true, anchor, depth + 1);
+    np.selector = sel->second;
+    if (m > k && (!anchor.head.empty() || !anchor.pronoun.empty())) {
+      np.anchor = {std::move(anchor)};
+      return m;
+    }
+    return j + 1;
+  }
+  // "the mug (that) ben is holding", "the cup you are carrying", "the one she has".
+  std::size_t k = j;
+  NounPhrase holder;
+  holder.first = k;
+  if (!find_agent(words_[k]).empty()) {
+    holder.head = words_[k];
+  } else if (words_[k] == "you" || ((relative || k + 1 < e) && lex_.subject_pronouns.count(words_[k]))) {
+    holder.pronoun = words_[k];
+  } else {
+    return j;
+  }
+  holder.last = ++k;
+  if (k < e && lex_.is_copula(words_[k])) ++k;
+  if (k >= e || !lex_.holding_verbs.count(words_[k])) return j;
+  ++k;
+  if (k < e && (words_[k] == "up" || words_[k] == "on")) ++k;  // "picked up", "has on"
+  np.modifiers.push_back({"held_by", {holder}});
+  return k;
 }
 
 std::optional<std::string> Grammar::noun_category_wordnet(const std::string& noun) const {
@@ -305,6 +350,10 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
   // Post-modifiers filter by spatial relation.
   for (const NounPhrase::Modifier& m : np.modifiers) {
     if (depth >= kMaxNpDepth || m.np.empty()) break;
+    if (m.relation == "held_by") {
+      if (!held_by(ids, m.np.front(), noun, agent, r)) return {};
+      continue;
+    }
     Resolution inner_r;
     std::vector<world::ObjectId> inner;
     const NounPhrase& inp = m.np.front();
@@ -357,6 +406,43 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
   return ids;
 }
 
+bool Grammar::held_by(std::vector<world::ObjectId>& ids, const NounPhrase& holder, const std::string& noun,
+                      const std::string& agent, Resolution& r) const {
+  const world::World& w = *ctx_.world;
+  std::string who = find_agent(holder.head);
+  if (holder.pronoun == "you") {
+    who = agent;
+  } else if (!holder.pronoun.empty()) {
+    NounPhrase him;  // "he", "she": the agent "him"/"her" would name
+    him.pronoun = "him";
+    const Resolution hr = resolve(him, agent);
+    if (hr.kind == Resolution::Kind::Resolved) who = hr.name;
+  }
+  int body = -1;
+  for (std::size_t b = 0; b < w.bodies().size(); ++b)
+    if (lower_equal(w.bodies()[b].agent, who)) body = static_cast<int>(b);
+  std::vector<world::ObjectId> kept;
+  for (world::ObjectId id : ids)
+    if (body >= 0 && w.get(id)->held_by == body) kept.push_back(id);
+  if (kept.empty()) {
+    r.kind = Resolution::Kind::Missing;
+    r.message = who.empty()       ? "I don't know who is holding the " + noun + "."
+                : who == agent    ? "I'm not holding a " + noun + "."
+                                  : spaced(who) + " is not holding a " + noun + ".";
+    if (!who.empty() && who != agent) r.message[0] = static_cast<char>(std::toupper(r.message[0]));
+    return false;
+  }
+  ids = std::move(kept);
+  return true;
+}
+
+std::optional<glm::vec3> Grammar::anchor_point(const NounPhrase& anchor, const std::string& agent) const {
+  const Resolution ar = resolve(anchor, agent);
+  if (ar.kind != Resolution::Kind::Resolved) return std::nullopt;
+  if (auto id = ctx_.world->find_by_name(ar.name)) return ctx_.world->bounds(*id).center();
+  return std::nullopt;  // an agent or the speaker: measured from the agent's body
+}
+
 std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::ObjectId> ids, const NounPhrase& np,
                                                          const std::string& agent) const {
   if (ids.size() < 2 || np.selector.empty() || !ctx_.world) return ids;
@@ -372,6 +458,39 @@ std::vector<world::ObjectId> Grammar::filter_by_selector(std::vector<world::Obje
       }
     }
     return ids;
+  }
+  if ((np.selector == "nearest" || np.selector == "farthest") && !np.anchor.empty()) {
+    const NounPhrase& a = np.anchor.front();
+    std::function<float(world::ObjectId)> dist;
+    if (a.pronoun.empty() && (a.head == "edge" || a.head == "edges")) {
+      // "closest to the edge": of what it stands on, or of the whole named ("of the table").
+      std::optional<world::ObjectId> whole;
+      for (const NounPhrase::Modifier& m : a.modifiers)
+        if (m.relation == "of" && !m.np.empty())
+          if (const Resolution wr = resolve(m.np.front(), agent); wr.kind == Resolution::Kind::Resolved)
+            whole = w.find_by_name(wr.name);
+      dist = [&w, whole](world::ObjectId id) {
+        std::optional<world::ObjectId> support = whole;
+        if (!support)
+          w.for_each([&](const world::Object& o) {
+            if (!support && o.id != id && w.is_on(id, o.id)) support = o.id;
+          });
+        if (!support) return 1e9f;
+        const world::Aabb b = w.bounds(*support);
+        const glm::vec3 c = w.bounds(id).center();
+        return std::min({c.x - b.min.x, b.max.x - c.x, c.z - b.min.z, b.max.z - c.z});
+      };
+    } else if (auto p = anchor_point(a, agent)) {
+      dist = [&w, q = *p](world::ObjectId id) {
+        const glm::vec3 c = w.bounds(id).center();
+        return (c.x - q.x) * (c.x - q.x) + (c.z - q.z) * (c.z - q.z);
+      };
+    }
+    if (dist) {
+      auto less = [&](world::ObjectId x, world::ObjectId y) { return dist(x) < dist(y); };
+      return {np.selector == "nearest" ? *std::min_element(ids.begin(), ids.end(), less)
+                                       : *std::max_element(ids.begin(), ids.end(), less)};
+    }
   }
   if (np.selector == "nearest" || np.selector == "farthest") {
     const world::Body* body = nullptr;

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -57,7 +58,10 @@ std::string Session::help() {
          "  :wait SECONDS     let time pass\n"
          "  :trace FILE       write the trace so far to FILE (a new file)\n"
          "  :trace! FILE      the same, replacing FILE if it is there\n"
-         "  :quit             leave (also Ctrl-D)\n";
+         "  :quit             leave (also Ctrl-D, or Ctrl-C twice at an empty prompt)\n"
+         "help, quit and exit work without the colon. Ctrl-C stops the running instruction.\n"
+         "A line starting with # is a comment. Piped in, a line that could not be carried out\n"
+         "is reported on stderr and the exit status is 1.\n";
 }
 
 std::string Session::run_for(double seconds, bool until_idle) {
@@ -69,6 +73,13 @@ std::string Session::run_for(double seconds, bool until_idle) {
   drain();
   while (sim_.time() < until - 1e-9) {
     if (until_idle && sim_.idle()) break;
+    if (interrupted_.exchange(false, std::memory_order_relaxed)) {
+      // Ctrl-C: the instruction that runs is stopped; the prompt comes back.
+      for (const std::string& name : sim_.agent_names()) sim_.instruct("stop", name);
+      drain();
+      out += "interrupted\n";
+      break;
+    }
     sim_.step();
     drain();
   }
@@ -81,57 +92,45 @@ std::string Session::scene_summary() const {
          std::to_string(sim_.agents().size()) + " agents\n";
 }
 
+bool Session::storable(std::string_view line) {
+  return line.size() <= parser::kMaxInputBytes && story_text::first_non_text(line) == std::string_view::npos;
+}
+
 std::string Session::handle(std::string_view raw, std::string_view addressee) {
+  failed_ = false;
   // Refused before it reaches the simulation, whose trace would keep it: a line
   // the parser would not read anyway, or bytes a JSON trace cannot hold.
-  if (raw.size() > parser::kMaxInputBytes)
+  if (raw.size() > parser::kMaxInputBytes) {
+    failed_ = true;
     return "error: the line is " + std::to_string(raw.size()) + " bytes long; expected at most " +
            std::to_string(parser::kMaxInputBytes) + " (split it into shorter instructions)\n";
-  if (std::size_t bad = story_text::first_non_text(raw); bad != std::string_view::npos)
+  }
+  if (std::size_t bad = story_text::first_non_text(raw); bad != std::string_view::npos) {
+    failed_ = true;
     return "error: column " + std::to_string(bad + 1) + ": " + story_text::non_text_message(raw, bad) + "\n";
+  }
   std::string_view line = trim(raw);
-  if (line.empty()) return "";
+  if (line.empty() || line.front() == '#') return "";
+  // The commands people type without the colon; "exit the room" stays an instruction.
+  std::string word(line);
+  while (!word.empty() && (word.back() == '.' || word.back() == '!')) word.pop_back();
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  if (word == "help" || word == "quit" || word == "exit") return command(":" + word, {});
   if (line.front() != ':') {
-    sim_.instruct(line, addressee);
+    interrupted_.store(false, std::memory_order_relaxed);
+    failed_ = !sim_.instruct(line, addressee);
     return live_ ? std::string() : run_for(max_wait_s_, true);
   }
-
   std::size_t sp = line.find(' ');
-  std::string_view cmd = line.substr(0, sp);
-  std::string_view arg = sp == std::string_view::npos ? std::string_view() : trim(line.substr(sp));
+  return command(line.substr(0, sp), sp == std::string_view::npos ? std::string_view() : trim(line.substr(sp)));
+}
+
+std::string Session::command(std::string_view cmd, std::string_view arg) {
+  failed_ = true;  // until the command is carried out
   if (cmd == ":quit" || cmd == ":q" || cmd == ":exit") {
     quit_ = true;
+    failed_ = false;
     return "";
-  }
-  if (cmd == ":help") return help();
-  if (cmd == ":scene") return scene_summary();
-  if (cmd == ":agents") {
-    std::string out;
-    for (const auto& a : sim_.agents()) {
-      char buf[128];
-      std::snprintf(buf, sizeof buf, "%s at (%.2f, %.2f) facing %.0f deg", a->body.name.c_str(),
-                    a->body.root.x, a->body.root.z, a->body.heading * 57.2957795f);
-      out += buf;
-      auto tasks = a->tasks.running();
-      out += tasks.empty() ? ", idle" : ", doing:";
-      for (const auto& t : tasks) out.append(" ").append(plain(t));
-      const std::string& g = a->body.gaze.state().target;
-      if (!g.empty()) out.append(", looking at the ").append(plain(g));
-      out += "\n";
-    }
-    return out;
-  }
-  if (cmd == ":objects") {
-    std::string out;
-    sim_.world().for_each([&](const world::Object& o) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%-16s %-10s at (%.2f, %.2f, %.2f)", o.desc.name.c_str(),
-                    o.desc.category.c_str(), o.desc.position.x, o.desc.position.y, o.desc.position.z);
-      out += buf;
-      if (o.desc.state) out += "  " + o.desc.state->name + "=" + o.desc.state->value;
-      out += "\n";
-    });
-    return out;
   }
   if (cmd == ":wait") {
     if (live_) return "time passes by itself in the live view; :wait is for the REPL\n";
@@ -140,42 +139,125 @@ std::string Session::handle(std::string_view raw, std::string_view addressee) {
     if (arg.empty() || ec != std::errc() || p != arg.data() + arg.size() || !std::isfinite(s) ||
         s < 0.0 || s > 3600.0)
       return "usage: :wait SECONDS (a number from 0 to 3600)\n";
+    interrupted_.store(false, std::memory_order_relaxed);
+    failed_ = false;
     return run_for(s, false);
   }
-  if (cmd == ":trace" || cmd == ":trace!") {
-    if (arg.empty()) return "usage: :trace FILE (a new file), :trace! FILE (replaces it)\n";
-    const std::string path(arg);
-    // Not followed: a link, a device or a pipe is not replaced by a file, and
-    // a file is replaced only when asked for (":trace!").
-    struct stat st {};
-    if (::lstat(path.c_str(), &st) == 0) {
-      if (!S_ISREG(st.st_mode))
-        return "error: " + path + " is not a regular file (a folder, link, device or pipe); expected a new " +
-               "file, or a regular file to replace\n";
-      if (cmd == ":trace") return "error: " + path + " exists; type :trace! " + path + " to replace it\n";
-    }
-    try {
-      sim_.write_trace(std::string(arg));
-    } catch (const std::exception& e) {
-      return std::string("error: ") + e.what() + "\n";
-    }
-    return "wrote " + std::string(arg) + "\n";
-  }
+  if (cmd == ":trace" || cmd == ":trace!") return trace_command(cmd, arg);
+  failed_ = false;
+  if (cmd == ":help") return help();
+  if (cmd == ":scene") return scene_summary();
+  if (cmd == ":agents") return agents_summary();
+  if (cmd == ":objects") return objects_summary();
+  failed_ = true;
   return "unknown command '" + std::string(cmd) + "'; type :help for the list\n";
 }
 
-std::vector<std::string> Session::completions(std::string_view prefix) const {
+std::string Session::agents_summary() const {
+  std::string out;
+  for (const auto& a : sim_.agents()) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%s at (%.2f, %.2f) facing %.0f deg", a->body.name.c_str(), a->body.root.x,
+                  a->body.root.z, a->body.heading * 57.2957795f);
+    out += buf;
+    auto tasks = a->tasks.running();
+    out += tasks.empty() ? ", idle" : ", doing:";
+    for (const auto& t : tasks) out.append(" ").append(plain(t));
+    const std::string& g = a->body.gaze.state().target;
+    if (!g.empty()) out.append(", looking at the ").append(plain(g));
+    out += "\n";
+  }
+  return out;
+}
+
+std::string Session::objects_summary() const {
+  std::string out;
+  sim_.world().for_each([&](const world::Object& o) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%-16s %-10s at (%.2f, %.2f, %.2f)", o.desc.name.c_str(), o.desc.category.c_str(),
+                  o.desc.position.x, o.desc.position.y, o.desc.position.z);
+    out += buf;
+    if (o.desc.state) out += "  " + o.desc.state->name + "=" + o.desc.state->value;
+    out += "\n";
+  });
+  return out;
+}
+
+std::string Session::trace_command(std::string_view cmd, std::string_view arg) {
+  if (arg.empty()) return "usage: :trace FILE (a new file), :trace! FILE (replaces it)\n";
+  const std::string path(arg);
+  // Not followed: a link, a device or a pipe is not replaced by a file, and
+  // a file is replaced only when asked for (":trace!").
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (!S_ISREG(st.st_mode))
+      return "error: " + path + " is not a regular file (a folder, link, device or pipe); expected a new " +
+             "file, or a regular file to replace\n";
+    if (cmd == ":trace") return "error: " + path + " exists; type :trace! " + path + " to replace it\n";
+  }
+  try {
+    sim_.write_trace(path);
+  } catch (const std::exception& e) {
+    return std::string("error: ") + e.what() + "\n";
+  }
+  failed_ = false;
+  return "wrote " + path + "\n";
+}
+
+std::vector<std::string> Session::completions(std::string_view before, std::string_view prefix) const {
   std::set<std::string> words;
-  if (!prefix.empty() && prefix.front() == ':') {
-    for (const char* c : kCommands) words.insert(c);
-  } else {
-    for (const auto& a : sim_.agents()) words.insert(a->body.name);
+  auto add_verbs = [&] {
     for (const par::UPar& u : par::Actionary::builtin().actions())
       for (const std::string& v : u.verbs) words.insert(v.substr(0, v.find(' ')));
-    sim_.world().for_each([&](const world::Object& o) {
-      words.insert(o.desc.category);
-      for (const auto& s : o.desc.synonyms) words.insert(s);
-    });
+  };
+  auto add_agents = [&] {
+    for (const auto& a : sim_.agents()) words.insert(a->body.name);
+  };
+  const bool at_start = trim(before).empty();
+  if (!prefix.empty() && prefix.front() == ':') {
+    if (at_start)
+      for (const char* c : kCommands) words.insert(c);
+  } else if (at_start) {
+    add_agents();
+    add_verbs();
+    for (const char* c : {"help", "quit", "exit"}) words.insert(c);
+  } else {
+    // What the words before say: past a verb, objects; past a name, a verb.
+    std::vector<std::string> said;
+    std::string w;
+    bool after_and = false;
+    for (char ch : std::string(before) + " ") {
+      if (std::isalpha(static_cast<unsigned char>(ch))) {
+        w += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      } else if (!w.empty()) {
+        said.push_back(std::move(w));
+        w.clear();
+      }
+    }
+    std::set<std::string> verb_words;
+    for (const par::UPar& u : par::Actionary::builtin().actions())
+      for (const std::string& v : u.verbs) verb_words.insert(v.substr(0, v.find(' ')));
+    bool verb = false;
+    for (const std::string& s : said) {
+      verb = verb || verb_words.count(s) > 0;
+      after_and = s == "and";
+    }
+    if (verb) {
+      add_agents();
+      sim_.world().for_each([&](const world::Object& o) {
+        words.insert(o.desc.category);
+        for (const auto& s : o.desc.synonyms) words.insert(s);
+        for (const auto& a : o.desc.adjectives) words.insert(a);
+        std::size_t from = 0;
+        for (std::size_t to; (to = o.desc.name.find('_', from)) != std::string::npos; from = to + 1)
+          words.insert(o.desc.name.substr(from, to - from));
+        words.insert(o.desc.name.substr(from));
+      });
+    } else if (after_and) {
+      add_agents();
+    } else {
+      add_verbs();
+    }
   }
   std::vector<std::string> out;
   for (const std::string& w : words)

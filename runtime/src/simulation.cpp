@@ -284,11 +284,11 @@ void Simulation::report() {
   }
 }
 
-void Simulation::instruct(std::string_view text, std::string_view addressee) {
+bool Simulation::instruct(std::string_view text, std::string_view addressee) {
   if (agents_.empty()) {
     emit("", io::NoticeEvent{"There is nobody in the scene to instruct."});
     report();
-    return;
+    return false;
   }
   parser::Context ctx;
   ctx.world = &world_;
@@ -307,24 +307,30 @@ void Simulation::instruct(std::string_view text, std::string_view addressee) {
     if (d.severity == parser::Diagnostic::Severity::Warning) continue;
     if (to) say(*to, d.message);
   }
-  if (!result.ok()) return;
+  // A question waits for its answer; only an error means the line failed.
+  if (!result.ok())
+    return std::none_of(result.diagnostics.begin(), result.diagnostics.end(), [](const parser::Diagnostic& d) {
+      return d.severity == parser::Diagnostic::Severity::Error;
+    });
+  bool carried_out = true;
   for (const par::Par& p : result.pars) {
     Agent* who = p.agent.empty() ? to : agent(p.agent);
     if (!who) continue;
     emit(who->body.name, io::ParEvent{p});
     report();
-    act(*who, p);
+    carried_out = act(*who, p) && carried_out;
   }
+  return carried_out;
 }
 
-void Simulation::act(Agent& agent, const par::Par& par) {
+bool Simulation::act(Agent& agent, const par::Par& par) {
   if (par.action == "answer") {
     say(agent, answer(*this, agent, par));
-    return;
+    return true;
   }
   if (par.action == "stop") {
     // "don't …" asks for nothing to start; there is nothing running to stop.
-    if (par.purpose == "avoid") return;
+    if (par.purpose == "avoid") return true;
     std::vector<planner::SpokenLine> says;
     planner::TaskContext ctx = task_context(agent, says);
     auto named = [&](const planner::Task& t) {
@@ -333,14 +339,15 @@ void Simulation::act(Agent& agent, const par::Par& par) {
                          [&](const par::Par& s) { return s.action == t.name(); });
     };
     agent.tasks.stop(ctx, named, par.purpose == "cancel" ? "cancelled" : "told to stop");
-    return;
+    return true;
   }
   planner::Plan plan = planner::expand(par, agent.body, world_);
   if (!plan.error.empty()) {
     say(agent, plan.error);
-    return;
+    return false;
   }
   agent.tasks.submit(std::move(plan.steps), par.queued);
+  return true;
 }
 
 planner::TaskContext Simulation::task_context(Agent& agent, std::vector<planner::SpokenLine>& says) {

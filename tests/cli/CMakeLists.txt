@@ -107,3 +107,14 @@ if(NOT ASAN)
            COMMAND peak_rss 15 ${data}/memory/minute.story ${data}/memory/quarter_hour.story -- ${vh} ${work}/memory)
   set_tests_properties(cli.long_run_memory_flat PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "peak_rss: flat")
 endif()
+
+# Piped REPL (issue #14 part 6): a line that cannot be carried out goes to
+# stderr and makes the exit status 1; comments and bare quit work.
+add_test(NAME cli.piped_repl_errors
+         COMMAND sh -c "printf '# a comment\\nava, walk to the tabel\\n' | \"$0\" 2>&1 >/dev/null; echo \"exit=$?\"" ${vh})
+set_tests_properties(cli.piped_repl_errors PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "Did you mean 'table'.*exit=1")
+add_test(NAME cli.piped_repl_quit
+         COMMAND sh -c "printf 'help\\nquit\\nava, wave\\n' | \"$0\"; echo \"exit=$?\"" ${vh})
+set_tests_properties(cli.piped_repl_quit PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "Commands:.*exit=0" FAIL_REGULAR_EXPRESSION "wave|comment")

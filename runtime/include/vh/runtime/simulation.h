@@ -96,8 +96,10 @@ class Simulation {
 
   // Parses one instruction and acts on it: plans tasks, answers questions, or
   // replies with what was not understood. addressee: who it is for when the
-  // text names nobody (empty: the first agent).
-  void instruct(std::string_view text, std::string_view addressee = {});
+  // text names nobody (empty: the first agent). False when it could not be
+  // carried out: the parser found an error, or a plan was refused (the reply
+  // says why). A clarification question is not a failure.
+  bool instruct(std::string_view text, std::string_view addressee = {});
 
   // Advances one tick of 1/fps seconds.
   void step();
@@ -145,7 +147,7 @@ class Simulation {
 
  private:
   friend class BmlRealizer;  // emits feedback records and stops its blocks' tasks
-  void act(Agent& agent, const par::Par& par);
+  bool act(Agent& agent, const par::Par& par);  // false: the plan was refused
   void join_crowd(Agent& agent);
   bool crowd_has_room();
   // Movable objects in motion on the walkable area join the crowd as
