@@ -349,29 +349,31 @@ Grammar::Step Grammar::arg_conjunction(ClauseScope& s, std::size_t& i) {
       NounPhrase np;
       const std::size_t k = noun_phrase(i + cj->second, e, true, np, 0);
       if (k > i + cj->second && (!np.head.empty() || !np.pronoun.empty())) {
-        Clause copy;
-        copy.par = c.par;
-        const par::Role role = c.par.objects[*c.last_binding].role;
-        const std::string rel = c.par.objects[*c.last_binding].object.relation;
-        copy.par.objects.erase(copy.par.objects.begin() + static_cast<long>(*c.last_binding));
+        // "put the pot on the stove and the pan in the sink": a new object and a
+        // new place, the same verb — the next clause, which takes this verb.
+        NounPhrase bare;
+        const std::size_t kb = noun_phrase(i + cj->second, e, false, bare, 0);
+        if (c.par.objects.size() >= 2 && kb < e && lex_.prepositions.match(words_, kb) && kb < k)
+          return Step::Break;
+        const par::RoleBinding& last = c.par.objects[*c.last_binding];
         Resolution r = resolve(np, s.agent);
         par::ObjectRef ref;
         ref.text = span_text(np.first, np.last);
         ref.category = r.category;
         ref.adjectives = np.adjectives;
-        ref.relation = rel;
+        ref.relation = last.object.relation;
         if (r.kind == Resolution::Kind::Resolved) {
           ref.resolved = r.name;
-          remember({r.name, r.category, role == par::Role::Theme});
+          remember({r.name, r.category, last.role == par::Role::Theme});
         } else if (r.kind == Resolution::Kind::Missing) {
           diag(Severity::Error, DiagnosticCode::Reference, r.message, np.first, np.last);
         } else if (r.kind == Resolution::Kind::Ambiguous) {
           diag(Severity::Error, DiagnosticCode::Ambiguous, which_question(r.category, r.candidates) + " Name each object on its own.", np.first,
                np.last);
         }
-        copy.par.objects.push_back({role, ref});
-        copy.par.text = span_text(i + cj->second, k);
-        c.coordinated.push_back(copy.par);
+        // The copy is made when the clause ends, so that what follows ("… to
+        // the counter") applies to each object.
+        c.conjuncts.push_back({last.object.text, std::move(ref), span_text(i + cj->second, k)});
         i = k;
         return Step::Next;
       }
@@ -567,6 +569,17 @@ void Grammar::clause_finish(ClauseScope& s, std::size_t i) {
            s.text_begin, i);
       c.ok = false;
     }
+  }
+  // "pick up the cup and the ball": the same action on each object.
+  for (const Clause::Conjunct& cj : c.conjuncts) {
+    par::Par copy = c.par;
+    for (par::RoleBinding& rb : copy.objects) {
+      if (rb.object.text.rfind(cj.replaces, 0) != 0) continue;  // the refined one begins with it
+      rb.object = cj.object;
+      break;
+    }
+    copy.text = cj.text;
+    c.coordinated.push_back(std::move(copy));
   }
   manner_clash(c, s.text_begin, i);
 }

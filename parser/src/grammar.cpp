@@ -365,7 +365,8 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
         continue;
       }
       if (kind == "when" || kind == "until" || kind == "while" ||
-          (kind == "after" && !starts_clause(i + cj->second, e)) || kind == "before") {
+          (kind == "after" && (!starts_clause(i + cj->second, e) || third_party_event(i + cj->second, e))) ||
+          kind == "before") {
         std::string text;
         const std::size_t k = condition_text(i + cj->second, e, text);
         // "before the light turns red" is a deadline: until it does.
@@ -421,7 +422,15 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
                           toks_[i].kind == Token::Kind::Word &&
                           (lex_.prepositions.match(words_, i) || lex_.directions.count(words_[i]) ||
                            words_[i] == "down" || words_[i] == "up");
-    if (verbless) {
+    // "put the pot on the stove and the pan in the sink": an object and a place
+    // again, the verb left out.
+    const bool gapped = continuation && !verbless && clauses.back().ok && clauses.back().verb &&
+                        clauses.back().par.objects.size() >= 2 && [&] {
+                          NounPhrase np;
+                          const std::size_t kb = noun_phrase(i, e, false, np, 0);
+                          return kb > i && !np.head.empty() && kb < e && lex_.prepositions.match(words_, kb);
+                        }();
+    if (verbless || gapped) {
       const VerbMatch prev = *clauses.back().verb;
       c.agents = clauses.back().agents;
       k = clause(i, e, c, &prev);
@@ -475,7 +484,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       std::size_t j = comma(i) ? i + 1 : i;
       if (auto cj = lex_.conjunctions.match(words_, j)) {
         const std::string& kind = *cj->first;
-        if (kind == "after" && starts_clause(j + cj->second, e)) {
+        if (kind == "after" && starts_clause(j + cj->second, e) && !third_party_event(j + cj->second, e)) {
           // "walk to the door after you pick up the cup": the second runs first.
           Clause before;
           ++clauses_;
@@ -496,7 +505,7 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
           clauses.push_back(std::move(during));
           continue;
         }
-        if (kind == "before" && starts_clause(j + cj->second, e)) {
+        if (kind == "before" && starts_clause(j + cj->second, e) && !third_party_event(j + cj->second, e)) {
           next_queued = true;
           i = j + cj->second;
         }
@@ -547,6 +556,17 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
       }
     }
   }
+}
+
+bool Grammar::third_party_event(std::size_t i, std::size_t e) const {
+  if (i + 1 >= e) return false;
+  const std::string who = find_agent(words_[i]);
+  if (who.empty() || lower_equal(who, current_agent_)) return false;
+  // "ben sits down", "ben gets there", "ben has left": an inflected verb, not an instruction.
+  const std::string& v = words_[i + 1];
+  return lex_.is_copula(v) || v == "has" || v == "gets" ||
+         (v.size() > 2 && v.back() == 's' && match_verb(i + 1, e, false)) ||
+         (v.size() > 3 && v.compare(v.size() - 2, 2, "ed") == 0 && match_verb(i + 1, e, false));
 }
 
 void Grammar::sentence(std::size_t b, std::size_t e, bool question_mark) {

@@ -161,6 +161,9 @@ class Grammar {
   // The condition over tokens [b, e) with its subject and state value, if found.
   par::Condition make_condition(par::ConditionKind kind, std::size_t b, std::size_t e) const;
   bool starts_clause(std::size_t i, std::size_t e) const;
+  // "ben sits down" after "after"/"before": another agent's doing, a
+  // condition to wait for, not an instruction to that agent.
+  bool third_party_event(std::size_t i, std::size_t e) const;
   std::optional<VerbMatch> match_verb(std::size_t i, std::size_t e, bool report) const;
   std::optional<VerbMatch> verb_from_wordnet(const std::string& lemma) const;
   std::vector<std::string> verb_lemmas(const std::string& word) const;

@@ -28,6 +28,12 @@ struct Grammar::Clause {
   };
   std::vector<Ambiguity> ambiguities;
   std::vector<par::Par> coordinated;  // "pick up the cup and the ball": the same action on the ball
+  struct Conjunct {
+    std::string replaces;  // the text of the binding it stands in for
+    par::ObjectRef object;
+    std::string text;      // its words
+  };
+  std::vector<Conjunct> conjuncts;  // made into coordinated Pars when the clause ends
   std::optional<NounPhrase> last_np;  // for a modifier that comes after an argument
   std::optional<std::size_t> last_binding;
   std::string verb_lemma;

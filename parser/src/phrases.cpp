@@ -125,12 +125,23 @@ std::size_t Grammar::noun_phrase(std::size_t b, std::size_t e, bool attach_relat
     }
     auto rel = lex_.relations.match(words_, j);
     const bool locative = rel && (*rel->first == "on" || *rel->first == "in" || *rel->first == "near" ||
-                                  *rel->first == "under" || *rel->first == "behind" || *rel->first == "in_front_of");
+                                  *rel->first == "under" || *rel->first == "above" || *rel->first == "behind" ||
+                                  *rel->first == "in_front_of");
     if (locative && match_manner(lex_, words_, j).length) break;  // "in a hurry"
+    if (locative && (attach_relations || relative) && *rel->first == "on") {
+      // "the second door on the right", "the cup on your left": the side as the
+      // agent sees it, which the scene does not record; it describes, not filters.
+      std::size_t k = j + rel->second;
+      if (k < e && (words_[k] == "the" || lex_.is_possessive(words_[k]))) ++k;
+      if (k < e && (words_[k] == "left" || words_[k] == "right") && (k + 1 >= e || is_np_stop(k + 1, e))) {
+        i = k + 1;
+        continue;
+      }
+    }
     if (locative && (attach_relations || relative)) {
       NounPhrase inner;
       const std::size_t k = noun_phrase(j + rel->second, e, true, inner, depth + 1);
-      if (k == j + rel->second) break;
+      if (k == j + rel->second || (inner.head.empty() && inner.pronoun.empty())) break;
       np.modifiers.push_back({*rel->first, {inner}});
       i = k;
       continue;
@@ -236,6 +247,12 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
   const world::World& w = *ctx_.world;
   std::vector<world::ObjectId> ids;
   std::string noun = np.head;
+  // "the sofa sofa": a slip, not a compound.
+  if (!np.adjectives.empty() && np.adjectives.back() == noun) {
+    r.kind = Resolution::Kind::Missing;
+    r.message = "I read '" + noun + "' twice; did you mean 'the " + noun + "'?";
+    return {};
+  }
   if (noun == "one") {
     // The most recent referent's category that has an object fitting the
     // adjectives ("the red one") or another object ("the other one").
@@ -251,6 +268,12 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
         fitting += ok;
       }
       if (fitting > 0) noun = it->category;
+    }
+    // "the one on the table", "the red one" with nothing said before: any
+    // object the description fits.
+    if (noun.empty() && (!np.modifiers.empty() || !np.adjectives.empty())) {
+      noun = "one";
+      w.for_each([&](const world::Object& o) { ids.push_back(o.id); });
     }
     if (noun.empty()) {
       r.kind = Resolution::Kind::Missing;
@@ -275,7 +298,7 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
   }
   std::vector<std::string> adjectives = np.adjectives;
   if (!ids.empty()) {
-    adjectives.clear();
+    if (noun != "one") adjectives.clear();  // the exact name said them
   } else {
     // Multi-word categories and synonyms: "traffic light".
     for (std::size_t k = 0; k < adjectives.size(); ++k) {
@@ -388,6 +411,8 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
           holds = w.is_in(id, o) || w.is_on(id, o) || w.distance(id, o) <= kNearM;
         else if (m.relation == "under")
           holds = w.is_on(o, id) || w.bounds(o).min.y >= w.bounds(id).max.y - 0.02f;
+        else if (m.relation == "above")  // higher up and close by: "the cabinet above the sink"
+          holds = w.bounds(id).min.y >= w.bounds(o).max.y - 0.02f && w.distance(id, o) <= 2.0f * kNearM;
         else
           holds = true;  // behind / in front of depend on the viewer: not filtered
         if (holds) {
