@@ -703,7 +703,10 @@ void Grammar::run(const std::vector<Token>& tokens) {
       });
     }
     state_.vocabulary.assign(vocab.begin(), vocab.end());
-    std::set<std::string> nouns(lex_.places.begin(), lex_.places.end()), adjectives;
+    // Places, but not the part nouns among them ("center"): a part alone names nothing to go to.
+    std::set<std::string> nouns, adjectives;
+    for (const auto& pl : lex_.places)
+      if (!lex_.part_nouns.count(pl)) nouns.insert(pl);
     for (const std::string& a : ctx_.agents) {
       std::string l = a;
       for (char& ch : l)

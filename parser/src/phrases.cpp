@@ -317,7 +317,12 @@ std::vector<world::ObjectId> Grammar::candidates_for(const NounPhrase& np, const
       noun = singular(noun);
       ids = w.find(world::ObjectQuery{noun, {}});
     }
-    if (ids.empty()) {
+    // "the kitchen counter" in a living room: a fixture of a room the scene
+    // does not have, so no WordNet relative here stands in for it.
+    const bool placed = std::any_of(np.adjectives.begin(), np.adjectives.end(), [&](const std::string& a) {
+      return lex_.places.count(a) > 0 && !lex_.part_nouns.count(a);
+    });
+    if (ids.empty() && !placed) {
       if (auto c = noun_category_wordnet(np.head)) {
         r.mapping = "wordnet:" + np.head + "→" + *c;
         noun = *c;
