@@ -1,8 +1,8 @@
 #include "lexicon.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -14,11 +14,18 @@ namespace {
 
 using nlohmann::json;
 
+// Split at blanks. Called for every phrase of every table when the lexicon
+// loads: a stream per phrase was a quarter of the first parse's instructions.
 std::vector<std::string> split_words(const std::string& phrase) {
   std::vector<std::string> out;
-  std::istringstream in(phrase);
-  std::string w;
-  while (in >> w) out.push_back(w);
+  std::size_t i = 0;
+  while (i < phrase.size()) {
+    while (i < phrase.size() && std::isspace(static_cast<unsigned char>(phrase[i]))) ++i;
+    std::size_t j = i;
+    while (j < phrase.size() && !std::isspace(static_cast<unsigned char>(phrase[j]))) ++j;
+    if (j > i) out.emplace_back(phrase, i, j - i);
+    i = j;
+  }
   return out;
 }
 
