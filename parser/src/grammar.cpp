@@ -515,7 +515,11 @@ void Grammar::body(std::size_t b, std::size_t e, const std::vector<std::string>&
   }
   if (clauses.empty() && out_.diagnostics.size() == diagnostics_before)
     diag(Severity::Error, DiagnosticCode::Syntax, "Expected an instruction, such as 'walk to the table'.", b, e);
-  // Emit one Par per clause (and coordinated object) per agent.
+  emit(clauses, agents);
+}
+
+// One Par per clause (and coordinated object) per agent.
+void Grammar::emit(std::vector<Clause>& clauses, const std::vector<std::string>& agents) {
   for (Clause& c : clauses) {
     if (!c.ok || c.par.action.empty()) continue;
     // Urgency words raise the priority: the scheduler may interrupt for it.

@@ -114,6 +114,7 @@ class Grammar {
   bool answer_pending(std::size_t b, std::size_t e);
   bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
   void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
+  void emit(std::vector<Clause>& clauses, const std::vector<std::string>& agents);
   // One clause from b; with `implicit`, a clause without a verb of its own
   // ("… and down the hallway") takes that one. Its stages (clause.cpp,
   // clause_roles.cpp) follow.

@@ -13,8 +13,8 @@ namespace {
 
 // Floors: the figures this parser reaches, less a little, so a change that
 // loses ground fails here. Raise them as the parser improves.
-constexpr double kMinCoverage = 95.0;
-constexpr double kMinPrecision = 97.0;
+constexpr double kMinCoverage = 98.0;
+constexpr double kMinPrecision = 98.5;
 
 TEST(CorpusEval, Figures) {
   const corpus::Report rep = corpus::run_corpus(std::string(VH_SOURCE_DIR) + "/tests/parser/corpus");
@@ -25,6 +25,9 @@ TEST(CorpusEval, Figures) {
   ASSERT_GE(rep.dev.lines + rep.held_out.lines, 1000);
   EXPECT_GE(rep.dev.coverage(), kMinCoverage);
   EXPECT_GE(rep.dev.precision(), kMinPrecision);
+  // The held-out fifth is not tuned on; the targets hold there too.
+  EXPECT_GE(rep.held_out.coverage(), 90.0);
+  EXPECT_GE(rep.held_out.precision(), 97.0);
 }
 
 }  // namespace
