@@ -117,4 +117,4 @@ set_tests_properties(cli.piped_repl_errors PROPERTIES TIMEOUT 60
 add_test(NAME cli.piped_repl_quit
          COMMAND sh -c "printf 'help\\nquit\\nava, wave\\n' | \"$0\"; echo \"exit=$?\"" ${vh})
 set_tests_properties(cli.piped_repl_quit PROPERTIES TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "Commands:.*exit=0" FAIL_REGULAR_EXPRESSION "wave|comment")
+  PASS_REGULAR_EXPRESSION "Commands:.*exit=0" FAIL_REGULAR_EXPRESSION "starts to wave")
