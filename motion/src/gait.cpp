@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "normal_swing.h"
 #include "vh/base/angles.h"
 
 namespace vh::motion {
@@ -38,8 +39,10 @@ constexpr int kPasses = 4;
 constexpr int kBallIterations = 3;
 // Kept from the ankle's dorsiflexion and the hip's extension limits (rad), and
 // from the leg's full length, so the IK never has to clamp a planted foot.
+// The reach fraction sets the straightest knee (0.995: 11°); nearer 1 the
+// re-solves of a planted foot turned by the ankle's limits miss and its ball slides.
 constexpr float kDorsiMargin = 0.05f;
-constexpr float kReachFraction = 0.99f;
+constexpr float kReachFraction = 0.995f;
 // The stance progress at which the scheduled heel rise starts, walking and running.
 constexpr float kHeelOffStart = 0.55f;
 constexpr float kRunHeelOffStart = 0.4f;
@@ -56,7 +59,12 @@ constexpr float kLeastResolution = 1.0f / 65536.0f;
 constexpr int kLeastTries = 32;
 // The pelvis never drops more than this fraction of height to reach the feet.
 constexpr float kMaxDrop = 0.15f;
-
+// The heel's contact point, behind the ankle (× H) and on the floor under it:
+// the bottom of the foot capsule's heel sphere (skeleton.cpp, body_capsules).
+// A foot pitched toes-up (pitch < 0) turns about it, as at heel strike.
+constexpr float kHeelBehind = 0.025f;
+// m, the least gap under the toes mid-swing.
+constexpr float kToeClearance = 0.015f;
 
 float frac(float x) { return x - std::floor(x); }
 
@@ -237,6 +245,18 @@ void Gait::lift_off(int side, const glm::vec3& target, float target_yaw) {
   f.lift = clearance * skeleton_.height * style_.clearance * std::clamp(travel, 0.35f, 1.0f);
   f.tuck = params_.run_tuck * r * std::clamp(travel, 0.0f, 1.0f);
   f.run = r;
+  // The leg's sagittal angles as it leaves (from the last solved pose).
+  const LegJoints legs = leg_joints(side == 0 ? Side::Left : Side::Right);
+  const auto base = static_cast<std::size_t>(4 * side);
+  const glm::quat thigh_q = hips_rotation_ * legs_[base + 0];
+  const glm::quat shank_q = thigh_q * legs_[base + 1];
+  const glm::vec3 knee = thigh_q * skeleton_.offset[index(legs.knee)];
+  const glm::vec3 shin = shank_q * skeleton_.offset[index(legs.ankle)];
+  const glm::vec3 fwd = forward(heading_);
+  f.from_thigh = std::atan2(glm::dot(knee, fwd), -knee.y);
+  f.from_shank = std::atan2(glm::dot(shin, fwd), -shin.y);
+  f.full = moving_ ? smooth(0.2f, 0.6f, travel) : 0.0f;
+  f.strike = r <= 0.0f ? params_.heel_strike * f.full : 0.0f;
   f.rate = 0.0f;
 }
 
@@ -247,7 +267,9 @@ void Gait::land(int side, bool still) {
   f.state.swing = 0.0f;
   f.state.ball = f.target;
   f.state.yaw = f.target_yaw;
-  f.state.pitch = 0.0f;
+  // A walking foot lands on its heel, toes up; the stance rolls it flat (a
+  // foot set down by a stop, as the strike decays: update()).
+  f.state.pitch = -f.strike;
   f.toe = 0.0f;
   ++steps_;
 }
@@ -278,7 +300,38 @@ void Gait::swing_pose(int side) {
   f.state.ball.y += f.lift * bump;
   f.state.yaw = f.from_yaw + wrap_angle(f.target_yaw - f.from_yaw) * s;
   f.toe = f.from_pitch * (1.0f - smooth(0.0f, 0.7f, t));
-  f.state.pitch = f.toe + f.tuck * bump;
+  // A walking foot comes in toes up for the heel to strike first (a running
+  // one lands flatter, under the body).
+  f.state.pitch = f.toe + f.tuck * bump - f.strike * smooth(0.45f, 0.95f, t);
+  // Mid-swing, a walking leg moves as people's do (normal_swing.h): the thigh comes
+  // through while the knee folds to ≈ 65° and opens again for the heel to
+  // land. The hip is last tick's, carried with the root.
+  // It starts from the leg as it left the ground, the difference fading out
+  // over the first third of the swing, so the knee never jumps.
+  const float w = (1.0f - f.run) * f.full * smooth(0.0f, 0.3f, t) * (1.0f - smooth(0.65f, 1.0f, t));
+  if (w <= 0.0f) return;
+  const LegJoints legs = leg_joints(side == 0 ? Side::Left : Side::Right);
+  const glm::vec3 hip = hips_position_ + travel_ + hips_rotation_ * skeleton_.offset[index(legs.hip)];
+  const float l1 = glm::length(skeleton_.offset[index(legs.knee)]);
+  const float l2 = glm::length(skeleton_.offset[index(legs.ankle)]);
+  const SwingAngles leg = normal_swing(t, f.from_thigh, f.from_shank);
+  const float thigh = leg.thigh, shank = leg.shank;
+  const glm::vec3 fwd = forward(heading_), left = left_of(heading_);
+  const glm::vec3 ankle =
+      hip + fwd * (l1 * std::sin(thigh) + l2 * std::sin(shank)) - kY * (l1 * std::cos(thigh) + l2 * std::cos(shank));
+  const float pitch = -(shank + leg.ankle);
+  const glm::vec3 ball = ankle + foot_rotation(f.state.yaw, pitch) * skeleton_.offset[index(legs.toe)];
+  glm::vec3 d = ball - f.state.ball;
+  d -= left * glm::dot(d, left);  // the path keeps the step's width
+  f.state.ball += d * w;
+  f.state.pitch += (pitch - f.state.pitch) * w;
+  // The toes clear the floor (people's ≈ 1–2 cm at their lowest in swing):
+  // the ball's and the toe tip's undersides (skeleton.cpp's capsules).
+  const float h = skeleton_.height;
+  const float toes = f.state.pitch - f.toe;  // the toe segment's pitch (the toes bend up by f.toe)
+  const float under = std::min(f.state.ball.y - 0.020f * h,
+                               f.state.ball.y - std::sin(toes) * skeleton_.toe_length - 0.015f * h);
+  f.state.ball.y += w * w * std::max(0.0f, root_.y + kToeClearance - under);
 }
 
 void Gait::update(float dt, const glm::vec3& root, float heading, const par::Effort& effort) {
@@ -298,6 +351,7 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
   } else if (speed_ > params_.run_speed) {
     running_ = true;
   }
+  travel_ = root - root_;
   root_ = root;
   heading_ = heading;
   const float target_k = 1.0f - std::exp(-dt / kTargetSmoothing);
@@ -358,6 +412,9 @@ void Gait::update(float dt, const glm::vec3& root, float heading, const par::Eff
     bool swinging = false;
     for (int s = 0; s < 2; ++s) {
       Foot& f = feet_[static_cast<std::size_t>(s)];
+      // A foot caught on its heel by the stop rolls flat (and a step
+      // finishing onto the standing spot lands flat).
+      f.strike = std::max(0.0f, f.strike - params_.heel_strike * settle_rate * dt);
       if (f.state.planted) continue;
       f.target += (standing_ball(s, root_, heading_) - f.target) * target_k;
       f.target_yaw = heading_;
@@ -459,11 +516,19 @@ void Gait::solve_pose() {
   // The ankle of a foot with its ball where it is, turned by its yaw and
   // heel-raised by pitch: ball - Ry(yaw) Rx(pitch) toe, written out so a
   // search over the pitch pays one sincos per try (the yaw's is the caller's).
+  // A foot pitched toes-up (pitch < 0) turns about its heel instead: `ball`
+  // is then where the ball will be once the foot is flat, and the ankle is
+  // heel - Ry Rx heel_offset, the heel where the flat foot puts it.
+  const glm::vec3 heel{0.0f, -ankle_height, -kHeelBehind * h};
   const auto ankle_of = [&](const glm::vec3& ball, float cos_yaw, float sin_yaw, float pitch) {
     const float cp = std::cos(pitch), sp = std::sin(pitch);
-    const float y = toe.y * cp - toe.z * sp;
-    const float z = toe.y * sp + toe.z * cp;
-    return ball - glm::vec3(cos_yaw * toe.x + sin_yaw * z, y, cos_yaw * z - sin_yaw * toe.x);
+    glm::vec3 u;
+    if (pitch >= 0.0f) {
+      u = glm::vec3(toe.x, toe.y * cp - toe.z * sp, toe.y * sp + toe.z * cp);
+    } else {
+      u = toe - heel + glm::vec3(heel.x, heel.y * cp - heel.z * sp, heel.y * sp + heel.z * cp);
+    }
+    return ball - glm::vec3(cos_yaw * u.x + sin_yaw * u.z, u.y, cos_yaw * u.z - sin_yaw * u.x);
   };
   // Sagittal-plane estimates of the leg the IK will pose (knee ahead) for a
   // hip joint and an ankle, in radians past a limit (positive: broken).
@@ -544,7 +609,11 @@ void Gait::solve_pose() {
       const bool behind = past_ball > 0.0f;
       if (f.planted) {
         const float pelvis_heading = heading_ + pelvis_yaw;
-        f.yaw = pelvis_heading + std::clamp(wrap_angle(f.yaw - pelvis_heading), -kPivot, kPivot);
+        const float yaw = pelvis_heading + std::clamp(wrap_angle(f.yaw - pelvis_heading), -kPivot, kPivot);
+        // A foot still on its heel pivots about the heel.
+        if (f.pitch < 0.0f && yaw != f.yaw)
+          f.ball += foot_rotation(yaw, 0.0f) * (toe - heel) - foot_rotation(f.yaw, 0.0f) * (toe - heel);
+        f.yaw = yaw;
       }
       const float cos_yaw = std::cos(f.yaw), sin_yaw = std::sin(f.yaw);
       if (f.planted) {
@@ -556,7 +625,10 @@ void Gait::solve_pose() {
         const float walk_lo = p.heel_rise * st.heel_rise * step_scale * smooth(kHeelOffStart, 1.0f, progress);
         const float run_lo = p.run_heel_rise * st.heel_rise * smooth(kRunHeelOffStart, 1.0f, progress);
         const float held = progress > kHeelOffStart ? heel_held[s] : 0.0f;
-        const float lo = std::min(pitch_max, std::max(held, walk_lo + (run_lo - walk_lo) * r));
+        // Just after heel strike the foot rolls down flat about the heel (the
+        // heel rocker), from the pitch the swing landed with.
+        const float rocker = -foot.strike * (1.0f - smooth(0.0f, p.heel_rocker, progress));
+        const float lo = std::min(pitch_max, std::max(held, walk_lo + (run_lo - walk_lo) * r)) + rocker;
         // The heel rises as far as the hip's extension and the ankle's
         // dorsiflexion need, and, once the hip has passed over the ball, the
         // leg's reach (blended in over kBallPass, so the pitch and the
@@ -644,7 +716,8 @@ void Gait::solve_pose() {
       const glm::quat actual =
           qp * pose.rotation[index(legs[s].hip)] * pose.rotation[index(legs[s].knee)] * pose.rotation[index(legs[s].ankle)];
       if (std::abs(glm::dot(actual, wanted)) > 1.0f - 1e-7f) break;
-      f.ankle = f.ball - actual * toe;
+      f.ankle = f.pitch >= 0.0f ? f.ball - actual * toe
+                                : f.ball - foot_rotation(f.yaw, 0.0f) * (toe - heel) - actual * heel;
       r = solve_leg(sk, side, world, f.ankle, 0.0f, pose, wanted);
     }
     ik_error_ = std::max(ik_error_, r.error);
@@ -652,8 +725,9 @@ void Gait::solve_pose() {
     legs_[base + 0] = pose.rotation[index(legs[s].hip)];
     legs_[base + 1] = pose.rotation[index(legs[s].knee)];
     legs_[base + 2] = pose.rotation[index(legs[s].ankle)];
-    // Toes stay flat on the floor while the heel rises.
-    legs_[base + 3] = glm::angleAxis(-(f.planted ? f.pitch : feet_[static_cast<std::size_t>(s)].toe), kX);
+    // Toes stay flat on the floor while the heel rises (toes up, the foot is rigid).
+    const float toe_bend = f.planted ? std::max(f.pitch, 0.0f) : feet_[static_cast<std::size_t>(s)].toe;
+    legs_[base + 3] = glm::angleAxis(-toe_bend, kX);
   }
   hips_position_ = pelvis;
   hips_rotation_ = qp;

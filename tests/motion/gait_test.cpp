@@ -195,10 +195,13 @@ TEST(Gait, PlantedFootIsOnTheFloor) {
   Walk w;
   w.walk({{0.0f, 0.0f, 6.0f}}, 1.0f);
   const float ball_height = 0.019f * kHeight;  // the skeleton's ball of the foot, standing
+  // The foot stands on its ball or, as it rolls flat after heel strike, its heel.
   for (const Frame& f : w.frames)
     for (int s = 0; s < 2; ++s)
       if (f.planted[s]) {
-        EXPECT_NEAR(f.world.position[index(toe_of(s))].y, ball_height, 0.005f);
+        const float ball = f.world.position[index(toe_of(s))].y - ball_height;
+        const float heel = test::leg_angles(w.skeleton, f.world, s).heel_point.y;
+        EXPECT_NEAR(std::min(ball, heel), 0.0f, 0.005f);
       }
   // And a swinging foot clears it.
   float lift = 0.0f;

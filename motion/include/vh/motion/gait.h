@@ -15,8 +15,11 @@
 //     ball, the leg's reach) need, and the foot may pivot about it in turns.
 //     A rear foot that cannot stay even on tiptoe toes off early, so at long
 //     steps stance is ≈ 0.56 of the stride rather than the human ≈ 0.6.
-//     Swing feet travel on a minimum-jerk path to where the foot will land,
-//     predicted from the root's motion.
+//     A walking foot lands heel first, toes up ≈ 18°, and rolls flat about
+//     the heel before the ball takes over. Swing feet travel on a
+//     minimum-jerk path to where the foot will land, predicted from the
+//     root's motion; mid-swing a walking leg follows the hip, knee and ankle
+//     angles of normal walking (Winter 1991), blended into that path.
 //   * The pelvis rotates and lists with the stride, bobs (highest between
 //     footfalls, as low at each footfall as the landing leg needs: ≈ 5 cm
 //     peak to peak at 1.35 m/s) and is lowered further wherever a leg must
@@ -61,6 +64,8 @@ struct GaitParams {
   float stance_width = 0.05f;     // (× H) the same, standing (under the hip joints)
   float foot_clearance = 0.045f;  // (× H) peak lift of the ball in a full swing
   float heel_rise = 0.6f;         // rad, least heel lift at toe-off (limits may lift it more)
+  float heel_strike = 0.31f;      // rad, foot toes-up to the floor as the heel strikes (Perry: 15–25°)
+  float heel_rocker = 0.2f;       // fraction of stance over which the foot rolls flat about the heel
   float crouch = 0.012f;          // (× H) pelvis lowered while walking
   float vertical_bob = 0.007f;    // (× H) least pelvis bob amplitude; more when the landing leg needs it
   float lateral_sway = 0.01f;     // (× H) pelvis sway toward the stance foot
@@ -192,6 +197,10 @@ class Gait {
     float tuck = 0.0f;       // rad, toes-down pitch at the height of this swing
     float run = 0.0f;        // run_weight() at lift-off: the swing's shape
     float toe = 0.0f;        // rad, toe bend of a swinging foot (its heel rise unwinding)
+    float full = 0.0f;       // how much of a walking stride this swing is, [0, 1] (0: a closing step)
+    float strike = 0.0f;     // rad, toes-up pitch this swing lands with (its stance rolls it flat)
+    float from_thigh = 0.0f; // rad, thigh and shank forward of the vertical at lift-off
+    float from_shank = 0.0f;
     bool still = false;      // set down by a closing step (the root not moving)
   };
 
@@ -207,6 +216,7 @@ class Gait {
   GaitStyle style_;
   bool started_ = false;
   glm::vec3 root_{0.0f};
+  glm::vec3 travel_{0.0f};  // the root's move this tick, m
   float heading_ = 0.0f;
   float speed_ = 0.0f;
   float phase_ = 0.0f;
