@@ -163,10 +163,7 @@ WalkTask::WalkTask(float direction, float distance, float speed_factor, par::Eff
 
 std::optional<glm::vec3> WalkTask::goal(const TaskContext& ctx) const {
   const AgentBody& a = ctx.agent;
-  if (!place_) {
-    float h = a.heading + direction_;
-    return a.root + glm::vec3(std::sin(h), 0.0f, std::cos(h)) * distance_;
-  }
+  if (!place_) return destination_;
   auto centre = place_->position(ctx.world);
   if (!centre) return std::nullopt;
   glm::vec3 from{a.root.x, 0.0f, a.root.z};
@@ -230,6 +227,12 @@ bool WalkTask::stuck(const TaskContext& ctx) {
 
 void WalkTask::start(TaskContext& ctx) {
   ctx.intent.locomotion_effort = effort_;
+  if (!place_) {
+    // Measured from where the walk starts: a goal taken from where the body
+    // stands each tick would move ahead with it (7 m became ≈ 9 m).
+    const float h = ctx.agent.heading + direction_;
+    destination_ = ctx.agent.root + glm::vec3(std::sin(h), 0.0f, std::cos(h)) * distance_;
+  }
   auto g = goal(ctx);
   if (!g) return;
   AgentBody& a = ctx.agent;

@@ -65,6 +65,7 @@ class WalkTask : public Task {
   std::optional<BodyShift> step_;  // the short walk taken as a step
   float direction_ = 0.0f;
   float distance_ = 0.0f;
+  glm::vec3 destination_{0.0f};  // a distance walk's goal, fixed when it starts
   float speed_factor_;
   par::Effort effort_;
   bool follow_ = false;
