@@ -85,13 +85,80 @@ float eased_weight(float w) {
   return x * x * (3.0f - 2.0f * x);
 }
 
-void apply_bend(const Skeleton& s, Pose& p, float lean, float crouch, std::array<float, 2> hang) {
+namespace {
+
+// Seated, the hip joints are this far (× height) above the seat: the
+// ischial tuberosities and the flesh under them (about 8 cm in an adult).
+constexpr float kSeatToHip = 0.05f;
+// Seated, the pelvis is this share of the thigh's length behind the ankles:
+// the shins near vertical, the knees bent about 85°.
+constexpr float kSeatBack = 0.95f;
+// Seated hands rest on the thighs this share of the way from hip to knee,
+// a little above the thigh's line (× height) and out from its middle (m).
+constexpr float kThighRest = 0.7f;
+constexpr float kThighTop = 0.045f;
+constexpr float kHandsOut = 0.06f;
+
+glm::vec3 facing_of(const WorldPose& w) {
+  glm::vec3 fwd = w.orientation[index(Joint::Hips)] * glm::vec3(0.0f, 0.0f, 1.0f);
+  fwd.y = 0.0f;
+  return glm::length(fwd) > 1e-6f ? glm::normalize(fwd) : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+float seat_travel(const Skeleton& s) { return kSeatBack * glm::length(s.offset[index(Joint::LeftLeg)]); }
+
+void apply_sit(const Skeleton& s, Pose& p, const glm::vec3& floor, float sit, float seat_height) {
+  if (sit <= 0.0f) return;
+  const float u = std::min(sit, 1.0f);
+  WorldPose standing;
+  forward_kinematics(s, p, standing);
+  const glm::vec3 fwd = facing_of(standing);
+  const float seated_hips = floor.y + seat_height + kSeatToHip * s.height;
+  const float drop = std::max(0.0f, p.root.y - seated_hips);
+  const float back = seat_travel(s);
+  p.root -= fwd * (back * u);
+  p.root.y -= drop * u;
+  WorldPose seated;
+  forward_kinematics(s, p, seated);
+  for (Side side : {Side::Left, Side::Right}) {
+    const Joint ankle = side == Side::Left ? Joint::LeftFoot : Joint::RightFoot;
+    solve_leg(s, side, seated, standing.position[index(ankle)], 0.0f, p, standing.orientation[index(ankle)]);
+  }
+}
+
+void rest_hands_on_thighs(const Skeleton& s, Pose& p, float sit, std::array<float, 2> free) {
+  if (sit <= 0.0f) return;
+  struct Limb {
+    Side side;
+    Joint hip, knee;
+    float out;
+  };
+  constexpr Limb kLimbs[] = {{Side::Left, Joint::LeftUpLeg, Joint::LeftLeg, 1.0f},
+                             {Side::Right, Joint::RightUpLeg, Joint::RightLeg, -1.0f}};
+  for (const Limb& l : kLimbs) {
+    const float w = std::min(sit, 1.0f) * std::clamp(free[static_cast<std::size_t>(l.side)], 0.0f, 1.0f);
+    if (w <= 0.0f) continue;
+    WorldPose now;
+    forward_kinematics(s, p, now);
+    const glm::vec3 hip = now.position[index(l.hip)], knee = now.position[index(l.knee)];
+    const glm::vec3 left = now.orientation[index(Joint::Hips)] * glm::vec3(1.0f, 0.0f, 0.0f);
+    const glm::vec3 rest = hip + kThighRest * (knee - hip) + glm::vec3(0.0f, kThighTop * s.height, 0.0f) +
+                           left * (l.out * kHandsOut);
+    const ArmJoints j = arm_joints(l.side);
+    const glm::vec3 hanging = now.position[index(j.wrist)];
+    Pose on = p;
+    solve_arm(s, l.side, now, hanging + w * (rest - hanging), 0.3f, on);
+    for (Joint k : {j.shoulder, j.elbow}) p.rotation[index(k)] = on.rotation[index(k)];
+  }
+}
+
+void apply_bend(const Skeleton& s, Pose& p, float lean, float crouch, std::array<float, 2> hang, float seated) {
   if (lean <= 0.0f && crouch <= 0.0f) return;
   WorldPose upright;
   forward_kinematics(s, p, upright);
-  glm::vec3 fwd = upright.orientation[index(Joint::Hips)] * glm::vec3(0.0f, 0.0f, 1.0f);
-  fwd.y = 0.0f;
-  fwd = glm::length(fwd) > 1e-6f ? glm::normalize(fwd) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const glm::vec3 fwd = facing_of(upright);
   const glm::vec3 centre = body_centre(upright);
   p.root.y -= crouch;
   apply_lean(p, lean);
@@ -109,7 +176,8 @@ void apply_bend(const Skeleton& s, Pose& p, float lean, float crouch, std::array
     forward_kinematics(s, p, bent);
     // Back by the pelvis's share of what the centre of mass has moved forward
     // (the first pass measures it with the legs as they were).
-    p.root -= fwd * (glm::dot(body_centre(bent) - centre, fwd) - (1.0f - kBalanceShare) * forward_travel);
+    p.root -= (1.0f - seated) * fwd *
+              (glm::dot(body_centre(bent) - centre, fwd) - (1.0f - kBalanceShare) * forward_travel);
     forward_kinematics(s, p, bent);
     // Down as far as the legs need to reach the feet with the knees soft.
     float drop = 0.0f;
@@ -142,6 +210,7 @@ bool PoseJob::Validate() const {
   for (float v : {root.x, root.y, root.z, heading, lean, crouch, head_yaw, head_pitch, eye_yaw, eye_pitch})
     if (!finite(v)) return false;
   if (lean < 0.0f || crouch < 0.0f) return false;
+  if (!(sit >= 0.0f && sit <= 1.0f && seat_height >= 0.0f && std::isfinite(seat_height))) return false;
   if (!(lid_close >= 0.0f && lid_close <= 1.0f && jaw_open >= 0.0f && jaw_open <= 1.0f)) return false;
   return std::all_of(arms.begin(), arms.end(),
                      [](const ArmLayer& l) { return l.weight >= 0.0f && l.weight <= 1.0f; });
@@ -167,7 +236,9 @@ bool PoseJob::Run() const {
     arms[i].arm->write(layer);
     blend_pose(p, layer, JointMask::arm(side), w[i]);
   }
-  apply_bend(s, p, lean, crouch, {1.0f - w[0], 1.0f - w[1]});
+  apply_sit(s, p, root, sit, seat_height);
+  apply_bend(s, p, lean, crouch, {1.0f - w[0], 1.0f - w[1]}, sit);
+  rest_hands_on_thighs(s, p, hands_on_thighs ? sit : 0.0f, {1.0f - w[0], 1.0f - w[1]});
   p.rotation[index(Joint::Neck)] = yaw_pitch(kNeckShare * head_yaw, kNeckShare * head_pitch);
   p.rotation[index(Joint::Head)] = yaw_pitch((1 - kNeckShare) * head_yaw, (1 - kNeckShare) * head_pitch);
   if (head_gesture) add_pose(p, head_gesture->delta(), JointMask::head(), 1.0f);

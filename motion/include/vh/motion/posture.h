@@ -10,7 +10,8 @@ namespace vh::motion {
 // One value on minimum-jerk courses between goals.
 class MinJerkTrack {
  public:
-  explicit MinJerkTrack(float value = 0.0f) : x0_(value), x1_(value) {}
+  // At rest at `value`.
+  explicit MinJerkTrack(float value = 0.0f) : x0_(value), x1_(value), x_(value) {}
   // Heads for goal over `seconds` (> 0) from where it is now; a goal equal to
   // the one under way changes nothing.
   void retarget(float goal, float seconds);
