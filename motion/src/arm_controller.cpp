@@ -16,6 +16,7 @@ constexpr float kApproach = 0.08f;     // metres short of the target for the app
 constexpr float kPlaceClearance = 0.03f;  // metres above a placing spot
 constexpr float kGiveHold = 0.4f;      // seconds the hand is held out before the hand-over
 constexpr float kGiveReach = 0.85f;    // fraction of full reach when giving
+constexpr float kRapSeconds = 0.11f;   // neutral seconds of each half of a knuckle rap (≈ 4.5 Hz)
 constexpr float kGripDwell = 0.15f;    // neutral seconds the hand rests at a grasp or touch
 
 float arm_reach(const Skeleton& s, Side side) {
@@ -41,6 +42,7 @@ const char* arm_action_name(ArmAction a) {
     case ArmAction::Place: return "place";
     case ArmAction::Give: return "give";
     case ArmAction::Gesture: return "gesture";
+    case ArmAction::Knock: return "knock";
   }
   return "";
 }
@@ -147,6 +149,22 @@ ArmPlan ArmController::give(const WorldPose& now, const glm::vec3& recipient, co
   def.keypoints = {key_at(glm::vec3(0.0f)), key_at(toward), key_at(toward, true, kGiveHold),
                    key_at(rest_wrist(skeleton_, side_))};
   return begin(now, ArmAction::Give, def, 2, toward, true);
+}
+
+ArmPlan ArmController::knock(const WorldPose& now, const glm::vec3& ready, const glm::vec3& contact,
+                             const par::Effort& effort, int raps, const WorldPose* at_contact) {
+  const WorldPose& there = at_contact ? *at_contact : now;
+  const glm::vec3 off = to_shoulder(there, ready), on = to_shoulder(there, contact);
+  ArmMotionDef def;
+  def.effort = effort;
+  def.stroke = Stroke::Expressive;
+  def.keypoints = {key_at(glm::vec3(0.0f)), key_at(off)};
+  for (int r = 0; r < std::clamp(raps, 1, 8); ++r) {
+    def.keypoints.push_back(key_at(on, true, kRapSeconds));
+    def.keypoints.push_back(key_at(off, true, kRapSeconds));
+  }
+  def.keypoints.push_back(key_at(rest_wrist(skeleton_, side_)));
+  return begin(now, ArmAction::Knock, def, 2, on, true);
 }
 
 ArmPlan ArmController::gesture(const WorldPose& now, const Gesture& g, const par::Effort& effort,

@@ -28,7 +28,7 @@
 
 namespace vh::motion {
 
-enum class ArmAction : std::uint8_t { None, Reach, Grasp, Place, Give, Gesture };
+enum class ArmAction : std::uint8_t { None, Reach, Grasp, Place, Give, Gesture, Knock };
 const char* arm_action_name(ArmAction a);
 
 // Where the hand goes after the contact point.
@@ -64,6 +64,14 @@ class ArmController {
   // contact (hand over) after 0.4 s there, then back to rest.
   ArmPlan give(const WorldPose& now, const glm::vec3& recipient, const par::Effort& effort,
                const WorldPose* at_contact = nullptr);
+  // Knocks `raps` times (1–8) on a surface: the wrist goes to `ready`
+  // (world, a hand's breadth off the surface), then strikes to `contact`
+  // (world: where the wrist is with the knuckles on the surface) and back to
+  // ready, each strike 0.11 s in and 0.11 s out neutral (raps at ≈ 4.5 Hz),
+  // then returns to rest. The Expressive stroke: strikes keep EMOTE's
+  // Sudden/Strong profile. The contact is the first strike's.
+  ArmPlan knock(const WorldPose& now, const glm::vec3& ready, const glm::vec3& contact, const par::Effort& effort,
+                int raps = 3, const WorldPose* at_contact = nullptr);
   // Seconds from the start of the primitive under way to its contact (0 if
   // none), and to when the hand leaves the contact point after resting there
   // (the contact time if it does not rest).
