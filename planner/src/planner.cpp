@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "conditions.h"
+#include "object_tasks.h"
+#include "posture_tasks.h"
 #include "tasks.h"
 #include "vh/base/angles.h"
 #include "vh/par/actionary.h"
@@ -29,6 +31,9 @@ constexpr float kJogFactor = 1.85f;
 // step the arm task takes as it turns (tasks.cpp: kMaxStep); further, a walk
 // goes there first.
 constexpr float kWithinReach = 1.0f;
+// A seat's front further than this (m) is walked to before sitting; nearer,
+// the sit steps there as it turns.
+constexpr float kSeatStep = 0.8f;
 // Preparatory actions nest at most this deep (pick up → approach → …).
 constexpr int kMaxDepth = 4;
 
@@ -38,6 +43,7 @@ struct PlanState {
   glm::vec3 root{0.0f};
   std::vector<world::ObjectId> holding;
   int free_hands = 2;
+  world::ObjectId seat;  // valid: seated on it
 };
 
 struct Planning {
@@ -119,6 +125,21 @@ Place at_the_feet(const Planning& p) {
 
 bool add_steps(const par::Par& par, Planning& p, int depth);
 
+// The object with a "seat" site nearest the agent, as a place.
+std::optional<Place> nearest_seat(const Planning& p) {
+  std::optional<Place> best;
+  float nearest = std::numeric_limits<float>::max();
+  p.world.for_each([&](const world::Object& o) {
+    auto spot = seat_spot(p.world, o.id, p.agent.skeleton);
+    if (!spot) return;
+    const float d = std::hypot(spot->feet.x - p.state.root.x, spot->feet.z - p.state.root.z);
+    if (d >= nearest) return;
+    nearest = d;
+    best = place_named(o.desc.name, p.world);
+  });
+  return best;
+}
+
 // A preparatory action, made into a PAR of its own with the roles it needs.
 bool prepare(const par::Par& par, const std::string& action, par::Role role, Planning& p, int depth) {
   par::Par sub;
@@ -163,8 +184,11 @@ bool preparations(const par::Par& par, const par::UPar& u, Planning& p, int dept
       p.plan.steps.push_back(std::make_unique<PutTask>(id, o->desc.name, at_the_feet(p), par.manner.effort));
       p.state.holding.pop_back();
       ++p.state.free_hands;
+    } else if (condition == "standing") {
+      if (!p.state.seat.valid()) continue;
+      p.plan.steps.push_back(std::make_unique<StandTask>(par.manner.effort));
+      p.state.seat = {};
     }
-    // "standing": agents do not sit yet, so they always stand.
     // "crossing_safe": a crossing waits for the light through its conditions.
   }
   return true;
@@ -293,6 +317,14 @@ bool expand_touch(const par::Par& par, Planning& p) {
   return true;
 }
 
+bool expand_knock(const par::Par& par, Planning& p) {
+  Resolved r = resolve(par, par::Role::Theme, p, "What should I knock on?");
+  if (!r.place) return fail(p, r.error);
+  if (r.place->target.kind != attention::GazeTarget::Kind::Object) return fail(p, "I can't knock on " + r.place->name() + ".");
+  p.plan.steps.push_back(std::make_unique<KnockTask>(*r.place, par.manner.effort));
+  return true;
+}
+
 bool expand_gesture(const par::Par& par, Planning& p) {
   const std::string& a = par.action;
   std::optional<Place> target;
@@ -339,7 +371,40 @@ bool expand_say(const par::Par& par, Planning& p) {
   return true;
 }
 
-bool expand_posture(const par::Par&, Planning& p) { return fail(p, "I can't sit down or stand up yet."); }
+// sit down (on a seat: the theme or destination, or the nearest seat) and
+// stand up. Standing already, a stand up does nothing.
+bool expand_posture(const par::Par& par, Planning& p) {
+  if (par.action == "stand_up") {
+    p.plan.steps.push_back(std::make_unique<StandTask>(par.manner.effort));
+    p.state.seat = {};
+    return true;
+  }
+  par::Role role = par.object(par::Role::Theme) ? par::Role::Theme : par::Role::Destination;
+  std::optional<Place> seat;
+  if (par.object(role)) {
+    Resolved r = resolve(par, role, p, "");
+    if (!r.place) return fail(p, r.error);
+    seat = r.place;
+  } else {
+    seat = nearest_seat(p);
+    if (!seat) return fail(p, "There is nothing here to sit on.");
+  }
+  if (seat->target.kind != attention::GazeTarget::Kind::Object) return fail(p, "I can't sit on " + seat->name() + ".");
+  auto spot = seat_spot(p.world, seat->target.object, p.agent.skeleton);
+  if (!spot) return fail(p, "I can't sit on the " + seat->name() + ".");
+  if (p.state.seat == seat->target.object) return fail(p, "I'm already sitting on the " + seat->name() + ".");
+  // Far from the seat: walk to its front first (the sit steps the rest).
+  if (std::hypot(spot->feet.x - p.state.root.x, spot->feet.z - p.state.root.z) > kSeatStep) {
+    Place front;
+    front.target.point = spot->feet;
+    front.target.name = seat->name();
+    p.plan.steps.push_back(std::make_unique<WalkTask>(front, walk_speed(par), false, par.manner.effort));
+  }
+  p.plan.steps.push_back(std::make_unique<SitTask>(*seat, par.manner.effort));
+  p.state.root = spot->feet;
+  p.state.seat = seat->target.object;
+  return true;
+}
 
 using Expander = bool (*)(const par::Par&, Planning&);
 
@@ -363,6 +428,7 @@ constexpr Expansion kExpansions[] = {
     {"punch", expand_gesture},     {"demonstrate", expand_gesture}, {"nod", expand_head_gesture},
     {"shake_head", expand_head_gesture}, {"wait", expand_wait},     {"say", expand_say},
     {"tell", expand_say},          {"sit_down", expand_posture},    {"stand_up", expand_posture},
+    {"knock", expand_knock},
 };
 
 // The step that performs the action itself, after its preparations.
@@ -419,6 +485,7 @@ Plan expand(const par::Par& par, const AgentBody& agent, const world::World& wor
     if (world.get(id)) p.state.holding.push_back(id);
   }
   p.state.free_hands = 2 - static_cast<int>(p.state.holding.size());
+  if (agent.seated()) p.state.seat = agent.seat;
   if (!add_steps(par, p, 0) || !apply_conditions(par, p)) p.plan.steps.clear();
   return std::move(p.plan);
 }

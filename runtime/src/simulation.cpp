@@ -359,6 +359,8 @@ void Simulation::compose_pose(Agent& agent) {
   for (std::size_t i = 0; i < b.arms.size(); ++i) job.arms[i] = {&b.arms[i], b.arms[i].weight() * b.arm_blend[i]};
   job.lean = b.lean;
   job.crouch = b.crouch;
+  job.sit = b.sit;
+  job.seat_height = b.seat_height;
   job.head_yaw = g.head_yaw;
   job.head_pitch = g.head_pitch;
   job.eye_yaw = g.eye_yaw;

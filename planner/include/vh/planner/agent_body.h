@@ -61,6 +61,14 @@ struct AgentBody {
   float crouch = 0.0f;
   // The minimum-jerk courses lean and crouch follow.
   motion::PostureFollower bend;
+  // Sitting: the seat the body is on or going down onto (none: standing), the
+  // height of its top above the floor (m), and how far down onto it the body
+  // is, [0, 1] (0 standing, 1 seated). The sit and stand tasks move `sit`; it
+  // stays where they leave it, so a body stays seated after its task ends.
+  world::ObjectId seat;
+  float seat_height = 0.0f;
+  float sit = 0.0f;
+  bool seated() const { return sit > 0.0f; }
   attention::GazeNet gaze;
   std::array<world::ObjectId, 2> held{};  // by Hand
 
