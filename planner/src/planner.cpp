@@ -320,7 +320,8 @@ bool expand_touch(const par::Par& par, Planning& p) {
 bool expand_knock(const par::Par& par, Planning& p) {
   Resolved r = resolve(par, par::Role::Theme, p, "What should I knock on?");
   if (!r.place) return fail(p, r.error);
-  if (r.place->target.kind != attention::GazeTarget::Kind::Object) return fail(p, "I can't knock on " + r.place->name() + ".");
+  if (r.place->target.kind != attention::GazeTarget::Kind::Object)
+    return fail(p, "I can't knock on " + r.place->name() + ".");
   p.plan.steps.push_back(std::make_unique<KnockTask>(*r.place, par.manner.effort));
   return true;
 }
@@ -389,7 +390,8 @@ bool expand_posture(const par::Par& par, Planning& p) {
     seat = nearest_seat(p);
     if (!seat) return fail(p, "There is nothing here to sit on.");
   }
-  if (seat->target.kind != attention::GazeTarget::Kind::Object) return fail(p, "I can't sit on " + seat->name() + ".");
+  if (seat->target.kind != attention::GazeTarget::Kind::Object)
+    return fail(p, "I can't sit on " + seat->name() + ".");
   auto spot = seat_spot(p.world, seat->target.object, p.agent.skeleton);
   if (!spot) return fail(p, "I can't sit on the " + seat->name() + ".");
   if (p.state.seat == seat->target.object) return fail(p, "I'm already sitting on the " + seat->name() + ".");

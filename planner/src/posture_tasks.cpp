@@ -12,13 +12,15 @@ namespace {
 
 // Neutral durations, seconds (scaled by 2 / EMOTE speed): the way down onto a
 // seat, and the way up from it, flexing then rising.
-constexpr float kSitDown = 1.6f;
+constexpr float kSitDown = 1.8f;
 constexpr float kStandFlex = 0.5f;
 constexpr float kStandRise = 0.9f;
 // Trunk lean on the way down and, at seat-off, on the way up, radians (≈ 30°
 // and ≈ 40°).
 constexpr float kSitLean = 0.52f;
 constexpr float kRiseLean = 0.7f;
+// Longest wait for the gait to plant both feet after the step, seconds.
+constexpr double kPlantPatience = 0.8;
 // Lean and sit count as reached within these (radians; share of the way).
 constexpr float kLeanTolerance = 0.03f;
 constexpr float kSitTolerance = 1e-3f;
@@ -78,7 +80,10 @@ TaskStatus SitTask::step(TaskContext& ctx) {
   AgentBody& a = ctx.agent;
   if (phase_ == Phase::Step) {
     shift_.apply(a, ctx.now);
-    if (ctx.now < shift_.end()) return TaskStatus::Running;
+    // The feet are planted before the body goes down (the gait may take a
+    // moment to finish its last step after the shift).
+    if (ctx.now < shift_.end() || (!a.gait.standing() && ctx.now < shift_.end() + kPlantPatience))
+      return TaskStatus::Running;
     phase_ = Phase::Lower;
     lower_start_ = ctx.now;
     sit_ = motion::MinJerkTrack(a.sit);

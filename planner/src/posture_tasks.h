@@ -8,10 +8,10 @@ namespace vh::planner {
 // Sits down on a seat (an object with a "seat" site, its top): steps to stand
 // with the back to it, the feet where the seated shins come down near
 // vertical, turning as it steps (a BodyShift), then lowers the pelvis onto
-// the seat: `sit` goes 0 → 1 on a minimum-jerk course while the trunk leans
+// the seat once the feet are planted: `sit` goes 0 → 1 on a minimum-jerk course while the trunk leans
 // forward to about 30° over the first half and comes back upright over the
 // second, as people keep the weight over the feet until the seat takes it.
-// Stand-to-sit takes 1.6 s neutral (adults: 1.5–2.5 s; Kralj et al. 1990),
+// Stand-to-sit takes 1.8 s neutral (adults: 1.5–2.5 s; Kralj et al. 1990),
 // scaled by the Effort's Time as every arm motion is (2 / EMOTE speed).
 // Ends seated; the body stays seated when the task is over.
 class SitTask : public Task {

@@ -62,17 +62,31 @@ float trunk_inclination(const motion::WorldPose& w) {
   return probe::deg(probe::angle(at(w, Joint::Neck) - at(w, Joint::Hips), {0, 1, 0}));
 }
 
-// The way down onto the seat: from the last tick the feet moved (the step
-// to the seat's front is over; they stay put as the body lowers) until the
-// hips are within 5 mm of where they end.
-double lowering_seconds(const std::vector<Sample>& s) {
+// The way down onto the seat as a viewer sees it: from the last tick the hips
+// were within 2.5 cm of their standing height (0.53 × height) until they are
+// within 5 mm of where they end; of a minimum-jerk course that is its middle
+// 0.2–0.87.
+double lowering_seconds(const std::vector<Sample>& s, float height) {
   const float end = hips_y(s.back());
   std::size_t from = 0;
-  for (std::size_t i = 1; i < s.size(); ++i)
-    if (glm::length(at(s[i].wp, Joint::LeftFoot) - at(s[i - 1].wp, Joint::LeftFoot)) > 5e-4f) from = i;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (hips_y(s[i]) > 0.53f * height - 0.025f) from = i;
   for (std::size_t i = from; i < s.size(); ++i)
     if (std::abs(hips_y(s[i]) - end) < 0.005f) return s[i].t - s[from].t;
   return -1.0;
+}
+
+// The feet do not move while the body goes down: largest ankle travel from
+// the last tick the hips were near standing height, metres.
+float feet_travel_while_lowering(const std::vector<Sample>& s, float height) {
+  std::size_t from = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (hips_y(s[i]) > 0.53f * height - 0.025f) from = i;
+  float most = 0.0f;
+  for (std::size_t i = from; i < s.size(); ++i)
+    for (Joint j : {Joint::LeftFoot, Joint::RightFoot})
+      most = std::max(most, glm::length(at(s[i].wp, j) - at(s[from].wp, j)));
+  return most;
 }
 
 // Ava walks to the chair's front, turns her back to it and sits down: hips a
@@ -95,9 +109,11 @@ TEST(EverydayActions, SitDownOnTheChairLowersThePelvisOntoTheSeat) {
   EXPECT_LT(knee_flexion(w), 100.0f);
   EXPECT_LT(at(w, Joint::LeftFoot).y, 0.1f);
   EXPECT_LT(trunk_inclination(w), 10.0f);
-  const double secs = lowering_seconds(s);
-  EXPECT_GE(secs, 1.2) << secs;
-  EXPECT_LE(secs, 2.5) << secs;
+  const float height = sim.agent("ava")->body.height;
+  const double secs = lowering_seconds(s, height);
+  EXPECT_GE(secs, 1.0) << secs;
+  EXPECT_LE(secs, 2.0) << secs;
+  EXPECT_LT(feet_travel_while_lowering(s, height), 0.01f);
   // She leans forward on the way down (weight over the feet), as people do.
   float most = 0.0f;
   for (const Sample& k : s) most = std::max(most, trunk_inclination(k.wp));
@@ -150,10 +166,10 @@ TEST(EverydayActions, EffortTimeScalesSittingDown) {
   auto down = [](const char* how) {
     Simulation sim(world::default_scene(), {});
     sim.instruct(std::string("sit down on the chair ") + how, "ava");
-    return lowering_seconds(run(sim, "ava", 40.0));
+    return lowering_seconds(run(sim, "ava", 40.0), sim.agent("ava")->body.height);
   };
   const double quick = down("quickly"), slow = down("slowly");
-  EXPECT_GT(quick, 0.5);
+  EXPECT_GT(quick, 0.4);
   EXPECT_LT(quick, 0.8 * slow) << quick << " vs " << slow;
 }
 

@@ -3,9 +3,10 @@
 // runtime's pose stage runs (as ozz's SamplingJob: fill the inputs, Validate(),
 // Run() into the caller's output). The order is fixed: standing with the arms
 // relaxed and facing the heading; the gait's legs, pelvis and arm swing; each
-// arm's task layer, blended by its eased weight; sitting (apply_sit); the bend (lean and crouch,
-// the feet kept where the gait put them, the pelvis back over the feet, the
-// free arms hanging: apply_bend); the gaze's head share over Neck and
+// arm's task layer, blended by its eased weight; sitting (apply_sit); the
+// bend (lean and crouch, the feet kept where the gait put them, the pelvis
+// back over the feet, the free arms hanging: apply_bend); the hands on the
+// thighs when seated (rest_hands_on_thighs); the gaze's head share over Neck and
 // Head; the head gesture; the eyes; every joint but the Hips held to its
 // limits; forward kinematics.
 #include <array>
