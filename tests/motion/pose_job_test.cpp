@@ -47,6 +47,46 @@ TEST(PoseJob, RefusesMissingOrBadInputsAndLeavesTheOutputs) {
   EXPECT_EQ(r.pose.root, glm::vec3(7, 7, 7));
 }
 
+TEST(PoseJob, RefusesABadSit) {
+  Rig r;
+  PoseJob j = r.job();
+  j.sit = 1.5f;
+  EXPECT_FALSE(j.Validate());
+  j = r.job();
+  j.sit = -0.1f;
+  EXPECT_FALSE(j.Validate());
+  j = r.job();
+  j.seat_height = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(j.Validate());
+}
+
+// Seated on a 0.47 m seat behind the feet: the hip joints 0.05 × height above
+// it and 0.95 of a thigh behind the ankles, the ankles where they stood, the
+// knees bent near a right angle; halfway down, halfway there.
+TEST(PoseJob, SitsOntoTheSeatBehindTheFeet) {
+  Rig r;
+  PoseJob j = r.job();
+  ASSERT_TRUE(j.Run());
+  const glm::vec3 ankle = r.at(Joint::LeftFoot), hips_standing = r.at(Joint::Hips);
+  j.sit = 1.0f;
+  j.seat_height = 0.47f;
+  ASSERT_TRUE(j.Run());
+  const glm::vec3 hips = r.at(Joint::Hips);
+  EXPECT_NEAR(hips.y, 0.47f + 0.05f * 1.75f, 0.005f);
+  EXPECT_NEAR(hips.z, -0.95f * 0.245f * 1.75f, 0.005f);  // facing +Z: behind is -Z
+  EXPECT_LT(glm::length(r.at(Joint::LeftFoot) - ankle), 0.002f);
+  const glm::vec3 thigh = r.at(Joint::LeftLeg) - r.at(Joint::LeftUpLeg);
+  const glm::vec3 shank = r.at(Joint::LeftFoot) - r.at(Joint::LeftLeg);
+  const float knee = std::acos(glm::dot(glm::normalize(thigh), glm::normalize(shank))) * kRadToDeg;
+  EXPECT_GT(knee, 75.0f);
+  EXPECT_LT(knee, 95.0f);
+  // The knee comes forward of the ankle by less than a hand (shin near vertical).
+  EXPECT_LT(std::abs(r.at(Joint::LeftLeg).z - ankle.z), 0.1f);
+  j.sit = 0.5f;
+  ASSERT_TRUE(j.Run());
+  EXPECT_NEAR(r.at(Joint::Hips).y, 0.5f * (hips_standing.y + hips.y), 0.005f);
+}
+
 // Standing, the pelvis sits over the root at the skeleton's hip height and the
 // body faces the heading.
 TEST(PoseJob, StandsOverTheRootFacingTheHeading) {
