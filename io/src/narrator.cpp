@@ -33,7 +33,7 @@ std::string Narrator::task_phrase(std::string_view task, std::string_view object
       {"turn_on", "turn on", " "},     {"turn_off", "turn off", " "},   {"reach_for", "reach for", " "},
       {"shake_head", "shake my head", " "}, {"walk", "walk", " to "},  {"run", "run", " to "},
       {"follow", "follow", " "},       {"turn", "turn", " to "},        {"put", "put down", " "},
-      {"wait", "wait for", " "}};
+      {"wait", "wait for", " "},       {"sit_down", "sit down", " on "}, {"knock", "knock", " on "}};
   std::string verb = plain(task), join = " ";
   for (const Phrase& p : kPhrases)
     if (task == p.task) {

@@ -43,6 +43,7 @@ class SitTask : public Task {
 class StandTask : public Task {
  public:
   explicit StandTask(par::Effort effort);
+  bool needs_standing() const override { return false; }
   void start(TaskContext& ctx) override;
   TaskStatus step(TaskContext& ctx) override;
   void finish(TaskContext& ctx, TaskStatus how) override;

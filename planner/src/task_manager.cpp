@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "posture_tasks.h"
+
 namespace vh::planner {
 namespace {
 
@@ -99,6 +101,14 @@ void TaskManager::step(TaskContext& ctx) {
       for (std::size_t j = 0; j < chains_.size(); ++j)
         if (j != i && chains_[j].running) busy |= chains_[j].steps.front().task->resources();
       if (conflicts(busy, want)) continue;
+    }
+    // A seated body stands up before its legs go anywhere: the Actionary's
+    // "standing", checked again as the step starts (a walk planned with a sit
+    // before it in the same instruction).
+    if (ctx.agent.seated() && c.steps.front().task->needs_standing()) {
+      const int id = next_id_++;
+      events_.push_back({id, "stand_up", "", TaskStatus::Queued, ""});
+      c.steps.insert(c.steps.begin(), Slot{id, std::make_unique<StandTask>(ctx.agent.effort)});
     }
     c.running = true;
     Slot& s = c.steps.front();

@@ -161,6 +161,17 @@ TEST(EverydayActions, WalkingFromTheChairStandsUpFirst) {
   EXPECT_FALSE(sim.agent("ava")->body.seated());
 }
 
+// "sit down and then walk": the walk was planned standing, so the task
+// manager stands her up as it starts.
+TEST(EverydayActions, AWalkAfterASitInOneInstructionStandsUpFirst) {
+  Simulation sim(world::default_scene(), {});
+  sim.instruct("sit down on the chair and then walk to the lamp", "ava");
+  sim.run_until_idle(40.0);
+  EXPECT_EQ(started_tasks(sim, 0.0), (std::vector<std::string>{"walk", "sit_down", "stand_up", "walk"})) << said(sim);
+  EXPECT_FALSE(sim.agent("ava")->body.seated());
+  EXPECT_GT(at(sim.agent("ava")->body.world_pose, Joint::Hips).y, 0.5f * sim.agent("ava")->body.height);
+}
+
 // Effort's Time: a quick sit is shorter than a slow one.
 TEST(EverydayActions, EffortTimeScalesSittingDown) {
   auto down = [](const char* how) {

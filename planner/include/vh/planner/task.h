@@ -68,6 +68,9 @@ class Task {
   // Whether the agent says reason() when the task is done (a search that
   // found its target), not only when it fails.
   virtual bool announce() const { return false; }
+  // Whether a seated body must stand up before this starts (the task manager
+  // puts a stand up before it): any task that moves the legs.
+  virtual bool needs_standing() const { return (resources_ & par::kLegs) != 0; }
 
   virtual void start(TaskContext& ctx) = 0;
   // Running, Done or Failed.
