@@ -10,6 +10,9 @@
 namespace vh::attention {
 namespace {
 
+// A head movement below this is none, degrees.
+constexpr float kStillHeadDeg = 0.05f;
+
 float minimum_jerk(float tau) {
   tau = std::clamp(tau, 0.0f, 1.0f);
   return tau * tau * tau * (10.0f + tau * (-15.0f + 6.0f * tau));
@@ -30,16 +33,30 @@ float saccade_progress(float tau, float mix) {
   return mix * minimum_jerk(tau) + (1.0f - mix) * tau;
 }
 
-// The head's angle along shift s, t seconds after the eyes started.
+// The head's angle along shift s, t seconds after the eyes started (with
+// the pursuit velocity a catch-up saccade keeps), within its limits.
 float head_yaw_at(const Shift& s, float t, const GazeParams& p) {
   float head_t = t - p.head_lag_s;
   float f = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
-  return s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * f;
+  return std::clamp(s.head_from_yaw + (s.head_to_yaw - s.head_from_yaw) * f + s.head_drift_yaw * t,
+                    -kHeadYawLimitDeg * kDeg, kHeadYawLimitDeg * kDeg);
 }
 float head_pitch_at(const Shift& s, float t, const GazeParams& p) {
   float head_t = t - p.head_lag_s;
   float f = s.head_duration > 0.0f ? minimum_jerk(head_t / s.head_duration) : 1.0f;
-  return s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * f;
+  return std::clamp(s.head_from_pitch + (s.head_to_pitch - s.head_from_pitch) * f + s.head_drift_pitch * t,
+                    -kHeadPitchLimitDeg * kDeg, kHeadPitchLimitDeg * kDeg);
+}
+
+// The head's share of pursuit for a target moving at speed_dps (°/s).
+float head_share(float speed_dps, const GazeParams& p) {
+  float span = std::max(1.0f, p.pursuit_head_full_dps - p.pursuit_head_onset_dps);
+  return p.pursuit_head_share * std::clamp((speed_dps - p.pursuit_head_onset_dps) / span, 0.0f, 1.0f);
+}
+
+// Angular speed of a yaw/pitch velocity at `pitch`, °/s.
+float speed_dps(float vyaw, float vpitch, float pitch) {
+  return std::hypot(vyaw * std::cos(pitch), vpitch) / kDeg;
 }
 
 // The gaze along shift s at t: the eye's saccade, held within the eye's
@@ -79,16 +96,46 @@ std::optional<Aim> EyeHeadDynamics::aim_at(const glm::vec3& p, const BodyFrame& 
 }
 
 void EyeHeadDynamics::begin(double now, double posted, float yaw, float pitch, float delay,
-                            const GazeParams& p) {
+                            const GazeParams& p, bool catch_up) {
   double start = now + delay;
-  if (landed_at_ >= 0.0) start = std::max(start, landed_at_ + p.min_fixation_s);
+  // A catch-up saccade is not held back by the fixation minimum: it corrects
+  // the pursuit of the same target (Bahill and McDonald 1983).
+  if (landed_at_ >= 0.0 && !catch_up) start = std::max(start, landed_at_ + p.min_fixation_s);
   Shift s{};
   s.start = start;
   s.posted = posted;
   s.to_yaw = yaw;
   s.to_pitch = pitch;
+  s.catch_up = catch_up;
   shift_ = s;
   on_target_since_ = -1.0;
+  if (!catch_up) {
+    motion_count_ = 0;
+    last_aim_.reset();
+  }
+}
+
+void EyeHeadDynamics::observe(double now, const Aim& aim, float heading, const GazeState& s) {
+  Motion here{now, wrap_angle(heading + aim.yaw), aim.pitch};
+  if (last_aim_ && now > last_aim_->t) {
+    float dt = static_cast<float>(now - last_aim_->t);
+    // In flight the retina reports no error (saccadic suppression).
+    float ey = s.saccade ? 0.0f : wrap_angle(aim.yaw - s.gaze_yaw);
+    float ep = s.saccade ? 0.0f : aim.pitch - s.gaze_pitch;
+    motion_[motion_next_] = {now, wrap_angle(here.yaw - last_aim_->yaw) / dt, (here.pitch - last_aim_->pitch) / dt,
+                             ey, ep};
+    motion_next_ = (motion_next_ + 1) % motion_.size();
+    motion_count_ = std::min(motion_count_ + 1, motion_.size());
+  }
+  last_aim_ = here;
+}
+
+EyeHeadDynamics::Motion EyeHeadDynamics::motion_at(double t) const {
+  for (std::size_t i = 0; i < motion_count_; ++i) {
+    const Motion& m = motion_[(motion_next_ + motion_.size() - 1 - i) % motion_.size()];
+    if (m.t <= t + 1e-9) return m;
+  }
+  return {t, 0.0f, 0.0f, 0.0f, 0.0f};
 }
 
 GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, float distance,
@@ -104,17 +151,30 @@ GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, flo
   s.from_pitch = state.gaze_pitch;
   s.to_yaw = state.gaze_yaw + wrap_angle(s.to_yaw - state.gaze_yaw);
   float amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
+  if (s.catch_up) {
+    // Aimed where the target will be when the saccade lands (de Brouwer et
+    // al. 2002); the head goes on at its pursuit velocity meanwhile.
+    Motion m = motion_at(now);
+    float d = p.saccade_intercept_s + p.saccade_slope_s_per_deg * amp;
+    s.to_yaw += m.yaw * d;
+    s.to_pitch = std::clamp(s.to_pitch + m.pitch * d, -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg);
+    float share = head_share(speed_dps(m.yaw, m.pitch, s.to_pitch), p) * p.pursuit_gain;
+    s.head_drift_yaw = share * m.yaw;
+    s.head_drift_pitch = share * m.pitch;
+    amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
+  }
 
   // The head's share grows with amplitude beyond the threshold, and at least
   // keeps the final eye-in-head position within the used range.
-  float share = amp > p.head_threshold_deg
+  // (A catch-up saccade leaves the head to pursuit.)
+  float share = amp > p.head_threshold_deg && !s.catch_up
                     ? std::min(1.0f, p.head_gain * (amp - p.head_threshold_deg) / amp)
                     : 0.0f;
   s.head_from_yaw = state.head_yaw;
   s.head_from_pitch = state.head_pitch;
   float hy = state.head_yaw + share * (s.to_yaw - s.from_yaw);
   float hp = state.head_pitch + share * (s.to_pitch - s.from_pitch);
-  float range = p.eye_range_deg * kDeg;
+  float range = (s.catch_up ? kEyeMechanicalDeg : p.eye_range_deg) * kDeg;
   hy = std::clamp(hy, s.to_yaw - range, s.to_yaw + range);
   hp = std::clamp(hp, s.to_pitch - range, s.to_pitch + range);
   s.head_to_yaw = std::clamp(hy, -kHeadYawLimitDeg * kDeg, kHeadYawLimitDeg * kDeg);
@@ -127,9 +187,19 @@ GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, flo
   amp = angle_between(s.from_yaw, s.from_pitch, s.to_yaw, s.to_pitch);
   s.duration = p.saccade_intercept_s + p.saccade_slope_s_per_deg * amp;
   float head_amp = angle_between(s.head_from_yaw, s.head_from_pitch, s.head_to_yaw, s.head_to_pitch);
+  // The acos of nearly equal directions leaves rounding, not a movement (a
+  // head movement that small would last ≈ 0.19 s at its low peak velocity).
+  if (head_amp < kStillHeadDeg) {
+    s.head_to_yaw = s.head_from_yaw;
+    s.head_to_pitch = s.head_from_pitch;
+    head_amp = 0.0f;
+  }
   float head_peak = p.head_peak_velocity_dps * (1.0f - std::exp(-head_amp / 25.0f));
   s.head_duration = head_amp > 0.0f ? 1.875f * head_amp / std::max(head_peak, 1.0f) : 0.0f;
   s.reported = true;
+  // The saccade takes out the error seen before it: pursuit does not pull
+  // the gaze on by it after the landing.
+  for (Motion& m : motion_) m.error_yaw = m.error_pitch = 0.0f;
 
   float mix = saccade_mix(amp, s.duration, p);
   s.gaze_duration = gaze_duration(s, mix, p);
@@ -147,18 +217,38 @@ GazeShift EyeHeadDynamics::launch(double now, const std::optional<Aim>& aim, flo
 }
 
 void EyeHeadDynamics::pursue(double now, float dt, const Aim& a, GazeState& state, const GazeParams& p) {
-  float err = angle_between(state.gaze_yaw, state.gaze_pitch, a.yaw, a.pitch);
-  if (err > p.pursuit_window_deg + p.pursuit_max_dps * dt) {
-    begin(now, now, a.yaw, a.pitch, p.correction_latency_s, p);
-  } else {
-    float step = std::min(1.0f, p.pursuit_max_dps * dt / std::max(err, 1e-6f));
-    state.gaze_yaw += wrap_angle(a.yaw - state.gaze_yaw) * step;
-    state.gaze_pitch += (a.pitch - state.gaze_pitch) * step;
-    err = angle_between(state.gaze_yaw, state.gaze_pitch, a.yaw, a.pitch);
-    bool on = a.reachable && err <= kOnTargetDeg;
-    if (on && on_target_since_ < 0.0) on_target_since_ = now;
-    if (!on) on_target_since_ = -1.0;
+  // The target's motion and its error from the gaze as they were
+  // pursuit_latency_s ago drive the eyes (what the retina reported then).
+  Motion m = motion_at(now - p.pursuit_latency_s);
+  float vy = p.pursuit_gain * m.yaw, vp = p.pursuit_gain * m.pitch;
+  float share = head_share(speed_dps(m.yaw, m.pitch, state.gaze_pitch), p);
+  float hy = share * vy, hp = share * vp;
+  float ey = vy - hy + p.pursuit_position_gain * m.error_yaw;
+  float ep = vp - hp + p.pursuit_position_gain * m.error_pitch;
+  // The eye in the head moves at most pursuit_max_dps.
+  float eye_speed = speed_dps(ey, ep, state.gaze_pitch);
+  if (eye_speed > p.pursuit_max_dps) {
+    ey *= p.pursuit_max_dps / eye_speed;
+    ep *= p.pursuit_max_dps / eye_speed;
   }
+  float head_lim = kHeadYawLimitDeg * kDeg, pitch_lim = kHeadPitchLimitDeg * kDeg;
+  float head_yaw = std::clamp(state.head_yaw + hy * dt, -head_lim, head_lim);
+  float head_pitch = std::clamp(state.head_pitch + hp * dt, -pitch_lim, pitch_lim);
+  state.gaze_yaw = wrap_angle(state.gaze_yaw + (head_yaw - state.head_yaw) + ey * dt);
+  state.gaze_pitch = std::clamp(state.gaze_pitch + (head_pitch - state.head_pitch) + ep * dt,
+                                -kGazePitchLimitDeg * kDeg, kGazePitchLimitDeg * kDeg);
+  state.head_yaw = head_yaw;
+  state.head_pitch = head_pitch;
+  float err = angle_between(state.gaze_yaw, state.gaze_pitch, a.yaw, a.pitch);
+  // A catch-up saccade already being programmed goes ahead; pursuit goes on.
+  if (shift_) return;
+  if (err > p.pursuit_window_deg) {
+    begin(now, now, a.yaw, a.pitch, p.correction_latency_s, p, true);
+    return;
+  }
+  bool on = a.reachable && err <= kOnTargetDeg;
+  if (on && on_target_since_ < 0.0) on_target_since_ = now;
+  if (!on) on_target_since_ = -1.0;
 }
 
 void EyeHeadDynamics::advance(double now, bool serving, GazeState& state, const GazeParams& p) {

@@ -172,7 +172,7 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
 
   // 1. Perception: the requests' targets, then the periphery.
   intentions_.perceive(k);
-  if (plist_.sense(k, diffuseness(), last_now_, last_tick_)) idle_.view_changed();
+  if (plist_.sense(k, diffuseness(), load(), last_now_, last_tick_)) idle_.view_changed();
 
   // 2. Bids from every level; idle looking only when no other level bids.
   std::vector<Bid>& bids = bids_;
@@ -186,10 +186,14 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   state_.load = load();
   serve(winning_bid(bids), now, body, world);
 
-  // 4. Following the current target: pursuit absorbs small errors, larger ones
-  // need a catch-up saccade.
-  if (served_.key && !eyes_.shifting())
-    if (auto a = desired(world, body, served_.target, served_.site)) eyes_.pursue(now, dt, *a, state_, params_);
+  // 4. Following the current target: its motion is sampled for pursuit, which
+  // absorbs small errors (and goes on while a catch-up saccade is being
+  // programmed); larger ones need a catch-up saccade.
+  if (served_.key)
+    if (auto a = desired(world, body, served_.target, served_.site)) {
+      eyes_.observe(now, *a, body.heading, state_);
+      if (eyes_.pursuing()) eyes_.pursue(now, dt, *a, state_, params_);
+    }
 
   // 5. A pending shift whose latency is over starts now.
   std::size_t first_shift = shifts_.size();

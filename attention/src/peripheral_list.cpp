@@ -42,6 +42,8 @@ struct PeripheralList::Pass {
   int budget;          // ray queries left this update
   glm::vec3 gaze_dir;  // world frame
   float diffuse;
+  float blindness;     // the hazards' factor for load: 1 at load ≤ 1, falling beyond
+  float dt;            // s since the last update (0 at the first)
   bool first;          // the first update: what is in view is taken as known
   double last_now;
   std::uint64_t last_tick;
@@ -49,10 +51,17 @@ struct PeripheralList::Pass {
   bool view_changed = false;
 };
 
-bool PeripheralList::sense(const Tick& k, float diffuse, double last_now, std::uint64_t last_tick) {
-  Pass pass{k, k.params.max_visibility_checks,
-            direction_of(k.body.heading, k.state.gaze_yaw, k.state.gaze_pitch), diffuse, last_now < 0.0,
-            last_now, last_tick, {}};
+bool PeripheralList::sense(const Tick& k, float diffuse, float load, double last_now, std::uint64_t last_tick) {
+  Pass pass{k,
+            k.params.max_visibility_checks,
+            direction_of(k.body.heading, k.state.gaze_yaw, k.state.gaze_pitch),
+            diffuse,
+            std::exp(-k.params.capture_load_blindness * std::max(0.0f, load - 1.0f)),
+            last_now < 0.0 ? 0.0f : static_cast<float>(k.now - last_now),
+            last_now < 0.0,
+            last_now,
+            last_tick,
+            {}};
   pass.previous.swap(threats_);
   if (!k.p.rays) return false;
   sense_objects(pass);
@@ -69,19 +78,46 @@ bool PeripheralList::attended(const Tick& k, const GazeTarget& t) const {
           (t.kind == GazeTarget::Kind::Body && served.body == t.body));
 }
 
-// Rolls for capture by something moving or appearing in the periphery.
-void PeripheralList::roll(Pass& pass, const GazeTarget& t, Percept& pc, float probability, bool person) {
+// One update of an exposure: it begins (visible, and not just captured), or
+// gathers rate × dt of hazard; it captures attention once the hazard reaches
+// its threshold and is reported missed after `window` s without.
+void PeripheralList::expose(Pass& pass, const GazeTarget& t, Percept& pc, float rate, float window, bool person) {
   const Tick& k = pass.k;
-  pc.rolled = k.now;
+  if (pc.exposed < 0.0) {
+    if (!pc.onset && k.now - pc.captured_at < k.params.capture_refractory_s) return;
+    if (!visible_now(pass, t, pc)) return;
+    pc.exposed = k.now;
+    pc.hazard = 0.0f;
+    pc.threshold = -std::log(std::max(1e-6f, 1.0f - k.rng.uniform(0.0f, 1.0f)));
+    return;
+  }
+  pc.hazard += rate * pass.dt;
+  if (pc.hazard >= pc.threshold) end_exposure(pass, t, pc, rate, window, person, true);
+  else if (k.now - pc.exposed >= window - 1e-9) end_exposure(pass, t, pc, rate, window, person, false);
+}
+
+void PeripheralList::end_exposure(Pass& pass, const GazeTarget& t, Percept& pc, float rate, float window,
+                                  bool person, bool noticed) {
+  const Tick& k = pass.k;
   CaptureEvent ev;
   ev.t = k.now;
   ev.object = t.name;
   ev.person = person;
   ev.collision = false;
-  ev.probability = probability;
-  ev.noticed = probability > 0.0f && k.rng.uniform(0.0f, 1.0f) < probability;
+  ev.probability = 1.0f - std::exp(-rate * window);
+  ev.exposure_s = static_cast<float>(k.now - pc.exposed);
+  ev.noticed = noticed;
   events_.push_back(ev);
-  if (ev.noticed) captures_held_.push_back({next_capture_++, t, k.now});
+  if (noticed) {
+    captures_held_.push_back({next_capture_++, t, k.now});
+    pc.captured_at = k.now;
+  }
+  pc.exposed = -1.0;
+  pc.onset = false;
+}
+
+void PeripheralList::lapse(Pass& pass, const GazeTarget& t, Percept& pc, bool person) {
+  if (pc.exposed >= 0.0) end_exposure(pass, t, pc, 0.0f, 1.0f, person, false);
 }
 
 bool PeripheralList::visible_now(Pass& pass, const GazeTarget& t, Percept& pc) const {
@@ -127,40 +163,45 @@ void PeripheralList::sense_objects(Pass& pass) {
   const bool any_moved = !first && k.p.tick > pass.last_tick && w.last_moved_tick() > pass.last_tick;
   if (!any_moved && !object_motion_) return;
   object_motion_ = false;
+  const float rate = params.capture_rate_per_s * params.distractibility * pass.diffuse * pass.blindness;
   w.for_each([&](const world::Object& o) {
     if (o.id.index >= object_percepts_.size()) object_percepts_.resize(o.id.index + 1);
     Percept& pc = object_percepts_[o.id.index];
     if (pc.generation != o.id.generation) pc = Percept{o.id.generation};
+    GazeTarget t;
+    t.kind = GazeTarget::Kind::Object;
+    t.object = o.id;
+    t.name = o.desc.name;
     bool moved = !first && o.moved_tick > pass.last_tick && k.p.tick > pass.last_tick;
     if (!moved) {
       pc.valid = false;
       pc.velocity = glm::vec3(0.0f);
+      lapse(pass, t, pc, false);
       return;
     }
     glm::vec3 c = w.bounds(o.id).center();
     sample(k.now, c, 1.0f, pc);
     object_motion_ = true;
-    if (glm::length(c - k.body.eye) > params.sense_range_m) return;
-    // Any move nearby may change the idle view (it may have left the field).
-    pass.view_changed = true;
-    if (glm::length(pc.velocity) < params.motion_threshold_mps) return;
-    YawPitch yp = yaw_pitch_of(c, k.body);
-    if (!in_field(yp, k.state, params)) return;
-    GazeTarget t;
-    t.kind = GazeTarget::Kind::Object;
-    t.object = o.id;
-    t.name = o.desc.name;
-    float tc = 0, closest = 0;
-    bool threat = collision_course(k, c, pc.velocity, tc, closest);
-    if (threat && visible_now(pass, t, pc)) {
-      add_threat(pass, {o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
-      return;
-    }
-    if (attended(k, t)) return;
-    bool peripheral = angle_between(c - k.body.eye, pass.gaze_dir) > params.parafovea_deg;
-    if (!peripheral || k.now - pc.rolled < params.capture_refractory_s) return;
-    if (!visible_now(pass, t, pc)) return;
-    roll(pass, t, pc, params.distractibility * pass.diffuse, false);
+    // What stops being an exposure (out of range or the field, too slow, near
+    // the line of sight, attended) lapses.
+    bool exposed = [&] {
+      if (glm::length(c - k.body.eye) > params.sense_range_m) return false;
+      // Any move nearby may change the idle view (it may have left the field).
+      pass.view_changed = true;
+      if (glm::length(pc.velocity) < params.motion_threshold_mps) return false;
+      YawPitch yp = yaw_pitch_of(c, k.body);
+      if (!in_field(yp, k.state, params)) return false;
+      float tc = 0, closest = 0;
+      bool threat = collision_course(k, c, pc.velocity, tc, closest);
+      if (threat && visible_now(pass, t, pc)) {
+        add_threat(pass, {o.desc.name, o.id, -1, c, pc.velocity, tc, closest});
+        return false;
+      }
+      if (attended(k, t)) return false;
+      return angle_between(c - k.body.eye, pass.gaze_dir) > params.parafovea_deg;
+    }();
+    if (exposed) expose(pass, t, pc, rate, params.capture_window_s, false);
+    else lapse(pass, t, pc, false);
   });
 }
 
@@ -221,6 +262,7 @@ void PeripheralList::sense_people(Pass& pass) {
   const auto& bodies = k.p.world.bodies();
   if (body_percepts_.size() < bodies.size()) body_percepts_.resize(bodies.size());
   const float range2 = params.sense_range_m * params.sense_range_m;
+  const float moving_rate = params.capture_rate_per_s * params.distractibility * pass.diffuse * pass.blindness;
   rank_people(k);
   for (Sensed& sensed : sensed_) {
     const std::size_t i = sensed.body;
@@ -233,14 +275,15 @@ void PeripheralList::sense_people(Pass& pass) {
       pc.in_view = false;
     }
     sample(k.now, c, 1.0f, pc);
-    if (!in_field(yaw_pitch_of(c, k.body), k.state, params)) {
-      pc.in_view = false;
-      continue;
-    }
     GazeTarget t;
     t.kind = GazeTarget::Kind::Body;
     t.body = static_cast<int>(i);
     t.name = bodies[i].agent;
+    if (!in_field(yaw_pitch_of(c, k.body), k.state, params)) {
+      pc.in_view = false;
+      lapse(pass, t, pc, true);
+      continue;
+    }
     bool moving = glm::length(pc.velocity) >= params.motion_threshold_mps;
     if (moving) pass.view_changed = true;
     float tc = 0, closest = 0;
@@ -257,20 +300,31 @@ void PeripheralList::sense_people(Pass& pass) {
     // not arrived, the observer's own motion brought it back into view.
     const bool known = pc.ever_seen && glm::length(c - pc.seen_position) < kSamePlaceM;
     if (attended(k, t)) {
+      // Already looked at: nothing to capture, nothing missed.
       pc.in_view = true;
+      pc.exposed = -1.0;
+      pc.onset = false;
       continue;
     }
     if (!pc.in_view) {
-      // Entering: re-check now and then until it is seen.
+      // Entering: re-check now and then until it is seen; someone new is an
+      // arrival, exposed at person_notice_rate_per_s for person_onset_s.
       if (k.now - pc.checked < kBodyRecheckS) continue;
       if (!visible_now(pass, t, pc)) continue;
       pc.in_view = true;
-      if (!known) roll(pass, t, pc, params.person_notice_probability, true);
+      if (known) continue;
+      lapse(pass, t, pc, true);
+      pc.onset = true;
+      expose(pass, t, pc, 0.0f, params.person_onset_s, true);
+      continue;
+    }
+    if (pc.onset) {
+      expose(pass, t, pc, params.person_notice_rate_per_s * pass.blindness, params.person_onset_s, true);
       continue;
     }
     bool peripheral = angle_between(c - k.body.eye, pass.gaze_dir) > params.parafovea_deg;
-    if (moving && peripheral && k.now - pc.rolled >= params.capture_refractory_s && visible_now(pass, t, pc))
-      roll(pass, t, pc, params.distractibility * pass.diffuse, true);
+    if (moving && peripheral) expose(pass, t, pc, moving_rate, params.capture_window_s, true);
+    else lapse(pass, t, pc, true);
   }
 }
 

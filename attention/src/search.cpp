@@ -1,7 +1,11 @@
-// Visual search (AVA): a target in sight is approached by intermediate
-// saccades of at most search_step_deg along the great circle, each fixated
-// search_fixation_s; a target out of sight is looked for by a serpentine sweep
-// of the field. Outcome: found (known_position) or not found after the sweep.
+// Visual search (AVA): a target in sight is reached by one saccade, which
+// falls short by search_undershoot of a large amplitude, plus a small
+// correction (Findlay and Gilchrist 2003); a target out of sight is looked for
+// by a serpentine sweep of the field. Each search fixation lasts
+// search_fixation_s, the next saccade being programmed during it (its latency
+// runs from the landing), so fixations are ≈ 250–300 ms as in scene search
+// (Henderson 2003), longer only when load makes the latency longer. Outcome:
+// found (known_position) or not found after the sweep.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -23,11 +27,14 @@ constexpr int kTargetSub = 1 << 20;
 // Sub-keys of the sweep's fixations start here (100 + the point's index).
 constexpr int kSweepSub = 100;
 
-// The gaze has dwelt `dwell` s on request e's bid `sub`.
-bool dwelt(const Intention& e, const Tick& k, int sub, float dwell) {
+// When the gaze landed on request e's bid `sub` and has dwelt `dwell` s
+// there since; nullopt when it has not.
+std::optional<double> dwelt(const Intention& e, const Tick& k, int sub, float dwell) {
   const std::optional<BidKey>& served = k.served.key;
-  return served && served->level == Level::Deliberate && served->entry == e.id && served->sub == sub &&
-         k.on_target_since >= 0.0 && k.now - k.on_target_since >= dwell;
+  if (served && served->level == Level::Deliberate && served->entry == e.id && served->sub == sub &&
+      k.on_target_since >= 0.0 && k.now - k.on_target_since >= dwell)
+    return k.on_target_since;
+  return std::nullopt;
 }
 
 // Starts a search: straight to the target if it is in sight, else a
@@ -62,11 +69,11 @@ bool sweep(Intention& e, const Tick& k, std::vector<Bid>& bids) {
     e.step_point.reset();
     return false;
   }
-  if (e.sweep_next < e.sweep.size() &&
-      dwelt(e, k, kSweepSub + static_cast<int>(e.sweep_next), k.params.search_fixation_s)) {
-    ++e.sweep_next;
-    e.step_asked = k.now;
-  }
+  if (e.sweep_next < e.sweep.size())
+    if (auto landed = dwelt(e, k, kSweepSub + static_cast<int>(e.sweep_next), k.params.search_fixation_s)) {
+      ++e.sweep_next;
+      e.step_asked = *landed;  // programmed during the fixation
+    }
   if (e.sweep_next >= e.sweep.size()) {
     e.phase = Phase::Done;
     e.status = RequestStatus::NotFound;
@@ -82,27 +89,28 @@ bool sweep(Intention& e, const Tick& k, std::vector<Bid>& bids) {
   return true;
 }
 
-// The next point on the way to `want` (seen at `pos`): at most
-// search_step_deg from where the gaze is, along the great circle, as far from
-// the eye as the target; the target itself once it is that close.
-void next_step(Intention& e, const Tick& k, const glm::vec3& pos, const YawPitch& want) {
+// The first saccade to a target in sight (seen at `pos`): the whole way when
+// falling search_undershoot short would still land within kOnTargetDeg of it,
+// else that much short along the great circle, as far from the eye as the
+// target (the correction follows from there).
+void primary(Intention& e, const Tick& k, const glm::vec3& pos, const YawPitch& want) {
   const GazeState& state = k.state;
   float remaining = angle_between(state.gaze_yaw, state.gaze_pitch, want.yaw, want.pitch);
-  ++e.sub;
   e.step_asked = k.now;
-  if (remaining <= k.params.search_step_deg) {
+  float f = 1.0f - k.params.search_undershoot;
+  if (remaining * k.params.search_undershoot <= kOnTargetDeg) {
     e.step_point = pos;
     e.sub = kTargetSub;
-  } else {
-    glm::vec3 from = direction_of(0.0f, state.gaze_yaw, state.gaze_pitch);
-    glm::vec3 to = direction_of(0.0f, want.yaw, want.pitch);
-    float f = k.params.search_step_deg / remaining;
-    float omega = remaining * kDeg;
-    glm::vec3 d = (std::sin((1 - f) * omega) * from + std::sin(f * omega) * to) / std::sin(omega);
-    float yaw = heading_of(d);
-    float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
-    e.step_point = k.body.eye + direction_of(k.body.heading, yaw, pitch) * glm::length(pos - k.body.eye);
+    return;
   }
+  ++e.sub;
+  glm::vec3 from = direction_of(0.0f, state.gaze_yaw, state.gaze_pitch);
+  glm::vec3 to = direction_of(0.0f, want.yaw, want.pitch);
+  float omega = remaining * kDeg;
+  glm::vec3 d = (std::sin((1 - f) * omega) * from + std::sin(f * omega) * to) / std::sin(omega);
+  float yaw = heading_of(d);
+  float pitch = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+  e.step_point = k.body.eye + direction_of(k.body.heading, yaw, pitch) * glm::length(pos - k.body.eye);
 }
 
 // Approaching the target (and holding it once found).
@@ -124,9 +132,14 @@ void approach(Intention& e, const Tick& k, std::vector<Bid>& bids) {
     e.sub = kTargetSub;
     e.step_asked = k.now;
   }
-  // The next intermediate point is chosen where the last one was fixated.
-  bool need_step = !e.step_point || dwelt(e, k, e.sub, k.params.search_fixation_s);
-  if (need_step && e.status != RequestStatus::Found) next_step(e, k, *pos, want);
+  if (!e.step_point && e.status != RequestStatus::Found) primary(e, k, *pos, want);
+  // The primary saccade landed short: the correction, programmed during its
+  // fixation, goes to the target itself.
+  if (e.sub != kTargetSub && e.status != RequestStatus::Found)
+    if (auto landed = dwelt(e, k, e.sub, 0.0f)) {
+      e.sub = kTargetSub;
+      e.step_asked = *landed;
+    }
   if (e.sub == kTargetSub && dwelt(e, k, kTargetSub, k.params.search_fixation_s) &&
       e.status != RequestStatus::Found) {
     e.status = RequestStatus::Found;

@@ -80,6 +80,7 @@ void add_fields(ordered_json& e, const EventData& d) {
           e["person"] = v.person;
           e["collision"] = v.collision;
           e["probability"] = round4(v.probability);
+          e["exposure_s"] = round4(v.exposure_s);
         } else if constexpr (std::is_same_v<T, attention::GazeShift>) {
           e["level"] = attention::to_string(v.level);
           e["behavior"] = attention::to_string(v.behavior);

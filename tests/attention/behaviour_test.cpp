@@ -15,112 +15,40 @@
 #include "vh/base/angles.h"
 #include "vh/attention/gaze_net.h"
 #include "vh/world/ray_scene.h"
+#include "scene_rig.h"
 
 namespace vh::attention {
 namespace {
 
-constexpr float kDeg = kDegToRad;
-constexpr double kDt = 1.0 / 60.0;
-
-world::ObjectDesc box(const std::string& name, glm::vec3 size, glm::vec3 pos, glm::vec3 color,
-                      std::uint32_t flags = world::kStatic) {
-  world::ObjectDesc d;
-  d.name = name;
-  d.category = name;
-  d.shape.kind = world::ShapeKind::Box;
-  d.shape.size = size;
-  d.position = pos;
-  d.color = color;
-  d.flags = flags;
-  return d;
-}
-
-world::ObjectDesc sphere(const std::string& name, float diameter, glm::vec3 pos) {
-  world::ObjectDesc d;
-  d.name = name;
-  d.category = name;
-  d.shape.kind = world::ShapeKind::Sphere;
-  d.shape.size = glm::vec3(diameter);
-  d.position = pos;
-  d.color = {1.0f, 0.25f, 0.02f};
-  d.flags = world::kMovable | world::kGraspable;
-  return d;
-}
-
-// A world sensed through a RayScene, and an agent's GazeNet stepped at 60 Hz.
-struct Rig {
-  world::World world;
-  std::unique_ptr<world::RayScene> rays;
-  GazeNet net;
-  BodyFrame body{{0.0f, 1.6f, 0.0f}, 0.0f};
-  Random rng{7};
-  std::uint64_t tick = 0;
-  double now = 0.0;
-  std::vector<GazeShift> shifts;
-  std::vector<CaptureEvent> captures;
-  bool sense = true;
-  int self_body = -1;
-
-  explicit Rig(world::World w, GazeParams p = {}) : world(std::move(w)), net(p) {}
-  void build() { rays = std::make_unique<world::RayScene>(world); }
-  // Objects moved before step() must use next_tick().
-  std::uint64_t next_tick() const { return tick + 1; }
-  void step() {
-    ++tick;
-    now += kDt;
-    rays->update(world);
-    net.update(now, static_cast<float>(kDt), body,
-               Perception{world, sense ? rays.get() : nullptr, self_body, tick, &rng});
-    for (auto& s : net.take_shifts()) shifts.push_back(s);
-    for (auto& c : net.take_captures()) captures.push_back(c);
-  }
-  void run(double seconds) {
-    for (double end = now + seconds - 1e-9; now < end;) step();
-  }
-  GazeTarget object(const std::string& name) {
-    GazeTarget t;
-    t.kind = GazeTarget::Kind::Object;
-    t.object = *world.find_by_name(name);
-    t.name = name;
-    return t;
-  }
-  int post(Behavior behavior, const GazeTarget& t, int priority = 5) {
-    AttentionRequest r;
-    r.behavior = behavior;
-    r.target = t;
-    r.priority = priority;
-    return net.post(r, now);
-  }
-  // Angle between the gaze and the direction to p, degrees.
-  float gaze_error(const glm::vec3& p) const {
-    glm::vec3 d = glm::normalize(p - body.eye);
-    return std::acos(std::clamp(glm::dot(d, net.state().direction), -1.0f, 1.0f)) / kDeg;
-  }
-};
-
 // --- visual search -----------------------------------------------------------
 
-TEST(Search, PresentKeysAreFoundWithIntermediateSaccades) {
+TEST(Search, PresentKeysAreReachedWithOneSaccadeAndACorrection) {
   Rig rig{world::World(world::default_scene())};
   rig.build();
   rig.body = {{-1.5f, 1.57f, -2.5f}, 0.0f};  // ava's place in the default scene
   int id = rig.post(Behavior::Search, rig.object("keys"));
   EXPECT_EQ(rig.net.status(id), RequestStatus::Searching);
-  rig.run(6.0);
-  ASSERT_EQ(rig.net.status(id), RequestStatus::Found);
   glm::vec3 keys = rig.world.bounds(*rig.world.find_by_name("keys")).center();
+  const float away = rig.gaze_error(keys);
+  ASSERT_GT(away, 40.0f);  // about 65° to the side
+  rig.run(3.0);
+  ASSERT_EQ(rig.net.status(id), RequestStatus::Found);
   ASSERT_TRUE(rig.net.known_position(id));
   EXPECT_LT(glm::length(*rig.net.known_position(id) - keys), 0.05f);
   EXPECT_LT(rig.gaze_error(keys), 3.0f);
-  // The keys lie about 65° away: several intermediate saccades, none larger
-  // than the search step, lead there.
-  int steps = 0;
-  for (const GazeShift& s : rig.shifts) {
-    EXPECT_EQ(s.behavior, Behavior::Search);
-    if (s.target.empty()) ++steps;
-    EXPECT_LE(s.amplitude_deg, rig.net.params().search_step_deg + 0.5f);
-  }
-  EXPECT_GE(steps, 3);
+  // A target already seen: one saccade most of the way (large saccades fall
+  // about a tenth short), then one small correction onto it; no walk of
+  // intermediate steps (Findlay and Gilchrist 2003).
+  ASSERT_EQ(rig.shifts.size(), 2u);
+  for (const GazeShift& s : rig.shifts) EXPECT_EQ(s.behavior, Behavior::Search);
+  EXPECT_GT(rig.shifts[0].amplitude_deg, 0.85f * away);
+  EXPECT_LT(rig.shifts[1].amplitude_deg, 0.15f * away);
+  EXPECT_EQ(rig.shifts[1].target, "keys");
+  // The correction comes after a short fixation, and the find after the
+  // search fixation on the keys.
+  double fixation = rig.shifts[1].t - (rig.shifts[0].t + rig.shifts[0].duration_s);
+  EXPECT_GE(fixation, rig.net.params().min_fixation_s - kDt);
+  EXPECT_LE(fixation, 0.3);
 }
 
 TEST(Search, AbsentKeysGiveAFullSweepThenNotFound) {
@@ -150,6 +78,13 @@ TEST(Search, AbsentKeysGiveAFullSweepThenNotFound) {
   EXPECT_GT(max_yaw, (p.search_sweep_yaw_deg - 1.0f) * kDeg);
   const GazeShift& last = rig.shifts.back();
   EXPECT_GE(found_not_found_at, last.t + last.duration_s + p.search_fixation_s - kDt);
+  // Each sweep fixation, landing to the next saccade, lasts about 250–300 ms
+  // (Henderson 2003): the next saccade is programmed during it.
+  for (std::size_t i = 1; i < rig.shifts.size(); ++i) {
+    double fixation = rig.shifts[i].t - (rig.shifts[i - 1].t + rig.shifts[i - 1].duration_s);
+    EXPECT_GE(fixation, 0.25 - kDt) << i;
+    EXPECT_LE(fixation, 0.30) << i;
+  }
 }
 
 TEST(Search, OccludedTargetIsNotFoundButVisibleOneIs) {
@@ -511,7 +446,7 @@ TEST(Capture, IdleDistractibleAgentIsAlwaysCaptured) {
   rig.run(0.6);
   ASSERT_EQ(rig.captures.size(), 1u);
   EXPECT_TRUE(rig.captures[0].noticed);
-  EXPECT_FLOAT_EQ(rig.captures[0].probability, 1.0f);
+  EXPECT_GT(rig.captures[0].probability, 0.99f);  // of capture within the window
 }
 
 std::vector<world::Capsule> standing(glm::vec3 at) {

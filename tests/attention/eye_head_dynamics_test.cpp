@@ -103,6 +103,8 @@ TEST(EyeHeadDynamics, PursuitFollowsSmallErrorsAndSaccadesToLargeOnes) {
   const float dt = 1.0f / 60.0f;
   EyeHeadDynamics eyes;
   GazeState s;
+  // A still target 0.3° off, seen for longer than the pursuit latency.
+  for (double t = 0.8; t < 1.0; t += dt) eyes.observe(t, Aim{0.3f * kDegToRad, 0.0f, true}, 0.0f, s);
   eyes.pursue(1.0, dt, Aim{0.3f * kDegToRad, 0.0f, true}, s, p);
   EXPECT_FALSE(eyes.shifting());
   EXPECT_LE(s.gaze_yaw, p.pursuit_max_dps * dt * kDegToRad + 1e-6f);

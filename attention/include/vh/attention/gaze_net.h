@@ -78,7 +78,7 @@ class GazeNet {
   void set_params(const GazeParams& params);
   // Gaze shifts begun since the last call.
   std::vector<GazeShift> take_shifts();
-  // Peripheral events rolled for capture since the last call.
+  // Peripheral exposures captured or missed since the last call.
   std::vector<CaptureEvent> take_captures();
   // Blinks begun since the last call (state().eyelid follows them).
   std::vector<Blink> take_blinks();

@@ -30,9 +30,15 @@ struct GazeParams {
   float eye_range_deg = 35.0f;          // eye-in-head used before the head must take over, ° [5, 45]
   float head_lag_s = 0.03f;             // head starts this long after the eyes, s [0, 0.2]
   float head_peak_velocity_dps = 250.0f;  // for the largest shifts, °/s [20, 600]
-  // --- pursuit (Bahill and McDonald 1983)
-  float pursuit_max_dps = 30.0f;        // smooth pursuit follows up to this speed, °/s [1, 100]
+  // --- pursuit (Bahill and McDonald 1983; eye_head_dynamics.h)
+  float pursuit_max_dps = 30.0f;        // smooth eye-in-head velocity, at most, °/s [1, 100]
   float pursuit_window_deg = 2.0f;      // error pursuit absorbs without a saccade, ° [0.1, 10]
+  float pursuit_latency_s = 0.1f;       // pursuit follows the target's motion this late (onset ≈ 0.13 s measured), s [0, 0.5]
+  float pursuit_gain = 0.95f;           // smooth gaze velocity / target velocity [0, 1.2]
+  float pursuit_position_gain = 4.0f;   // pull toward the target per degree of error, 1/s [0, 20]
+  float pursuit_head_onset_dps = 20.0f; // the head joins pursuit of targets faster than this, °/s [0, 200]
+  float pursuit_head_full_dps = 90.0f;  // … taking pursuit_head_share of the motion from this speed, °/s [0, 400]
+  float pursuit_head_share = 0.4f;      // [0, 1]
   float rest_after_s = 2.0f;            // without scene sensing, rest straight ahead after, s [0, 60]
   // --- field of view (ava.md): relative to the head's direction
   float field_half_width_deg = 100.0f;  // ° [10, 180]
@@ -47,8 +53,8 @@ struct GazeParams {
   // re-ranked this often; between re-rankings the same people are followed. s [0, 5]
   float sensed_people_refresh_s = 0.25f;
   // --- visual search
-  float search_step_deg = 12.0f;        // largest intermediate saccade toward a seen target, ° [1, 90]
-  float search_fixation_s = 0.25f;      // dwell at each search fixation, s [0.05, 2]
+  float search_undershoot = 0.1f;       // a large saccade to a seen target falls this share short [0, 0.5]
+  float search_fixation_s = 0.25f;      // each search fixation (the next saccade is programmed during it), s [0.05, 2]
   float search_sweep_yaw_deg = 100.0f;  // sweep covers gaze yaw ± this, ° [0, 120]
   float search_sweep_step_deg = 25.0f;  // between sweep fixations, ° [5, 90]
   float search_sweep_upper_pitch_deg = 0.0f;   // first sweep row, ° [-60, 60]
@@ -72,12 +78,22 @@ struct GazeParams {
   float ground_rate_per_s = 0.8f;       // ground glances, 1/s [0, 100]
   float ground_ahead_m = 2.0f;          // the ground point glanced at, ahead of the eyes, m [0.2, 20]
   float ground_dwell_s = 0.3f;          // s [0.05, 5]
-  // --- involuntary capture (ava.md)
+  // --- involuntary capture (ava.md), in continuous time: while something
+  // moves in the periphery its capture hazard is
+  //   capture_rate_per_s × distractibility × diffuseness × blindness(load),
+  // a person's arrival has person_notice_rate_per_s × blindness(load) for
+  // person_onset_s, and blindness(load) = exp(−capture_load_blindness ×
+  // max(0, load − 1)): under load, capture comes later and is missed more
+  // (inattentional blindness, Simons and Chabris 1999).
   float distractibility = 0.3f;         // 0 never captured … 1 always when attention is diffuse [0, 1]
-  float capture_refractory_s = 1.0f;    // one capture roll per moving thing per this, s [0, 60]
+  float capture_rate_per_s = 8.0f;      // hazard of a fully diffuse, fully distractible observer, 1/s [0, 100]
+  float capture_window_s = 1.0f;        // an exposure uncaptured this long is reported missed (and starts anew), s [0.05, 60]
+  float capture_refractory_s = 1.0f;    // after a capture the same thing does not capture again for this, s [0, 60]
   float capture_dwell_s = 0.4f;         // glance at a captured event, s [0.05, 5]
   float capture_priority = 10.0f;       // a capture outranks tasks at or below this priority
-  float person_notice_probability = 1.0f;  // a person entering the field is noticed [0, 1]
+  float person_notice_rate_per_s = 5.0f;  // hazard of noticing a person entering the field, 1/s [0, 100]
+  float person_onset_s = 1.0f;          // an arrival draws attention this long, s [0.05, 60]
+  float capture_load_blindness = 1.0f;  // per unit of load above 1 [0, 10]
   float motion_threshold_mps = 0.05f;   // slower things are not seen as moving, m/s [0, 10]
   float collision_radius_m = 0.6f;      // closest approach that counts as a collision course, m
   float collision_horizon_s = 3.0f;     // how far ahead collisions are predicted, s [0.1, 30]

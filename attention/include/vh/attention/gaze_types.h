@@ -117,7 +117,10 @@ struct CaptureEvent {
   bool person = false;       // another agent's body
   bool noticed = false;
   bool collision = false;    // a new collision threat (always noticed)
-  float probability = 0.0f;  // of capture, as rolled
+  // Of capture within the exposure's window at the hazard it ended with
+  // (capture_window_s; person_onset_s for an arrival).
+  float probability = 0.0f;
+  float exposure_s = 0.0f;   // from the exposure's start to the capture (or the miss), s
 };
 
 // Something on a collision course, for locomotion to slow down or step aside.

@@ -21,8 +21,15 @@ struct Percept {
   glm::vec3 seen_position{0.0f};  // last position while visible
   double seen_at = -1e9;
   bool ever_seen = false;
-  double rolled = -1e9;           // last capture roll
+  double captured_at = -1e9;      // when it last captured attention, s
   bool in_view = false;           // bodies: in the field and visible at the last check
+  // Capture in continuous time: an exposure (moving in the periphery, or a
+  // person's arrival) accumulates hazard each update and captures attention
+  // when that reaches an Exp(1) draw.
+  double exposed = -1.0;          // when the exposure began, s; negative: none under way
+  bool onset = false;             // the exposure is a person's arrival
+  float hazard = 0.0f;            // accumulated since then
+  float threshold = 0.0f;         // captured when hazard reaches this
 };
 
 }  // namespace vh::attention
