@@ -102,6 +102,10 @@ void WaitForTask::start(TaskContext& ctx) {
 }
 
 TaskStatus WaitForTask::step(TaskContext& ctx) {
+  // A watched thing out of reach of eyes and head (the light behind a
+  // waiting walker) turns a standing body toward it, so it can be checked.
+  if (request_)
+    if (auto at = test_.subject().position(ctx.world)) keep_in_view(ctx.agent, *at, ctx.dt, turning_);
   if (!test_.holds(ctx)) return TaskStatus::Running;
   reason_ = test_.text();
   return TaskStatus::Done;

@@ -45,6 +45,7 @@ class WaitForTask : public Task {
  private:
   ConditionTest test_;
   int request_ = 0;
+  bool turning_ = false;  // turning the body towards the watched thing
 };
 
 // Runs a task until a condition holds, then stops it (as an interruption, so

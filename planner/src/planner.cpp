@@ -206,8 +206,23 @@ bool expand_look(const par::Par& par, Planning& p) {
   return true;
 }
 
+// The thing a "look for" names when nothing in the scene is one (an
+// unresolved theme with no category): its head noun, searched for like a
+// hidden thing (an object that is not there is never seen).
+std::optional<Place> absent_thing(const par::ObjectRef& ref) {
+  if (!ref.resolved.empty() || !ref.category.empty() || ref.text.empty()) return std::nullopt;
+  std::string noun = ref.text;
+  if (auto space = noun.find_last_of(' '); space != std::string::npos) noun = noun.substr(space + 1);
+  Place absent;
+  absent.target.kind = attention::GazeTarget::Kind::Object;
+  absent.target.name = noun;
+  return absent;
+}
+
 bool expand_search(const par::Par& par, Planning& p) {
   Resolved r = resolve(par, par::Role::Theme, p, "What should I look for?");
+  if (!r.place)
+    if (const par::ObjectRef* ref = par.object(par::Role::Theme)) r.place = absent_thing(*ref);
   if (!r.place) return fail(p, r.error);
   p.plan.steps.push_back(std::make_unique<SearchTask>(*r.place));
   return true;

@@ -297,6 +297,17 @@ void WalkTask::finish(TaskContext& ctx, TaskStatus how) {
   if (how != TaskStatus::Done) ctx.agent.locomotion.stop();
 }
 
+void keep_in_view(AgentBody& a, const glm::vec3& point, float dt, bool& turning) {
+  float bearing = wrap_angle(std::atan2(point.x - a.root.x, point.z - a.root.z) - a.heading);
+  if (a.locomotion.active()) turning = false;
+  else if (std::abs(bearing) > kTurnToLook) turning = true;
+  else if (std::abs(bearing) < kTurnedToLook) turning = false;
+  if (turning) {
+    float rate = a.locomotion.params().spot_turn_rate * dt;
+    a.heading = wrap_angle(a.heading + std::clamp(bearing, -rate, rate));
+  }
+}
+
 LookTask::LookTask(std::string name, Place place, double hold_s, attention::Behavior behavior, int priority)
     : Task(std::move(name), par::kNoResource),
       place_(std::move(place)),
@@ -321,15 +332,7 @@ TaskStatus LookTask::step(TaskContext& ctx) {
     reason_ = "The " + plain(place_.name()) + " is gone.";
     return TaskStatus::Failed;
   }
-  AgentBody& a = ctx.agent;
-  float bearing = wrap_angle(std::atan2(p->x - a.root.x, p->z - a.root.z) - a.heading);
-  if (a.locomotion.active()) turning_ = false;
-  else if (std::abs(bearing) > kTurnToLook) turning_ = true;
-  else if (std::abs(bearing) < kTurnedToLook) turning_ = false;
-  if (turning_) {
-    float rate = a.locomotion.params().spot_turn_rate * ctx.dt;
-    a.heading = wrap_angle(a.heading + std::clamp(bearing, -rate, rate));
-  }
+  keep_in_view(ctx.agent, *p, ctx.dt, turning_);
   if (std::isfinite(hold_s_) && ctx.agent.gaze.fixated_for(request_, ctx.now) >= hold_s_)
     return TaskStatus::Done;
   if (std::isfinite(hold_s_) && ctx.now - started_ > hold_s_ + kLookPatience) {
@@ -932,7 +935,10 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
         turn_to_ = wrap_angle(a.heading + kPi);
         return TaskStatus::Running;
       }
-      reason_ = "I can't find the " + plain(place_.name()) + ".";
+      // Both sweeps, before and after the turn, saw nothing: what is not in
+      // the room at all is reported as such.
+      reason_ = place_.position(ctx.world) ? "I can't find the " + plain(place_.name()) + "."
+                                           : "I looked everywhere and there is no " + plain(place_.name()) + ".";
       return TaskStatus::Failed;
     default:
       return TaskStatus::Running;

@@ -20,6 +20,13 @@ struct Place {
 // The object or agent with this scene name, as a place; nullopt if none.
 std::optional<Place> place_named(const std::string& name, const world::World& world);
 
+// Keeps a watched point within what eyes and head reach: a standing agent
+// turns its body (at the spot-turn rate, over dt s) once the point lies
+// beyond about 100° of its heading, until it is within about 30°; a walk
+// owns the heading, and the watcher waits for it to bring the point into
+// range. `turning` carries the turn between ticks.
+void keep_in_view(AgentBody& a, const glm::vec3& point, float dt, bool& turning);
+
 // A turn on the spot, or a short step while turning, each of root and
 // heading on a minimum-jerk course (the body starts and stops at rest; the
 // gait steps through the root's travel and the turn).

@@ -284,6 +284,18 @@ void Simulation::report() {
   }
 }
 
+bool searches_for_absent(const parser::ParseResult& result) {
+  if (result.pars.size() != 1 || result.pars.front().action != "look_for" || result.absent.empty()) return false;
+  for (std::size_t k = 0; k < result.diagnostics.size(); ++k) {
+    const parser::Diagnostic& d = result.diagnostics[k];
+    if (d.severity == parser::Diagnostic::Severity::Warning) continue;
+    if (d.severity != parser::Diagnostic::Severity::Error ||
+        std::find(result.absent.begin(), result.absent.end(), k) == result.absent.end())
+      return false;
+  }
+  return true;
+}
+
 void Simulation::instruct(std::string_view text, std::string_view addressee) {
   if (agents_.empty()) {
     emit("", io::NoticeEvent{"There is nobody in the scene to instruct."});
@@ -303,11 +315,12 @@ void Simulation::instruct(std::string_view text, std::string_view addressee) {
   emit(to ? to->body.name : "", io::InstructionEvent{std::string(text)});
   report();
 
+  const bool search_absent = searches_for_absent(result);
   for (const parser::Diagnostic& d : result.diagnostics) {
-    if (d.severity == parser::Diagnostic::Severity::Warning) continue;
+    if (d.severity == parser::Diagnostic::Severity::Warning || search_absent) continue;
     if (to) say(*to, d.message);
   }
-  if (!result.ok()) return;
+  if (!result.ok() && !search_absent) return;
   for (const par::Par& p : result.pars) {
     Agent* who = p.agent.empty() ? to : agent(p.agent);
     if (!who) continue;

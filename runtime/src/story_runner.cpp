@@ -414,7 +414,8 @@ void StoryRun::check_instructions(Problems& problems) {
       with_world.world = &sim_->world();
       parser::Parser scene_parser;
       const parser::ParseResult s = scene_parser.parse(c->instruction, with_world);
-      for (std::size_t k : s.absent) absent.push_back(s.diagnostics[k]);
+      if (!searches_for_absent(s))
+        for (std::size_t k : s.absent) absent.push_back(s.diagnostics[k]);
       for (const parser::Diagnostic& d : absent) errors.push_back(&d);
     }
     if (errors.empty() || (absent.empty() && answers_a_question(*c, ctx))) continue;

@@ -88,6 +88,12 @@ struct Agent {
   double mutual_since = 0.0;
 };
 
+// True for "look for the umbrella" when nothing in the scene is an umbrella:
+// one look_for whose only errors say its noun names nothing here. The agent
+// searches for it like a hidden thing and then says there is none, instead
+// of answering without looking (issue 16 part 4).
+bool searches_for_absent(const parser::ParseResult& result);
+
 class Simulation {
  public:
   // Throws InputError if the scene's agent parameters are invalid.
