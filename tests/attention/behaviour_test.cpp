@@ -4,6 +4,7 @@
 // looking and cognitive load.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
@@ -39,6 +40,9 @@ TEST(Search, PresentKeysAreReachedWithOneSaccadeAndACorrection) {
   // A target already seen: one saccade most of the way (large saccades fall
   // about a tenth short), then one small correction onto it; no walk of
   // intermediate steps (Findlay and Gilchrist 2003).
+  for (const GazeShift& s : rig.shifts)
+    std::printf("search shift at %.3f s: %.1f deg of the %.1f deg to the keys\n", s.t,
+                static_cast<double>(s.amplitude_deg), static_cast<double>(away));
   ASSERT_EQ(rig.shifts.size(), 2u);
   for (const GazeShift& s : rig.shifts) EXPECT_EQ(s.behavior, Behavior::Search);
   EXPECT_GT(rig.shifts[0].amplitude_deg, 0.85f * away);
