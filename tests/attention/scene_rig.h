@@ -19,7 +19,7 @@ inline constexpr float kDeg = kDegToRad;
 inline constexpr double kDt = 1.0 / 60.0;
 
 inline world::ObjectDesc box(const std::string& name, glm::vec3 size, glm::vec3 pos, glm::vec3 color,
-                      std::uint32_t flags = world::kStatic) {
+                             std::uint32_t flags = world::kStatic) {
   world::ObjectDesc d;
   d.name = name;
   d.category = name;
