@@ -8,9 +8,10 @@
 //     small behaviour (look, search, track, monitor/limit, locomotion, reach);
 //     a behaviour bids for the gaze with a priority that grows when an item is
 //     overdue (its uncertainty crossed the threshold);
-//  2. exogenous — the PList: things that moved in the periphery and captured
-//     attention (probability distractibility × how diffuse the task is), and
-//     objects on a collision course;
+//  2. exogenous — the PList: things that move in the periphery or people
+//     arriving, capturing attention at a hazard per update (distractibility
+//     × how diffuse the task is, lower under load), and objects on a
+//     collision course;
 //  3. idle — spontaneous looking at the most conspicuous points of the
 //     agent's rendered view, with inhibition of return.
 // The highest bid wins (ties: the most recent). Only what the scene shows is
@@ -21,8 +22,9 @@
 // (D = intercept + slope·A) with a minimum-jerk profile flattened so the peak
 // velocity saturates (Vp = eta (1 − e^(−A/c))); the head joins shifts beyond
 // head_threshold_deg, head_lag_s after the eyes, and the eyes counter-rotate
-// (VOR) so gaze stays on target; pursuit follows targets slower than
-// pursuit_max_dps, catch-up saccades the rest.
+// (VOR) so gaze stays on target; pursuit follows the target's motion after
+// its onset latency, the head joining fast targets, with catch-up saccades
+// for what it leaves (eye_head_dynamics.h).
 // Angles are in the body frame: yaw positive to the agent's left, pitch positive up.
 //
 // GazeNet is the façade over the parts, each its own class: IntentionList
