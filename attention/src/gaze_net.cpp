@@ -215,7 +215,9 @@ void GazeNet::run(double now, float dt, const BodyFrame& body, const Perception&
   eyes_.advance(now, served_.key.has_value(), state_, params_);
 
   EyeHeadDynamics::settle(state_, body);
-  if (!served_.key && !eyes_.shifting()) {
+  // With nothing served the gaze is on nothing in particular, except in the
+  // onset of idling, when the eyes are still on the last target.
+  if (!served_.key && !eyes_.shifting() && !idle_.holding(now, params_.idle_onset_s)) {
     state_.target.clear();
     state_.target_body = -1;
   }

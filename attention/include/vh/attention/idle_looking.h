@@ -28,6 +28,9 @@ class IdleLooking {
  public:
   // The idle bid, when nothing else bids (draws from k.rng when it picks a point).
   void bid(const Tick& k, std::vector<Bid>& bids);
+  // Idling has begun less than idle_onset_s ago: the eyes are still on what
+  // they were last sent to.
+  bool holding(double now, float idle_onset_s) const { return now - idle_since_ < idle_onset_s; }
   // Something else bids: the point being looked at is dropped.
   void interrupt() { point_.reset(); }
   // Something moved in the field since the last render.
