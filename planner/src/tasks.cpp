@@ -62,6 +62,14 @@ constexpr double kEyeLeadMax = 0.4;
 // A search that has found nothing in this long gives up, seconds (two sweeps
 // and a turn take about 20 s).
 constexpr double kSearchPatience = 45.0;
+// While a search sweeps the room, the body turns with the head, as people's
+// trunk joins eyes and head in large turns of gaze (Land 2004): the head's
+// yaw on the body beyond this (radians, ≈ 20°) is taken up by the body at up
+// to kBodyFollowsHead × the spot turn rate. The gaze holds its fixation in
+// the world meanwhile (GazeNet's VOR), so the head comes back toward the
+// body's front as it turns.
+constexpr float kHeadLeadsBody = 0.35f;
+constexpr float kBodyFollowsHead = 0.5f;
 // Lean and crouch count as reached within these, radians and metres.
 constexpr float kLeanTolerance = 0.03f;
 constexpr float kCrouchTolerance = 0.02f;
@@ -890,6 +898,7 @@ SearchTask::SearchTask(Place place) : Task("search", par::kNoResource), place_(s
 }
 
 void SearchTask::post(TaskContext& ctx) {
+  sweep_heading_ = ctx.agent.heading;
   attention::AttentionRequest r;
   r.behavior = attention::Behavior::Search;
   r.target = place_.target;
@@ -935,7 +944,9 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
       if (!turned_ && !a.locomotion.active()) {
         turned_ = true;
         a.gaze.withdraw(request_);
-        turn_to_ = wrap_angle(a.heading + kPi);
+        // Round from where the sweep began (the body has turned with the
+        // head since), so the two sweeps cover opposite halves of the room.
+        turn_to_ = wrap_angle(sweep_heading_ + kPi);
         return TaskStatus::Running;
       }
       // Both sweeps, before and after the turn, saw nothing: what is not in
@@ -944,8 +955,18 @@ TaskStatus SearchTask::step(TaskContext& ctx) {
                                            : "I looked everywhere and there is no " + plain(place_.name()) + ".";
       return TaskStatus::Failed;
     default:
+      turn_with_head(a, ctx.dt);
       return TaskStatus::Running;
   }
+}
+
+void SearchTask::turn_with_head(AgentBody& a, float dt) {
+  if (a.locomotion.active()) return;
+  float head = a.gaze.state().head_yaw;
+  float excess = std::abs(head) - kHeadLeadsBody;
+  if (excess <= 0.0f) return;
+  float rate = kBodyFollowsHead * a.locomotion.params().spot_turn_rate * dt;
+  a.heading = wrap_angle(a.heading + std::copysign(std::min(excess, rate), head));
 }
 
 void SearchTask::finish(TaskContext& ctx, TaskStatus) { ctx.agent.gaze.withdraw(request_); }

@@ -345,11 +345,14 @@ class SearchTask : public Task {
 
  private:
   void post(TaskContext& ctx);
+  // Turns a standing body toward where the head points (kHeadLeadsBody).
+  static void turn_with_head(AgentBody& a, float dt);
 
   Place place_;
   int request_ = 0;
   double started_ = 0.0;
   bool turned_ = false;
+  float sweep_heading_ = 0.0f;  // the body's heading when the sweep began, radians
   std::optional<float> turn_to_;  // heading being turned to, radians
 };
 
