@@ -5,6 +5,7 @@
 // printed by scripts/gaze_figures (docs/attention.md).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -270,6 +271,182 @@ TEST(GazeFigures, YellowLightIsGlancedAtTwiceAsOftenAsGreenWhileWalking) {
   int yellow = glances_while_walking(run_trace("crossing_walk_yellow"), "ava", "crossing_light");
   EXPECT_GE(green, 1);
   EXPECT_GE(yellow, 2 * green) << "yellow " << yellow << ", green " << green;
+}
+
+// One scripted move of the ball: from `from` at `t0` to `to` over `over_s`.
+struct BallMove {
+  double t0 = 0.0, over_s = 0.0;
+  glm::vec3 from{0.0f}, to{0.0f};
+};
+
+// The ball's moves as the story scripts them (world, move the ball to …),
+// each starting where the one before left it.
+std::vector<BallMove> ball_moves(const std::string& name) {
+  std::string path = std::string(VH_SOURCE_DIR) + "/scripts/tests/" + name + ".story";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<BallMove> out;
+  glm::vec3 at(-1.5f, 0.0f, -1.0f);  // the ball in the default scene
+  for (const Cue& c : parse_story(text.str(), path).cues) {
+    if (!c.world || c.world->kind != WorldEvent::Kind::Move) continue;
+    out.push_back({c.t, c.world->over_s, at, c.world->to});
+    at = c.world->to;
+  }
+  return out;
+}
+
+// The ball's base centre at time t along its scripted moves.
+glm::vec3 ball_at(const std::vector<BallMove>& moves, double t) {
+  glm::vec3 p = moves.front().from;
+  for (const BallMove& m : moves) {
+    if (t < m.t0) break;
+    double f = m.over_s > 0.0 ? std::min(1.0, (t - m.t0) / m.over_s) : 1.0;
+    p = m.from + (m.to - m.from) * static_cast<float>(f);
+  }
+  return p;
+}
+
+// Pursuit over one move of the ball, from the trace's per-tick angles.
+struct PursuitFigures {
+  double target_dps = 0.0;  // mean target speed round the eye, after the first 0.5 s
+  double latency_s = -1.0;  // move start to the gaze's smooth movement (> 10 % of the target's)
+  double gain = 0.0;        // smooth gaze velocity / target velocity, after the first 0.5 s
+  double head_share = 0.0;  // head velocity / gaze velocity, same ticks
+  int catch_ups = 0;        // gaze shifts during the move
+};
+
+PursuitFigures pursuit_during(const json& t, const std::vector<BallMove>& moves, const BallMove& m) {
+  std::vector<std::pair<double, double>> saccades;
+  PursuitFigures r;
+  const double t1 = m.t0 + m.over_s;
+  for (const json& g : events(t, "gaze_shift", "ava")) {
+    double s = g["t"].get<double>();
+    saccades.emplace_back(s, s + g["duration_s"].get<double>());
+    if (s > m.t0 && s <= t1) ++r.catch_ups;
+  }
+  const double dt = 1.0 / t["fps"].get<double>();
+  auto in_saccade = [&](double ft) {
+    for (const auto& [a, b] : saccades)
+      if (ft >= a - dt && ft <= b + dt) return true;
+    return false;
+  };
+  auto yaw_to = [](const glm::vec3& from, const glm::vec3& to) { return std::atan2(to.x - from.x, to.z - from.z); };
+  const json& frames = t["frames"];
+  double target_sum = 0.0, gaze_sum = 0.0, head_sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 1; i < frames.size(); ++i) {
+    const double ft = frames[i]["t"].get<double>();
+    if (ft <= m.t0 || ft > t1) continue;
+    const json& a = frames[i]["agents"]["ava"];
+    const json& b = frames[i - 1]["agents"]["ava"];
+    const double pt = frames[i - 1]["t"].get<double>();
+    auto head = [](const json& x) { return x["heading_deg"].get<double>() + x["head_yaw_deg"].get<double>(); };
+    auto gaze = [&](const json& x) { return head(x) + x["eye_yaw_deg"].get<double>(); };
+    const double step = ft - pt;
+    const double target_v = wrap_angle(yaw_to(vec(a["eye"]), ball_at(moves, ft)) -
+                                       yaw_to(vec(b["eye"]), ball_at(moves, pt))) *
+                            kRadToDeg / step;
+    const double sign = target_v < 0.0 ? -1.0 : 1.0;
+    const double gaze_v = sign * (gaze(a) - gaze(b)) / step, head_v = sign * (head(a) - head(b)) / step;
+    const bool smooth = !in_saccade(ft) && !in_saccade(pt);
+    if (r.latency_s < 0.0 && smooth && gaze_v > 0.1 * std::abs(target_v)) r.latency_s = ft - m.t0;
+    if (ft - m.t0 < 0.5 || !smooth) continue;
+    target_sum += std::abs(target_v);
+    gaze_sum += gaze_v;
+    head_sum += head_v;
+    ++n;
+  }
+  if (n > 0) {
+    r.target_dps = target_sum / n;
+    r.gain = gaze_sum / target_sum;
+    r.head_share = head_sum / std::max(1e-9, gaze_sum);
+  }
+  std::printf("pursuit at %5.1f deg/s: latency %.3f s, gain %.2f, head share %.2f, %d catch-ups\n", r.target_dps,
+              r.latency_s, r.gain, r.head_share, r.catch_ups);
+  return r;
+}
+
+// Watching the ball rolled across at about 10, 25 and 55 °/s round the eye
+// (pursuit_ball): onset 100–150 ms after the ball starts, gain ≈ 1 below
+// 30 °/s with no catch-up saccade when slow, lower with catch-ups when fast,
+// and the head's share of the gaze's motion rising with speed (Bahill and
+// McDonald 1983; human-data.md).
+TEST(GazeFigures, PursuitOfARolledBallAtThreeSpeeds) {
+  json t = run_trace("pursuit_ball");
+  std::vector<BallMove> moves;
+  for (const BallMove& m : ball_moves("pursuit_ball"))
+    if (m.over_s > 0.0) moves.push_back(m);
+  ASSERT_EQ(moves.size(), 3u);
+  std::vector<BallMove> all = ball_moves("pursuit_ball");
+  PursuitFigures slow = pursuit_during(t, all, moves[0]), medium = pursuit_during(t, all, moves[1]),
+                 fast = pursuit_during(t, all, moves[2]);
+  EXPECT_NEAR(slow.target_dps, 10.0, 2.0);
+  EXPECT_NEAR(medium.target_dps, 25.0, 5.0);
+  EXPECT_GT(fast.target_dps, 45.0);
+  for (const PursuitFigures* f : {&slow, &medium}) {
+    EXPECT_GE(f->latency_s, 0.10 - 1e-6);
+    EXPECT_LE(f->latency_s, 0.15 + 1e-6);
+  }
+  EXPECT_GT(slow.gain, 0.9);
+  EXPECT_LT(slow.gain, 1.1);
+  EXPECT_GT(medium.gain, 0.85);
+  EXPECT_EQ(slow.catch_ups, 0);
+  EXPECT_LT(fast.gain, medium.gain);
+  EXPECT_GE(fast.catch_ups, 1);
+  EXPECT_LT(slow.head_share, 0.05);
+  EXPECT_GT(fast.head_share, medium.head_share);
+  EXPECT_GT(fast.head_share, 0.1);
+}
+
+// Looking for keys hidden behind the cabinet (search_absent): two sweeps of
+// fixations of 250–300 ms (Henderson 2003), the body turning with the head
+// during them (the trunk joins large gaze turns: Land 2004), not only round
+// between them, and the room covered: every 10° of world yaw within the
+// field's half width (100°) of the head at some search fixation.
+TEST(GazeFigures, SearchSweepTurnsTheBodyWithTheHead) {
+  json t = run_trace("search_absent");
+  std::vector<json> s;
+  for (const json& g : events(t, "gaze_shift", "ava"))
+    if (g["behavior"] == "search") s.push_back(g);
+  ASSERT_GT(s.size(), 30u);
+  const json& frames = t["frames"];
+  auto frame_at = [&](double ft) -> const json& {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i)
+      if (std::abs(frames[i]["t"].get<double>() - ft) < std::abs(frames[best]["t"].get<double>() - ft)) best = i;
+    return frames[best]["agents"]["ava"];
+  };
+  std::vector<double> fix;
+  int turning = 0;
+  double turned = 0.0;
+  std::set<int> covered;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double landed = s[i]["t"].get<double>() + s[i]["duration_s"].get<double>();
+    const json& a = frame_at(landed);
+    const double head = a["heading_deg"].get<double>() + a["head_yaw_deg"].get<double>();
+    for (int b = 0; b < 36; ++b)
+      if (std::abs(wrap_angle(static_cast<float>((b * 10 + 5 - head) * kDegToRad))) * kRadToDeg <= 100.0) covered.insert(b);
+    if (i + 1 == s.size()) continue;
+    const double next = s[i + 1]["t"].get<double>();
+    fix.push_back(next - landed);
+    // The 180° turn between the sweeps is no fixation of the sweep.
+    if (next - landed > 0.6) continue;
+    const double dh = std::abs(wrap_angle(static_cast<float>(
+                          (frame_at(next)["heading_deg"].get<double>() - a["heading_deg"].get<double>()) * kDegToRad))) *
+                      kRadToDeg;
+    turned += dh;
+    if (dh > 1.0) ++turning;
+  }
+  std::sort(fix.begin(), fix.end());
+  const double median = fix[fix.size() / 2];
+  std::printf("search: %zu shifts, fixation median %.3f s, body turned %.0f deg during %d fixations, covered %zu/36\n",
+              s.size(), median, turned, turning, covered.size());
+  EXPECT_GE(median, 0.25);
+  EXPECT_LE(median, 0.30);
+  EXPECT_GE(turning, 8) << "fixations during which the body turned";
+  EXPECT_GT(turned, 90.0) << "degrees the body turned during the sweeps' fixations";
+  EXPECT_EQ(covered.size(), 36u);
 }
 
 // A third person joining two who talk draws a glance from each.
