@@ -195,6 +195,274 @@ bool BmlRealizer::idle() const {
   return std::all_of(blocks_.begin(), blocks_.end(), [](const auto& r) { return r->state == Running::State::Done; });
 }
 
+// What a block's behaviours are planned against: the character, her scene,
+// and the warnings (type, text) the behaviour in hand has raised so far.
+struct BmlPlanning {
+  Simulation& sim;
+  Agent& agent;
+  const planner::AgentBody& body;
+  const world::World& world;
+  std::vector<std::pair<std::string, std::string>> notes;
+};
+
+namespace {
+
+// A behaviour's target: a scene object's or another agent's name.
+struct Target {
+  attention::GazeTarget gaze;
+  glm::vec3 at{0.0f};
+};
+
+std::optional<Target> target_of(BmlPlanning& pl, const std::string& name) {
+  Target t;
+  t.gaze.name = name;
+  if (Agent* other = pl.sim.agent(name)) {
+    if (other == &pl.agent) return std::nullopt;
+    t.gaze.kind = attention::GazeTarget::Kind::Body;
+    t.gaze.body = other->body.body;
+    t.at = other->body.eye();
+    return t;
+  }
+  if (auto o = pl.world.find_by_name(name)) {
+    t.gaze.kind = attention::GazeTarget::Kind::Object;
+    t.gaze.object = *o;
+    t.at = pl.world.bounds(*o).center();
+    return t;
+  }
+  return std::nullopt;
+}
+
+// gaze, gazeShift, locomotion and pointing need a target in the scene: sets
+// *target and returns why there is none (empty: there is).
+std::string find_target(const BmlBehaviour& b, BmlPlanning& pl, std::optional<Target>& target) {
+  if (b.kind != K::Gaze && b.kind != K::GazeShift && b.kind != K::Locomotion && b.kind != K::Pointing) return {};
+  if (b.target.empty()) return "has no target";
+  if ((target = target_of(pl, b.target))) return {};
+  std::vector<std::string> names = pl.sim.agent_names();
+  pl.world.for_each([&](const world::Object& o) { names.push_back(o.desc.name); });
+  std::string hint = suggest(b.target, names);
+  return "targets '" + b.target + "', which is nothing in the scene" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
+}
+
+// A chain from the planner for one PAR; returns the planner's error.
+std::string expand_into(const par::Par& p, const BmlPlanning& pl, std::vector<std::unique_ptr<planner::Task>>& chain) {
+  planner::Plan plan = planner::expand(p, pl.body, pl.world);
+  chain = std::move(plan.steps);
+  return plan.error;
+}
+
+par::Par par_of(const std::string& action, const BmlPlanning& pl, const par::Manner& manner) {
+  par::Par p;
+  p.action = action;
+  p.agent = pl.body.name;
+  p.manner = manner;
+  return p;
+}
+
+// gaze: a "look at" held until the schedule's relax; influence sets
+// GazeNet's head share.
+void plan_gaze(const BmlBehaviour& b, const par::Manner& manner, BmlPlanning& pl, BmlProgress& progress,
+               BmlTiming& tm, std::vector<std::unique_ptr<planner::Task>>& chain, std::string& problem) {
+  tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"relax", kGazeReady + kGazeHold}, {"end", kGazeReady + kGazeHold}};
+  tm.stretchable = true;
+  if (!b.influence.empty() && b.influence != "EYES" && b.influence != "HEAD" && b.influence != "NECK" &&
+      b.influence != "SHOULDER" && b.influence != "WAIST" && b.influence != "WHOLE")
+    pl.notes.emplace_back("unknown_value", "influence '" + b.influence +
+                                               "' is not one of EYES, HEAD, NECK, SHOULDER, WAIST, WHOLE; the agent's own is used");
+  // EYES keeps the head still; SHOULDER and beyond turn it all the way (the
+  // body turns for targets behind).
+  if (b.influence == "EYES") {
+    progress.head_gain = 0.0f;
+    progress.head_threshold_deg = 90.0f;
+  } else if (b.influence == "SHOULDER" || b.influence == "WAIST" || b.influence == "WHOLE") {
+    progress.head_gain = 1.0f;
+    progress.head_threshold_deg = 0.0f;
+  }
+  if (!problem.empty()) return;
+  par::Par p = par_of("look_at", pl, manner);
+  p.objects.push_back({par::Role::Theme, {b.target, b.target, {}, b.target, {}}});
+  p.duration_s = std::numeric_limits<float>::infinity();
+  problem = expand_into(p, pl, chain);
+  progress.gaze_target = b.target;
+}
+
+// locomotion: the planner's walk or run to the target, its end measured.
+void plan_locomotion(const BmlBehaviour& b, const par::Manner& manner, const std::optional<Target>& target,
+                     BmlPlanning& pl, BmlTiming& tm, std::vector<std::unique_ptr<planner::Task>>& chain,
+                     std::string& problem) {
+  double d = 1.0;
+  if (target) d = std::hypot(target->at.x - pl.body.root.x, target->at.z - pl.body.root.z);
+  const bool run = b.lexeme == "RUN";
+  const double v = planner::kPreferredWalkSpeed * manner.speed * (run ? planner::kRunFactor : 1.0f);
+  const double end = d / std::max(v, 0.1) + kWalkOverhead;
+  tm.syncs = {{"start", 0.0}, {"ready", 0.0}, {"relax", end}, {"end", end}};
+  tm.measured_end = true;
+  if (!b.lexeme.empty() && b.lexeme != "WALK" && b.lexeme != "RUN")
+    pl.notes.emplace_back("unknown_value", "locomotion manner '" + b.lexeme + "' is walked");
+  if (!problem.empty()) return;
+  par::Par p = par_of(run ? "run" : "walk", pl, manner);
+  p.objects.push_back({par::Role::Destination, {b.target, b.target, {}, b.target, "to"}});
+  problem = expand_into(p, pl, chain);
+}
+
+// gesture and pointing: a library gesture (or the beat) on the arms mode
+// names, its sync points from its phases under the Effort.
+void plan_gesture(const BmlBehaviour& b, const par::Manner& manner, const std::optional<Target>& target,
+                  BmlPlanning& pl, BmlTiming& tm, std::vector<std::unique_ptr<planner::Task>>& chain,
+                  std::string& problem) {
+  const motion::Gesture* g = nullptr;
+  const std::string lex = b.kind == K::Pointing ? "POINT" : b.lexeme;
+  static const std::pair<std::string_view, std::string_view> kLexemes[] = {
+      {"WAVE", "wave"}, {"POINT", "point_at"}, {"BECKON", "beckon"}, {"SHRUG", "shrug"},
+      {"PUSH", "push"}, {"PUNCH", "punch"},    {"STIR", "stir"}};
+  if (lex == "BEAT") g = &beat_gesture();
+  for (const auto& [l, name] : kLexemes)
+    if (lex == l) g = motion::GestureLibrary::builtin().find(name);
+  if (!g) {
+    if (problem.empty())
+      problem = "has lexeme '" + b.lexeme + "', which vhuman does not perform (BEAT, WAVE, POINT, BECKON, SHRUG, PUSH, PUNCH, STIR)";
+    g = &beat_gesture();
+  }
+  if (g->needs_target && !target && problem.empty() && b.target.empty()) problem = "is a " + lex + " with no target";
+  tm.syncs = gesture_syncs(*g, pl.body.skeleton, manner.effort, b.kind == K::Pointing || g->name == "point_at");
+  std::array<bool, 2> arms{g->both_arms || g->arm == motion::Side::Left, g->both_arms || g->arm == motion::Side::Right};
+  if (b.mode == "LEFT_HAND") arms = {true, false};
+  else if (b.mode == "RIGHT_HAND") arms = {false, true};
+  else if (b.mode == "BOTH_HANDS") arms = {true, true};
+  else if (!b.mode.empty())
+    pl.notes.emplace_back("unknown_value",
+                          "mode '" + b.mode + "' is not LEFT_HAND, RIGHT_HAND or BOTH_HANDS; the gesture's own arm is used");
+  if (problem.empty())
+    chain.push_back(std::make_unique<BmlGestureTask>(*g, arms, manner.effort,
+                                                     target ? std::optional<glm::vec3>(target->at) : std::nullopt, b.target));
+}
+
+// wait: holds the character until the schedule's end.
+void plan_wait(const BmlBehaviour& b, const BmlPlanning& pl, BmlTiming& tm,
+               std::vector<std::unique_ptr<planner::Task>>& chain) {
+  tm.syncs = {{"start", 0.0}, {"end", b.duration.value_or(kWaitDefault)}};
+  tm.stretchable = true;
+  par::Par p = par_of("wait", pl, {});
+  p.duration_s = std::numeric_limits<float>::infinity();
+  expand_into(p, pl, chain);
+}
+
+}  // namespace
+
+BmlTiming BmlRealizer::plan_speech(const BmlBehaviour& b, BmlPlanning& pl, const std::string& character,
+                                   std::vector<std::unique_ptr<planner::Task>>& chain, std::string& problem) {
+  BmlTiming tm;
+  std::string text;
+  for (const std::string& w : b.words) text += (text.empty() ? "" : " ") + w;
+  // With eSpeak NG the synthesiser's word events time the syncs; without it,
+  // the words at the say task's rate.
+  std::optional<SpeechAudio> audio = synthesize(b.words);
+  auto word_at = [&](std::size_t k) {
+    if (!audio) return kBmlSecondsPerWord * static_cast<double>(k);
+    return k < audio->word_starts.size() ? audio->word_starts[k] : audio->duration;
+  };
+  tm.syncs.emplace_back("start", 0.0);
+  for (const auto& [sid, words] : b.text_syncs) tm.syncs.emplace_back(sid, word_at(words));
+  // The voice is released on the first tick at or after the audio's end.
+  const double fps = sim_.fps();
+  tm.syncs.emplace_back("end", std::ceil(word_at(b.words.size()) * fps - 1e-6) / fps);
+  std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+  if (audio) {
+    if (audio_rate_ == 0) audio_rate_ = audio->rate;
+    chain.push_back(std::make_unique<BmlSpeechTask>(
+        text, std::move(*audio), BmlVoice{&audio_[character], &jaw_[character], &voiced_at_[character]}));
+    return tm;
+  }
+  par::Par p = par_of("say", pl, {});
+  p.objects.push_back({par::Role::Theme, {text, {}, {}, {}, {}}});
+  problem = expand_into(p, pl, chain);
+  return tm;
+}
+
+BmlTiming BmlRealizer::plan_behaviour(Running& r, std::size_t i, BmlPlanning& pl) {
+  const BmlBehaviour& b = r.block.behaviours[i];
+  Running::Beh& beh = r.behs[i];
+  const par::Manner manner =
+      b.manner.empty() ? par::Manner{{}, pl.body.effort, 1.0f} : parser::parse_manner(b.manner, pl.body.effort);
+  std::optional<Target> target;
+  std::string problem = find_target(b, pl, target);
+  BmlTiming tm;
+  switch (b.kind) {
+    case K::Gaze:
+      plan_gaze(b, manner, pl, *beh.progress, tm, beh.chain, problem);
+      break;
+    case K::GazeShift:
+      tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"end", kGazeReady}};
+      if (problem.empty()) beh.chain.push_back(std::make_unique<BmlGazeShiftTask>(target->gaze, &standing_gaze_[r.character]));
+      break;
+    case K::Locomotion:
+      plan_locomotion(b, manner, target, pl, tm, beh.chain, problem);
+      break;
+    case K::Gesture:
+    case K::Pointing:
+      plan_gesture(b, manner, target, pl, tm, beh.chain, problem);
+      break;
+    case K::Head: {
+      tm.syncs = head_syncs(manner.effort, b.repetition);
+      // The task sees the motion done on the tick after its last frame.
+      tm.syncs.back().second += 1.0 / sim_.fps();
+      std::optional<motion::HeadGesture::Kind> kind;
+      if (b.lexeme == "NOD") kind = motion::HeadGesture::Kind::Nod;
+      else if (b.lexeme == "SHAKE") kind = motion::HeadGesture::Kind::Shake;
+      else problem = "has lexeme '" + b.lexeme + "'; vhuman's heads NOD and SHAKE";
+      if (problem.empty())
+        beh.chain.push_back(std::make_unique<BmlHeadTask>(*kind, manner.effort, head_amplitude(b.amount), b.repetition,
+                                                         &head_owner_[r.character], ++head_serial_));
+      break;
+    }
+    case K::Speech:
+      tm = plan_speech(b, pl, r.character, beh.chain, problem);
+      break;
+    case K::Posture:
+      problem = plan_posture(b, manner, pl.body, pl.world, tm, beh.chain);
+      break;
+    case K::Face:
+      if (std::string w = plan_face(b, tm, beh.progress, &face_jaw_[r.character], beh.chain); !w.empty())
+        pl.notes.emplace_back("not_rendered", w);
+      break;
+    case K::Wait:
+      plan_wait(b, pl, tm, beh.chain);
+      break;
+  }
+  for (const auto& [type, text] : pl.notes) warn(r.character, r.block.id + ":" + b.id, type, text);
+  pl.notes.clear();
+  if (!problem.empty()) {
+    beh.skip = true;
+    beh.chain.clear();
+    warn(r.character, r.block.id + ":" + b.id, b.required ? "required" : "cannot_perform",
+         b.element + " '" + b.id + "' " + problem + (b.required ? "; it is required, so the block fails" : "; skipped"));
+  }
+  return tm;
+}
+
+Agent* BmlRealizer::admit(Running& r) {
+  const std::string& id = r.block.id;
+  Agent* agent = sim_.agent(r.character);
+  if (!agent) {
+    std::string hint = suggest(r.character, sim_.agent_names());
+    refuse(r, "unknown_character", "block '" + id + "' is for '" + r.character + "', who is not in the scene" +
+                                       (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; not performed");
+    return nullptr;
+  }
+  if (std::any_of(blocks_.begin(), blocks_.end(), [&](const auto& b) {
+        return b->block.id == id && b->character == r.character && b->state != Running::State::Done;
+      })) {
+    refuse(r, "duplicate_block", "a block '" + id + "' is still running for " + r.character + "; not performed");
+    return nullptr;
+  }
+  return agent;
+}
+
+void BmlRealizer::refuse(const Running& r, const std::string& type, const std::string& why) {
+  warn(r.character, r.block.id, type, why);
+  sim_.report();
+}
+
 void BmlRealizer::post(BmlBlock block, const std::string& character) {
   auto run = std::make_unique<Running>();
   Running& r = *run;
@@ -203,250 +471,31 @@ void BmlRealizer::post(BmlBlock block, const std::string& character) {
                 : sim_.agents().empty()  ? std::string()
                                          : sim_.agents().front()->body.name;
   r.block = std::move(block);
-  const std::string& id = r.block.id;
-  auto refuse = [&](const std::string& type, const std::string& why) {
-    warn(r.character, id, type, why);
-    sim_.report();
-  };
-  Agent* agent = sim_.agent(r.character);
-  if (!agent) {
-    std::string hint = suggest(r.character, sim_.agent_names());
-    refuse("unknown_character", "block '" + id + "' is for '" + r.character + "', who is not in the scene" +
-                                    (hint.empty() ? "" : " (did you mean '" + hint + "'?)") + "; not performed");
-    return;
-  }
-  if (std::any_of(blocks_.begin(), blocks_.end(), [&](const auto& b) {
-        return b->block.id == id && b->character == r.character && b->state != Running::State::Done;
-      })) {
-    refuse("duplicate_block", "a block '" + id + "' is still running for " + r.character + "; not performed");
-    return;
-  }
+  Agent* agent = admit(r);
+  if (!agent) return;
   bool fails = false;
   for (const auto& [type, text] : r.block.warnings) {
-    warn(r.character, id, type, text);
+    warn(r.character, r.block.id, type, text);
     if (type == "required") fails = true;
   }
-
-  const planner::AgentBody& body = agent->body;
-  const world::World& world = sim_.world();
-  auto effort_of = [&](const BmlBehaviour& b) {
-    return b.manner.empty() ? par::Manner{{}, body.effort, 1.0f} : parser::parse_manner(b.manner, body.effort);
-  };
-  // A target: a scene object's or an agent's name.
-  struct Target {
-    attention::GazeTarget gaze;
-    glm::vec3 at{0.0f};
-  };
-  auto target_of = [&](const std::string& name) -> std::optional<Target> {
-    Target t;
-    t.gaze.name = name;
-    if (Agent* other = sim_.agent(name)) {
-      if (other == agent) return std::nullopt;
-      t.gaze.kind = attention::GazeTarget::Kind::Body;
-      t.gaze.body = other->body.body;
-      t.at = other->body.eye();
-      return t;
-    }
-    if (auto o = world.find_by_name(name)) {
-      t.gaze.kind = attention::GazeTarget::Kind::Object;
-      t.gaze.object = *o;
-      t.at = world.bounds(*o).center();
-      return t;
-    }
-    return std::nullopt;
-  };
-  auto names = [&] {
-    std::vector<std::string> all = sim_.agent_names();
-    world.for_each([&](const world::Object& o) { all.push_back(o.desc.name); });
-    return all;
-  };
-
+  BmlPlanning pl{sim_, *agent, agent->body, sim_.world(), {}};
   std::vector<BmlTiming> timings;
   r.behs.resize(r.block.behaviours.size());
   for (std::size_t i = 0; i < r.block.behaviours.size(); ++i) {
-    const BmlBehaviour& b = r.block.behaviours[i];
-    Running::Beh& beh = r.behs[i];
-    BmlTiming tm;
-    std::string problem;
-    const par::Manner manner = effort_of(b);
-    std::optional<Target> target;
-    if (b.kind == K::Gaze || b.kind == K::GazeShift || b.kind == K::Locomotion || b.kind == K::Pointing) {
-      if (b.target.empty()) problem = "has no target";
-      else if (!(target = target_of(b.target))) {
-        std::string hint = suggest(b.target, names());
-        problem = "targets '" + b.target + "', which is nothing in the scene" +
-                  (hint.empty() ? "" : " (did you mean '" + hint + "'?)");
-      }
-    }
-    switch (b.kind) {
-      case K::Gaze: {
-        tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"relax", kGazeReady + kGazeHold}, {"end", kGazeReady + kGazeHold}};
-        tm.stretchable = true;
-        if (!b.influence.empty() && b.influence != "EYES" && b.influence != "HEAD" && b.influence != "NECK" &&
-            b.influence != "SHOULDER" && b.influence != "WAIST" && b.influence != "WHOLE")
-          warn(r.character, id + ":" + b.id, "unknown_value",
-               "influence '" + b.influence + "' is not one of EYES, HEAD, NECK, SHOULDER, WAIST, WHOLE; the agent's own is used");
-        // GazeNet's head share: EYES keeps the head still; SHOULDER and
-        // beyond turn it all the way (the body turns for targets behind).
-        if (b.influence == "EYES") {
-          beh.progress->head_gain = 0.0f;
-          beh.progress->head_threshold_deg = 90.0f;
-        } else if (b.influence == "SHOULDER" || b.influence == "WAIST" || b.influence == "WHOLE") {
-          beh.progress->head_gain = 1.0f;
-          beh.progress->head_threshold_deg = 0.0f;
-        }
-        if (problem.empty()) {
-          par::Par p;
-          p.action = "look_at";
-          p.agent = r.character;
-          p.objects.push_back({par::Role::Theme, {b.target, b.target, {}, b.target, {}}});
-          p.duration_s = std::numeric_limits<float>::infinity();
-          p.manner = manner;
-          planner::Plan plan = planner::expand(p, body, world);
-          if (!plan.error.empty()) problem = plan.error;
-          beh.chain = std::move(plan.steps);
-          beh.progress->gaze_target = b.target;
-        }
-        break;
-      }
-      case K::GazeShift:
-        tm.syncs = {{"start", 0.0}, {"ready", kGazeReady}, {"end", kGazeReady}};
-        if (problem.empty()) beh.chain.push_back(std::make_unique<BmlGazeShiftTask>(target->gaze, &standing_gaze_[r.character]));
-        break;
-      case K::Locomotion: {
-        double d = 1.0;
-        if (target) d = std::hypot(target->at.x - body.root.x, target->at.z - body.root.z);
-        const bool run = b.lexeme == "RUN";
-        const double v = planner::kPreferredWalkSpeed * manner.speed * (run ? planner::kRunFactor : 1.0f);
-        const double end = d / std::max(v, 0.1) + kWalkOverhead;
-        tm.syncs = {{"start", 0.0}, {"ready", 0.0}, {"relax", end}, {"end", end}};
-        tm.measured_end = true;
-        if (!b.lexeme.empty() && b.lexeme != "WALK" && b.lexeme != "RUN")
-          warn(r.character, id + ":" + b.id, "unknown_value", "locomotion manner '" + b.lexeme + "' is walked");
-        if (problem.empty()) {
-          par::Par p;
-          p.action = run ? "run" : "walk";
-          p.agent = r.character;
-          p.objects.push_back({par::Role::Destination, {b.target, b.target, {}, b.target, "to"}});
-          p.manner = manner;
-          planner::Plan plan = planner::expand(p, body, world);
-          if (!plan.error.empty()) problem = plan.error;
-          beh.chain = std::move(plan.steps);
-        }
-        break;
-      }
-      case K::Gesture:
-      case K::Pointing: {
-        const motion::Gesture* g = nullptr;
-        const std::string lex = b.kind == K::Pointing ? "POINT" : b.lexeme;
-        static const std::pair<std::string_view, std::string_view> kLexemes[] = {
-            {"WAVE", "wave"}, {"POINT", "point_at"}, {"BECKON", "beckon"}, {"SHRUG", "shrug"},
-            {"PUSH", "push"}, {"PUNCH", "punch"},    {"STIR", "stir"}};
-        if (lex == "BEAT") g = &beat_gesture();
-        for (const auto& [l, name] : kLexemes)
-          if (lex == l) g = motion::GestureLibrary::builtin().find(name);
-        if (!g) {
-          if (problem.empty())
-            problem = "has lexeme '" + b.lexeme + "', which vhuman does not perform (BEAT, WAVE, POINT, BECKON, SHRUG, PUSH, PUNCH, STIR)";
-          g = &beat_gesture();
-        }
-        if (g->needs_target && !target && problem.empty()) {
-          if (b.target.empty()) problem = "is a " + lex + " with no target";
-        }
-        tm.syncs = gesture_syncs(*g, body.skeleton, manner.effort, b.kind == K::Pointing || g->name == "point_at");
-        std::array<bool, 2> arms{g->both_arms || g->arm == motion::Side::Left, g->both_arms || g->arm == motion::Side::Right};
-        if (b.mode == "LEFT_HAND") arms = {true, false};
-        else if (b.mode == "RIGHT_HAND") arms = {false, true};
-        else if (b.mode == "BOTH_HANDS") arms = {true, true};
-        else if (!b.mode.empty())
-          warn(r.character, id + ":" + b.id, "unknown_value", "mode '" + b.mode + "' is not LEFT_HAND, RIGHT_HAND or BOTH_HANDS; the gesture's own arm is used");
-        if (problem.empty())
-          beh.chain.push_back(std::make_unique<BmlGestureTask>(
-              *g, arms, manner.effort, target ? std::optional<glm::vec3>(target->at) : std::nullopt, b.target));
-        break;
-      }
-      case K::Head: {
-        tm.syncs = head_syncs(manner.effort, b.repetition);
-        // The task sees the motion done on the tick after its last frame.
-        tm.syncs.back().second += 1.0 / sim_.fps();
-        std::optional<motion::HeadGesture::Kind> kind;
-        if (b.lexeme == "NOD") kind = motion::HeadGesture::Kind::Nod;
-        else if (b.lexeme == "SHAKE") kind = motion::HeadGesture::Kind::Shake;
-        else problem = "has lexeme '" + b.lexeme + "'; vhuman's heads NOD and SHAKE";
-        if (problem.empty())
-          beh.chain.push_back(std::make_unique<BmlHeadTask>(*kind, manner.effort, head_amplitude(b.amount),
-                                                           b.repetition, &head_owner_[r.character], ++head_serial_));
-        break;
-      }
-      case K::Speech: {
-        std::string text;
-        for (const std::string& w : b.words) text += (text.empty() ? "" : " ") + w;
-        // With eSpeak NG the synthesiser's word events time the syncs;
-        // without it, the words at the say task's rate.
-        std::optional<SpeechAudio> audio = synthesize(b.words);
-        auto word_at = [&](std::size_t k) {
-          if (!audio) return kBmlSecondsPerWord * static_cast<double>(k);
-          return k < audio->word_starts.size() ? audio->word_starts[k] : audio->duration;
-        };
-        tm.syncs.emplace_back("start", 0.0);
-        for (const auto& [sid, words] : b.text_syncs) tm.syncs.emplace_back(sid, word_at(words));
-        // The voice is released on the first tick at or after the audio's end.
-        const double fps = sim_.fps();
-        tm.syncs.emplace_back("end", std::ceil(word_at(b.words.size()) * fps - 1e-6) / fps);
-        std::stable_sort(tm.syncs.begin(), tm.syncs.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
-        if (audio) {
-          if (audio_rate_ == 0) audio_rate_ = audio->rate;
-          beh.chain.push_back(std::make_unique<BmlSpeechTask>(
-              text, std::move(*audio), BmlVoice{&audio_[r.character], &jaw_[r.character], &voiced_at_[r.character]}));
-          break;
-        }
-        par::Par p;
-        p.action = "say";
-        p.agent = r.character;
-        p.objects.push_back({par::Role::Theme, {text, {}, {}, {}, {}}});
-        planner::Plan plan = planner::expand(p, body, world);
-        if (!plan.error.empty()) problem = plan.error;
-        beh.chain = std::move(plan.steps);
-        break;
-      }
-      case K::Posture:
-        problem = plan_posture(b, manner, body, world, tm, beh.chain);
-        break;
-      case K::Face:
-        if (std::string w = plan_face(b, tm, beh.progress, &face_jaw_[r.character], beh.chain); !w.empty())
-          warn(r.character, id + ":" + b.id, "not_rendered", w);
-        break;
-      case K::Wait: {
-        tm.syncs = {{"start", 0.0}, {"end", b.duration.value_or(kWaitDefault)}};
-        tm.stretchable = true;
-        par::Par p;
-        p.action = "wait";
-        p.agent = r.character;
-        p.duration_s = std::numeric_limits<float>::infinity();
-        beh.chain = std::move(planner::expand(p, body, world).steps);
-        break;
-      }
-    }
-    if (!problem.empty()) {
-      beh.skip = true;
-      beh.chain.clear();
-      warn(r.character, id + ":" + b.id, b.required ? "required" : "cannot_perform",
-           b.element + " '" + b.id + "' " + problem + (b.required ? "; it is required, so the block fails" : "; skipped"));
-      if (b.required) fails = true;
-    }
-    timings.push_back(std::move(tm));
+    timings.push_back(plan_behaviour(r, i, pl));
+    if (r.behs[i].skip && r.block.behaviours[i].required) fails = true;
   }
   if (fails) {
-    refuse("failed", "block '" + id + "' is not performed: a required behaviour cannot be");
+    refuse(r, "failed", "block '" + r.block.id + "' is not performed: a required behaviour cannot be");
     return;
   }
   try {
     r.schedule = schedule_bml(r.block, timings);
   } catch (const InputError& e) {
-    refuse("constraint", e.what());
+    refuse(r, "constraint", e.what());
     return;
   }
-  for (const std::string& w : r.schedule.warnings) warn(r.character, id, "timing", w);
+  for (const std::string& w : r.schedule.warnings) warn(r.character, r.block.id, "timing", w);
   // Wrap each chain's steps; the ends of gaze and wait come from the schedule
   // (absolute once the block starts).
   for (std::size_t i = 0; i < r.behs.size(); ++i) {

@@ -20,6 +20,10 @@
 #include "vh/base/diagnostic.h"
 #include "vh/io/bml_feedback.h"
 
+namespace vh::planner {
+class Task;
+}
+
 namespace vh::runtime {
 
 class Simulation;
@@ -190,6 +194,8 @@ class JawTrack {
   std::vector<std::pair<double, float>> keys_;
 };
 
+struct BmlPlanning;  // bml_realizer.cpp: what a block is planned against
+
 // Runs blocks for a Simulation (which owns one: Simulation::bml()).
 class BmlRealizer {
  public:
@@ -235,6 +241,14 @@ class BmlRealizer {
 
  private:
   void warn(const std::string& character, const std::string& id, const std::string& type, const std::string& text);
+  // A block not performed: its warning, reported at once.
+  void refuse(const Running& r, const std::string& type, const std::string& why);
+  // The block's character if she can take it (none: refused).
+  Agent* admit(Running& r);
+  // Behaviour i's timing and chain; warns what it cannot perform (skip).
+  BmlTiming plan_behaviour(Running& r, std::size_t i, BmlPlanning& pl);
+  BmlTiming plan_speech(const BmlBehaviour& b, BmlPlanning& pl, const std::string& character,
+                        std::vector<std::unique_ptr<planner::Task>>& chain, std::string& problem);
   void emit(const std::string& character, io::BmlFeedback f);
   void start_block(Running& r);
   void stop_block(Running& r, const std::string& why);
