@@ -641,10 +641,13 @@ void BmlRealizer::after_tasks() {
           const auto& [name, off] = syncs[b.emitted];
           double at = p.started + off;
           if (name == "ready" && !p.gaze_target.empty()) at = p.ready >= 0.0 ? p.ready : std::numeric_limits<double>::infinity();
-          // A walk's relax is its measured arrival; a hold tied to one
-          // relaxes as long before its end as scheduled.
+          // A walk's relax is its measured arrival, and a posture is ready
+          // (the stance reached) when it ends; a hold tied to one relaxes as
+          // long before its end as scheduled.
           const double end_off = syncs.back().second;
-          if (name == "relax" && r.schedule.timing[i].measured_end) at = ended ? p.ended : std::numeric_limits<double>::infinity();
+          const bool at_end = (name == "relax" && r.schedule.timing[i].measured_end) ||
+                              (name == "ready" && def.kind == K::Posture);
+          if (at_end) at = ended ? p.ended : std::numeric_limits<double>::infinity();
           else if (name == "relax" && r.schedule.end_anchor[i] >= 0) at = p.end_at - (end_off - off);
           const bool last = b.emitted + 1 == syncs.size();
           // The end is when the task ended; a sync the model puts later than

@@ -46,6 +46,9 @@ class BmlProbeTask : public planner::Task {
   void start(planner::TaskContext& ctx) override;
   planner::TaskStatus step(planner::TaskContext& ctx) override;
   void finish(planner::TaskContext& ctx, planner::TaskStatus how) override;
+  // As the wrapped task's: a BML stand_up on a seated body is not preceded
+  // by the task manager's own.
+  bool needs_standing() const override { return inner_->needs_standing(); }
   // The block it belongs to (an identity only), so a block's tasks can be stopped.
   const void* block() const { return block_; }
 

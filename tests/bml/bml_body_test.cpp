@@ -177,20 +177,65 @@ TEST(BmlFace, OpenMouthOpensTheJawOthersAreWarnedNotRendered) {
   EXPECT_LT(at(t0 + 2.1), kClosed);
 }
 
-TEST(BmlPosture, StancesGoToThePlannerOrAreWarned) {
+// The eye height (m) of `agent` in each frame of the trace.
+std::vector<std::pair<double, double>> eye_heights(const json& trace, const std::string& agent) {
+  std::vector<std::pair<double, double>> out;
+  for (const json& f : trace["frames"]) out.emplace_back(f["t"].get<double>(), f["agents"][agent]["eye"][1].get<double>());
+  return out;
+}
+
+// When the body came to rest before `until`: the last frame whose eye height
+// is more than 2 mm from its height at `until`.
+double settled(const std::vector<std::pair<double, double>>& eye, double until) {
+  double at_until = 0.0;
+  for (const auto& [t, y] : eye)
+    if (t <= until + 1e-9) at_until = y;
+  double last = 0.0;
+  for (const auto& [t, y] : eye)
+    if (t <= until + 1e-9 && std::abs(y - at_until) > 0.002) last = t;
+  return last;
+}
+
+TEST(BmlPosture, SitsOnTheChairAndStandsUpWithTheMeasuredTimes) {
   Realized r;
   r.post("posture.xml");
   r.run();
-  // SITTING is the planner's sit_down on the nearest chair: performed where
-  // the planner can (the cannot_perform warning then carries its reason);
-  // LYING is no stance vhuman takes.
+  // SITTING is the planner's sit_down on the nearest chair (a walk to it,
+  // then the sit), STANDING its stand_up; LYING is no stance vhuman takes.
+  EXPECT_EQ(r.warnings.count("cannot_perform"), 1u);
   const auto lying = std::count_if(r.warnings.begin(), r.warnings.end(), [](const auto& w) {
     return w.second.find("stance 'LYING'") != std::string::npos;
   });
   EXPECT_EQ(lying, 1);
-  if (r.at.count("bml1:p1:end")) EXPECT_GT(r.t("bml1:p1:end"), r.t("bml1:p1:start"));
-  else EXPECT_EQ(r.warnings.count("cannot_perform"), 2u);
-  EXPECT_GT(r.t("bml1:end"), 0.0);
+  const auto eye = eye_heights(trace_of(*r.sim, "posture"), "ava");
+  ASSERT_FALSE(eye.empty());
+  const double standing = eye.front().second;
+  auto at = [&](double t) {
+    for (const auto& [ft, y] : eye)
+      if (ft >= t - 1e-9) return y;
+    return std::nan("");
+  };
+  // Seated at the sit's end: the eyes a quarter metre and more lower (a
+  // seated adult's are about 0.3–0.4 m below a standing one's), and ready,
+  // relax and end are when the sit ended: the body at rest, within half a
+  // second of its last movement (the sit settles its weight for ~0.35 s).
+  const double sat = r.t("bml1:p1:end");
+  EXPECT_LT(at(sat), standing - 0.25);
+  EXPECT_WITHIN_TICK(r.t("bml1:p1:ready"), sat);
+  EXPECT_WITHIN_TICK(r.t("bml1:p1:relax"), sat);
+  EXPECT_GE(sat, settled(eye, sat));
+  EXPECT_LT(sat - settled(eye, sat), 0.5);
+  // Standing up right after: the eyes back at standing height, the rise
+  // taking 1–2.5 s (adults take about 1.5–2 s), ending with the motion.
+  const double stood = r.t("bml1:p2:end");
+  EXPECT_WITHIN_TICK(r.t("bml1:p2:start"), sat);
+  EXPECT_WITHIN_TICK(r.t("bml1:p2:ready"), stood);
+  EXPECT_NEAR(at(stood), standing, 0.03);
+  EXPECT_GT(stood - sat, 1.0);
+  EXPECT_LT(stood - sat, 2.5);
+  EXPECT_GE(stood, settled(eye, stood));
+  EXPECT_LT(stood - settled(eye, stood), 0.25);
+  EXPECT_WITHIN_TICK(r.t("bml1:end"), stood);
 }
 
 TEST(BmlLocomotion, WhatIsTiedToTheEndWaitsForTheMeasuredArrival) {
