@@ -259,6 +259,8 @@ std::vector<Narration> Simulation::take_narration() {
 void Simulation::write_trace(const std::string& path) const { recorder_.writer().write(path, time()); }
 
 void Simulation::say(Agent& agent, const std::string& text) {
+  // Voiced as a say task's line is (stage_tasks): an answer is heard too.
+  bml().voice_line(agent.body.name, text, time());
   emit(agent.body.name, io::SayEvent{text, {}, {}, {}, 0.0});
   report();
 }

@@ -238,6 +238,32 @@ TEST(BmlPosture, SitsOnTheChairAndStandsUpWithTheMeasuredTimes) {
   EXPECT_WITHIN_TICK(r.t("bml1:end"), stood);
 }
 
+TEST(BmlJaw, AnAnswerIsVoicedLikeASayLine) {
+  Realized r;
+  for (int i = 0; i < 30; ++i) r.sim->step();
+  const double asked = r.sim->time();
+  r.sim->instruct("ava, where is the ball?");
+  for (int i = 0; i < 120; ++i) r.sim->step();
+  // The answer's voice starts when it is given and the jaw opens with it.
+  const auto& wav = r.sim->bml().audio().at("ava");
+  const int rate = r.sim->bml().audio_rate();
+  ASSERT_GT(rate, 0);
+  double first = -1.0;
+  for (double t = 0.0; t < r.sim->time() && first < 0.0; t += kTick)
+    if (voiced(wav, rate, t)) first = t;
+  EXPECT_GE(first, asked - kTick);
+  EXPECT_LT(first, asked + 0.3);
+  const auto jaw = jaw_track(trace_of(*r.sim, "answer"), "ava");
+  const double widest = std::max_element(jaw.begin(), jaw.end(), [](const auto& a, const auto& b) {
+                          return a.second < b.second;
+                        })->second;
+  EXPECT_GT(widest, 0.3);
+  for (const auto& [t, j] : jaw)
+    if (t < asked - 1e-9) {
+      EXPECT_LT(j, kClosed);
+    }
+}
+
 TEST(BmlLocomotion, WhatIsTiedToTheEndWaitsForTheMeasuredArrival) {
   Realized r;
   r.post("walk_end.xml");
