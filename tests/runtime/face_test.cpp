@@ -1,5 +1,6 @@
 // The face in the outputs: the eyelid joints of the BVH shut during the
-// blinks of the trace and are open between them.
+// blinks of the trace and are open between them; its Jaw joint opens with
+// the trace's jaw while the agent speaks.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -62,6 +63,34 @@ TEST(Face, EyelidsShutDuringTheTracesBlinks) {
     if (!in_blink[f]) open_worst = std::max(open_worst, lid_deg(bvh.frames[f], Joint::LeftEyelid));
   // Open, the lid only follows the eye's vertical turn (≤ 0.8 × ~20°).
   EXPECT_LT(open_worst, 25.0f);
+}
+
+// The jaw opens 25° at jaw 1 (motion/src/pose_job.cpp): the BVH's Jaw turn
+// is that times the trace's jaw in every frame, and speech opens it.
+TEST(Face, TheBvhJawFollowsTheTracesJawWhileSpeaking) {
+  const std::string text = "scene default\nseed 4\nat 0.5: ava, say \"Hello there, how are you today?\"\nend 3\n";
+  Story story = parse_story(text, "jaw.story");
+  RunOptions o;
+  o.out_dir = (std::filesystem::temp_directory_path() / "vh_face_jaw").string();
+  RunSummary r = run_story(story, o);
+  ASSERT_EQ(r.failed(), 0);
+  std::ifstream in(o.out_dir + "/trace.json");
+  const json t = json::parse(in);
+  const io::BvhMotion bvh = io::read_bvh(o.out_dir + "/ava.bvh");
+  int open = 0, compared = 0;
+  float worst = 0.0f;
+  for (const json& f : t["frames"]) {
+    const auto k = static_cast<std::size_t>(std::lround(f["t"].get<double>() * bvh.fps));
+    if (k >= bvh.frames.size()) continue;
+    const float jaw = f["agents"]["ava"]["jaw"].get<float>();
+    const float deg = glm::angle(bvh.frames[k].rotation[index(Joint::Jaw)]) * kRadToDeg;
+    worst = std::max(worst, std::abs(deg - 25.0f * jaw));
+    ++compared;
+    if (deg > 7.5f) ++open;  // jaw above 0.3
+  }
+  EXPECT_GT(compared, 150);
+  EXPECT_LT(worst, 0.05f);
+  EXPECT_GE(open, 10);  // a 1.5 s line opens it wide in many frames
 }
 
 }  // namespace
