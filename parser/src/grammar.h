@@ -113,16 +113,33 @@ class Grammar {
   void sentence(std::size_t b, std::size_t e, bool question_mark);
   bool answer_pending(std::size_t b, std::size_t e);
   bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
+  // What a step did with the words at i: not its kind, read them (i moved
+  // on), or the clause (the body, for body_lead) ends at i.
+  enum class Step { NotMine, Next, Break };
   void body(std::size_t b, std::size_t e, const std::vector<std::string>& agents);
+  // Its steps (body.cpp): what comes before a clause (purpose, leading place,
+  // connective, condition, comma), the clause itself, how it links to the one
+  // before, and a connective after it that orders the next.
+  struct BodyScope;
+  Step body_lead(BodyScope& s, std::size_t& i);
+  bool body_leading_place(BodyScope& s, std::size_t& i);
+  Step body_conjunction(BodyScope& s, std::size_t& i);
+  void body_condition(BodyScope& s, std::size_t& i, const std::string& kind, std::size_t length);
+  std::size_t body_clause(BodyScope& s, std::size_t i, Clause& c);
+  // "then the sofa" after "walk to the table": the last instruction's action on k's object.
+  bool last_action_again(const BodyScope& s, std::size_t& k, Clause& c);
+  void body_place(BodyScope& s, Clause& c);
+  void body_link(BodyScope& s, Clause& c);
+  // A connective after the clause just read ("… after you pick up the cup"):
+  // true when it read the next clause and stored both.
+  bool body_trailing(BodyScope& s, Clause& c, std::size_t& i);
+  bool comma_at(std::size_t k, std::size_t e) const;
   void emit(std::vector<Clause>& clauses, const std::vector<std::string>& agents);
   // One clause from b; with `implicit`, a clause without a verb of its own
   // ("… and down the hallway") takes that one. Its stages (clause.cpp,
   // clause_roles.cpp) follow.
   std::size_t clause(std::size_t b, std::size_t e, Clause& c, const VerbMatch* implicit = nullptr);
   struct ClauseScope;  // grammar_clause.h
-  // What an argument step did with the words at i: not its kind, read them
-  // (i moved on), or the clause ends at i.
-  enum class Step { NotMine, Next, Break };
   std::size_t clause_subject(std::size_t i, std::size_t e, Clause& c, const VerbMatch* implicit);
   std::optional<std::size_t> clause_opening(ClauseScope& s, std::size_t& i, bool verbless);
   bool clause_verb(ClauseScope& s, std::size_t& i, const VerbMatch* implicit);
