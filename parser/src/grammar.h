@@ -2,6 +2,7 @@
 // The grammar: sentences → clauses → PARs, with reference resolution against
 // the world and the dialogue state that carries across parse() calls.
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -113,6 +114,22 @@ class Grammar {
   void sentence(std::size_t b, std::size_t e, bool question_mark);
   bool answer_pending(std::size_t b, std::size_t e);
   bool question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark);
+  // Its steps (questions.cpp): the opening ("do you know …"), what is asked
+  // (where / what / who, reach), a refusal for a question no step knows, and
+  // the answer Pars.
+  struct Question;
+  bool word_at(std::size_t k, std::size_t e, std::initializer_list<const char*> alts) const;
+  std::size_t question_opening(std::size_t i, std::size_t e) const;
+  // "you" or an agent's name at s (who: the agent); the index after it, or s.
+  std::size_t question_subject(std::size_t s, std::size_t e, std::string& who) const;
+  void question_where(std::size_t k, std::size_t e, Question& q) const;
+  void question_what(std::size_t k, std::size_t e, Question& q) const;
+  void question_other(std::size_t k, std::size_t e, Question& q) const;
+  bool question_unanswerable(std::size_t b, std::size_t e, bool question_mark);
+  void answer_question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, const Question& q);
+  // Resolves what the question is about into c; true when it answered for
+  // each of several candidates itself.
+  bool question_theme(Clause& c, const Question& q, const std::vector<std::string>& agents);
   // What a step did with the words at i: not its kind, read them (i moved
   // on), or the clause (the body, for body_lead) ends at i.
   enum class Step { NotMine, Next, Break };

@@ -11,157 +11,156 @@ namespace vh::parser {
 
 using namespace detail;
 
+// The question being read: what it asks and about what.
+struct Grammar::Question {
+  std::string kind;  // "where", "what_doing", "can_reach", …; empty: none I answer
+  std::optional<NounPhrase> theme;  // "where is the ball?": the ball
+  std::string about_agent;          // "what is ben doing?": ben
+};
+
+bool Grammar::word_at(std::size_t k, std::size_t e, std::initializer_list<const char*> alts) const {
+  if (k >= e) return false;
+  for (const char* a : alts)
+    if (words_[k] == a) return true;
+  return false;
+}
+
 bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, bool question_mark) {
-  std::size_t i = b;
-  auto at = [&](std::size_t k, std::initializer_list<const char*> alts) {
-    if (k >= e) return false;
-    for (const char* a : alts)
-      if (words_[k] == a) return true;
-    return false;
-  };
-  // "do you know where …", "tell me where …", "can you tell me what …"
-  if (at(i, {"do", "can", "could"}) && at(i + 1, {"you"}) && at(i + 2, {"know", "tell"})) {
-    i += 3;
-    if (at(i, {"me"})) ++i;
-  } else if (at(i, {"tell"}) && at(i + 1, {"me"}) && at(i + 2, {"where", "what", "who"})) {
-    i += 2;
-  }
-  std::string kind;
-  std::optional<NounPhrase> theme;
-  std::size_t k = i;
-  auto subject = [&](std::size_t s, std::string& who) -> std::size_t {
-    if (at(s, {"you"})) return s + 1;
-    if (s < e && !find_agent(words_[s]).empty()) {
-      who = find_agent(words_[s]);
-      return s + 1;
-    }
-    return s;
-  };
-  std::string about_agent;
-  if (at(k, {"where"})) {
-    ++k;
-    if (at(k, {"is", "are"})) ++k;
-    NounPhrase np;
-    const std::size_t m = noun_phrase(k, e, true, np, 0);
-    if (m > k && (!np.head.empty() || !np.pronoun.empty())) {
-      theme = np;
-      kind = "where";
-    } else if (at(k, {"am"}) || at(k, {"i"})) {
-      kind.clear();
-    }
-    if (kind.empty() && question_mark) {
+  const std::size_t k = question_opening(b, e);
+  Question q;
+  if (word_at(k, e, {"where"})) {
+    question_where(k + 1, e, q);
+    if (q.kind.empty() && question_mark) {
       diag(Severity::Error, DiagnosticCode::Syntax, "Where is what? Ask, for example, 'where is the cup?'.", b, e);
       return true;
     }
-  } else if (at(k, {"what"})) {
-    ++k;
-    if (at(k, {"are", "is"})) {
-      const std::size_t s = subject(k + 1, about_agent);
-      if (s > k + 1) {
-        if (at(s, {"doing"}))
-          kind = "what_doing";
-        else if (at(s, {"looking"}) || at(s, {"watching"}) || at(s, {"staring"}))
-          kind = "what_looking_at";
-        else if (at(s, {"holding", "carrying"}))
-          kind = "what_holding";
-        else if (at(s, {"seeing"}))
-          kind = "what_see";
-      } else if (at(k + 1, {"in"}) && at(k + 2, {"your", "his", "her"}) && at(k + 3, {"hand", "hands"})) {
-        kind = "what_holding";
-      } else if (at(k + 1, {"around", "there"}) || (at(k + 1, {"in"}) && at(k + 2, {"front"}))) {
-        kind = "what_see";
-      }
-    } else if (at(k, {"do", "does", "can", "could"})) {
-      const std::size_t s = subject(k + 1, about_agent);
-      if (s > k + 1) {
-        if (at(s, {"see"}))
-          kind = "what_see";
-        else if (at(s, {"have", "hold", "carry"}))
-          kind = "what_holding";
-        else if (at(s, {"look", "watch"}))
-          kind = "what_looking_at";
-        else if (at(s, {"do"}))
-          kind = "what_doing";
-      }
-    } else if (at(k, {"have"}) && at(k + 1, {"you"}) && at(k + 2, {"got"})) {
-      kind = "what_holding";
+  } else if (word_at(k, e, {"what"})) {
+    question_what(k + 1, e, q);
+  } else {
+    question_other(k, e, q);
+  }
+  if (q.kind.empty()) return question_unanswerable(b, e, question_mark);
+  answer_question(b, e, agents, q);
+  return true;
+}
+
+std::size_t Grammar::question_opening(std::size_t i, std::size_t e) const {
+  // "do you know where …", "tell me where …", "can you tell me what …"
+  if (word_at(i, e, {"do", "can", "could"}) && word_at(i + 1, e, {"you"}) && word_at(i + 2, e, {"know", "tell"})) {
+    i += 3;
+    if (word_at(i, e, {"me"})) ++i;
+  } else if (word_at(i, e, {"tell"}) && word_at(i + 1, e, {"me"}) && word_at(i + 2, e, {"where", "what", "who"})) {
+    i += 2;
+  }
+  return i;
+}
+
+std::size_t Grammar::question_subject(std::size_t s, std::size_t e, std::string& who) const {
+  if (word_at(s, e, {"you"})) return s + 1;
+  if (s < e && !find_agent(words_[s]).empty()) {
+    who = find_agent(words_[s]);
+    return s + 1;
+  }
+  return s;
+}
+
+void Grammar::question_where(std::size_t k, std::size_t e, Question& q) const {
+  if (word_at(k, e, {"is", "are"})) ++k;
+  NounPhrase np;
+  const std::size_t m = noun_phrase(k, e, true, np, 0);
+  if (m > k && (!np.head.empty() || !np.pronoun.empty())) {
+    q.theme = np;
+    q.kind = "where";
+  }
+}
+
+void Grammar::question_what(std::size_t k, std::size_t e, Question& q) const {
+  if (word_at(k, e, {"are", "is"})) {
+    const std::size_t s = question_subject(k + 1, e, q.about_agent);
+    if (s > k + 1) {
+      if (word_at(s, e, {"doing"}))
+        q.kind = "what_doing";
+      else if (word_at(s, e, {"looking"}) || word_at(s, e, {"watching"}) || word_at(s, e, {"staring"}))
+        q.kind = "what_looking_at";
+      else if (word_at(s, e, {"holding", "carrying"}))
+        q.kind = "what_holding";
+      else if (word_at(s, e, {"seeing"}))
+        q.kind = "what_see";
+    } else if (word_at(k + 1, e, {"in"}) && word_at(k + 2, e, {"your", "his", "her"}) &&
+               word_at(k + 3, e, {"hand", "hands"})) {
+      q.kind = "what_holding";
+    } else if (word_at(k + 1, e, {"around", "there"}) || (word_at(k + 1, e, {"in"}) && word_at(k + 2, e, {"front"}))) {
+      q.kind = "what_see";
     }
-  } else if (at(k, {"who"})) {
-    if (at(k + 1, {"is", "are", "else"}) || at(k + 1, {"do"}) || at(k + 1, {"can"})) kind = "who_is_there";
-  } else if (at(k, {"is", "are"}) && at(k + 1, {"anyone", "anybody", "someone", "somebody"})) {
-    kind = "who_is_there";
-  } else if (at(k, {"can", "could"}) && (at(k + 1, {"you"}) || (k + 1 < e && !find_agent(words_[k + 1]).empty())) &&
-             at(k + 2, {"reach"})) {
+  } else if (word_at(k, e, {"do", "does", "can", "could"})) {
+    const std::size_t s = question_subject(k + 1, e, q.about_agent);
+    if (s > k + 1) {
+      if (word_at(s, e, {"see"}))
+        q.kind = "what_see";
+      else if (word_at(s, e, {"have", "hold", "carry"}))
+        q.kind = "what_holding";
+      else if (word_at(s, e, {"look", "watch"}))
+        q.kind = "what_looking_at";
+      else if (word_at(s, e, {"do"}))
+        q.kind = "what_doing";
+    }
+  } else if (word_at(k, e, {"have"}) && word_at(k + 1, e, {"you"}) && word_at(k + 2, e, {"got"})) {
+    q.kind = "what_holding";
+  }
+}
+
+void Grammar::question_other(std::size_t k, std::size_t e, Question& q) const {
+  if (word_at(k, e, {"who"})) {
+    if (word_at(k + 1, e, {"is", "are", "else"}) || word_at(k + 1, e, {"do"}) || word_at(k + 1, e, {"can"}))
+      q.kind = "who_is_there";
+  } else if (word_at(k, e, {"is", "are"}) && word_at(k + 1, e, {"anyone", "anybody", "someone", "somebody"})) {
+    q.kind = "who_is_there";
+  } else if (word_at(k, e, {"can", "could"}) &&
+             (word_at(k + 1, e, {"you"}) || (k + 1 < e && !find_agent(words_[k + 1]).empty())) &&
+             word_at(k + 2, e, {"reach"})) {
     NounPhrase np;
     const std::size_t m = noun_phrase(k + 3, e, true, np, 0);
-    if (m > k + 3) theme = np;
-    kind = "can_reach";
-    if (k + 1 < e && !find_agent(words_[k + 1]).empty()) about_agent = find_agent(words_[k + 1]);
-  } else if (at(k, {"is", "are"})) {
+    if (m > k + 3) q.theme = np;
+    q.kind = "can_reach";
+    if (k + 1 < e && !find_agent(words_[k + 1]).empty()) q.about_agent = find_agent(words_[k + 1]);
+  } else if (word_at(k, e, {"is", "are"})) {
     NounPhrase np;
     const std::size_t m = noun_phrase(k + 1, e, false, np, 0);
-    if (m > k + 1 && ((at(m, {"within", "in"}) && at(m + 1, {"reach"})) || at(m, {"reachable"}))) {
-      theme = np;
-      kind = "can_reach";
+    if (m > k + 1 && ((word_at(m, e, {"within", "in"}) && word_at(m + 1, e, {"reach"})) || word_at(m, e, {"reachable"}))) {
+      q.theme = np;
+      q.kind = "can_reach";
     }
   }
-  if (kind.empty()) {
-    const bool wh = at(b, {"where", "what", "who", "which", "why", "how"}) || (question_mark && at(b, {"when"}));
-    const bool yes_no = question_mark && at(b, {"is", "are", "do", "does", "did", "can", "could", "will", "would"});
-    const bool polite_request = at(b, {"can", "could", "would", "will"}) && starts_clause(b + 2, e);
-    if ((wh || yes_no) && !polite_request) {
-      diag(Severity::Error, DiagnosticCode::Unsupported,
-           "I can't answer that. I can answer: where is …?, what are you doing?, what are you looking at?, "
-           "what are you holding?, what do you see?, can you reach …?, who is there?",
-           b, e);
-      return true;
-    }
-    return false;
+}
+
+bool Grammar::question_unanswerable(std::size_t b, std::size_t e, bool question_mark) {
+  const bool wh = word_at(b, e, {"where", "what", "who", "which", "why", "how"}) || (question_mark && word_at(b, e, {"when"}));
+  const bool yes_no =
+      question_mark && word_at(b, e, {"is", "are", "do", "does", "did", "can", "could", "will", "would"});
+  const bool polite_request = word_at(b, e, {"can", "could", "would", "will"}) && starts_clause(b + 2, e);
+  if ((wh || yes_no) && !polite_request) {
+    diag(Severity::Error, DiagnosticCode::Unsupported,
+         "I can't answer that. I can answer: where is …?, what are you doing?, what are you looking at?, "
+         "what are you holding?, what do you see?, can you reach …?, who is there?",
+         b, e);
+    return true;
   }
+  return false;
+}
+
+void Grammar::answer_question(std::size_t b, std::size_t e, const std::vector<std::string>& agents, const Question& q) {
   Clause c;
   c.par.action = "answer";
-  c.par.purpose = kind;
+  c.par.purpose = q.kind;
   c.par.mapping = "question";
   c.par.text = span_text(b, e);
-  const std::string agent = !agents.empty() && !agents.front().empty() ? agents.front() : ctx_.addressee;
-  if (theme) {
-    Resolution r = resolve(*theme, agent);
+  if (q.theme) {
+    if (question_theme(c, q, agents)) return;
+  } else if (!q.about_agent.empty()) {
     par::ObjectRef ref;
-    ref.text = span_text(theme->first, theme->last);
-    ref.category = r.category;
-    ref.adjectives = theme->adjectives;
-    if (!r.mapping.empty()) c.par.mapping += "; " + r.mapping;
-    if (r.kind == Resolution::Kind::Resolved) {
-      ref.resolved = r.name;
-      remember({r.name, r.category, true});
-    } else if (r.kind == Resolution::Kind::Missing) {
-      diag(Severity::Error, DiagnosticCode::Reference, r.message, theme->first, theme->last);
-    } else if (r.kind == Resolution::Kind::Ambiguous && kind == "where") {
-      // "where is the cup?" with two cups: tell where each one is.
-      for (const std::string& a : agents) {
-        for (world::ObjectId id : r.candidates) {
-          par::Par p = c.par;
-          par::ObjectRef one = ref;
-          one.resolved = ctx_.world->get(id)->desc.name;
-          p.objects.push_back({par::Role::Theme, one});
-          p.agent = a;
-          p.manner.effort = base_effort(a);
-          out_.pars.push_back(std::move(p));
-        }
-      }
-      return true;
-    } else if (r.kind == Resolution::Kind::Ambiguous) {
-      std::vector<std::string> names;
-      for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
-      c.ambiguities.push_back(
-          {0, names, which_question(r.category, r.candidates), toks_[theme->first].begin, toks_[theme->last - 1].end});
-    }
-    c.par.objects.push_back({par::Role::Theme, ref});
-  } else if (!about_agent.empty()) {
-    par::ObjectRef ref;
-    ref.text = about_agent;
+    ref.text = q.about_agent;
     ref.category = "agent";
-    ref.resolved = about_agent;
+    ref.resolved = q.about_agent;
     c.par.objects.push_back({par::Role::Theme, ref});
   }
   for (const std::string& a : agents) {
@@ -172,7 +171,44 @@ bool Grammar::question(std::size_t b, std::size_t e, const std::vector<std::stri
       slots_.push_back({out_.pars.size(), amb.binding, amb.candidates, amb.question, amb.begin, amb.end});
     out_.pars.push_back(std::move(p));
   }
-  return true;
+}
+
+bool Grammar::question_theme(Clause& c, const Question& q, const std::vector<std::string>& agents) {
+  const NounPhrase& theme = *q.theme;
+  const std::string agent = !agents.empty() && !agents.front().empty() ? agents.front() : ctx_.addressee;
+  Resolution r = resolve(theme, agent);
+  par::ObjectRef ref;
+  ref.text = span_text(theme.first, theme.last);
+  ref.category = r.category;
+  ref.adjectives = theme.adjectives;
+  if (!r.mapping.empty()) c.par.mapping += "; " + r.mapping;
+  if (r.kind == Resolution::Kind::Resolved) {
+    ref.resolved = r.name;
+    remember({r.name, r.category, true});
+  } else if (r.kind == Resolution::Kind::Missing) {
+    diag(Severity::Error, DiagnosticCode::Reference, r.message, theme.first, theme.last);
+  } else if (r.kind == Resolution::Kind::Ambiguous && q.kind == "where") {
+    // "where is the cup?" with two cups: tell where each one is.
+    for (const std::string& a : agents) {
+      for (world::ObjectId id : r.candidates) {
+        par::Par p = c.par;
+        par::ObjectRef one = ref;
+        one.resolved = ctx_.world->get(id)->desc.name;
+        p.objects.push_back({par::Role::Theme, one});
+        p.agent = a;
+        p.manner.effort = base_effort(a);
+        out_.pars.push_back(std::move(p));
+      }
+    }
+    return true;
+  } else if (r.kind == Resolution::Kind::Ambiguous) {
+    std::vector<std::string> names;
+    for (world::ObjectId id : r.candidates) names.push_back(ctx_.world->get(id)->desc.name);
+    c.ambiguities.push_back(
+        {0, names, which_question(r.category, r.candidates), toks_[theme.first].begin, toks_[theme.last - 1].end});
+  }
+  c.par.objects.push_back({par::Role::Theme, ref});
+  return false;
 }
 
 bool Grammar::answer_pending(std::size_t b, std::size_t e) {
