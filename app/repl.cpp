@@ -10,6 +10,7 @@
 
 #include <readline/history.h>
 #include <readline/readline.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -33,23 +34,37 @@ void on_sigint(int) {
 }
 
 // readline's reader with one change: a Ctrl-C at the prompt ends the line
-// (emptied) instead of being lost, so the loop can count it.
+// (emptied) instead of being lost, so the loop can count it. SIGINT is blocked
+// from the test of g_sigint until ppoll waits with it unblocked: a Ctrl-C that
+// comes just before the wait (as the prompt is drawn) still ends the wait,
+// where a plain read() would sleep through it until the next key.
 bool g_prompt_interrupted = false;
 bool g_prompt_was_empty = false;
 int read_key(FILE* in) {
+  sigset_t sigint, unblocked;
+  sigemptyset(&sigint);
+  sigaddset(&sigint, SIGINT);
   for (;;) {
-    unsigned char ch = 0;
-    const ssize_t n = ::read(fileno(in), &ch, 1);
-    if (n == 1) return ch;
-    if (n == 0) return EOF;
-    if (errno != EINTR) return EOF;
+    sigprocmask(SIG_BLOCK, &sigint, &unblocked);
     if (g_sigint) {
+      sigprocmask(SIG_SETMASK, &unblocked, nullptr);
       g_sigint = 0;
       g_prompt_interrupted = true;
       g_prompt_was_empty = rl_end == 0;
       rl_replace_line("", 0);
       return '\n';
     }
+    pollfd p{fileno(in), POLLIN, 0};
+    const int ready = ppoll(&p, 1, nullptr, &unblocked);
+    sigprocmask(SIG_SETMASK, &unblocked, nullptr);
+    if (ready < 0) {
+      if (errno == EINTR) continue;
+      return EOF;
+    }
+    unsigned char ch = 0;
+    const ssize_t n = ::read(fileno(in), &ch, 1);
+    if (n == 1) return ch;
+    if (n == 0 || errno != EINTR) return EOF;
   }
 }
 
@@ -57,7 +72,11 @@ int read_key(FILE* in) {
 // echoed over the narration; Ctrl-C still raises SIGINT.
 class QuietKeys {
  public:
-  QuietKeys() : on_(isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &saved_) == 0) {
+  QuietKeys() {
+    // Read here, not in the member initialisers: saved_ is initialised after
+    // on_, and its {} would wipe what tcgetattr read (a run with ISIG off,
+    // then a terminal left with every flag cleared).
+    on_ = isatty(STDIN_FILENO) && tcgetattr(STDIN_FILENO, &saved_) == 0;
     if (!on_) return;
     termios t = saved_;
     t.c_lflag &= static_cast<tcflag_t>(~(ECHO | ICANON));
@@ -70,7 +89,7 @@ class QuietKeys {
   QuietKeys& operator=(const QuietKeys&) = delete;
 
  private:
-  bool on_;
+  bool on_ = false;
   termios saved_{};
 };
 
@@ -134,6 +153,9 @@ int run_interactive(runtime::Session& session) {
     }
     std::string out;
     {
+      // Quiet only just before the run: handle() first drops a Ctrl-C from
+      // before it (one for the prompt), so the sooner keys are quiet, the
+      // longer a Ctrl-C typed after them could be dropped.
       QuietKeys quiet;
       out = session.handle(text);
     }

@@ -125,3 +125,11 @@ add_test(NAME cli.piped_repl_quit
          COMMAND sh -c "printf 'help\\nquit\\nava, wave\\n' | \"$0\"; echo \"exit=$?\"" ${vh})
 set_tests_properties(cli.piped_repl_quit PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "Commands:.*exit=0" FAIL_REGULAR_EXPRESSION "starts to wave")
+
+# The interactive REPL in a real pseudo-terminal (issue #14 part 6): Tab by
+# context, Ctrl-C stops a run, keys typed during it are not echoed, Ctrl-C
+# twice at an empty prompt quits. forkpty is in Debian's libc (libutil).
+add_executable(repl_terminal repl_terminal.cpp)
+target_link_libraries(repl_terminal PRIVATE vh::warnings util)
+add_test(NAME cli.repl_terminal COMMAND repl_terminal ${vh})
+set_tests_properties(cli.repl_terminal PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "repl_terminal: ok")
