@@ -103,14 +103,15 @@ int main(int argc, char** argv) {
   if ((at = wait_for("ava", at)) == std::string::npos) return fail("Tab at the start did not complete the agent 'ava'");
   send("\x15");
 
-  // Keys typed during a run that ends by itself (about 0.6 s of wall time):
-  // not echoed over it, but there to edit at the next prompt.
-  send(":wait 300\r");
-  if ((at = wait_for(":wait 300", at)) == std::string::npos) return fail("the line was not shown");
+  // Keys typed during a run that ends by itself (a minute simulated: about
+  // 0.2 s of wall time in Release, a few seconds under the sanitizers): not
+  // echoed over it, but there to edit at the next prompt.
+  send(":wait 60\r");
+  if ((at = wait_for(":wait 60", at)) == std::string::npos) return fail("the line was not shown");
   if (!wait_running()) return fail("the run never set the terminal quiet");
   send("plugh");
   const std::size_t next = wait_for(prompt, at);
-  if (next == std::string::npos) return fail("no prompt after ':wait 300'");
+  if (next == std::string::npos) return fail("no prompt after ':wait 60'");
   if (g_seen.find("plugh", at) < next) return fail("keys typed during the run were echoed");
   if ((at = wait_for("plugh", next)) == std::string::npos) return fail("keys typed during the run were lost");
   send("\x15");
