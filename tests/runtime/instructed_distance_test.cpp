@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "vh/base/angles.h"
+#include "bare_floor.h"
 #include "vh/runtime/simulation.h"
 
 namespace vh::runtime {
@@ -34,20 +35,7 @@ Stance stance(const motion::WorldPose& w) {
 
 // The stance before and after an instruction told on an open floor.
 std::pair<Stance, Stance> perform(const std::string& instruction) {
-  world::SceneDesc s;
-  s.name = "floor";
-  s.file = "<test>";
-  world::ObjectDesc floor;
-  floor.name = "floor";
-  floor.category = "floor";
-  floor.shape.size = {30.0f, 0.1f, 30.0f};
-  floor.position = {0.0f, -0.1f, 0.0f};
-  s.objects.push_back(floor);
-  world::AgentDesc ava;
-  ava.name = "ava";
-  ava.position = {0.0f, 0.0f, -6.0f};
-  s.agents.push_back(ava);
-  Simulation sim(s, {});
+  Simulation sim(testing::bare_floor(30.0f, {0.0f, 0.0f, -6.0f}), {});
   sim.step();
   const Stance before = stance(sim.agent("ava")->body.world_pose);
   sim.instruct(instruction, "ava");

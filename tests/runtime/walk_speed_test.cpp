@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bare_floor.h"
 #include "vh/runtime/simulation.h"
 
 namespace vh::runtime {
@@ -14,25 +15,13 @@ namespace {
 
 // The fastest the root moved (m/s, over 0.25 s windows) walking 9 m across a bare floor.
 float peak_speed(const std::string& how) {
-  world::SceneDesc s;
-  s.name = "floor";
-  s.file = "<test>";
-  world::ObjectDesc floor;
-  floor.name = "floor";
-  floor.category = "floor";
-  floor.shape.size = {14.0f, 0.1f, 14.0f};
-  floor.position = {0.0f, -0.1f, 0.0f};
-  s.objects.push_back(floor);
-  world::ObjectDesc post = floor;
+  world::SceneDesc s = testing::bare_floor(14.0f, {0.0f, 0.0f, -5.0f});
+  world::ObjectDesc post = s.objects.front();
   post.name = "post";
   post.category = "post";
   post.shape.size = {0.2f, 1.2f, 0.2f};
   post.position = {0.0f, 0.0f, 5.0f};
   s.objects.push_back(post);
-  world::AgentDesc ava;
-  ava.name = "ava";
-  ava.position = {0.0f, 0.0f, -5.0f};
-  s.agents.push_back(ava);
   Simulation sim(s, {});
   sim.instruct(how + " to the post", "ava");
   constexpr int kWindow = 15;
